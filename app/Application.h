@@ -1,0 +1,5 @@
+#pragma once
+// The whole program behind main(): parse, then run the window.
+namespace qv {
+int runQuatview(int argc, char** argv);
+}

@@ -1,0 +1,15 @@
+# Compile options shared by every target of our own code.
+if(QUATVIEW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings are errors on our code only; third-party headers come in as SYSTEM
+# include directories through their imported targets.
+function(quatview_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
+    # GCC 12 reports maybe-uninitialized inside OpenMesh's property templates
+    # once they are inlined into our code (a known false positive there).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  target_compile_definitions(${target} PRIVATE QUATVIEW_VERSION="${PROJECT_VERSION}")
+endfunction()

@@ -1,0 +1,18 @@
+# data: the math core, meshes and the OpenMesh -> VTK bridge.
+# May use GLM, OpenMesh and VTK's data model; never Qt, never rendering.
+add_library(quatview_data STATIC
+  Transforms.cpp
+  Quaternion.cpp
+  TrackballMath.cpp
+  Mesh.cpp
+  Primitives.cpp
+  MeshBridge.cpp
+  MeshLoader.cpp
+  Scene.cpp
+)
+target_include_directories(quatview_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel)
+# OpenMesh's headers want _USE_MATH_DEFINES semantics on some platforms; GLM
+# needs its experimental extensions for gtx headers.
+target_compile_definitions(quatview_data PUBLIC GLM_ENABLE_EXPERIMENTAL)
+quatview_target_options(quatview_data)

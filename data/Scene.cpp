@@ -1,0 +1,104 @@
+#include "Scene.h"
+
+#include "MeshBridge.h"
+#include "Transforms.h"
+
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+namespace qv {
+
+void Bounds::include(const Vec3& p) {
+  if (!valid) {
+    min = max = p;
+    valid = true;
+    return;
+  }
+  min = glm::min(min, p);
+  max = glm::max(max, p);
+}
+
+void Bounds::include(const Bounds& b) {
+  if (b.valid) {
+    include(b.min);
+    include(b.max);
+  }
+}
+
+Bounds meshBounds(const PolyMesh& mesh) {
+  Bounds b;
+  for (const auto vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    b.include(Vec3(p[0], p[1], p[2]));
+  }
+  return b;
+}
+
+std::size_t Scene::add(std::string name, std::string file, std::string format, PolyMesh mesh) {
+  auto object = std::make_unique<SceneObject>();
+  object->name = uniqueName(name);
+  object->file = std::move(file);
+  object->format = std::move(format);
+  object->mesh = std::make_shared<PolyMesh>(std::move(mesh));
+  object->polyData = toPolyData(*object->mesh);
+  objects_.push_back(std::move(object));
+  return objects_.size() - 1;
+}
+
+void Scene::remove(std::size_t index) {
+  if (index < objects_.size()) {
+    objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(index));
+  }
+}
+
+void Scene::clear() { objects_.clear(); }
+
+std::optional<std::size_t> Scene::find(const std::string& name) const {
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->name == name) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string Scene::uniqueName(const std::string& base) const {
+  const std::string stem = base.empty() ? std::string("mesh") : base;
+  if (!find(stem)) {
+    return stem;
+  }
+  for (int n = 2;; ++n) {
+    std::string candidate = stem + " (" + std::to_string(n) + ")";
+    if (!find(candidate)) {
+      return candidate;
+    }
+  }
+}
+
+Bounds Scene::objectBounds(std::size_t i) const {
+  const SceneObject& o = at(i);
+  const Bounds local = meshBounds(*o.mesh);
+  Bounds world;
+  if (!local.valid) {
+    return world;
+  }
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 corner((c & 1) ? local.max.x : local.min.x, (c & 2) ? local.max.y : local.min.y,
+                      (c & 4) ? local.max.z : local.min.z);
+    world.include(transformPoint(o.matrix, corner));
+  }
+  return world;
+}
+
+Bounds Scene::visibleBounds() const {
+  Bounds b;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->visible) {
+      b.include(objectBounds(i));
+    }
+  }
+  return b;
+}
+
+} // namespace qv

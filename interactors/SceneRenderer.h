@@ -1,0 +1,42 @@
+#pragma once
+// Keeps one vtkActor per scene object in a renderer, with quatview's look:
+// lit surfaces, a headlight, a soft gradient background.
+#include "Scene.h"
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class vtkActor;
+class vtkProp;
+class vtkRenderer;
+
+namespace qv {
+
+class SceneRenderer {
+public:
+  explicit SceneRenderer(vtkRenderer* renderer);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // Adds, removes or refreshes actors so they match the scene.
+  void sync(const Scene& scene);
+  // Refreshes one object's transform, visibility and colour.
+  void updateObject(const Scene& scene, std::size_t index);
+
+  vtkActor* actor(std::size_t index) const;
+  // The scene index of a picked prop, or -1.
+  int indexOf(vtkProp* prop) const;
+  vtkRenderer* renderer() const { return renderer_; }
+
+private:
+  vtkRenderer* renderer_;
+  std::vector<vtkSmartPointer<vtkActor>> actors_;
+  std::vector<const SceneObject*> objects_;
+};
+
+// Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.
+void toVtkMatrix(const Mat4& m, double out[16]);
+
+} // namespace qv
