@@ -1,19 +1,50 @@
 #include "AppOptions.h"
 
 #include <QCommandLineParser>
-#include <QCoreApplication>
+#include <QRegularExpression>
 
 namespace qv {
+
+QSize parseSize(const QString& text) {
+  static const QRegularExpression re(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
+  const auto m = re.match(text.trimmed());
+  if (!m.hasMatch()) {
+    return {};
+  }
+  const int w = m.captured(1).toInt(), h = m.captured(2).toInt();
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+    return {};
+  }
+  return {w, h};
+}
 
 AppOptions parseCommandLine(const QStringList& arguments) {
   AppOptions o;
   QCommandLineParser parser;
-  parser.setApplicationDescription(
-      QStringLiteral("quatview: a mesh inspector with a quaternion virtual trackball."));
+  parser.setApplicationDescription(QStringLiteral(
+      "quatview: a mesh inspector with a quaternion virtual trackball.\n"
+      "With no FILE it opens a generated sample mesh. Batch mode (--batch) renders\n"
+      "offscreen and still needs an X display (use xvfb-run on a headless machine)."));
   const QCommandLineOption help(QStringList{"h", "help"}, QStringLiteral("Show this help and exit."));
   const QCommandLineOption version(QStringList{"v", "version"}, QStringLiteral("Show the version and exit."));
-  parser.addOption(help);
-  parser.addOption(version);
+  const QCommandLineOption info(QStringLiteral("info"),
+                                QStringLiteral("Print statistics of each FILE as JSON and exit (no display needed)."));
+  const QCommandLineOption batch(QStringLiteral("batch"), QStringLiteral("Do not show a window; render offscreen."));
+  const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Render view size (default 800x600)."),
+                                QStringLiteral("WxH"));
+  const QCommandLineOption record(QStringLiteral("record-events"),
+                                  QStringLiteral("Record the view's interaction events to LOG."), QStringLiteral("LOG"));
+  const QCommandLineOption play(QStringLiteral("play-events"),
+                                QStringLiteral("Play interaction events from LOG (vtkInteractorEventRecorder format)."),
+                                QStringLiteral("LOG"));
+  const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save the final frame as PNG."),
+                                QStringLiteral("PNG"));
+  const QCommandLineOption dump(QStringLiteral("dump-state"),
+                                QStringLiteral("Write camera, mode and objects as JSON at the end."),
+                                QStringLiteral("JSON"));
+  for (const auto* opt : {&help, &version, &info, &batch, &size, &record, &play, &shot, &dump}) {
+    parser.addOption(*opt);
+  }
   parser.addPositionalArgument(QStringLiteral("files"),
                                QStringLiteral("Mesh files to open (OBJ, OFF, PLY, STL, OM)."),
                                QStringLiteral("[FILE...]"));
@@ -24,7 +55,23 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   }
   o.showHelp = parser.isSet(help);
   o.showVersion = parser.isSet(version);
+  o.info = parser.isSet(info);
+  o.batch = parser.isSet(batch);
+  o.recordEvents = parser.value(record);
+  o.playEvents = parser.value(play);
+  o.screenshot = parser.value(shot);
+  o.dumpState = parser.value(dump);
   o.files = parser.positionalArguments();
+  if (parser.isSet(size)) {
+    o.size = parseSize(parser.value(size));
+    o.sizeGiven = true;
+    if (o.size.isEmpty()) {
+      o.error = QStringLiteral("--size wants WxH with W and H from 1 to 16384, got '%1'").arg(parser.value(size));
+    }
+  }
+  if (o.info && o.files.isEmpty() && o.error.isEmpty()) {
+    o.error = QStringLiteral("--info needs at least one FILE");
+  }
   return o;
 }
 

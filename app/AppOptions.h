@@ -1,6 +1,6 @@
 #pragma once
-// What the command line asked for. Parsed without a QApplication so that
-// --help, --version and --info work with no display.
+// What the command line asked for. Parsed under a QCoreApplication, before
+// any display is needed, so --help, --version and --info work without one.
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -11,10 +11,23 @@ struct AppOptions {
   QStringList files;
   bool showHelp = false;
   bool showVersion = false;
+  bool info = false;        // --info: mesh statistics as JSON, no window
+  bool batch = false;       // --batch: no window; render offscreen
+  QSize size{800, 600};     // --size WxH
+  bool sizeGiven = false;
+  QString recordEvents;     // --record-events LOG
+  QString playEvents;       // --play-events LOG
+  QString screenshot;       // --screenshot PNG
+  QString dumpState;        // --dump-state JSON
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
+
+  bool wantsOutputs() const { return !screenshot.isEmpty() || !dumpState.isEmpty(); }
 };
 
 AppOptions parseCommandLine(const QStringList& arguments);
+
+// "800x600" -> QSize; invalid or out of [1, 16384] gives an empty QSize.
+QSize parseSize(const QString& text);
 
 } // namespace qv

@@ -1,6 +1,7 @@
 #include "Application.h"
 
 #include "AppOptions.h"
+#include "BatchRunner.h"
 #include "MainWindow.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
@@ -38,6 +39,12 @@ int runQuatview(int argc, char** argv) {
   if (options.showVersion) {
     std::printf("quatview %s\n", QUATVIEW_VERSION);
     return 0;
+  }
+
+  if (options.batch) {
+    // Offscreen rendering still needs an X display (xvfb-run on a headless
+    // machine), but no QApplication and no window.
+    return runBatch(options);
   }
 
   // VTK's widget needs its surface format set before the QApplication exists.

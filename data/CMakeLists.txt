@@ -1,9 +1,16 @@
 # data: the math core, meshes and the OpenMesh -> VTK bridge.
 # May use GLM, OpenMesh and VTK's data model; never Qt, never rendering.
+find_package(nlohmann_json 3 REQUIRED)
+
 add_library(quatview_data STATIC
   Transforms.cpp
   Quaternion.cpp
   TrackballMath.cpp
+  ViewPreset.cpp
+  EventLog.cpp
+  AtomicFile.cpp
+  CameraJson.cpp
+  StateDump.cpp
   Mesh.cpp
   Primitives.cpp
   MeshBridge.cpp
@@ -11,7 +18,8 @@ add_library(quatview_data STATIC
   Scene.cpp
 )
 target_include_directories(quatview_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel)
+target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel
+  nlohmann_json::nlohmann_json)
 # OpenMesh's headers want _USE_MATH_DEFINES semantics on some platforms; GLM
 # needs its experimental extensions for gtx headers.
 target_compile_definitions(quatview_data PUBLIC GLM_ENABLE_EXPERIMENTAL)

@@ -1,6 +1,11 @@
 # interactors: VTK rendering and interaction on top of data/. No Qt.
 add_library(quatview_interactors STATIC
   SceneRenderer.cpp
+  vtkQuatviewTrackballStyle.cpp
+  EventRecorder.cpp
+  EventPlayer.cpp
+  ViewController.cpp
+  Screenshot.cpp
 )
 target_include_directories(quatview_interactors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_interactors PUBLIC quatview_data

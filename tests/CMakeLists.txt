@@ -24,3 +24,4 @@ function(quatview_add_gtest name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(mesh)

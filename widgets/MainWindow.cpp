@@ -3,6 +3,7 @@
 #include "MeshLoader.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "ViewController.h"
 
 #include <QAction>
 #include <QApplication>
@@ -10,8 +11,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
-
-#include <vtkRenderer.h>
 
 namespace qv {
 
@@ -52,11 +51,7 @@ void MainWindow::openFiles(const QStringList& files) {
 }
 
 void MainWindow::onObjectsChanged() {
-  const bool first = view_->renderer()->GetActors()->GetNumberOfItems() == 0;
-  view_->syncScene(document_->scene());
-  if (first) {
-    view_->resetCamera();
-  }
+  view_->controller().syncScene(document_->scene());
   view_->render();
   statusBar()->showMessage(tr("%n object(s)", nullptr, static_cast<int>(document_->scene().size())));
 }

@@ -1,27 +1,25 @@
 #include "RenderView.h"
 
-#include "SceneRenderer.h"
+#include "ViewController.h"
 
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 namespace qv {
 
 RenderView::RenderView(QWidget* parent)
-    : QVTKOpenGLNativeWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
-      renderer_(vtkSmartPointer<vtkRenderer>::New()) {
+    : QVTKOpenGLNativeWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
   setRenderWindow(window_);
-  window_->AddRenderer(renderer_);
-  sceneRenderer_ = std::make_unique<SceneRenderer>(renderer_);
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  window_->AddRenderer(renderer);
+  controller_ = std::make_unique<ViewController>(renderer);
+  controller_->attach(window_->GetInteractor());
 }
 
 RenderView::~RenderView() = default;
 
-vtkRenderer* RenderView::renderer() const { return renderer_; }
-
-void RenderView::syncScene(const Scene& scene) { sceneRenderer_->sync(scene); }
-
-void RenderView::resetCamera() { renderer_->ResetCamera(); }
+vtkRenderer* RenderView::renderer() const { return controller_->renderer(); }
 
 void RenderView::render() { window_->Render(); }
 

@@ -1,6 +1,6 @@
 #pragma once
-// One VTK render view: a QVTKOpenGLNativeWidget with its renderer and the
-// actors of the scene.
+// One VTK render view in the window: a QVTKOpenGLNativeWidget driving a
+// ViewController (the same one batch mode uses offscreen).
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkSmartPointer.h>
@@ -12,8 +12,7 @@ class vtkRenderer;
 
 namespace qv {
 
-class Scene;
-class SceneRenderer;
+class ViewController;
 
 class RenderView : public QVTKOpenGLNativeWidget {
   Q_OBJECT
@@ -21,17 +20,13 @@ public:
   explicit RenderView(QWidget* parent = nullptr);
   ~RenderView() override;
 
+  ViewController& controller() const { return *controller_; }
   vtkRenderer* renderer() const;
-  SceneRenderer& sceneRenderer() const { return *sceneRenderer_; }
-
-  void syncScene(const Scene& scene);
-  void resetCamera();
   void render();
 
 private:
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
-  vtkSmartPointer<vtkRenderer> renderer_;
-  std::unique_ptr<SceneRenderer> sceneRenderer_;
+  std::unique_ptr<ViewController> controller_;
 };
 
 } // namespace qv

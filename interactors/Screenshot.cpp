@@ -1,0 +1,34 @@
+#include "Screenshot.h"
+
+#include "AtomicFile.h"
+
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace qv {
+
+void saveScreenshot(vtkRenderWindow* window, const std::string& path) {
+  window->Render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto png = vtkSmartPointer<vtkPNGWriter>::New();
+  png->SetInputConnection(grab->GetOutputPort());
+  png->WriteToMemoryOn();
+  png->Write();
+  vtkUnsignedCharArray* bytes = png->GetResult();
+  if (!bytes || bytes->GetNumberOfValues() == 0) {
+    throw std::runtime_error(path + ": could not encode the screenshot as PNG");
+  }
+  writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                        static_cast<std::size_t>(bytes->GetNumberOfValues())));
+}
+
+} // namespace qv

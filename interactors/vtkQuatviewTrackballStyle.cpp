@@ -1,0 +1,463 @@
+#include "vtkQuatviewTrackballStyle.h"
+
+#include "QuatviewEvents.h"
+#include "Quaternion.h"
+#include "TrackballMath.h"
+#include "TrackballTarget.h"
+
+#include <vtkCamera.h>
+#include <vtkCellPicker.h>
+#include <vtkObjectFactory.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+vtkStandardNewMacro(vtkQuatviewTrackballStyle);
+
+namespace {
+double nowSeconds() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+// A release counts as "while moving" if the last drag move was this recent.
+constexpr double kSpinReleaseWindow = 0.1;
+// Wheel steps zoom by this factor, like ParaView's and f3d's feel.
+constexpr double kWheelFactor = 0.9;
+double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
+} // namespace
+
+vtkQuatviewTrackballStyle::vtkQuatviewTrackballStyle() { this->UseTimers = 0; }
+
+vtkQuatviewTrackballStyle::~vtkQuatviewTrackballStyle() = default;
+
+void vtkQuatviewTrackballStyle::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  const auto& s = this->State_;
+  os << indent << "QRot: " << s.qRot.x << " " << s.qRot.y << " " << s.qRot.z << " " << s.qRot.w << "\n";
+  os << indent << "Center: " << s.center.x << " " << s.center.y << " " << s.center.z << "\n";
+  os << indent << "ZEye: " << s.zEye << "\n";
+  os << indent << "T: " << s.t.x << " " << s.t.y << " " << s.t.z << "\n";
+  os << indent << "BallRadius: " << this->BallRadius << "\n";
+  os << indent << "SpinEnabled: " << this->SpinEnabled << "\n";
+  os << indent << "Spinning: " << this->Spinning << "\n";
+}
+
+void vtkQuatviewTrackballStyle::SetCameraState(const qv::CameraState& state) {
+  this->State_ = state;
+  this->State_.qRot = qv::renormalize(state.qRot);
+  this->Changed();
+}
+
+void vtkQuatviewTrackballStyle::SetSpinEnabled(bool on) {
+  this->SpinEnabled = on;
+  if (!on && this->Spinning) {
+    this->StopAnimation();
+  }
+}
+
+void vtkQuatviewTrackballStyle::SetTarget(qv::TrackballTarget* target) {
+  this->StopAnimation();
+  this->EndGesture();
+  this->Target = target;
+}
+
+vtkRenderer* vtkQuatviewTrackballStyle::Ren() {
+  if (!this->CurrentRenderer) {
+    if (this->DefaultRenderer) {
+      this->SetCurrentRenderer(this->DefaultRenderer);
+    } else if (this->Interactor) {
+      this->FindPokedRenderer(0, 0);
+    }
+  }
+  return this->CurrentRenderer;
+}
+
+bool vtkQuatviewTrackballStyle::ViewSize(int& w, int& h) {
+  vtkRenderer* ren = this->Ren();
+  if (!ren) {
+    return false;
+  }
+  const int* size = ren->GetSize();
+  w = size[0];
+  h = size[1];
+  return w > 0 && h > 0;
+}
+
+void vtkQuatviewTrackballStyle::ApplyCamera() {
+  vtkRenderer* ren = this->Ren();
+  if (!ren) {
+    return;
+  }
+  const qv::CameraFrame f = qv::cameraFrame(this->State_);
+  vtkCamera* cam = ren->GetActiveCamera();
+  cam->SetFocalPoint(f.focal.x, f.focal.y, f.focal.z);
+  cam->SetPosition(f.eye.x, f.eye.y, f.eye.z);
+  cam->SetViewUp(f.up.x, f.up.y, f.up.z);
+  cam->SetViewAngle(this->State_.viewAngle);
+  cam->SetParallelProjection(this->State_.parallel);
+  cam->SetParallelScale(f.parallelScale);
+  ren->ResetCameraClippingRange();
+}
+
+void vtkQuatviewTrackballStyle::Changed() {
+  if (!this->Target) {
+    this->ApplyCamera();
+    this->InvokeEvent(qv::CameraChangedEvent);
+  } else {
+    this->InvokeEvent(qv::ObjectChangedEvent);
+  }
+  if (this->Interactor) {
+    this->Interactor->Render();
+  }
+}
+
+void vtkQuatviewTrackballStyle::StartGesture(Gesture g) {
+  this->StopAnimation();
+  this->Current = g;
+  const int* pos = this->Interactor->GetEventPosition();
+  this->FindPokedRenderer(pos[0], pos[1]);
+  this->LastPos[0] = pos[0];
+  this->LastPos[1] = pos[1];
+  this->LastEventWasDragMove = false;
+  int w = 0, h = 0;
+  if (this->ViewSize(w, h)) {
+    const int* origin = this->CurrentRenderer->GetOrigin();
+    this->LastBall = qv::projectToBall(pos[0] - origin[0], pos[1] - origin[1], w, h, this->BallRadius);
+  }
+  if (this->Target) {
+    this->Target->beginDrag(pos[0], pos[1]);
+  }
+  switch (g) {
+  case Gesture::Rotate:
+    this->StartRotate();
+    break;
+  case Gesture::Pan:
+    this->StartPan();
+    break;
+  case Gesture::Zoom:
+    this->StartDolly();
+    break;
+  case Gesture::None:
+    break;
+  }
+}
+
+void vtkQuatviewTrackballStyle::EndGesture() {
+  if (this->Current == Gesture::None) {
+    return;
+  }
+  switch (this->Current) {
+  case Gesture::Rotate:
+    this->EndRotate();
+    break;
+  case Gesture::Pan:
+    this->EndPan();
+    break;
+  case Gesture::Zoom:
+    this->EndDolly();
+    break;
+  case Gesture::None:
+    break;
+  }
+  this->Current = Gesture::None;
+  if (this->Target) {
+    this->Target->endDrag();
+  }
+  this->InvokeEvent(qv::InteractionEndedEvent);
+}
+
+void vtkQuatviewTrackballStyle::OnMouseMove() {
+  if (this->Current == Gesture::None || !this->Interactor) {
+    this->LastEventWasDragMove = false;
+    return;
+  }
+  const int* pos = this->Interactor->GetEventPosition();
+  switch (this->Current) {
+  case Gesture::Rotate:
+    this->HandleRotate(pos[0], pos[1]);
+    break;
+  case Gesture::Pan:
+    this->HandlePan(pos[0], pos[1]);
+    break;
+  case Gesture::Zoom:
+    this->HandleZoomDrag(pos[0], pos[1]);
+    break;
+  case Gesture::None:
+    break;
+  }
+  this->LastPos[0] = pos[0];
+  this->LastPos[1] = pos[1];
+  this->LastMoveTime = nowSeconds();
+  this->LastEventWasDragMove = true;
+}
+
+void vtkQuatviewTrackballStyle::HandleRotate(int x, int y) {
+  int w = 0, h = 0;
+  if (!this->ViewSize(w, h)) {
+    return;
+  }
+  const int* origin = this->CurrentRenderer->GetOrigin();
+  const qv::Vec3 v2 = qv::projectToBall(x - origin[0], y - origin[1], w, h, this->BallRadius);
+  const qv::Quat qInc = qv::trackballIncrement(this->LastBall, v2);
+  this->LastBall = v2;
+  this->SpinIncrement = qInc;
+  this->ApplyRotation(qInc);
+}
+
+void vtkQuatviewTrackballStyle::ApplyRotation(const qv::Quat& qInc) {
+  if (this->Target) {
+    this->Target->rotate(qInc);
+  } else {
+    this->State_.qRot = qv::applyIncrement(this->State_.qRot, qInc); // q_rot := q_rot q_inc (9.3)
+  }
+  this->Changed();
+}
+
+void vtkQuatviewTrackballStyle::HandlePan(int x, int y) {
+  int w = 0, h = 0;
+  if (!this->ViewSize(w, h)) {
+    return;
+  }
+  const double dx = x - this->LastPos[0], dy = y - this->LastPos[1];
+  if (this->Target) {
+    this->Target->pan(dx, dy);
+  } else {
+    this->State_ = qv::pan(this->State_, dx, dy, h);
+  }
+  this->Changed();
+}
+
+void vtkQuatviewTrackballStyle::HandleZoomDrag(int, int y) {
+  int w = 0, h = 0;
+  if (!this->ViewSize(w, h)) {
+    return;
+  }
+  this->ApplyZoom(qv::zoomFactorForDrag(y - this->LastPos[1], h));
+}
+
+void vtkQuatviewTrackballStyle::ApplyZoom(double factor) {
+  if (this->Target) {
+    this->Target->zoom(factor);
+  } else {
+    this->State_ = qv::zoom(this->State_, factor);
+  }
+  this->Changed();
+}
+
+void vtkQuatviewTrackballStyle::OnLeftButtonDown() {
+  if (!this->Interactor) {
+    return;
+  }
+  if (this->Interactor->GetRepeatCount() > 0) {
+    this->OnLeftButtonDoubleClick(); // Qt's adapter reports a double click as a repeat
+    return;
+  }
+  if (this->Interactor->GetShiftKey()) {
+    this->StartGesture(Gesture::Pan);
+  } else if (this->Interactor->GetControlKey()) {
+    this->StartGesture(Gesture::Zoom);
+  } else {
+    this->StartGesture(Gesture::Rotate);
+  }
+}
+
+void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
+  const bool wasRotating = this->Current == Gesture::Rotate;
+  const bool moving = this->PlaybackMode
+                          ? this->LastEventWasDragMove
+                          : (this->LastEventWasDragMove &&
+                             nowSeconds() - this->LastMoveTime < kSpinReleaseWindow);
+  const qv::Quat inc = this->SpinIncrement;
+  this->EndGesture();
+  if (wasRotating && moving && this->SpinEnabled && qv::quatAngle(inc) > 1e-12) {
+    this->SpinIncrement = inc;
+    this->Spinning = true;
+    this->StartAnimationTimer();
+  }
+}
+
+void vtkQuatviewTrackballStyle::OnMiddleButtonDown() { this->StartGesture(Gesture::Zoom); }
+void vtkQuatviewTrackballStyle::OnMiddleButtonUp() { this->EndGesture(); }
+void vtkQuatviewTrackballStyle::OnRightButtonDown() { this->StartGesture(Gesture::Pan); }
+void vtkQuatviewTrackballStyle::OnRightButtonUp() { this->EndGesture(); }
+
+void vtkQuatviewTrackballStyle::OnMouseWheelForward() {
+  this->StopAnimation();
+  const int* pos = this->Interactor->GetEventPosition();
+  this->FindPokedRenderer(pos[0], pos[1]);
+  this->ApplyZoom(kWheelFactor);
+  this->InvokeEvent(qv::InteractionEndedEvent);
+}
+
+void vtkQuatviewTrackballStyle::OnMouseWheelBackward() {
+  this->StopAnimation();
+  const int* pos = this->Interactor->GetEventPosition();
+  this->FindPokedRenderer(pos[0], pos[1]);
+  this->ApplyZoom(1.0 / kWheelFactor);
+  this->InvokeEvent(qv::InteractionEndedEvent);
+}
+
+void vtkQuatviewTrackballStyle::OnLeftButtonDoubleClick() {
+  this->StopAnimation();
+  const int* pos = this->Interactor->GetEventPosition();
+  this->FindPokedRenderer(pos[0], pos[1]);
+  qv::Vec3 p;
+  if (!this->Target && this->PickSurface(pos[0], pos[1], p)) {
+    this->FocusOn(p);
+  }
+}
+
+bool vtkQuatviewTrackballStyle::PickSurface(int x, int y, qv::Vec3& point) {
+  vtkRenderer* ren = this->Ren();
+  if (!ren) {
+    return false;
+  }
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.0005);
+  if (!picker->Pick(x, y, 0.0, ren) || picker->GetCellId() < 0) {
+    return false;
+  }
+  const double* p = picker->GetPickPosition();
+  point = qv::Vec3(p[0], p[1], p[2]);
+  return true;
+}
+
+void vtkQuatviewTrackballStyle::FocusOn(const qv::Vec3& point) {
+  const qv::CameraFrame f = qv::cameraFrame(this->State_);
+  const qv::Vec3 toEye = qv::rotate(this->State_.qRot, qv::Vec3(0, 0, 1));
+  // The same camera written with t = 0, so only centre and distance move.
+  this->FocusFrom = this->State_;
+  this->FocusFrom.center = f.focal;
+  this->FocusFrom.zEye = f.distance;
+  this->FocusFrom.t = qv::Vec3(0.0);
+  this->FocusTo = this->FocusFrom;
+  this->FocusTo.center = point;
+  // The eye keeps its depth: the point's distance along the view direction.
+  this->FocusTo.zEye = std::max(glm::dot(f.eye - point, toEye), qv::kMinDistanceFraction * f.distance);
+  this->FocusTick = 1;
+  this->StartAnimationTimer();
+}
+
+void vtkQuatviewTrackballStyle::StartAnimationTimer() {
+  if (this->AnimationTimerId < 0 && this->Interactor) {
+    this->AnimationTimerId = this->Interactor->CreateRepeatingTimer(kSpinIntervalMs);
+  }
+}
+
+void vtkQuatviewTrackballStyle::StopAnimation() {
+  this->Spinning = false;
+  this->FocusTick = 0;
+  this->SpinIncrement = qv::quatIdentity(); // the reference's way to stop a spin
+  if (this->AnimationTimerId >= 0 && this->Interactor) {
+    this->Interactor->DestroyTimer(this->AnimationTimerId);
+  }
+  this->AnimationTimerId = -1;
+}
+
+void vtkQuatviewTrackballStyle::OnTimer() {
+  if (this->FocusTick > 0) {
+    const double s = smoothstep(static_cast<double>(this->FocusTick) / kFocusTicks);
+    qv::CameraState st = this->FocusFrom;
+    st.center = glm::mix(this->FocusFrom.center, this->FocusTo.center, s);
+    st.zEye = std::exp(glm::mix(std::log(this->FocusFrom.zEye), std::log(this->FocusTo.zEye), s));
+    this->State_ = st;
+    this->Changed();
+    if (++this->FocusTick > kFocusTicks) {
+      this->StopAnimation();
+    }
+  } else if (this->Spinning) {
+    this->ApplyRotation(this->SpinIncrement);
+  }
+}
+
+void vtkQuatviewTrackballStyle::ResetView() {
+  vtkRenderer* ren = this->Ren();
+  if (!ren) {
+    return;
+  }
+  double b[6];
+  ren->ComputeVisiblePropBounds(b);
+  qv::Vec3 center(0.0);
+  double radius = 1.0;
+  if (b[0] <= b[1]) {
+    center = qv::Vec3((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2);
+    radius = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                             (b[5] - b[4]) * (b[5] - b[4]));
+  }
+  int w = 1, h = 1;
+  this->ViewSize(w, h);
+  this->State_ = qv::fitSphere(this->State_, center, radius, static_cast<double>(w) / std::max(1, h));
+  this->Changed();
+}
+
+void vtkQuatviewTrackballStyle::ApplyPreset(qv::ViewPreset preset) {
+  this->StopAnimation();
+  this->State_.qRot = qv::presetOrientation(preset);
+  this->ResetView();
+}
+
+void vtkQuatviewTrackballStyle::SetParallelProjection(bool parallel) {
+  this->State_.parallel = parallel;
+  this->Changed();
+}
+
+void vtkQuatviewTrackballStyle::OnKeyPress() {
+  // Any key stops a spin or a focus transition.
+  this->StopAnimation();
+}
+
+void vtkQuatviewTrackballStyle::OnChar() {
+  // VTK's default bindings (e/q quit, 3 stereo, p pick, w/s, j/t, f, u) are
+  // deliberately not inherited: none of them is ours.
+  if (!this->Interactor) {
+    return;
+  }
+  const int* pos = this->Interactor->GetEventPosition();
+  this->FindPokedRenderer(pos[0], pos[1]);
+  switch (this->Interactor->GetKeyCode()) {
+  case 'r':
+  case 'R':
+    this->ResetView();
+    break;
+  case 'x':
+    this->ApplyPreset(qv::ViewPreset::PlusX);
+    break;
+  case 'X':
+    this->ApplyPreset(qv::ViewPreset::MinusX);
+    break;
+  case 'y':
+    this->ApplyPreset(qv::ViewPreset::PlusY);
+    break;
+  case 'Y':
+    this->ApplyPreset(qv::ViewPreset::MinusY);
+    break;
+  case 'z':
+    this->ApplyPreset(qv::ViewPreset::PlusZ);
+    break;
+  case 'Z':
+    this->ApplyPreset(qv::ViewPreset::MinusZ);
+    break;
+  case 'i':
+  case 'I':
+    this->ApplyPreset(qv::ViewPreset::Isometric);
+    break;
+  case 'o':
+  case 'O':
+    this->SetParallelProjection(!this->State_.parallel);
+    break;
+  case 'k':
+  case 'K':
+    this->InvokeEvent(qv::AddKeyframeRequestEvent);
+    break;
+  case 'h':
+  case '?':
+    this->InvokeEvent(qv::HelpToggleRequestEvent);
+    break;
+  default:
+    break;
+  }
+}
