@@ -20,12 +20,13 @@ find_package(MPI COMPONENTS C REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath CommonTransforms
   FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersHybrid
-  IOPLY IOGeometry IOImage IOMovie IOOggTheora
+  IOPLY IOGeometry IOImage IOMovie IOOggTheora ImagingCore
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
   InteractionStyle InteractionWidgets GUISupportQt TestingRendering)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
 find_package(glm REQUIRED)
 find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(data)
 add_subdirectory(interactors)

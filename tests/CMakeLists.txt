@@ -11,7 +11,7 @@ function(quatview_add_gtest name)
   cmake_parse_arguments(ARG "DISPLAY" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     QUATVIEW_SHARED_DIR="${QUATVIEW_SHARED_DIR}"
     QUATVIEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -25,3 +25,4 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(mesh)
+add_subdirectory(e2e)

@@ -1,0 +1,11 @@
+quatview_add_gtest(test_e2e_trackball
+  SOURCES test_batch_trackball.cpp
+  LIBS glm::glm nlohmann_json::nlohmann_json
+  LABELS e2e trackball)
+add_dependencies(test_e2e_trackball quatview)
+
+quatview_add_gtest(test_e2e_images
+  SOURCES test_images.cpp
+  LIBS VTK::IOImage VTK::ImagingCore
+  LABELS e2e image)
+add_dependencies(test_e2e_images quatview)
