@@ -59,7 +59,14 @@ Mat3 quatToMatrix(const Quat& q) {
   return m;
 }
 
-Quat rotationBetween(const Vec3& sIn, const Vec3& tIn) {
+Quat rotationBetween(const Vec3& sRaw, const Vec3& tRaw) {
+  // Scaled by the largest component first, so huge inputs do not overflow
+  // the length (only the directions matter).
+  auto prescale = [](const Vec3& v) {
+    const double big = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    return (big > 0.0 && std::isfinite(big)) ? v / big : v;
+  };
+  const Vec3 sIn = prescale(sRaw), tIn = prescale(tRaw);
   const double ls = glm::length(sIn), lt = glm::length(tIn);
   if (!(ls > 0.0) || !(lt > 0.0) || !std::isfinite(ls) || !std::isfinite(lt)) {
     return quatIdentity();

@@ -17,8 +17,10 @@ Vec3 projectToBall(double px, double py, int w, int h, double r) {
   // x = (2 p_x - w) / m, y = (2 p_y - h) / m with m = min(w, h), so the ball
   // fits the shorter side and is centred in the view.
   const double m = std::max(1, std::min(w, h));
-  const double x = (2.0 * px - w) / m;
-  const double y = (2.0 * py - h) / m;
+  // Clamped far beyond any screen, so d^2 cannot overflow and z stays > 0.
+  constexpr double kFar = 1e6;
+  const double x = std::clamp((2.0 * px - w) / m, -kFar, kFar);
+  const double y = std::clamp((2.0 * py - h) / m, -kFar, kFar);
   const double d2 = x * x + y * y;
   // Inside d^2 <= r^2/2 the sphere z = sqrt(r^2 - d^2); outside, the
   // hyperbolic sheet z = r^2 / (2 sqrt(d^2)). The two meet at d^2 = r^2/2 with

@@ -18,9 +18,10 @@ function(quatview_add_gtest name)
     QUATVIEW_BINARY_DIR="${PROJECT_BINARY_DIR}"
     QUATVIEW_EXECUTABLE="$<TARGET_FILE:quatview>")
   quatview_target_options(${name})
-  gtest_discover_tests(${name}
-    PROPERTIES LABELS "${ARG_LABELS}"
-    DISCOVERY_TIMEOUT 60)
+  # gtest_add_tests reads the TEST() macros from the sources, so each test is
+  # its own CTest entry, and the label list reaches it intact.
+  gtest_add_tests(TARGET ${name} SOURCES ${ARG_SOURCES} TEST_LIST tests)
+  set_tests_properties(${tests} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
 endfunction()
 
 add_subdirectory(unit)
