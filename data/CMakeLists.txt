@@ -8,6 +8,7 @@ add_library(quatview_data STATIC
   TrackballMath.cpp
   ViewPreset.cpp
   EventLog.cpp
+  ObjectMath.cpp
   AtomicFile.cpp
   CameraJson.cpp
   StateDump.cpp

@@ -12,6 +12,8 @@ enum QuatviewEvent : unsigned long {
   PickModeChangedEvent,                               // camera <-> object mode
   AddKeyframeRequestEvent,                            // K
   HelpToggleRequestEvent,                             // h or ?
+  PickToggleRequestEvent,                             // P
+  ReleasePickRequestEvent,                            // Esc
 };
 
 } // namespace qv

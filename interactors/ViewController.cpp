@@ -1,8 +1,11 @@
 #include "ViewController.h"
 
+#include "ObjectMode.h"
+#include "QuatviewEvents.h"
 #include "SceneRenderer.h"
 #include "vtkQuatviewTrackballStyle.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -11,15 +14,44 @@ namespace qv {
 
 ViewController::ViewController(vtkRenderer* renderer)
     : renderer_(renderer), sceneRenderer_(std::make_unique<SceneRenderer>(renderer)),
-      style_(vtkSmartPointer<vtkQuatviewTrackballStyle>::New()) {
+      style_(vtkSmartPointer<vtkQuatviewTrackballStyle>::New()),
+      styleObserver_(vtkSmartPointer<vtkCallbackCommand>::New()) {
   style_->SetDefaultRenderer(renderer_);
+  objectMode_ = std::make_unique<ObjectMode>(renderer_, *sceneRenderer_, style_);
+  styleObserver_->SetClientData(this);
+  styleObserver_->SetCallback(&ViewController::onStyleEvent);
+  style_->AddObserver(PickToggleRequestEvent, styleObserver_);
+  style_->AddObserver(ReleasePickRequestEvent, styleObserver_);
 }
 
-ViewController::~ViewController() = default;
+ViewController::~ViewController() {
+  style_->RemoveObserver(styleObserver_);
+  objectMode_.reset();
+}
 
 vtkRenderer* ViewController::renderer() const { return renderer_; }
 
 vtkQuatviewTrackballStyle* ViewController::style() const { return style_; }
+
+void ViewController::setStepCallback(ObjectManipulator::StepCallback cb) {
+  objectMode_->setStepCallback(std::move(cb));
+}
+
+void ViewController::onStyleEvent(vtkObject*, unsigned long eventId, void* clientData, void*) {
+  auto* self = static_cast<ViewController*>(clientData);
+  vtkRenderWindowInteractor* iren = self->style_->GetInteractor();
+  if (eventId == PickToggleRequestEvent && iren) {
+    const int* pos = iren->GetEventPosition();
+    if (self->objectMode_->togglePick(pos[0], pos[1])) {
+      iren->Render();
+    }
+  } else if (eventId == ReleasePickRequestEvent && self->objectMode_->active()) {
+    self->objectMode_->release();
+    if (iren) {
+      iren->Render();
+    }
+  }
+}
 
 void ViewController::attach(vtkRenderWindowInteractor* interactor) {
   interactor->SetInteractorStyle(style_);
@@ -27,26 +59,31 @@ void ViewController::attach(vtkRenderWindowInteractor* interactor) {
   style_->SetCurrentRenderer(renderer_);
 }
 
-void ViewController::syncScene(const Scene& scene) {
+void ViewController::syncScene(Scene& scene) {
+  scene_ = &scene;
+  objectMode_->setScene(&scene);
+  if (const auto sel = objectMode_->selected(); sel && *sel >= scene.size()) {
+    objectMode_->release();
+  }
   sceneRenderer_->sync(scene);
+  objectMode_->refreshHighlight();
   if (!framed_ && !scene.empty()) {
     resetView();
     framed_ = true;
   }
 }
 
-void ViewController::updateObject(const Scene& scene, std::size_t index) {
-  sceneRenderer_->updateObject(scene, index);
+void ViewController::updateObject(std::size_t index) {
+  if (scene_) {
+    sceneRenderer_->updateObject(*scene_, index);
+    objectMode_->refreshHighlight();
+  }
 }
 
 void ViewController::resetView() {
   style_->SetCurrentRenderer(renderer_);
   style_->ResetView();
 }
-
-} // namespace qv
-
-namespace qv {
 
 StateSnapshot ViewController::snapshot() const {
   StateSnapshot s;
@@ -63,6 +100,10 @@ StateSnapshot ViewController::snapshot() const {
   const int* size = renderer_->GetSize();
   s.viewWidth = size[0];
   s.viewHeight = size[1];
+  s.objectMode = objectMode_->active();
+  if (const auto sel = objectMode_->selected(); sel && scene_) {
+    s.selected = scene_->at(*sel).name;
+  }
   return s;
 }
 

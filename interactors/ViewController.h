@@ -1,7 +1,8 @@
 #pragma once
 // One render view's logic, shared by the window and by batch mode: the scene's
-// actors, the trackball style and the camera. The window and batch differ only
-// in the render window and interactor they attach.
+// actors, the trackball style, object mode and the camera. The window and
+// batch differ only in the render window and interactor they attach.
+#include "ObjectManipulator.h"
 #include "Scene.h"
 #include "StateDump.h"
 
@@ -9,12 +10,15 @@
 
 #include <memory>
 
+class vtkCallbackCommand;
+class vtkObject;
 class vtkRenderer;
 class vtkRenderWindowInteractor;
 class vtkQuatviewTrackballStyle;
 
 namespace qv {
 
+class ObjectMode;
 class SceneRenderer;
 
 class ViewController {
@@ -28,12 +32,16 @@ public:
   void attach(vtkRenderWindowInteractor* interactor);
 
   // Matches actors to the scene; the first time there is something to see,
-  // frames it.
-  void syncScene(const Scene& scene);
-  void updateObject(const Scene& scene, std::size_t index);
+  // frames it. The scene must outlive the controller (object mode edits it).
+  void syncScene(Scene& scene);
+  void updateObject(std::size_t index);
   void resetView();
 
-  // Camera (as the VTK camera holds it) and view size, for --dump-state.
+  ObjectMode& objectMode() const { return *objectMode_; }
+  // Called once per finished object manipulation (an undo step).
+  void setStepCallback(ObjectManipulator::StepCallback cb);
+
+  // Camera (as the VTK camera holds it), view size, mode and selection.
   StateSnapshot snapshot() const;
 
   vtkRenderer* renderer() const;
@@ -41,9 +49,14 @@ public:
   vtkQuatviewTrackballStyle* style() const;
 
 private:
+  static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
+
   vtkSmartPointer<vtkRenderer> renderer_;
   std::unique_ptr<SceneRenderer> sceneRenderer_;
   vtkSmartPointer<vtkQuatviewTrackballStyle> style_;
+  std::unique_ptr<ObjectMode> objectMode_;
+  vtkSmartPointer<vtkCallbackCommand> styleObserver_;
+  Scene* scene_ = nullptr;
   bool framed_ = false;
 };
 

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkQuatviewTrackballStyle);
 
@@ -60,8 +61,8 @@ void vtkQuatviewTrackballStyle::SetSpinEnabled(bool on) {
 }
 
 void vtkQuatviewTrackballStyle::SetTarget(qv::TrackballTarget* target) {
-  this->StopAnimation();
   this->EndGesture();
+  this->StopAnimation();
   this->Target = target;
 }
 
@@ -290,7 +291,7 @@ void vtkQuatviewTrackballStyle::OnMouseWheelForward() {
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
   this->ApplyZoom(kWheelFactor);
-  this->InvokeEvent(qv::InteractionEndedEvent);
+  this->EndWheelStep();
 }
 
 void vtkQuatviewTrackballStyle::OnMouseWheelBackward() {
@@ -298,6 +299,13 @@ void vtkQuatviewTrackballStyle::OnMouseWheelBackward() {
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
   this->ApplyZoom(1.0 / kWheelFactor);
+  this->EndWheelStep();
+}
+
+void vtkQuatviewTrackballStyle::EndWheelStep() {
+  if (this->Target) {
+    this->Target->endDrag(); // each wheel step is one manipulation
+  }
   this->InvokeEvent(qv::InteractionEndedEvent);
 }
 
@@ -349,6 +357,9 @@ void vtkQuatviewTrackballStyle::StartAnimationTimer() {
 }
 
 void vtkQuatviewTrackballStyle::StopAnimation() {
+  if (this->Spinning && this->Target) {
+    this->Target->endDrag(); // a spin of an object is part of its manipulation
+  }
   this->Spinning = false;
   this->FocusTick = 0;
   this->SpinIncrement = qv::quatIdentity(); // the reference's way to stop a spin
@@ -408,6 +419,10 @@ void vtkQuatviewTrackballStyle::SetParallelProjection(bool parallel) {
 void vtkQuatviewTrackballStyle::OnKeyPress() {
   // Any key stops a spin or a focus transition.
   this->StopAnimation();
+  const char* sym = this->Interactor ? this->Interactor->GetKeySym() : nullptr;
+  if (sym && std::string(sym) == "Escape") {
+    this->InvokeEvent(qv::ReleasePickRequestEvent);
+  }
 }
 
 void vtkQuatviewTrackballStyle::OnChar() {
@@ -418,7 +433,15 @@ void vtkQuatviewTrackballStyle::OnChar() {
   }
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
-  switch (this->Interactor->GetKeyCode()) {
+  const char key = this->Interactor->GetKeyCode();
+  if (key == 'p' || key == 'P') {
+    this->InvokeEvent(qv::PickToggleRequestEvent);
+    return;
+  }
+  if (this->Target && key != 'k' && key != 'K' && key != 'h' && key != '?') {
+    return; // object mode: the camera is frozen, keys included
+  }
+  switch (key) {
   case 'r':
   case 'R':
     this->ResetView();

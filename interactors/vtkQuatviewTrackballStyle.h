@@ -79,6 +79,7 @@ private:
   void HandlePan(int x, int y);
   void HandleZoomDrag(int x, int y);
   void ApplyZoom(double factor);
+  void EndWheelStep();
   void ApplyRotation(const qv::Quat& qInc);
   void Changed(); // camera or target moved: update, render, notify
   vtkRenderer* Ren();

@@ -9,3 +9,9 @@ quatview_add_gtest(test_e2e_images
   LIBS VTK::IOImage VTK::ImagingCore
   LABELS e2e image)
 add_dependencies(test_e2e_images quatview)
+
+quatview_add_gtest(test_e2e_object_mode
+  SOURCES test_batch_object_mode.cpp
+  LIBS glm::glm nlohmann_json::nlohmann_json
+  LABELS e2e object)
+add_dependencies(test_e2e_object_mode quatview)

@@ -1,0 +1,103 @@
+#include "ObjectManipulator.h"
+
+#include "ObjectMath.h"
+#include "Quaternion.h"
+#include "TrackballMath.h"
+#include "Transforms.h"
+
+#include <vtkCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPropPicker.h>
+#include <vtkRenderer.h>
+
+namespace qv {
+namespace {
+Mat4 viewMatrixOf(vtkCamera* camera) {
+  vtkMatrix4x4* m = camera->GetViewTransformMatrix();
+  std::array<double, 16> rows{};
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      rows[static_cast<std::size_t>(4 * r + c)] = m->GetElement(r, c);
+    }
+  }
+  return fromRowMajor(rows);
+}
+} // namespace
+
+ObjectManipulator::ObjectManipulator(Scene& scene, std::size_t index, vtkRenderer* renderer)
+    : scene_(scene), index_(index), renderer_(renderer) {}
+
+void ObjectManipulator::startGesture(int x, int y, bool pickDepth) {
+  mView_ = viewMatrixOf(renderer_->GetActiveCamera());
+  x0_ = scene_.at(index_).matrix;
+  cWorld_ = scene_.objectBounds(index_).center();
+  q_ = quatIdentity();
+  t_ = Vec3(0.0);
+  // Pan speed follows the grabbed point's depth, so it stays under the cursor;
+  // off the object, the centre's depth.
+  grabDepth_ = -transformPoint(mView_, cWorld_).z;
+  if (pickDepth) {
+    auto picker = vtkSmartPointer<vtkPropPicker>::New();
+    if (picker->Pick(x, y, 0.0, renderer_)) {
+      const double* p = picker->GetPickPosition();
+      grabDepth_ = -transformPoint(mView_, Vec3(p[0], p[1], p[2])).z;
+    }
+  }
+  active_ = true;
+}
+
+void ObjectManipulator::beginDrag(int x, int y) {
+  endDrag(); // a spin still running after the last release ends here
+  startGesture(x, y, true);
+}
+
+void ObjectManipulator::rotate(const Quat& qInc) {
+  if (!active_) {
+    startGesture(0, 0, false);
+  }
+  // The same accumulation as the camera's q_rot := q_rot q_inc; (9.6) turns
+  // the object by its conjugate, so the surface follows the cursor.
+  q_ = applyIncrement(q_, qInc);
+  apply();
+}
+
+void ObjectManipulator::pan(double dx, double dy) {
+  if (!active_) {
+    startGesture(0, 0, false);
+  }
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const int* size = renderer_->GetSize();
+  t_ += viewPanOffset(dx, dy, grabDepth_, cam->GetViewAngle(), size[1], cam->GetParallelProjection() != 0,
+                      cam->GetParallelScale());
+  apply();
+}
+
+void ObjectManipulator::zoom(double factor) {
+  if (!active_) {
+    startGesture(0, 0, false);
+  }
+  const Vec3 cView = transformPoint(mView_, cWorld_);
+  // Never closer than a thousandth of where the gesture started.
+  t_ = viewZoomOffset(cView, t_, factor, 1e-3 * glm::length(cView));
+  apply();
+}
+
+void ObjectManipulator::apply() {
+  scene_.at(index_).matrix = manipulatedMatrix(x0_, mView_, q_, t_, cWorld_);
+  if (changed_) {
+    changed_(index_);
+  }
+}
+
+void ObjectManipulator::endDrag() {
+  if (!active_) {
+    return;
+  }
+  active_ = false;
+  const Mat4 now = scene_.at(index_).matrix;
+  if (maxAbsDifference(now, x0_) > 0.0 && step_) {
+    step_({index_, x0_, now});
+  }
+}
+
+} // namespace qv
