@@ -23,7 +23,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOPLY IOGeometry IOImage IOMovie IOOggTheora ImagingCore
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
   InteractionStyle InteractionWidgets GUISupportQt TestingRendering)
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
 find_package(glm REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

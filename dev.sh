@@ -64,6 +64,7 @@ case "$cmd" in
     install_missing
     build "$@"
     export QT_QPA_PLATFORM=xcb
+    export QUATVIEW_REQUIRE_DISPLAY=1 # a render test must fail, not skip, without X
     if [ "$BUILD_DIR" = build-asan ]; then
       export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
       export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"

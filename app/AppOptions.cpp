@@ -25,23 +25,31 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       "quatview: a mesh inspector with a quaternion virtual trackball.\n"
       "With no FILE it opens a generated sample mesh. Batch mode (--batch) renders\n"
       "offscreen and still needs an X display (use xvfb-run on a headless machine)."));
-  const QCommandLineOption help(QStringList{"h", "help"}, QStringLiteral("Show this help and exit."));
-  const QCommandLineOption version(QStringList{"v", "version"}, QStringLiteral("Show the version and exit."));
-  const QCommandLineOption info(QStringLiteral("info"),
-                                QStringLiteral("Print statistics of each FILE as JSON and exit (no display needed)."));
-  const QCommandLineOption batch(QStringLiteral("batch"), QStringLiteral("Do not show a window; render offscreen."));
-  const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Render view size (default 800x600)."),
+  const QCommandLineOption help(QStringList{"h", "help"},
+                                QStringLiteral("Show this help and exit."));
+  const QCommandLineOption version(QStringList{"v", "version"},
+                                   QStringLiteral("Show the version and exit."));
+  const QCommandLineOption info(
+      QStringLiteral("info"),
+      QStringLiteral("Print statistics of each FILE as JSON and exit (no display needed)."));
+  const QCommandLineOption batch(QStringLiteral("batch"),
+                                 QStringLiteral("Do not show a window; render offscreen."));
+  const QCommandLineOption size(QStringLiteral("size"),
+                                QStringLiteral("Render view size (default 800x600)."),
                                 QStringLiteral("WxH"));
   const QCommandLineOption record(QStringLiteral("record-events"),
-                                  QStringLiteral("Record the view's interaction events to LOG."), QStringLiteral("LOG"));
-  const QCommandLineOption play(QStringLiteral("play-events"),
-                                QStringLiteral("Play interaction events from LOG (vtkInteractorEventRecorder format)."),
-                                QStringLiteral("LOG"));
-  const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save the final frame as PNG."),
+                                  QStringLiteral("Record the view's interaction events to LOG."),
+                                  QStringLiteral("LOG"));
+  const QCommandLineOption play(
+      QStringLiteral("play-events"),
+      QStringLiteral("Play interaction events from LOG (vtkInteractorEventRecorder format)."),
+      QStringLiteral("LOG"));
+  const QCommandLineOption shot(QStringLiteral("screenshot"),
+                                QStringLiteral("Save the final frame as PNG."),
                                 QStringLiteral("PNG"));
-  const QCommandLineOption dump(QStringLiteral("dump-state"),
-                                QStringLiteral("Write camera, mode and objects as JSON at the end."),
-                                QStringLiteral("JSON"));
+  const QCommandLineOption dump(
+      QStringLiteral("dump-state"),
+      QStringLiteral("Write camera, mode and objects as JSON at the end."), QStringLiteral("JSON"));
   for (const auto* opt : {&help, &version, &info, &batch, &size, &record, &play, &shot, &dump}) {
     parser.addOption(*opt);
   }
@@ -66,7 +74,8 @@ AppOptions parseCommandLine(const QStringList& arguments) {
     o.size = parseSize(parser.value(size));
     o.sizeGiven = true;
     if (o.size.isEmpty()) {
-      o.error = QStringLiteral("--size wants WxH with W and H from 1 to 16384, got '%1'").arg(parser.value(size));
+      o.error = QStringLiteral("--size wants WxH with W and H from 1 to 16384, got '%1'")
+                    .arg(parser.value(size));
     }
   }
   if (o.info && o.files.isEmpty() && o.error.isEmpty()) {

@@ -11,14 +11,14 @@ struct AppOptions {
   QStringList files;
   bool showHelp = false;
   bool showVersion = false;
-  bool info = false;        // --info: mesh statistics as JSON, no window
-  bool batch = false;       // --batch: no window; render offscreen
-  QSize size{800, 600};     // --size WxH
+  bool info = false;    // --info: mesh statistics as JSON, no window
+  bool batch = false;   // --batch: no window; render offscreen
+  QSize size{800, 600}; // --size WxH
   bool sizeGiven = false;
-  QString recordEvents;     // --record-events LOG
-  QString playEvents;       // --play-events LOG
-  QString screenshot;       // --screenshot PNG
-  QString dumpState;        // --dump-state JSON
+  QString recordEvents; // --record-events LOG
+  QString playEvents;   // --play-events LOG
+  QString screenshot;   // --screenshot PNG
+  QString dumpState;    // --dump-state JSON
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

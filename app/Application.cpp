@@ -1,18 +1,30 @@
 #include "Application.h"
 
 #include "AppOptions.h"
+#include "AtomicFile.h"
 #include "BatchRunner.h"
+#include "EventRecorder.h"
 #include "MainWindow.h"
+#include "MeshInfoJson.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "Screenshot.h"
+#include "StateDump.h"
+#include "ViewController.h"
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
 
 #include <QApplication>
+#include <QMessageBox>
 #include <QSurfaceFormat>
 #include <QTimer>
 
 #include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
 
 namespace qv {
 
@@ -41,6 +53,13 @@ int runQuatview(int argc, char** argv) {
     return 0;
   }
 
+  if (options.info) {
+    std::vector<std::string> files;
+    for (const QString& f : options.files) {
+      files.push_back(f.toStdString());
+    }
+    return runInfoCommand(files, std::cout, std::cerr);
+  }
   if (options.batch) {
     // Offscreen rendering still needs an X display (xvfb-run on a headless
     // machine), but no QApplication and no window.
@@ -52,14 +71,56 @@ int runQuatview(int argc, char** argv) {
   QApplication app(argc, argv);
   SceneDocument document;
   MainWindow window(&document);
-  window.show();
-  if (options.files.isEmpty()) {
-    document.addSample();
-  } else {
-    // After the event loop starts, so an error dialog has a window to sit on.
-    QTimer::singleShot(0, &window, [&] { window.openFiles(options.files); });
+  if (options.sizeGiven) {
+    window.resize(options.size);
   }
-  return app.exec();
+  window.show();
+  std::unique_ptr<EventRecorder> recorder;
+  if (!options.recordEvents.isEmpty()) {
+    recorder = std::make_unique<EventRecorder>(window.activeView()->renderWindow()->GetInteractor(),
+                                               options.recordEvents.toStdString());
+  }
+  // After the event loop starts, so an error dialog has a window to sit on.
+  QTimer::singleShot(0, &window, [&] {
+    if (options.files.isEmpty()) {
+      document.addSample();
+    } else {
+      const QStringList errors = window.openFilesNow(options.files);
+      if (!errors.isEmpty()) {
+        QMessageBox::warning(&window, QObject::tr("Could not open"),
+                             errors.join(QLatin1Char('\n')));
+      }
+    }
+    if (!options.playEvents.isEmpty()) {
+      QString error;
+      if (!window.playEventLog(options.playEvents, &error)) {
+        QMessageBox::warning(&window, QObject::tr("Could not play events"), error);
+      }
+    }
+    try {
+      if (!options.screenshot.isEmpty()) {
+        saveScreenshot(window.activeView()->renderWindow(), options.screenshot.toStdString());
+      }
+      if (!options.dumpState.isEmpty()) {
+        writeFileAtomically(
+            options.dumpState.toStdString(),
+            stateDumpJson(window.activeView()->controller().snapshot(), document.scene()));
+      }
+    } catch (const std::exception& e) {
+      QMessageBox::warning(&window, QObject::tr("Could not write"),
+                           QString::fromStdString(e.what()));
+    }
+  });
+  const int rc = app.exec();
+  if (recorder) {
+    try {
+      recorder->stop();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "quatview: %s\n", e.what());
+      return 1;
+    }
+  }
+  return rc;
 }
 
 } // namespace qv

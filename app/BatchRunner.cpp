@@ -38,12 +38,13 @@ int runBatch(const AppOptions& options) {
     for (const QString& file : options.files) {
       LoadedMesh loaded = loadMesh(file.toStdString());
       const std::size_t i = scene.add(QFileInfo(file).completeBaseName().toStdString(),
-                                      QFileInfo(file).absoluteFilePath().toStdString(), loaded.format,
-                                      std::move(loaded.mesh));
+                                      QFileInfo(file).absoluteFilePath().toStdString(),
+                                      loaded.format, std::move(loaded.mesh));
       scene.at(i).normalsFromFile = loaded.normalsFromFile;
       scene.at(i).colorsFromFile = loaded.colorsFromFile;
       for (const auto& w : loaded.warnings) {
-        std::fprintf(stderr, "quatview: warning: %s: %s\n", file.toLocal8Bit().constData(), w.c_str());
+        std::fprintf(stderr, "quatview: warning: %s: %s\n", file.toLocal8Bit().constData(),
+                     w.c_str());
       }
     }
   } catch (const MeshLoadError& e) {

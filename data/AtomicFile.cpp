@@ -14,7 +14,8 @@ std::string temporarySibling(const std::string& path) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::random_device rd;
   const std::string tag = std::to_string(rd() % 100000000u);
-  return (dir / ("." + target.stem().string() + ".tmp" + tag + target.extension().string())).string();
+  return (dir / ("." + target.stem().string() + ".tmp" + tag + target.extension().string()))
+      .string();
 }
 
 void writeFileAtomically(const std::string& path, const std::string& bytes) {

@@ -9,6 +9,7 @@ add_library(quatview_data STATIC
   ViewPreset.cpp
   EventLog.cpp
   ObjectMath.cpp
+  ShearScale.cpp
   AtomicFile.cpp
   CameraJson.cpp
   StateDump.cpp
@@ -16,7 +17,27 @@ add_library(quatview_data STATIC
   Primitives.cpp
   MeshBridge.cpp
   MeshLoader.cpp
+  MeshValidator.cpp
+  ObjValidator.cpp
+  OffValidator.cpp
+  PlyHeader.cpp
+  PlyValueReader.cpp
+  PlyValidator.cpp
+  StlValidator.cpp
+  OmValidator.cpp
+  OmTopologyCheck.cpp
+  FaceList.cpp
+  TextScan.cpp
+  ScratchFile.cpp
+  MeshInfo.cpp
+  MeshInfoJson.cpp
+  MeshWriter.cpp
+  MeshTransform.cpp
   Scene.cpp
+  Session.cpp
+  QuatInterp.cpp
+  SessionInterpolation.cpp
+  SessionJson.cpp
 )
 target_include_directories(quatview_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel

@@ -6,7 +6,9 @@
 
 namespace qv {
 
-nlohmann::json vec3ToJson(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json vec3ToJson(const Vec3& v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 nlohmann::json cameraStateToJson(const CameraState& s) {
   return {{"q_rot", {s.qRot.x, s.qRot.y, s.qRot.z, s.qRot.w}},
@@ -17,7 +19,8 @@ nlohmann::json cameraStateToJson(const CameraState& s) {
           {"parallel", s.parallel}};
 }
 
-const nlohmann::json& requireField(const nlohmann::json& j, const char* key, const std::string& where) {
+const nlohmann::json& requireField(const nlohmann::json& j, const char* key,
+                                   const std::string& where) {
   if (!j.is_object()) {
     throw JsonFieldError(where + ": expected an object");
   }
@@ -68,7 +71,8 @@ CameraState cameraStateFromJson(const nlohmann::json& j, const std::string& wher
     throw JsonFieldError(where + ".q_rot: expected [x, y, z, w]");
   }
   const Quat raw(requireNumber(q[3], where + ".q_rot[3]"), requireNumber(q[0], where + ".q_rot[0]"),
-                 requireNumber(q[1], where + ".q_rot[1]"), requireNumber(q[2], where + ".q_rot[2]"));
+                 requireNumber(q[1], where + ".q_rot[1]"),
+                 requireNumber(q[2], where + ".q_rot[2]"));
   if (!(quatNorm(raw) > 1e-12)) {
     throw JsonFieldError(where + ".q_rot: must not be zero");
   }
@@ -81,7 +85,8 @@ CameraState cameraStateFromJson(const nlohmann::json& j, const std::string& wher
   }
   s.t = requireVec3(requireField(j, "t", where), where + ".t");
   if (!(s.zEye + s.t.z > 0.0)) {
-    throw JsonFieldError(where + ".t: z_eye + t[2] must be positive (the eye would be at or behind L)");
+    throw JsonFieldError(where +
+                         ".t: z_eye + t[2] must be positive (the eye would be at or behind L)");
   }
   s.viewAngle = requireNumber(requireField(j, "view_angle", where), where + ".view_angle");
   if (!(s.viewAngle > 0.0 && s.viewAngle < 180.0)) {

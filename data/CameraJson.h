@@ -7,7 +7,6 @@
 #include "JsonError.h"
 
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 namespace qv {
@@ -20,7 +19,8 @@ nlohmann::json cameraStateToJson(const CameraState& s);
 CameraState cameraStateFromJson(const nlohmann::json& j, const std::string& where);
 
 // Field readers shared by the JSON formats; each throws JsonFieldError.
-const nlohmann::json& requireField(const nlohmann::json& j, const char* key, const std::string& where);
+const nlohmann::json& requireField(const nlohmann::json& j, const char* key,
+                                   const std::string& where);
 double requireNumber(const nlohmann::json& j, const std::string& where);
 Vec3 requireVec3(const nlohmann::json& j, const std::string& where);
 bool requireBool(const nlohmann::json& j, const std::string& where);

@@ -14,17 +14,27 @@ constexpr std::size_t kMaxEvents = 10'000'000;
 constexpr std::uintmax_t kMaxFileSize = 512ull << 20;
 constexpr long kMaxCoordinate = 1'000'000;
 
-const std::array<const char*, 16> kPlayed = {
-    "MouseMoveEvent",          "LeftButtonPressEvent",    "LeftButtonReleaseEvent",
-    "MiddleButtonPressEvent",  "MiddleButtonReleaseEvent", "RightButtonPressEvent",
-    "RightButtonReleaseEvent", "LeftButtonDoubleClickEvent", "MouseWheelForwardEvent",
-    "MouseWheelBackwardEvent", "KeyPressEvent",           "KeyReleaseEvent",
-    "CharEvent",               "TimerEvent",              "EnterEvent",
-    "LeaveEvent"};
+const std::array<const char*, 16> kPlayed = {"MouseMoveEvent",
+                                             "LeftButtonPressEvent",
+                                             "LeftButtonReleaseEvent",
+                                             "MiddleButtonPressEvent",
+                                             "MiddleButtonReleaseEvent",
+                                             "RightButtonPressEvent",
+                                             "RightButtonReleaseEvent",
+                                             "LeftButtonDoubleClickEvent",
+                                             "MouseWheelForwardEvent",
+                                             "MouseWheelBackwardEvent",
+                                             "KeyPressEvent",
+                                             "KeyReleaseEvent",
+                                             "CharEvent",
+                                             "TimerEvent",
+                                             "EnterEvent",
+                                             "LeaveEvent"};
 const std::array<const char*, 5> kIgnored = {"ExposeEvent", "ConfigureEvent", "RenderEvent",
                                              "StartEvent", "EndEvent"};
 
-template <std::size_t N> bool contains(const std::array<const char*, N>& list, const std::string& s) {
+template <std::size_t N>
+bool contains(const std::array<const char*, N>& list, const std::string& s) {
   for (const char* n : list) {
     if (s == n) {
       return true;
@@ -48,8 +58,12 @@ bool parseInt(const std::string& token, long lo, long hi, long& out) {
 }
 } // namespace
 
-bool isPlayedEvent(const std::string& name) { return contains(kPlayed, name); }
-bool isIgnoredEvent(const std::string& name) { return contains(kIgnored, name); }
+bool isPlayedEvent(const std::string& name) {
+  return contains(kPlayed, name);
+}
+bool isIgnoredEvent(const std::string& name) {
+  return contains(kIgnored, name);
+}
 
 std::vector<LoggedEvent> parseEventLog(const std::string& text, const std::string& source) {
   std::vector<LoggedEvent> events;
@@ -62,7 +76,8 @@ std::vector<LoggedEvent> parseEventLog(const std::string& text, const std::strin
     ++lineNo;
     const std::string where = source + ":" + std::to_string(lineNo) + ": ";
     if (end - pos > kMaxLineLength) {
-      throw EventLogError(where + "line is longer than " + std::to_string(kMaxLineLength) + " characters");
+      throw EventLogError(where + "line is longer than " + std::to_string(kMaxLineLength) +
+                          " characters");
     }
     std::string line = text.substr(pos, end - pos);
     pos = end + 1;

@@ -31,8 +31,7 @@ vtkSmartPointer<vtkFloatArray> floatTriples(const float* data, vtkIdType n, cons
   return array;
 }
 
-template <typename IdArray>
-vtkSmartPointer<vtkCellArray> buildPolys(const PolyMesh& mesh) {
+template <typename IdArray> vtkSmartPointer<vtkCellArray> buildPolys(const PolyMesh& mesh) {
   using Id = typename IdArray::ValueType;
   auto offsets = vtkSmartPointer<IdArray>::New();
   auto connectivity = vtkSmartPointer<IdArray>::New();
@@ -74,14 +73,16 @@ vtkSmartPointer<vtkPolyData> toPolyData(const PolyMesh& mesh) {
   }
 
   if (mesh.has_vertex_normals() && nv > 0) {
-    polyData->GetPointData()->SetNormals(floatTriples(mesh.vertex_normals()[0].data(), nv, "Normals"));
+    polyData->GetPointData()->SetNormals(
+        floatTriples(mesh.vertex_normals()[0].data(), nv, "Normals"));
   }
   if (mesh.has_vertex_colors() && nv > 0) {
     auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
     colors->SetName("Colors");
     colors->SetNumberOfComponents(3);
     colors->SetNumberOfTuples(nv);
-    std::memcpy(colors->GetPointer(0), mesh.vertex_colors()[0].data(), static_cast<std::size_t>(nv) * 3);
+    std::memcpy(colors->GetPointer(0), mesh.vertex_colors()[0].data(),
+                static_cast<std::size_t>(nv) * 3);
     polyData->GetPointData()->SetScalars(colors);
   }
   return polyData;
@@ -99,11 +100,13 @@ void updatePolyDataGeometry(const PolyMesh& mesh, vtkPolyData* polyData) {
   if (!pts) {
     throw std::logic_error("updatePolyDataGeometry: points are not float");
   }
-  std::memcpy(pts->GetPointer(0), mesh.points()[0].data(), static_cast<std::size_t>(nv) * 3 * sizeof(float));
+  std::memcpy(pts->GetPointer(0), mesh.points()[0].data(),
+              static_cast<std::size_t>(nv) * 3 * sizeof(float));
   pts->Modified();
   polyData->GetPoints()->Modified();
   if (mesh.has_vertex_normals()) {
-    polyData->GetPointData()->SetNormals(floatTriples(mesh.vertex_normals()[0].data(), nv, "Normals"));
+    polyData->GetPointData()->SetNormals(
+        floatTriples(mesh.vertex_normals()[0].data(), nv, "Normals"));
   }
   polyData->Modified();
 }

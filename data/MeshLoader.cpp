@@ -1,40 +1,48 @@
 #include "MeshLoader.h"
 
 #include "MeshLoadError.h"
+#include "MeshValidator.h"
+#include "OmTopologyCheck.h"
+#include "OpenMeshQuiet.h"
+#include "ScratchFile.h"
+#include "TextScan.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <new>
 
 namespace qv {
 namespace fs = std::filesystem;
 
 namespace {
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  if (!ext.empty() && ext[0] == '.') {
-    ext.erase(0, 1);
+
+const char* const kExtensions[] = {"obj", "off", "ply", "stl", "om"};
+
+std::string supportedList() {
+  return ".obj, .off, .ply, .stl and .om files";
+}
+
+// Path problems, before a byte is read.
+void checkPath(const std::string& path) {
+  if (path.empty()) {
+    throw MeshLoadError(path, "no file name given");
   }
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-} // namespace
-
-bool isSupportedMeshExtension(const std::string& extension) {
-  static const char* kKnown[] = {"obj", "off", "ply", "stl", "om"};
-  return std::any_of(std::begin(kKnown), std::end(kKnown), [&](const char* k) { return extension == k; });
-}
-
-std::string meshFileFilter() { return "*.obj *.off *.ply *.stl *.om"; }
-
-LoadedMesh loadMesh(const std::string& path) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) {
+  if (!fs::exists(status)) {
+    if (ec && ec != std::errc::no_such_file_or_directory) {
+      throw MeshLoadError(path, "cannot be examined (" + ec.message() + ")");
+    }
     throw MeshLoadError(path, "no such file");
   }
   if (fs::is_directory(status)) {
@@ -43,50 +51,278 @@ LoadedMesh loadMesh(const std::string& path) {
   if (!fs::is_regular_file(status)) {
     throw MeshLoadError(path, "is not a regular file");
   }
-  const std::string ext = lowerExtension(path);
-  if (!isSupportedMeshExtension(ext)) {
-    throw MeshLoadError(path, "unknown extension '" + ext + "' (quatview reads " + meshFileFilter() + ")");
+  const std::string ext = meshExtension(path);
+  if (ext.empty()) {
+    throw MeshLoadError(path, "has no extension; quatview reads " + supportedList());
   }
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) {
-      throw MeshLoadError(path, "cannot be opened for reading");
+  if (!isSupportedMeshExtension(ext)) {
+    throw MeshLoadError(path, "has an unknown extension '." + ext + "'; quatview reads " +
+                                  supportedList());
+  }
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw MeshLoadError(path,
+                        std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
+  }
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) {
+    throw MeshLoadError(path, "cannot be examined (" + ec.message() + ")");
+  }
+  if (size == 0) {
+    throw MeshLoadError(path, "is empty");
+  }
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    throw MeshLoadError(path, "could not be read completely (it changed while loading?)");
+  }
+  return bytes;
+}
+
+std::size_t countMarked(const PolyMesh& mesh) {
+  std::size_t n = 0;
+  for (const auto fh : mesh.faces()) {
+    n += mesh.status(fh).fixed_nonmanifold() ? 1 : 0;
+  }
+  return n;
+}
+
+bool filled(const std::vector<bool>& marks, std::size_t v) {
+  return marks.empty() || marks[v];
+}
+
+// Gives every vertex defined attributes: readers leave some unset (OBJ
+// vertices without a normal reference), and the copies OpenMesh makes for
+// non-manifold faces get neither normal nor colour. Then normals from the file
+// must cover every used vertex; otherwise all are computed.
+void settleAttributes(const MeshFileScan& scan, LoadedMesh& out) {
+  PolyMesh& m = out.mesh;
+  const bool normals = out.normalsFromFile;
+  const bool colors = out.colorsFromFile;
+  const std::size_t fileVertices = std::min(scan.vertices, m.n_vertices());
+  for (std::size_t i = 0; i < fileVertices; ++i) {
+    const PolyMesh::VertexHandle vh(static_cast<int>(i));
+    if (normals && !filled(scan.normalFilled, i)) {
+      m.set_normal(vh, PolyMesh::Normal(0, 0, 0));
+    }
+    if (colors && !filled(scan.colorFilled, i)) {
+      m.set_color(vh, PolyMesh::Color(0, 0, 0));
     }
   }
-  if (fs::file_size(path, ec) == 0) {
-    throw MeshLoadError(path, "is empty");
+  if (m.n_vertices() > fileVertices && (normals || colors)) {
+    std::map<std::array<float, 3>, int> original;
+    for (std::size_t i = 0; i < fileVertices; ++i) {
+      const auto& p = m.point(PolyMesh::VertexHandle(static_cast<int>(i)));
+      original.emplace(std::array<float, 3>{p[0], p[1], p[2]}, static_cast<int>(i));
+    }
+    for (std::size_t i = fileVertices; i < m.n_vertices(); ++i) {
+      const PolyMesh::VertexHandle vh(static_cast<int>(i));
+      const auto& p = m.point(vh);
+      const auto it = original.find({p[0], p[1], p[2]});
+      const PolyMesh::VertexHandle from(it == original.end() ? -1 : it->second);
+      if (normals) {
+        m.set_normal(vh, from.is_valid() ? m.normal(from) : PolyMesh::Normal(0, 0, 0));
+      }
+      if (colors) {
+        m.set_color(vh, from.is_valid() ? m.color(from) : PolyMesh::Color(0, 0, 0));
+      }
+    }
+  }
+  if (normals) {
+    std::size_t unusable = 0;
+    for (const auto vh : m.vertices()) {
+      const auto n = m.normal(vh);
+      const float len = n.norm();
+      if (!std::isfinite(len) || len < 1e-12f) {
+        unusable += m.is_isolated(vh) ? 0 : 1;
+        continue;
+      }
+      m.set_normal(vh, n / len);
+    }
+    if (unusable > 0) {
+      out.warnings.push_back(counted(unusable, "vertex has", "vertices have") +
+                             " no usable normal in the file; all normals were computed instead");
+      out.normalsFromFile = false;
+    }
+  }
+  if (out.normalsFromFile) {
+    m.request_face_normals();
+    m.update_face_normals();
+  } else {
+    computeNormals(m);
+  }
+}
+
+// Compares what the file declared with what OpenMesh built.
+void compareCounts(const MeshFileScan& scan, LoadedMesh& out) {
+  const PolyMesh& m = out.mesh;
+  if (m.n_vertices() < scan.vertices) {
+    throw MeshFormatError("OpenMesh read only " + std::to_string(m.n_vertices()) + " of its " +
+                          counted(scan.vertices, "vertex", "vertices"));
+  }
+  for (const auto vh : m.vertices()) {
+    const auto& p = m.point(vh);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      throw MeshFormatError("vertex " + std::to_string(vh.idx()) + " has a non-finite coordinate");
+    }
+  }
+  if (m.n_faces() == 0 && scan.faces > 0) {
+    if (scan.degenerateFaces == scan.faces) {
+      throw MeshFormatError("none of its " + counted(scan.faces, "face", "faces") +
+                            " can be loaded: each has fewer than 3 distinct vertices");
+    }
+    throw MeshFormatError("none of its " + counted(scan.faces, "face", "faces") +
+                          " could be loaded by OpenMesh");
+  }
+  out.fileVertices = scan.vertices;
+  out.fileFaces = scan.faces;
+  out.fileNonManifoldEdges = scan.nonManifoldEdges;
+  out.duplicatedVertices = m.n_vertices() - scan.vertices;
+  out.droppedFaces = m.n_faces() < scan.faces ? scan.faces - m.n_faces() : 0;
+  out.nonManifoldFaces = countMarked(m);
+
+  if (out.droppedFaces > 0) {
+    std::string why =
+        out.droppedFaces == scan.degenerateFaces
+            ? "they have fewer than 3 distinct vertices"
+            : std::to_string(scan.degenerateFaces) + " of them have fewer than 3 distinct vertices";
+    out.warnings.push_back(counted(out.droppedFaces, "face was", "faces were") +
+                           " dropped: " + why);
+  }
+  if (out.nonManifoldFaces > 0 || out.duplicatedVertices > 0) {
+    const bool one = out.nonManifoldFaces == 1;
+    out.warnings.push_back(
+        counted(out.nonManifoldFaces,
+                "face was non-manifold and could not be attached to its neighbours",
+                "faces were non-manifold and could not be attached to their neighbours") +
+        " (an edge of more than two faces, or against the orientation); OpenMesh re-added " +
+        (one ? "it" : "them") + " on " +
+        counted(out.duplicatedVertices, "duplicated vertex", "duplicated vertices"));
+  }
+  if (scan.nonManifoldEdges > 0) {
+    out.warnings.push_back(counted(scan.nonManifoldEdges, "edge is", "edges are") +
+                           " shared by more than two faces in the file");
+  }
+  if (m.n_faces() == 0) {
+    out.warnings.push_back("the file has no faces (a point cloud of " +
+                           counted(m.n_vertices(), "vertex", "vertices") + ")");
+  } else {
+    std::size_t isolated = 0;
+    for (const auto vh : m.vertices()) {
+      isolated += m.is_isolated(vh) ? 1 : 0;
+    }
+    // Those the file never used, and those whose faces moved to copies.
+    const std::size_t unused = std::min(isolated, scan.unreferencedVertices.value_or(isolated));
+    if (unused > 0) {
+      out.warnings.push_back(counted(unused, "vertex is", "vertices are") +
+                             " not used by any face");
+    }
+    if (isolated > unused) {
+      out.warnings.push_back(counted(isolated - unused, "vertex was", "vertices were") +
+                             " left without faces when those were re-added on copies");
+    }
+  }
+}
+
+LoadedMesh loadChecked(const std::string& path) {
+  checkPath(path);
+  const std::string ext = meshExtension(path);
+  MeshFileScan scan;
+  {
+    const std::string bytes = readAll(path);
+    scan = validateMeshBytes(ext, bytes);
+  }
+  if (scan.vertices > static_cast<std::size_t>(INT_MAX)) {
+    throw MeshFormatError("has more vertices than OpenMesh can index");
   }
 
   LoadedMesh out;
   out.file = path;
   out.format = ext;
-  out.mesh.request_vertex_normals();
-  out.mesh.request_vertex_colors();
-  OpenMesh::IO::Options opt = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexColor;
+  out.formatDetail = scan.detail;
+  out.warnings = scan.warnings;
+  // Status bits let the importer mark the faces it had to re-add.
+  out.mesh.request_vertex_status();
+  out.mesh.request_face_status();
+  OpenMesh::IO::Options opt;
+  if (scan.normals) {
+    out.mesh.request_vertex_normals();
+    opt += OpenMesh::IO::Options::VertexNormal;
+  }
+  if (scan.colors) {
+    out.mesh.request_vertex_colors();
+    opt += OpenMesh::IO::Options::VertexColor;
+  }
   bool ok = false;
-  try {
-    ok = OpenMesh::IO::read_mesh(out.mesh, path, opt);
-  } catch (const std::bad_alloc&) {
-    throw MeshLoadError(path, "runs out of memory while reading (a header count is too large?)");
-  } catch (const std::exception& e) {
-    throw MeshLoadError(path, std::string("reader failed: ") + e.what());
+  {
+    ScratchFile copy(fs::temp_directory_path(), "quatview-load-", "." + scan.canonicalExtension);
+    copy.write(scan.canonical);
+    std::string().swap(scan.canonical); // the mesh is about to take the memory
+    OpenMeshQuiet quiet;
+    ok = OpenMesh::IO::read_mesh(out.mesh, copy.path(), opt);
   }
   if (!ok) {
-    throw MeshLoadError(path, "OpenMesh could not read the file as " + ext);
+    throw MeshFormatError("OpenMesh could not read it as " + scan.detail);
   }
-  out.normalsFromFile = opt.check(OpenMesh::IO::Options::VertexNormal);
-  out.colorsFromFile = opt.check(OpenMesh::IO::Options::VertexColor);
-  if (!out.colorsFromFile) {
+  if (ext == "om") {
+    checkOmTopology(out.mesh); // before anything circulates
+  }
+  compareCounts(scan, out);
+  out.mesh.release_vertex_status();
+  out.mesh.release_face_status();
+
+  out.normalsFromFile = scan.normals && opt.check(OpenMesh::IO::Options::VertexNormal);
+  out.colorsFromFile = scan.colors && opt.check(OpenMesh::IO::Options::VertexColor);
+  if (!out.colorsFromFile && out.mesh.has_vertex_colors()) {
     out.mesh.release_vertex_colors();
   }
-  if (!out.normalsFromFile) {
-    // Readers may leave requested normals unfilled (zeros, even NaN).
-    computeNormals(out.mesh);
-  } else {
-    out.mesh.request_face_normals();
-    out.mesh.update_face_normals();
-  }
+  settleAttributes(scan, out);
   return out;
+}
+
+} // namespace
+
+bool isSupportedMeshExtension(const std::string& extension) {
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
+                     [&](const char* k) { return extension == k; });
+}
+
+std::vector<std::string> supportedMeshExtensions() {
+  return {std::begin(kExtensions), std::end(kExtensions)};
+}
+
+std::string meshFileFilter() {
+  return "*.obj *.off *.ply *.stl *.om";
+}
+
+std::string meshExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') {
+    ext.erase(0, 1);
+  }
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+LoadedMesh loadMesh(const std::string& path) {
+  try {
+    return loadChecked(path);
+  } catch (const MeshLoadError&) {
+    throw;
+  } catch (const MeshFormatError& e) {
+    throw MeshLoadError(path, e.what());
+  } catch (const std::bad_alloc&) {
+    throw MeshLoadError(path, "runs out of memory while loading");
+  } catch (const std::exception& e) {
+    throw MeshLoadError(path, std::string("cannot be loaded: ") + e.what());
+  } catch (...) {
+    throw MeshLoadError(path, "cannot be loaded: unknown error");
+  }
 }
 
 } // namespace qv

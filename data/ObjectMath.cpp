@@ -22,7 +22,8 @@ Mat4 objectWorldTransform(const Mat4& mView, const Mat4& xView) {
   return *mViewInv * xView * mView;
 }
 
-Mat4 manipulatedMatrix(const Mat4& x0, const Mat4& mView, const Quat& q, const Vec3& t, const Vec3& cWorld) {
+Mat4 manipulatedMatrix(const Mat4& x0, const Mat4& mView, const Quat& q, const Vec3& t,
+                       const Vec3& cWorld) {
   const Vec3 cView = transformPoint(mView, cWorld);
   return objectWorldTransform(mView, objectViewTransform(q, t, cView)) * x0;
 }

@@ -19,7 +19,8 @@ Mat4 objectWorldTransform(const Mat4& mView, const Mat4& xView);
 // assumes the object had no transform; ours composes with the one it had
 // (x0), so a second pick continues where the first left off: the view-space
 // motion is applied after x0, and the centre is x0's image of the centre.
-Mat4 manipulatedMatrix(const Mat4& x0, const Mat4& mView, const Quat& q, const Vec3& t, const Vec3& cWorld);
+Mat4 manipulatedMatrix(const Mat4& x0, const Mat4& mView, const Quat& q, const Vec3& t,
+                       const Vec3& cWorld);
 
 // Translation in view space that moves a point at view depth `depth` (the
 // distance in front of the eye) by (dx, dy) display pixels in a view h pixels

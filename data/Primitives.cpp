@@ -115,7 +115,9 @@ PolyMesh makeSphere(int slices, int stacks, double radius) {
     }
   }
   const auto bottom = mesh.add_vertex(PolyMesh::Point(0, 0, float(-radius)));
-  auto at = [&](int j, int i) { return ring[static_cast<std::size_t>((j - 1) * slices + (i % slices))]; };
+  auto at = [&](int j, int i) {
+    return ring[static_cast<std::size_t>((j - 1) * slices + (i % slices))];
+  };
   for (int i = 0; i < slices; ++i) {
     mesh.add_face({top, at(1, i), at(1, i + 1)});
     mesh.add_face({bottom, at(stacks - 1, i + 1), at(stacks - 1, i)});

@@ -5,11 +5,17 @@
 
 namespace qv {
 
-Quat quatIdentity() { return Quat(1.0, 0.0, 0.0, 0.0); } // GLM's constructor is (w, x, y, z)
+Quat quatIdentity() {
+  return Quat(1.0, 0.0, 0.0, 0.0);
+} // GLM's constructor is (w, x, y, z)
 
-Vec3 quatVector(const Quat& q) { return Vec3(q.x, q.y, q.z); }
+Vec3 quatVector(const Quat& q) {
+  return Vec3(q.x, q.y, q.z);
+}
 
-Quat quatFromVector(const Vec3& v, double w) { return Quat(w, v.x, v.y, v.z); }
+Quat quatFromVector(const Vec3& v, double w) {
+  return Quat(w, v.x, v.y, v.z);
+}
 
 Quat quatMul(const Quat& q, const Quat& r) {
   const Vec3 qv = quatVector(q), rv = quatVector(r);
@@ -18,11 +24,17 @@ Quat quatMul(const Quat& q, const Quat& r) {
   return quatFromVector(v, q.w * r.w - glm::dot(qv, rv));
 }
 
-Quat quatAdd(const Quat& q, const Quat& r) { return Quat(q.w + r.w, q.x + r.x, q.y + r.y, q.z + r.z); }
+Quat quatAdd(const Quat& q, const Quat& r) {
+  return Quat(q.w + r.w, q.x + r.x, q.y + r.y, q.z + r.z);
+}
 
-Quat quatConjugate(const Quat& q) { return Quat(q.w, -q.x, -q.y, -q.z); }
+Quat quatConjugate(const Quat& q) {
+  return Quat(q.w, -q.x, -q.y, -q.z);
+}
 
-double quatNorm(const Quat& q) { return q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w; }
+double quatNorm(const Quat& q) {
+  return q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+}
 
 Quat quatFromAxisAngle(const Vec3& axis, double angle) {
   const double len = glm::length(axis);
@@ -84,7 +96,8 @@ Quat rotationBetween(const Vec3& sRaw, const Vec3& tRaw) {
     // reference is silent here; we take the one from the coordinate axis least
     // aligned with s, so the choice is deterministic and well conditioned.
     const Vec3 a = glm::abs(s);
-    const Vec3 e = (a.x <= a.y && a.x <= a.z) ? Vec3(1, 0, 0) : (a.y <= a.z ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
+    const Vec3 e =
+        (a.x <= a.y && a.x <= a.z) ? Vec3(1, 0, 0) : (a.y <= a.z ? Vec3(0, 1, 0) : Vec3(0, 0, 1));
     const Vec3 u = glm::normalize(glm::cross(s, e));
     return quatFromVector(u, 0.0);
   }
@@ -101,7 +114,9 @@ Quat renormalize(const Quat& q) {
   return Quat(q.w * inv, q.x * inv, q.y * inv, q.z * inv);
 }
 
-Quat canonical(const Quat& q) { return q.w < 0.0 ? Quat(-q.w, -q.x, -q.y, -q.z) : q; }
+Quat canonical(const Quat& q) {
+  return q.w < 0.0 ? Quat(-q.w, -q.x, -q.y, -q.z) : q;
+}
 
 double rotationDistance(const Quat& a, const Quat& b) {
   return quatAngle(quatMul(quatConjugate(a), b));

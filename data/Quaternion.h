@@ -6,15 +6,15 @@
 
 namespace qv {
 
-Quat quatIdentity();                                 // i = (0, 1)
-Quat quatMul(const Quat& q, const Quat& r);          // q r
-Quat quatAdd(const Quat& q, const Quat& r);          // q + r
-Quat quatConjugate(const Quat& q);                   // q* = (-q_v, q_w)
-double quatNorm(const Quat& q);                      // n(q) = q_x^2 + q_y^2 + q_z^2 + q_w^2
-Quat quatFromVector(const Vec3& v, double w = 0.0);  // p as a quaternion
-Vec3 quatVector(const Quat& q);                      // q_v
+Quat quatIdentity();                                    // i = (0, 1)
+Quat quatMul(const Quat& q, const Quat& r);             // q r
+Quat quatAdd(const Quat& q, const Quat& r);             // q + r
+Quat quatConjugate(const Quat& q);                      // q* = (-q_v, q_w)
+double quatNorm(const Quat& q);                         // n(q) = q_x^2 + q_y^2 + q_z^2 + q_w^2
+Quat quatFromVector(const Vec3& v, double w = 0.0);     // p as a quaternion
+Vec3 quatVector(const Quat& q);                         // q_v
 Quat quatFromAxisAngle(const Vec3& axis, double angle); // (sin(a/2) u, cos(a/2))
-double quatAngle(const Quat& q);                     // rotation angle in [0, pi]
+double quatAngle(const Quat& q);                        // rotation angle in [0, pi]
 
 // (9.2): q p q* for a unit quaternion q; p is a point or a vector.
 Vec3 rotate(const Quat& q, const Vec3& p);

@@ -52,7 +52,24 @@ void Scene::remove(std::size_t index) {
   }
 }
 
-void Scene::clear() { objects_.clear(); }
+void Scene::clear() {
+  objects_.clear();
+}
+
+std::unique_ptr<SceneObject> Scene::take(std::size_t index) {
+  if (index >= objects_.size()) {
+    return nullptr;
+  }
+  std::unique_ptr<SceneObject> o = std::move(objects_[index]);
+  objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(index));
+  return o;
+}
+
+std::size_t Scene::insert(std::size_t index, std::unique_ptr<SceneObject> object) {
+  index = std::min(index, objects_.size());
+  objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(index), std::move(object));
+  return index;
+}
 
 std::optional<std::size_t> Scene::find(const std::string& name) const {
   for (std::size_t i = 0; i < objects_.size(); ++i) {

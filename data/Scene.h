@@ -25,6 +25,9 @@ public:
   std::size_t add(std::string name, std::string file, std::string format, PolyMesh mesh);
   void remove(std::size_t index);
   void clear();
+  // Moves an object out of / back into the scene (undoable removal).
+  std::unique_ptr<SceneObject> take(std::size_t index);
+  std::size_t insert(std::size_t index, std::unique_ptr<SceneObject> object);
 
   std::size_t size() const { return objects_.size(); }
   bool empty() const { return objects_.empty(); }

@@ -8,10 +8,13 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
 namespace qv {
+
+enum class Representation { Surface, Wireframe, SurfaceWithEdges, Points };
 
 struct SceneObject {
   std::string name;
@@ -24,6 +27,18 @@ struct SceneObject {
   Vec3 color{0.78, 0.80, 0.86};
   bool normalsFromFile = false;
   bool colorsFromFile = false;
+  // How it is drawn.
+  Representation representation = Representation::Surface;
+  bool flatShading = false;
+  bool showNormals = false;
+  bool showBounds = false;
+  // Geometry previewed on the actor before it is baked into the vertices
+  // (the transform dock's shear and scale): drawn as matrix * preview.
+  Mat4 preview{1.0};
+  // Everything applied into the vertices since loading, so Reset can undo it.
+  Mat4 baked{1.0};
+  // What loading reported (shown in the mesh-info dock, never hidden).
+  std::vector<std::string> loadWarnings;
 };
 
 } // namespace qv

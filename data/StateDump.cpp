@@ -19,11 +19,12 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
                        {"matrix", rows},
                        {"visible", o.visible}});
   }
-  nlohmann::json doc = {{"camera", camera},
-                        {"view_size", {s.viewWidth, s.viewHeight}},
-                        {"mode", s.objectMode ? "object" : "camera"},
-                        {"selected", s.selected ? nlohmann::json(*s.selected) : nlohmann::json(nullptr)},
-                        {"objects", objects}};
+  nlohmann::json doc = {
+      {"camera", camera},
+      {"view_size", {s.viewWidth, s.viewHeight}},
+      {"mode", s.objectMode ? "object" : "camera"},
+      {"selected", s.selected ? nlohmann::json(*s.selected) : nlohmann::json(nullptr)},
+      {"objects", objects}};
   return doc.dump(2) + "\n";
 }
 

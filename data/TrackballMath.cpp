@@ -10,7 +10,9 @@
 namespace qv {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-double radians(double deg) { return deg * kPi / 180.0; }
+double radians(double deg) {
+  return deg * kPi / 180.0;
+}
 } // namespace
 
 Vec3 projectToBall(double px, double py, int w, int h, double r) {
@@ -39,12 +41,14 @@ Quat trackballIncrement(const Vec3& v1, const Vec3& v2) {
   return rotationBetween(v2, v1);
 }
 
-Quat applyIncrement(const Quat& qRot, const Quat& qInc) { return renormalize(quatMul(qRot, qInc)); }
+Quat applyIncrement(const Quat& qRot, const Quat& qInc) {
+  return renormalize(quatMul(qRot, qInc));
+}
 
 CameraFrame cameraFrame(const CameraState& s) {
   const Quat q = renormalize(s.qRot);
   CameraFrame f;
-  f.up = rotate(q, Vec3(0, 1, 0));          // v_up = q e_y q*
+  f.up = rotate(q, Vec3(0, 1, 0));             // v_up = q e_y q*
   const Vec3 right = rotate(q, Vec3(1, 0, 0)); // q e_x q*
   // The reference writes L-hat = t_y v_up + t_x q e_x q*, leaving the centre
   // implicit at the origin; our scenes are not centred there, so L is added.
@@ -55,7 +59,9 @@ CameraFrame cameraFrame(const CameraState& s) {
   return f;
 }
 
-Mat4 viewMatrix(const CameraFrame& f) { return glm::lookAt(f.eye, f.focal, f.up); }
+Mat4 viewMatrix(const CameraFrame& f) {
+  return glm::lookAt(f.eye, f.focal, f.up);
+}
 
 double worldPerPixel(const CameraState& s, int h) {
   const double distance = s.zEye + s.t.z;

@@ -8,7 +8,9 @@
 namespace qv {
 namespace {
 // Set row r, column c of a column-major GLM matrix.
-void set(Mat4& m, int r, int c, double v) { m[c][r] = v; }
+void set(Mat4& m, int r, int c, double v) {
+  m[c][r] = v;
+}
 } // namespace
 
 Mat4 translation(const Vec3& t) {
@@ -120,11 +122,17 @@ std::optional<ShearPair> shearPairFromName(std::string_view name) {
   return std::nullopt;
 }
 
-Mat4 compose(const Mat4& outer, const Mat4& inner) { return outer * inner; }
+Mat4 compose(const Mat4& outer, const Mat4& inner) {
+  return outer * inner;
+}
 
-Mat3 linearPart(const Mat4& x) { return Mat3(x); }
+Mat3 linearPart(const Mat4& x) {
+  return Mat3(x);
+}
 
-Vec3 translationPart(const Mat4& x) { return Vec3(x[3]); }
+Vec3 translationPart(const Mat4& x) {
+  return Vec3(x[3]);
+}
 
 Mat4 affine(const Mat3& a, const Vec3& t) {
   Mat4 m(a);
@@ -150,7 +158,9 @@ bool isOrthonormal(const Mat3& a, double tol) {
   return true;
 }
 
-Mat4 inverseGeneral(const Mat4& x) { return glm::inverse(x); }
+Mat4 inverseGeneral(const Mat4& x) {
+  return glm::inverse(x);
+}
 
 std::optional<Mat4> inverseOrthonormal(const Mat4& x, double tol) {
   const Mat3 a = linearPart(x);
@@ -177,9 +187,13 @@ Mat4 inverseAffine(const Mat4& x) {
   return inverseGeneral(x);
 }
 
-Vec3 transformPoint(const Mat4& x, const Vec3& p) { return Vec3(x * Vec4(p, 1.0)); }
+Vec3 transformPoint(const Mat4& x, const Vec3& p) {
+  return Vec3(x * Vec4(p, 1.0));
+}
 
-Vec3 transformVector(const Mat4& x, const Vec3& v) { return Vec3(x * Vec4(v, 0.0)); }
+Vec3 transformVector(const Mat4& x, const Vec3& v) {
+  return Vec3(x * Vec4(v, 0.0));
+}
 
 std::array<double, 16> toRowMajor(const Mat4& x) {
   std::array<double, 16> out{};

@@ -29,7 +29,7 @@ int shearColumn(ShearPair pair); // the axis it moves with (0..2)
 // X = outer * inner: inner is applied first, written last (9.1).
 Mat4 compose(const Mat4& outer, const Mat4& inner);
 
-Mat3 linearPart(const Mat4& x);  // A
+Mat3 linearPart(const Mat4& x);      // A
 Vec3 translationPart(const Mat4& x); // t
 Mat4 affine(const Mat3& a, const Vec3& t);
 

@@ -36,7 +36,9 @@ Quat presetOrientation(ViewPreset preset) {
   return orientationLookingAlong(-i.eyeSide, i.up);
 }
 
-std::string_view presetName(ViewPreset preset) { return info(preset).name; }
+std::string_view presetName(ViewPreset preset) {
+  return info(preset).name;
+}
 
 std::optional<ViewPreset> presetFromName(std::string_view name) {
   for (const auto& i : kPresets) {

@@ -11,10 +11,11 @@ void playEvents(vtkRenderWindowInteractor* interactor, const std::vector<LoggedE
     if (id == vtkCommand::NoEvent) {
       continue; // parseEventLog only lets known names through
     }
-    interactor->SetEventInformation(e.x, e.y, e.control() ? 1 : 0, e.shift() ? 1 : 0,
-                                    static_cast<char>(e.keyCode), e.repeatCount,
-                                    // "0" is the recorder's "no keysym", unless the key is the digit 0
-                                    (e.keySym == "0" && e.keyCode != '0') ? nullptr : e.keySym.c_str());
+    interactor->SetEventInformation(
+        e.x, e.y, e.control() ? 1 : 0, e.shift() ? 1 : 0, static_cast<char>(e.keyCode),
+        e.repeatCount,
+        // "0" is the recorder's "no keysym", unless the key is the digit 0
+        (e.keySym == "0" && e.keyCode != '0') ? nullptr : e.keySym.c_str());
     interactor->SetAltKey(e.alt() ? 1 : 0);
     interactor->InvokeEvent(id, nullptr);
   }

@@ -39,7 +39,8 @@ void EventRecorder::onEvent(vtkObject*, unsigned long eventId, void* clientData,
   e.name = name;
   e.x = i->GetEventPosition()[0];
   e.y = i->GetEventPosition()[1];
-  e.modifiers = (i->GetShiftKey() ? 1 : 0) | (i->GetControlKey() ? 2 : 0) | (i->GetAltKey() ? 4 : 0);
+  e.modifiers =
+      (i->GetShiftKey() ? 1 : 0) | (i->GetControlKey() ? 2 : 0) | (i->GetAltKey() ? 4 : 0);
   e.keyCode = static_cast<unsigned char>(i->GetKeyCode());
   e.repeatCount = i->GetRepeatCount();
   const char* sym = i->GetKeySym();

@@ -67,8 +67,8 @@ void ObjectManipulator::pan(double dx, double dy) {
   }
   vtkCamera* cam = renderer_->GetActiveCamera();
   const int* size = renderer_->GetSize();
-  t_ += viewPanOffset(dx, dy, grabDepth_, cam->GetViewAngle(), size[1], cam->GetParallelProjection() != 0,
-                      cam->GetParallelScale());
+  t_ += viewPanOffset(dx, dy, grabDepth_, cam->GetViewAngle(), size[1],
+                      cam->GetParallelProjection() != 0, cam->GetParallelScale());
   apply();
 }
 

@@ -43,11 +43,11 @@ private:
   Scene& scene_;
   std::size_t index_;
   vtkRenderer* renderer_;
-  Mat4 mView_{1.0};   // the view at the start of the gesture (the camera is frozen)
-  Mat4 x0_{1.0};      // the object's matrix at the start of the gesture
-  Vec3 cWorld_{0.0};  // its centre, with x0 applied
-  Quat q_{1, 0, 0, 0};// accumulated trackball rotation of this gesture
-  Vec3 t_{0.0};       // accumulated view-space translation
+  Mat4 mView_{1.0};    // the view at the start of the gesture (the camera is frozen)
+  Mat4 x0_{1.0};       // the object's matrix at the start of the gesture
+  Vec3 cWorld_{0.0};   // its centre, with x0 applied
+  Quat q_{1, 0, 0, 0}; // accumulated trackball rotation of this gesture
+  Vec3 t_{0.0};        // accumulated view-space translation
   double grabDepth_ = 1.0;
   bool active_ = false;
   ChangedCallback changed_;

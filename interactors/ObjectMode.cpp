@@ -15,7 +15,8 @@
 
 namespace qv {
 
-ObjectMode::ObjectMode(vtkRenderer* renderer, SceneRenderer& actors, vtkQuatviewTrackballStyle* style)
+ObjectMode::ObjectMode(vtkRenderer* renderer, SceneRenderer& actors,
+                       vtkQuatviewTrackballStyle* style)
     : renderer_(renderer), actors_(actors), style_(style) {}
 
 ObjectMode::~ObjectMode() {

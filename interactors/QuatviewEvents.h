@@ -7,13 +7,13 @@ namespace qv {
 
 enum QuatviewEvent : unsigned long {
   CameraChangedEvent = vtkCommand::UserEvent + 100, // the trackball state changed
-  InteractionEndedEvent,                              // a drag finished (one undo step)
-  ObjectChangedEvent,                                 // the selected object's matrix changed
-  PickModeChangedEvent,                               // camera <-> object mode
-  AddKeyframeRequestEvent,                            // K
-  HelpToggleRequestEvent,                             // h or ?
-  PickToggleRequestEvent,                             // P
-  ReleasePickRequestEvent,                            // Esc
+  InteractionEndedEvent,                            // a drag finished (one undo step)
+  ObjectChangedEvent,                               // the selected object's matrix changed
+  PickModeChangedEvent,                             // camera <-> object mode
+  AddKeyframeRequestEvent,                          // K
+  HelpToggleRequestEvent,                           // h or ?
+  PickToggleRequestEvent,                           // P
+  ReleasePickRequestEvent,                          // Esc
 };
 
 } // namespace qv

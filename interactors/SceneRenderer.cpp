@@ -3,14 +3,32 @@
 #include "Transforms.h"
 
 #include <vtkActor.h>
-#include <algorithm>
+#include <vtkCellArray.h>
+#include <vtkHedgeHog.h>
+#include <vtkMaskPoints.h>
 #include <vtkMatrix4x4.h>
+#include <vtkOutlineFilter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
+
 namespace qv {
+namespace {
+vtkSmartPointer<vtkActor> lineActor(vtkAlgorithm* source, double r, double g, double b) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(source->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(mapper);
+  a->PickableOff();
+  a->GetProperty()->SetColor(r, g, b);
+  a->GetProperty()->LightingOff();
+  return a;
+}
+} // namespace
 
 void toVtkMatrix(const Mat4& m, double out[16]) {
   const auto rows = toRowMajor(m);
@@ -25,82 +43,139 @@ SceneRenderer::SceneRenderer(vtkRenderer* renderer) : renderer_(renderer) {
 }
 
 SceneRenderer::~SceneRenderer() {
-  for (auto& a : actors_) {
-    renderer_->RemoveActor(a);
+  for (auto& e : entries_) {
+    removeEntry(e);
+  }
+}
+
+SceneRenderer::Entry SceneRenderer::makeEntry(const SceneObject& o) {
+  Entry e;
+  e.object = &o;
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(o.polyData);
+  mapper->SetScalarVisibility(o.colorsFromFile);
+  e.surface = vtkSmartPointer<vtkActor>::New();
+  e.surface->SetMapper(mapper);
+  vtkProperty* p = e.surface->GetProperty();
+  p->SetAmbient(0.08);
+  p->SetDiffuse(0.85);
+  p->SetSpecular(0.25);
+  p->SetSpecularPower(30.0);
+  renderer_->AddActor(e.surface);
+  return e;
+}
+
+void SceneRenderer::removeEntry(Entry& e) {
+  for (vtkActor* a : {e.surface.Get(), e.normals.Get(), e.bounds.Get()}) {
+    if (a) {
+      renderer_->RemoveActor(a);
+    }
   }
 }
 
 void SceneRenderer::sync(const Scene& scene) {
   // Objects are matched by identity, so removing one keeps the others' actors.
-  std::vector<vtkSmartPointer<vtkActor>> actors;
-  std::vector<const SceneObject*> objects;
+  std::vector<Entry> next;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const SceneObject* o = &scene.at(i);
-    vtkSmartPointer<vtkActor> a;
-    for (std::size_t j = 0; j < objects_.size(); ++j) {
-      if (objects_[j] == o) {
-        a = actors_[j];
-      }
-    }
-    if (!a) {
-      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-      mapper->SetInputData(o->polyData);
-      mapper->SetScalarVisibility(o->colorsFromFile);
-      a = vtkSmartPointer<vtkActor>::New();
-      a->SetMapper(mapper);
-      vtkProperty* p = a->GetProperty();
-      p->SetInterpolationToPhong();
-      p->SetAmbient(0.08);
-      p->SetDiffuse(0.85);
-      p->SetSpecular(0.25);
-      p->SetSpecularPower(30.0);
-      renderer_->AddActor(a);
-    }
-    actors.push_back(a);
-    objects.push_back(o);
-  }
-  for (std::size_t j = 0; j < objects_.size(); ++j) {
-    bool kept = false;
-    for (const auto* o : objects) {
-      kept = kept || (o == objects_[j]);
-    }
-    if (!kept) {
-      renderer_->RemoveActor(actors_[j]);
+    auto it = std::find_if(entries_.begin(), entries_.end(),
+                           [&](const Entry& e) { return e.object == o; });
+    if (it != entries_.end()) {
+      next.push_back(*it);
+      it->object = nullptr; // taken
+    } else {
+      next.push_back(makeEntry(*o));
     }
   }
-  actors_ = std::move(actors);
-  objects_ = std::move(objects);
+  for (auto& e : entries_) {
+    if (e.object) {
+      removeEntry(e);
+    }
+  }
+  entries_ = std::move(next);
   for (std::size_t i = 0; i < scene.size(); ++i) {
     updateObject(scene, i);
   }
 }
 
 void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
-  if (index >= actors_.size()) {
+  if (index >= entries_.size()) {
     return;
   }
   const SceneObject& o = scene.at(index);
-  vtkActor* a = actors_[index];
+  Entry& e = entries_[index];
   double m[16];
-  toVtkMatrix(o.matrix, m);
+  toVtkMatrix(o.matrix * o.preview, m);
   auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
   matrix->DeepCopy(m);
-  a->SetUserMatrix(matrix);
-  a->SetVisibility(o.visible);
-  a->GetProperty()->SetColor(o.color.x, o.color.y, o.color.z);
+  vtkProperty* p = e.surface->GetProperty();
+  e.surface->SetUserMatrix(matrix);
+  e.surface->SetVisibility(o.visible);
+  p->SetColor(o.color.x, o.color.y, o.color.z);
+  p->SetInterpolation(o.flatShading ? VTK_FLAT : VTK_PHONG);
+  p->SetRepresentation(o.representation == Representation::Wireframe ? VTK_WIREFRAME
+                       : o.representation == Representation::Points  ? VTK_POINTS
+                                                                     : VTK_SURFACE);
+  p->SetEdgeVisibility(o.representation == Representation::SurfaceWithEdges);
+  p->SetEdgeColor(0.15, 0.15, 0.18);
+  p->SetPointSize(3.0);
+
+  if (o.showNormals && !e.normals && o.polyData->GetPointData()) {
+    // At most ~20k arrows, so a big mesh stays interactive.
+    auto mask = vtkSmartPointer<vtkMaskPoints>::New();
+    mask->SetInputData(o.polyData);
+    mask->SetMaximumNumberOfPoints(20000);
+    mask->RandomModeOff();
+    mask->SetOnRatio(std::max<vtkIdType>(1, o.polyData->GetNumberOfPoints() / 20000));
+    auto hedgehog = vtkSmartPointer<vtkHedgeHog>::New();
+    hedgehog->SetInputConnection(mask->GetOutputPort());
+    hedgehog->SetVectorModeToUseNormal();
+    double b[6];
+    o.polyData->GetBounds(b);
+    hedgehog->SetScaleFactor(0.03 * std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-12}));
+    e.normals = lineActor(hedgehog, 0.3, 0.9, 0.4);
+    renderer_->AddActor(e.normals);
+  }
+  if (o.showBounds && !e.bounds) {
+    auto outline = vtkSmartPointer<vtkOutlineFilter>::New();
+    outline->SetInputData(o.polyData);
+    e.bounds = lineActor(outline, 0.9, 0.9, 0.9);
+    renderer_->AddActor(e.bounds);
+  }
+  if (e.normals) {
+    e.normals->SetUserMatrix(matrix);
+    e.normals->SetVisibility(o.visible && o.showNormals);
+  }
+  if (e.bounds) {
+    e.bounds->SetUserMatrix(matrix);
+    e.bounds->SetVisibility(o.visible && o.showBounds);
+  }
 }
 
 vtkActor* SceneRenderer::actor(std::size_t index) const {
-  return index < actors_.size() ? actors_[index].Get() : nullptr;
+  return index < entries_.size() ? entries_[index].surface.Get() : nullptr;
 }
 
 int SceneRenderer::indexOf(vtkProp* prop) const {
-  for (std::size_t i = 0; i < actors_.size(); ++i) {
-    if (actors_[i].Get() == prop) {
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].surface.Get() == prop) {
       return static_cast<int>(i);
     }
   }
   return -1;
+}
+
+std::size_t SceneRenderer::triangleCount() const {
+  std::size_t n = 0;
+  for (const auto& e : entries_) {
+    if (e.object && e.surface->GetVisibility()) {
+      vtkCellArray* polys = e.object->polyData->GetPolys();
+      // A polygon of k corners draws k - 2 triangles.
+      n += static_cast<std::size_t>(polys->GetNumberOfConnectivityIds() -
+                                    2 * polys->GetNumberOfCells());
+    }
+  }
+  return n;
 }
 
 } // namespace qv

@@ -1,6 +1,7 @@
 #pragma once
 // Keeps one vtkActor per scene object in a renderer, with quatview's look:
-// lit surfaces, a headlight, a soft gradient background.
+// lit surfaces, a headlight, a soft gradient background. It also draws each
+// object's optional normals and bounding box.
 #include "Scene.h"
 
 #include <vtkSmartPointer.h>
@@ -22,18 +23,28 @@ public:
 
   // Adds, removes or refreshes actors so they match the scene.
   void sync(const Scene& scene);
-  // Refreshes one object's transform, visibility and colour.
+  // Refreshes one object's transform, visibility, colour and display style.
   void updateObject(const Scene& scene, std::size_t index);
 
   vtkActor* actor(std::size_t index) const;
   // The scene index of a picked prop, or -1.
   int indexOf(vtkProp* prop) const;
   vtkRenderer* renderer() const { return renderer_; }
+  // Triangles drawn (quads count two), for the status bar.
+  std::size_t triangleCount() const;
 
 private:
+  struct Entry {
+    const SceneObject* object = nullptr;
+    vtkSmartPointer<vtkActor> surface;
+    vtkSmartPointer<vtkActor> normals; // made on first use
+    vtkSmartPointer<vtkActor> bounds;
+  };
+  Entry makeEntry(const SceneObject& o);
+  void removeEntry(Entry& e);
+
   vtkRenderer* renderer_;
-  std::vector<vtkSmartPointer<vtkActor>> actors_;
-  std::vector<const SceneObject*> objects_;
+  std::vector<Entry> entries_;
 };
 
 // Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.

@@ -29,9 +29,13 @@ ViewController::~ViewController() {
   objectMode_.reset();
 }
 
-vtkRenderer* ViewController::renderer() const { return renderer_; }
+vtkRenderer* ViewController::renderer() const {
+  return renderer_;
+}
 
-vtkQuatviewTrackballStyle* ViewController::style() const { return style_; }
+vtkQuatviewTrackballStyle* ViewController::style() const {
+  return style_;
+}
 
 void ViewController::setStepCallback(ObjectManipulator::StepCallback cb) {
   objectMode_->setStepCallback(std::move(cb));

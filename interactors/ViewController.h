@@ -49,7 +49,8 @@ public:
   vtkQuatviewTrackballStyle* style() const;
 
 private:
-  static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
+  static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData,
+                           void* callData);
 
   vtkSmartPointer<vtkRenderer> renderer_;
   std::unique_ptr<SceneRenderer> sceneRenderer_;

@@ -1,7 +1,7 @@
 #include "vtkQuatviewTrackballStyle.h"
 
-#include "QuatviewEvents.h"
 #include "Quaternion.h"
+#include "QuatviewEvents.h"
 #include "TrackballMath.h"
 #include "TrackballTarget.h"
 
@@ -28,17 +28,22 @@ double nowSeconds() {
 constexpr double kSpinReleaseWindow = 0.1;
 // Wheel steps zoom by this factor, like ParaView's and f3d's feel.
 constexpr double kWheelFactor = 0.9;
-double smoothstep(double s) { return s * s * (3.0 - 2.0 * s); }
+double smoothstep(double s) {
+  return s * s * (3.0 - 2.0 * s);
+}
 } // namespace
 
-vtkQuatviewTrackballStyle::vtkQuatviewTrackballStyle() { this->UseTimers = 0; }
+vtkQuatviewTrackballStyle::vtkQuatviewTrackballStyle() {
+  this->UseTimers = 0;
+}
 
 vtkQuatviewTrackballStyle::~vtkQuatviewTrackballStyle() = default;
 
 void vtkQuatviewTrackballStyle::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   const auto& s = this->State_;
-  os << indent << "QRot: " << s.qRot.x << " " << s.qRot.y << " " << s.qRot.z << " " << s.qRot.w << "\n";
+  os << indent << "QRot: " << s.qRot.x << " " << s.qRot.y << " " << s.qRot.z << " " << s.qRot.w
+     << "\n";
   os << indent << "Center: " << s.center.x << " " << s.center.y << " " << s.center.z << "\n";
   os << indent << "ZEye: " << s.zEye << "\n";
   os << indent << "T: " << s.t.x << " " << s.t.y << " " << s.t.z << "\n";
@@ -127,7 +132,8 @@ void vtkQuatviewTrackballStyle::StartGesture(Gesture g) {
   int w = 0, h = 0;
   if (this->ViewSize(w, h)) {
     const int* origin = this->CurrentRenderer->GetOrigin();
-    this->LastBall = qv::projectToBall(pos[0] - origin[0], pos[1] - origin[1], w, h, this->BallRadius);
+    this->LastBall =
+        qv::projectToBall(pos[0] - origin[0], pos[1] - origin[1], w, h, this->BallRadius);
   }
   if (this->Target) {
     this->Target->beginDrag(pos[0], pos[1]);
@@ -268,10 +274,9 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDown() {
 
 void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
   const bool wasRotating = this->Current == Gesture::Rotate;
-  const bool moving = this->PlaybackMode
-                          ? this->LastEventWasDragMove
-                          : (this->LastEventWasDragMove &&
-                             nowSeconds() - this->LastMoveTime < kSpinReleaseWindow);
+  const bool moving = this->PlaybackMode ? this->LastEventWasDragMove
+                                         : (this->LastEventWasDragMove &&
+                                            nowSeconds() - this->LastMoveTime < kSpinReleaseWindow);
   const qv::Quat inc = this->SpinIncrement;
   this->EndGesture();
   if (wasRotating && moving && this->SpinEnabled && qv::quatAngle(inc) > 1e-12) {
@@ -281,10 +286,18 @@ void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
   }
 }
 
-void vtkQuatviewTrackballStyle::OnMiddleButtonDown() { this->StartGesture(Gesture::Zoom); }
-void vtkQuatviewTrackballStyle::OnMiddleButtonUp() { this->EndGesture(); }
-void vtkQuatviewTrackballStyle::OnRightButtonDown() { this->StartGesture(Gesture::Pan); }
-void vtkQuatviewTrackballStyle::OnRightButtonUp() { this->EndGesture(); }
+void vtkQuatviewTrackballStyle::OnMiddleButtonDown() {
+  this->StartGesture(Gesture::Zoom);
+}
+void vtkQuatviewTrackballStyle::OnMiddleButtonUp() {
+  this->EndGesture();
+}
+void vtkQuatviewTrackballStyle::OnRightButtonDown() {
+  this->StartGesture(Gesture::Pan);
+}
+void vtkQuatviewTrackballStyle::OnRightButtonUp() {
+  this->EndGesture();
+}
 
 void vtkQuatviewTrackballStyle::OnMouseWheelForward() {
   this->StopAnimation();
@@ -345,7 +358,8 @@ void vtkQuatviewTrackballStyle::FocusOn(const qv::Vec3& point) {
   this->FocusTo = this->FocusFrom;
   this->FocusTo.center = point;
   // The eye keeps its depth: the point's distance along the view direction.
-  this->FocusTo.zEye = std::max(glm::dot(f.eye - point, toEye), qv::kMinDistanceFraction * f.distance);
+  this->FocusTo.zEye =
+      std::max(glm::dot(f.eye - point, toEye), qv::kMinDistanceFraction * f.distance);
   this->FocusTick = 1;
   this->StartAnimationTimer();
 }
@@ -401,7 +415,8 @@ void vtkQuatviewTrackballStyle::ResetView() {
   }
   int w = 1, h = 1;
   this->ViewSize(w, h);
-  this->State_ = qv::fitSphere(this->State_, center, radius, static_cast<double>(w) / std::max(1, h));
+  this->State_ =
+      qv::fitSphere(this->State_, center, radius, static_cast<double>(w) / std::max(1, h));
   this->Changed();
 }
 

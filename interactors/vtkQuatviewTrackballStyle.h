@@ -14,8 +14,8 @@ class TrackballTarget;
 class vtkQuatviewTrackballStyle : public vtkInteractorStyle {
 public:
   static vtkQuatviewTrackballStyle* New();
-  vtkTypeMacro(vtkQuatviewTrackballStyle, vtkInteractorStyle)
-  void PrintSelf(ostream& os, vtkIndent indent) override;
+  vtkTypeMacro(vtkQuatviewTrackballStyle,
+               vtkInteractorStyle) void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // The trackball state; setting it updates the camera and renders.
   const qv::CameraState& GetCameraState() const { return this->State_; }

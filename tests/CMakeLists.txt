@@ -20,10 +20,12 @@ function(quatview_add_gtest name)
   quatview_target_options(${name})
   # gtest_add_tests reads the TEST() macros from the sources, so each test is
   # its own CTest entry, and the label list reaches it intact.
-  gtest_add_tests(TARGET ${name} SOURCES ${ARG_SOURCES} TEST_LIST tests)
+  gtest_add_tests(TARGET ${name} SOURCES ${ARG_SOURCES} TEST_PREFIX "${name}." TEST_LIST tests)
   set_tests_properties(${tests} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
 endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(mesh)
 add_subdirectory(e2e)
+add_subdirectory(session)
+add_subdirectory(gui)

@@ -2,9 +2,15 @@
 set(CMAKE_AUTOMOC ON)
 add_library(quatview_widgets STATIC
   SceneDocument.cpp
+  MeshLoadJob.cpp
   RenderView.cpp
+  ViewArea.cpp
+  ViewActions.cpp
+  SceneDock.cpp
+  MeshInfoDock.cpp
+  TransformDock.cpp
   MainWindow.cpp
 )
 target_include_directories(quatview_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatview_widgets PUBLIC quatview_interactors Qt5::Widgets VTK::GUISupportQt)
+target_link_libraries(quatview_widgets PUBLIC quatview_interactors Qt5::Widgets Qt5::Concurrent VTK::GUISupportQt)
 quatview_target_options(quatview_widgets)

@@ -1,65 +1,447 @@
 #include "MainWindow.h"
 
+#include "EventLog.h"
+#include "EventPlayer.h"
+#include "MeshInfoDock.h"
+#include "MeshLoadJob.h"
 #include "MeshLoader.h"
+#include "MeshWriter.h"
+#include "ObjectMode.h"
 #include "RenderView.h"
+#include "SceneDock.h"
 #include "SceneDocument.h"
+#include "SceneRenderer.h"
+#include "Screenshot.h"
+#include "TransformDock.h"
+#include "ViewActions.h"
+#include "ViewArea.h"
 #include "ViewController.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QSettings>
 #include <QStatusBar>
+#include <QUndoStack>
 
 namespace qv {
+namespace {
+constexpr int kMaxRecent = 10;
+bool isMeshPath(const QString& path) {
+  return isSupportedMeshExtension(QFileInfo(path).suffix().toLower().toStdString());
+}
+} // namespace
 
 MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
-    : QMainWindow(parent), document_(document), view_(new RenderView(this)) {
-  setWindowTitle(QStringLiteral("quatview"));
-  setCentralWidget(view_);
-  createActions();
+    : QMainWindow(parent), document_(document), area_(new ViewArea(this)) {
+  setWindowTitle(QStringLiteral("quatview[*]"));
+  setObjectName(QStringLiteral("MainWindow"));
+  setCentralWidget(area_);
+  setAcceptDrops(true);
+  createDocks();
+  createMenus();
+  createStatusBar();
+  for (int i = 0; i < area_->viewCount(); ++i) {
+    connectView(area_->view(i));
+  }
+  connect(area_, &ViewArea::viewsRecreated, this, [this] {
+    for (int i = 0; i < area_->viewCount(); ++i) {
+      connectView(area_->view(i));
+    }
+    updateStatus();
+  });
+  connect(area_, &ViewArea::activeViewChanged, this, [this] { updateStatus(); });
   connect(document_, &SceneDocument::objectsChanged, this, &MainWindow::onObjectsChanged);
-  statusBar()->showMessage(tr("Ready"));
-  resize(1024, 768);
+  connect(document_, &SceneDocument::objectChanged, this, [this](int i) {
+    area_->updateObject(i);
+    updateStatus();
+  });
+  connect(document_, &SceneDocument::warnings, this, [this](const QStringList& w) {
+    statusBar()->showMessage(w.join(QStringLiteral("; ")), 10000);
+  });
+  connect(document_->undoStack(), &QUndoStack::cleanChanged, this,
+          [this](bool clean) { setWindowModified(!clean); });
+  resize(1280, 860);
+  readSettings();
+  updateStatus();
 }
 
-void MainWindow::createActions() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  openAction_ = file->addAction(tr("&Open..."), this, [this] {
-    const QStringList files = QFileDialog::getOpenFileNames(
-        this, tr("Open Mesh"), QString(),
-        tr("Meshes (%1);;All files (*)").arg(QString::fromStdString(meshFileFilter())));
-    if (!files.isEmpty()) {
-      openFiles(files);
+MainWindow::~MainWindow() = default;
+
+RenderView* MainWindow::activeView() const {
+  return area_->activeView();
+}
+
+QAction* MainWindow::action(const QString& objectName) const {
+  return findChild<QAction*>(objectName);
+}
+
+int MainWindow::currentObject() const {
+  return sceneDock_->currentIndex();
+}
+
+void MainWindow::createDocks() {
+  sceneDock_ = new SceneDock(document_, this);
+  infoDock_ = new MeshInfoDock(document_, this);
+  transformDock_ = new TransformDock(document_, this);
+  addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
+  addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
+  addDockWidget(Qt::RightDockWidgetArea, transformDock_);
+  connect(sceneDock_, &SceneDock::currentChanged, this, [this](int i) {
+    infoDock_->showObject(i);
+    transformDock_->setObject(i);
+  });
+  connect(document_, &SceneDocument::geometryChanged, infoDock_, [this](int i) {
+    if (i == currentObject()) {
+      infoDock_->showObject(i);
     }
   });
-  openAction_->setShortcut(QKeySequence::Open);
-  file->addSeparator();
-  quitAction_ = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quitAction_->setShortcut(QKeySequence::Quit);
-
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About quatview"), this, &MainWindow::showAbout);
 }
 
-void MainWindow::openFiles(const QStringList& files) {
-  const QStringList errors = document_->openFiles(files);
-  if (!errors.isEmpty()) {
-    QMessageBox::warning(this, tr("Could not open"), errors.join(QLatin1Char('\n')));
+void MainWindow::createMenus() {
+  auto named = [](QAction* a, const char* name) {
+    a->setObjectName(QString::fromLatin1(name));
+    return a;
+  };
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  named(file->addAction(tr("&Open..."), this, &MainWindow::showOpenDialog), "actionOpen")
+      ->setShortcut(QKeySequence::Open);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName(QStringLiteral("menuRecent"));
+  // Qt's SaveAs binding is empty on a desktop without a platform theme.
+  named(file->addAction(tr("Save Mesh &As..."), this, &MainWindow::saveMeshAs), "actionSaveMeshAs")
+      ->setShortcut(QKeySequence::keyBindings(QKeySequence::SaveAs)
+                        .value(0, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
+  file->addSeparator();
+  named(file->addAction(tr("Save Scree&nshot..."), this, &MainWindow::saveScreenshot),
+        "actionScreenshot")
+      ->setShortcut(QKeySequence(Qt::Key_F12));
+  file->addSeparator();
+  named(file->addAction(tr("&Quit"), this, &QWidget::close), "actionQuit")
+      ->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = named(document_->undoStack()->createUndoAction(this, tr("&Undo")), "actionUndo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = named(document_->undoStack()->createRedoAction(this, tr("&Redo")), "actionRedo");
+  redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  viewActions_ = new ViewActions(
+      area_, document_, [this] { return currentObject(); }, this);
+  viewActions_->populate(viewMenu_);
+  named(viewActions_->resetAction(), "actionResetView");
+  named(viewActions_->spinAction(), "actionSpin");
+  named(viewActions_->linkAction(), "actionLinkCameras");
+  QMenu* docks = viewMenu_->addMenu(tr("Doc&ks"));
+  for (QDockWidget* d :
+       std::initializer_list<QDockWidget*>{sceneDock_, infoDock_, transformDock_}) {
+    docks->addAction(d->toggleViewAction());
   }
+
+  QMenu* object = menuBar()->addMenu(tr("&Object"));
+  named(object->addAction(tr("&Pick / Release Object Under Cursor\tP"), this,
+                          [this] {
+                            // The same path as the P key: at the cursor in the active view.
+                            RenderView* v = activeView();
+                            const QPoint p = v->vtkWidget()->mapFromGlobal(QCursor::pos());
+                            const int h = v->vtkWidget()->height();
+                            v->controller().objectMode().togglePick(p.x(), h - 1 - p.y());
+                            v->render();
+                          }),
+        "actionPick");
+  named(object->addAction(tr("Select Current Object"), this,
+                          [this] {
+                            if (currentObject() >= 0) {
+                              activeView()->controller().objectMode().select(
+                                  static_cast<std::size_t>(currentObject()));
+                              activeView()->render();
+                            }
+                          }),
+        "actionSelectCurrent");
+  named(object->addAction(tr("&Reset Transform"), this,
+                          [this] {
+                            const auto sel = activeView()->controller().objectMode().selected();
+                            const int i = sel ? static_cast<int>(*sel) : currentObject();
+                            if (i >= 0) {
+                              document_->resetTransform(static_cast<std::size_t>(i));
+                            }
+                          }),
+        "actionResetTransform");
+  object->addAction(transformDock_->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  named(help->addAction(tr("&Keyboard and Mouse..."), this, &MainWindow::showShortcuts),
+        "actionShortcuts")
+      ->setShortcut(QKeySequence::HelpContents);
+  named(help->addAction(tr("&About quatview"), this, &MainWindow::showAbout), "actionAbout");
+  rebuildRecentMenu();
+}
+
+void MainWindow::createStatusBar() {
+  modeLabel_ = new QLabel(this);
+  frameLabel_ = new QLabel(this);
+  trianglesLabel_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 0);
+  progress_->setMaximumWidth(160);
+  progress_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(trianglesLabel_);
+  statusBar()->addPermanentWidget(frameLabel_);
+  statusBar()->addPermanentWidget(modeLabel_);
+}
+
+void MainWindow::connectView(RenderView* view) {
+  if (view->property("qvConnected").toBool()) {
+    return;
+  }
+  view->setProperty("qvConnected", true);
+  view->controller().setStepCallback([this](const ManipulationStep& step) {
+    document_->setMatrix(step.index, step.before, step.after, tr("Move Object"));
+  });
+  connect(view, &RenderView::objectChanged, this, [this, view](int i) {
+    // The manipulated view already shows it; the others follow.
+    for (int k = 0; k < area_->viewCount(); ++k) {
+      if (area_->view(k) != view) {
+        area_->view(k)->controller().updateObject(static_cast<std::size_t>(i));
+        area_->view(k)->render();
+      }
+    }
+  });
+  connect(view, &RenderView::pickModeChanged, this, &MainWindow::updateStatus);
+  connect(view, &RenderView::interactionEnded, this, &MainWindow::updateStatus);
+}
+
+QString MainWindow::statusMode() const {
+  return modeLabel_->text();
+}
+
+void MainWindow::updateStatus() {
+  RenderView* v = activeView();
+  const auto sel = v->controller().objectMode().selected();
+  modeLabel_->setText(
+      sel && *sel < document_->scene().size()
+          ? tr("Object: %1").arg(QString::fromStdString(document_->scene().at(*sel).name))
+          : tr("Camera"));
+  modeLabel_->setStyleSheet(
+      sel ? QStringLiteral("QLabel { background: #f0b020; color: black; padding: 0 6px; }")
+          : QString());
+  frameLabel_->setText(
+      tr("%1 ms").arg(v->renderer()->GetLastRenderTimeInSeconds() * 1000.0, 0, 'f', 1));
+  trianglesLabel_->setText(
+      tr("%L1 triangles").arg(v->controller().sceneRenderer().triangleCount()));
 }
 
 void MainWindow::onObjectsChanged() {
-  view_->controller().syncScene(document_->scene());
-  view_->render();
-  statusBar()->showMessage(tr("%n object(s)", nullptr, static_cast<int>(document_->scene().size())));
+  for (int i = 0; i < area_->viewCount(); ++i) {
+    area_->view(i)->controller().objectMode().release(); // indices may have moved
+  }
+  area_->syncScene(document_->scene());
+  updateStatus();
+}
+
+void MainWindow::openFiles(const QStringList& files) {
+  ++loadsRunning_;
+  progress_->show();
+  auto* job = new MeshLoadJob(files, this);
+  connect(job, &MeshLoadJob::finished, this, &MainWindow::onLoaded);
+  addRecent(files);
+}
+
+QStringList MainWindow::openFilesNow(const QStringList& files) {
+  const QStringList errors = document_->openFiles(files);
+  addRecent(files);
+  return errors;
+}
+
+void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
+  if (--loadsRunning_ == 0) {
+    progress_->hide();
+  }
+  if (cancelled) {
+    statusBar()->showMessage(tr("Loading cancelled"), 5000);
+  } else {
+    document_->addLoaded(std::move(result->meshes));
+    showErrors(tr("Could not open"), result->errors);
+  }
+  emit loadFinished();
+}
+
+void MainWindow::showErrors(const QString& title, const QStringList& errors) {
+  if (!errors.isEmpty()) {
+    QMessageBox::warning(this, title, errors.join(QLatin1Char('\n')));
+  }
+}
+
+bool MainWindow::playEventLog(const QString& path, QString* error) {
+  try {
+    const auto events = readEventLog(path.toStdString());
+    playEvents(activeView()->renderWindow()->GetInteractor(), events);
+    return true;
+  } catch (const EventLogError& e) {
+    if (error) {
+      *error = QString::fromStdString(e.what());
+    }
+    return false;
+  }
+}
+
+void MainWindow::showOpenDialog() {
+  // open(), not exec(): the window keeps running (renders, loads) meanwhile.
+  auto* dialog = new QFileDialog(
+      this, tr("Open Meshes"), QString(),
+      tr("Meshes (%1);;All files (*)").arg(QString::fromStdString(meshFileFilter())));
+  dialog->setObjectName(QStringLiteral("openDialog"));
+  dialog->setFileMode(QFileDialog::ExistingFiles);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QFileDialog::filesSelected, this, &MainWindow::openFiles);
+  dialog->open();
+}
+
+void MainWindow::saveMeshAs() {
+  const int i = currentObject();
+  if (i < 0) {
+    showErrors(tr("Save Mesh"), {tr("Select an object in the Scene dock first.")});
+    return;
+  }
+  const QString path =
+      QFileDialog::getSaveFileName(this, tr("Save Mesh As"), QString(),
+                                   tr("Meshes (%1)").arg(QString::fromStdString(meshFileFilter())));
+  if (path.isEmpty()) {
+    return;
+  }
+  try {
+    saveMesh(*document_->scene().at(static_cast<std::size_t>(i)).mesh, path.toStdString());
+    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  } catch (const std::exception& e) {
+    showErrors(tr("Save Mesh"), {QString::fromStdString(e.what())});
+  }
+}
+
+void MainWindow::saveScreenshot() {
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save Screenshot"), QStringLiteral("quatview.png"), tr("PNG images (*.png)"));
+  if (path.isEmpty()) {
+    return;
+  }
+  try {
+    qv::saveScreenshot(activeView()->renderWindow(), path.toStdString());
+  } catch (const std::exception& e) {
+    showErrors(tr("Save Screenshot"), {QString::fromStdString(e.what())});
+  }
+}
+
+void MainWindow::addRecent(const QStringList& files) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+  for (const QString& f : files) {
+    const QString abs = QFileInfo(f).absoluteFilePath();
+    recent.removeAll(abs);
+    recent.prepend(abs);
+  }
+  while (recent.size() > kMaxRecent) {
+    recent.removeLast();
+  }
+  settings.setValue(QStringLiteral("recentFiles"), recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+  for (const QString& f : recent) {
+    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFiles({f}); })
+        ->setToolTip(f);
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::showShortcuts() {
+  QMessageBox box(this);
+  box.setWindowTitle(tr("Keyboard and Mouse"));
+  box.setText(QStringLiteral("<pre>%1</pre>").arg(RenderView::shortcutsText().toHtmlEscaped()));
+  box.exec();
 }
 
 void MainWindow::showAbout() {
-  QMessageBox::about(this, tr("About quatview"),
-                     tr("<b>quatview %1</b><p>A mesh inspector with a quaternion trackball.</p>")
-                         .arg(QCoreApplication::applicationVersion()));
+  QMessageBox::about(
+      this, tr("About quatview"),
+      tr("<b>quatview %1</b><p>A mesh inspector with a quaternion virtual trackball.</p>"
+         "<p>Qt %2, VTK 9.1, OpenMesh, GLM.</p>")
+          .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) {
+    for (const QUrl& url : event->mimeData()->urls()) {
+      if (url.isLocalFile() && isMeshPath(url.toLocalFile())) {
+        event->acceptProposedAction();
+        return;
+      }
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList files;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (url.isLocalFile()) {
+      files << url.toLocalFile();
+    }
+  }
+  if (!files.isEmpty()) {
+    event->acceptProposedAction();
+    openFiles(files);
+  }
+}
+
+void MainWindow::readSettings() {
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  viewActions_->spinAction()->setChecked(
+      settings.value(QStringLiteral("view/spin"), true).toBool());
+  viewActions_->linkAction()->setChecked(
+      settings.value(QStringLiteral("view/linked"), true).toBool());
+}
+
+void MainWindow::writeSettings() {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("view/spin"), viewActions_->spinAction()->isChecked());
+  settings.setValue(QStringLiteral("view/linked"), viewActions_->linkAction()->isChecked());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (document_->modified()) {
+    const auto answer = QMessageBox::question(
+        this, tr("Quit quatview"), tr("The scene has changes that are not saved. Quit anyway?"),
+        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Discard) {
+      event->ignore();
+      return;
+    }
+  }
+  writeSettings();
+  event->accept();
 }
 
 } // namespace qv

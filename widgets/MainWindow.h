@@ -1,36 +1,91 @@
 #pragma once
-// The main window: menus, status bar and the render view. It wires actions to
-// the document and the view; it does no loading or math of its own.
+// The main window: menus, docks, status bar and the view area. It wires
+// actions to the document, the docks and the views; loading, math and
+// rendering live in those classes, not here.
 #include <QMainWindow>
+#include <QStringList>
 
 class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
 
 namespace qv {
 
+class MeshInfoDock;
 class RenderView;
+class SceneDock;
 class SceneDocument;
+class TransformDock;
+class ViewActions;
+class ViewArea;
+struct MeshLoadResult;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
 public:
   explicit MainWindow(SceneDocument* document, QWidget* parent = nullptr);
+  ~MainWindow() override;
 
-  RenderView* view() const { return view_; }
-  QAction* openAction() const { return openAction_; }
-  QAction* quitAction() const { return quitAction_; }
+  ViewArea* viewArea() const { return area_; }
+  RenderView* activeView() const;
+  SceneDock* sceneDock() const { return sceneDock_; }
+  MeshInfoDock* meshInfoDock() const { return infoDock_; }
+  TransformDock* transformDock() const { return transformDock_; }
+  ViewActions* viewActions() const { return viewActions_; }
+  QAction* action(const QString& objectName) const;
+  QString statusMode() const;
 
-  // Opens files and shows one dialog for all that failed.
+  // Opens files on a worker thread (progress dialog with Cancel); errors are
+  // shown in one dialog. `loadFinished` is emitted when done.
   void openFiles(const QStringList& files);
+  // The same, synchronously (batch-like start-up and tests).
+  QStringList openFilesNow(const QStringList& files);
+
+  // Plays an event log on the active view (the --play-events of the window).
+  bool playEventLog(const QString& path, QString* error);
+
+signals:
+  void loadFinished();
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
 private:
-  void createActions();
+  void createDocks();
+  void createMenus();
+  void createStatusBar();
+  void connectView(RenderView* view);
+  void onLoaded(MeshLoadResult* result, bool cancelled);
   void onObjectsChanged();
+  void updateStatus();
+  void addRecent(const QStringList& files);
+  void rebuildRecentMenu();
+  void showOpenDialog();
+  void saveMeshAs();
+  void saveScreenshot();
+  void showShortcuts();
   void showAbout();
+  void showErrors(const QString& title, const QStringList& errors);
+  int currentObject() const;
+  void readSettings();
+  void writeSettings();
 
   SceneDocument* document_;
-  RenderView* view_;
-  QAction* openAction_ = nullptr;
-  QAction* quitAction_ = nullptr;
+  ViewArea* area_;
+  SceneDock* sceneDock_ = nullptr;
+  MeshInfoDock* infoDock_ = nullptr;
+  TransformDock* transformDock_ = nullptr;
+  ViewActions* viewActions_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QLabel* modeLabel_ = nullptr;
+  QLabel* frameLabel_ = nullptr;
+  QLabel* trianglesLabel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  int loadsRunning_ = 0;
 };
 
 } // namespace qv

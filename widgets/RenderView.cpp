@@ -1,26 +1,141 @@
 #include "RenderView.h"
 
+#include "ObjectMode.h"
+#include "QuatviewEvents.h"
 #include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
 
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkAxesActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <QVBoxLayout>
 
 namespace qv {
 
+QString RenderView::shortcutsText() {
+  return QStringLiteral("Left drag        rotate (release while moving: spin)\n"
+                        "Right drag       pan          Shift+Left drag  pan\n"
+                        "Middle drag      zoom         Ctrl+Left drag   zoom\n"
+                        "Wheel            zoom         Double click     orbit about that point\n"
+                        "P                pick the object under the cursor / release it\n"
+                        "Esc              release the picked object\n"
+                        "r                reset view   o                parallel / perspective\n"
+                        "x y z / X Y Z    view from +x +y +z / -x -y -z   i  isometric\n"
+                        "K                add a keyframe\n"
+                        "h or ?           show / hide this help\n"
+                        "Ctrl+Z / Ctrl+Shift+Z   undo / redo");
+}
+
 RenderView::RenderView(QWidget* parent)
-    : QVTKOpenGLNativeWidget(parent), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
-  setRenderWindow(window_);
+    : QFrame(parent), widget_(new QVTKOpenGLNativeWidget(this)),
+      window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+      observer_(vtkSmartPointer<vtkCallbackCommand>::New()) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(widget_);
+  setActiveFrame(false);
+  widget_->setRenderWindow(window_);
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   window_->AddRenderer(renderer);
   controller_ = std::make_unique<ViewController>(renderer);
   controller_->attach(window_->GetInteractor());
+
+  observer_->SetClientData(this);
+  observer_->SetCallback(&RenderView::onStyleEvent);
+  for (unsigned long e : {CameraChangedEvent, ObjectChangedEvent, InteractionEndedEvent,
+                          PickModeChangedEvent, AddKeyframeRequestEvent, HelpToggleRequestEvent}) {
+    controller_->style()->AddObserver(e, observer_);
+  }
+
+  // Axes in the lower-left corner, like ParaView's and f3d's.
+  marker_ = vtkSmartPointer<vtkOrientationMarkerWidget>::New();
+  marker_->SetOrientationMarker(vtkSmartPointer<vtkAxesActor>::New());
+  marker_->SetInteractor(window_->GetInteractor());
+  marker_->SetViewport(0.0, 0.0, 0.16, 0.22);
+  marker_->SetEnabled(1);
+  marker_->InteractiveOff();
+
+  help_ = vtkSmartPointer<vtkTextActor>::New();
+  help_->SetInput(shortcutsText().toUtf8().constData());
+  help_->GetTextProperty()->SetFontFamilyToCourier();
+  help_->GetTextProperty()->SetFontSize(14);
+  help_->GetTextProperty()->SetColor(1, 1, 1);
+  help_->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+  help_->GetTextProperty()->SetBackgroundOpacity(0.6);
+  help_->SetPosition(12, 40);
+  help_->SetVisibility(0);
+  renderer->AddActor2D(help_);
 }
 
-RenderView::~RenderView() = default;
+RenderView::~RenderView() {
+  controller_->style()->RemoveObserver(observer_);
+  marker_->SetEnabled(0);
+}
 
-vtkRenderer* RenderView::renderer() const { return controller_->renderer(); }
+void RenderView::onStyleEvent(vtkObject*, unsigned long eventId, void* clientData, void*) {
+  auto* self = static_cast<RenderView*>(clientData);
+  switch (eventId) {
+  case CameraChangedEvent:
+    emit self->cameraChanged();
+    break;
+  case ObjectChangedEvent:
+    if (const auto sel = self->controller_->objectMode().selected()) {
+      emit self->objectChanged(static_cast<int>(*sel));
+    }
+    break;
+  case InteractionEndedEvent:
+    emit self->interactionEnded();
+    break;
+  case PickModeChangedEvent:
+    emit self->pickModeChanged();
+    break;
+  case AddKeyframeRequestEvent:
+    emit self->keyframeRequested();
+    break;
+  case HelpToggleRequestEvent:
+    self->setHelpVisible(!self->helpVisible());
+    self->render();
+    break;
+  default:
+    break;
+  }
+}
 
-void RenderView::render() { window_->Render(); }
+vtkRenderer* RenderView::renderer() const {
+  return controller_->renderer();
+}
+
+vtkRenderWindow* RenderView::renderWindow() const {
+  return window_;
+}
+
+void RenderView::render() {
+  window_->Render();
+}
+
+void RenderView::setActiveFrame(bool active) {
+  setStyleSheet(active ? QStringLiteral("qv--RenderView { border: 2px solid #f0b020; }")
+                       : QStringLiteral("qv--RenderView { border: 2px solid transparent; }"));
+}
+
+void RenderView::setHelpVisible(bool visible) {
+  help_->SetVisibility(visible ? 1 : 0);
+}
+
+bool RenderView::helpVisible() const {
+  return help_->GetVisibility() != 0;
+}
+
+void RenderView::setOrientationMarkerVisible(bool visible) {
+  marker_->SetEnabled(visible ? 1 : 0);
+  marker_->InteractiveOff();
+}
 
 } // namespace qv

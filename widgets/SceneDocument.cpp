@@ -1,40 +1,226 @@
 #include "SceneDocument.h"
 
+#include "MeshBridge.h"
 #include "MeshLoadError.h"
-#include "MeshLoader.h"
+#include "MeshTransform.h"
 #include "Primitives.h"
+#include "SceneEditCommand.h"
+#include "Transforms.h"
+
+#include <vtkPolyData.h>
 
 #include <QFileInfo>
+#include <QUndoStack>
+
+#include <memory>
 
 namespace qv {
 
-SceneDocument::SceneDocument(QObject* parent) : QObject(parent) {}
+SceneDocument::SceneDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {}
+
+SceneDocument::~SceneDocument() = default;
 
 QStringList SceneDocument::openFiles(const QStringList& files) {
   QStringList errors;
-  bool added = false;
+  LoadedMeshList loaded;
   for (const QString& file : files) {
     try {
-      LoadedMesh loaded = loadMesh(file.toStdString());
-      const std::size_t i = scene_.add(QFileInfo(file).completeBaseName().toStdString(),
-                                       QFileInfo(file).absoluteFilePath().toStdString(),
-                                       loaded.format, std::move(loaded.mesh));
-      scene_.at(i).normalsFromFile = loaded.normalsFromFile;
-      scene_.at(i).colorsFromFile = loaded.colorsFromFile;
-      added = true;
+      loaded.push_back(loadMesh(file.toStdString()));
     } catch (const MeshLoadError& e) {
       errors << QString::fromStdString(e.what());
     }
   }
-  if (added) {
-    emit objectsChanged();
-  }
+  addLoaded(std::move(loaded));
   return errors;
+}
+
+void SceneDocument::addLoaded(LoadedMeshList meshes) {
+  if (meshes.empty()) {
+    return;
+  }
+  QStringList warned;
+  for (LoadedMesh& m : meshes) {
+    const QFileInfo info(QString::fromStdString(m.file));
+    const std::size_t i =
+        scene_.add(info.completeBaseName().toStdString(), info.absoluteFilePath().toStdString(),
+                   m.format, std::move(m.mesh));
+    scene_.at(i).normalsFromFile = m.normalsFromFile;
+    scene_.at(i).colorsFromFile = m.colorsFromFile;
+    scene_.at(i).loadWarnings = m.warnings;
+    for (const auto& w : m.warnings) {
+      warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
+    }
+  }
+  emit objectsChanged();
+  if (!warned.isEmpty()) {
+    emit warnings(warned);
+  }
 }
 
 void SceneDocument::addSample() {
   scene_.add("trefoil", "", "generated", makeTrefoilKnot());
   emit objectsChanged();
+}
+
+void SceneDocument::applyMatrix(std::size_t index, const Mat4& m) {
+  if (index < scene_.size()) {
+    scene_.at(index).matrix = m;
+    emit objectChanged(static_cast<int>(index));
+  }
+}
+
+void SceneDocument::applyVisible(std::size_t index, bool visible) {
+  if (index < scene_.size()) {
+    scene_.at(index).visible = visible;
+    emit objectChanged(static_cast<int>(index));
+  }
+}
+
+void SceneDocument::applyColor(std::size_t index, const Vec3& color) {
+  if (index < scene_.size()) {
+    scene_.at(index).color = color;
+    emit objectChanged(static_cast<int>(index));
+  }
+}
+
+void SceneDocument::applyName(std::size_t index, const std::string& name) {
+  if (index < scene_.size()) {
+    scene_.at(index).name = name;
+    emit objectChanged(static_cast<int>(index));
+  }
+}
+
+std::size_t SceneDocument::insertObject(std::size_t index, std::unique_ptr<SceneObject> object) {
+  const std::size_t i = scene_.insert(index, std::move(object));
+  emit objectsChanged();
+  return i;
+}
+
+std::unique_ptr<SceneObject> SceneDocument::takeObject(std::size_t index) {
+  auto o = scene_.take(index);
+  emit objectsChanged();
+  return o;
+}
+
+void SceneDocument::setMatrix(std::size_t index, const Mat4& before, const Mat4& after,
+                              const QString& what) {
+  // The matrix is already `after` when a manipulation finishes; the first
+  // redo re-applies it, which changes nothing.
+  undo_->push(new SceneEditCommand(
+      what, [=] { applyMatrix(index, after); }, [=] { applyMatrix(index, before); }));
+}
+
+void SceneDocument::resetTransform(std::size_t index) {
+  if (index >= scene_.size()) {
+    return;
+  }
+  setMatrix(index, scene_.at(index).matrix, Mat4(1.0), tr("Reset Transform"));
+}
+
+void SceneDocument::setVisible(std::size_t index, bool visible) {
+  if (index >= scene_.size() || scene_.at(index).visible == visible) {
+    return;
+  }
+  undo_->push(new SceneEditCommand(
+      visible ? tr("Show %1").arg(QString::fromStdString(scene_.at(index).name))
+              : tr("Hide %1").arg(QString::fromStdString(scene_.at(index).name)),
+      [=] { applyVisible(index, visible); }, [=] { applyVisible(index, !visible); }));
+}
+
+void SceneDocument::setColor(std::size_t index, const Vec3& color) {
+  if (index >= scene_.size()) {
+    return;
+  }
+  const Vec3 old = scene_.at(index).color;
+  undo_->push(new SceneEditCommand(
+      tr("Colour"), [=] { applyColor(index, color); }, [=] { applyColor(index, old); }));
+}
+
+void SceneDocument::rename(std::size_t index, const QString& name) {
+  if (index >= scene_.size() || name.trimmed().isEmpty()) {
+    return;
+  }
+  const std::string old = scene_.at(index).name;
+  std::string wanted = name.trimmed().toStdString();
+  if (wanted == old) {
+    return;
+  }
+  wanted = scene_.uniqueName(wanted);
+  undo_->push(new SceneEditCommand(
+      tr("Rename"), [=] { applyName(index, wanted); }, [=] { applyName(index, old); }));
+}
+
+void SceneDocument::remove(std::size_t index) {
+  if (index >= scene_.size()) {
+    return;
+  }
+  // The removed object lives in the command until it is undone or dropped.
+  auto held = std::make_shared<std::unique_ptr<SceneObject>>();
+  undo_->push(new SceneEditCommand(
+      tr("Remove %1").arg(QString::fromStdString(scene_.at(index).name)),
+      [=] { *held = takeObject(index); }, [=] { insertObject(index, std::move(*held)); }));
+}
+
+void SceneDocument::setPreview(std::size_t index, const Mat4& preview) {
+  if (index < scene_.size()) {
+    scene_.at(index).preview = preview;
+    emit objectChanged(static_cast<int>(index));
+  }
+}
+
+void SceneDocument::applyGeometry(std::size_t index, const Mat4& x) {
+  if (index >= scene_.size()) {
+    return;
+  }
+  SceneObject& o = scene_.at(index);
+  applyTransform(*o.mesh, x); // points by x, normals by its inverse transpose
+  o.baked = x * o.baked;
+  updatePolyDataGeometry(*o.mesh, o.polyData);
+  emit geometryChanged(static_cast<int>(index));
+  emit objectChanged(static_cast<int>(index));
+}
+
+void SceneDocument::bakePreview(std::size_t index) {
+  if (index >= scene_.size() || maxAbsDifference(scene_.at(index).preview, Mat4(1.0)) == 0.0) {
+    return;
+  }
+  const Mat4 p = scene_.at(index).preview;
+  undo_->push(new SceneEditCommand(
+      tr("Apply Shear/Scale"),
+      [=] {
+        scene_.at(index).preview = Mat4(1.0);
+        applyGeometry(index, p);
+      },
+      [=] {
+        applyGeometry(index, inverseGeneral(p));
+        setPreview(index, p);
+      }));
+}
+
+void SceneDocument::resetGeometry(std::size_t index) {
+  if (index >= scene_.size()) {
+    return;
+  }
+  const Mat4 baked = scene_.at(index).baked, preview = scene_.at(index).preview;
+  if (maxAbsDifference(baked, Mat4(1.0)) == 0.0 && maxAbsDifference(preview, Mat4(1.0)) == 0.0) {
+    return;
+  }
+  undo_->push(new SceneEditCommand(
+      tr("Reset Geometry"),
+      [=] {
+        scene_.at(index).preview = Mat4(1.0);
+        applyGeometry(index, inverseGeneral(baked));
+        scene_.at(index).baked = Mat4(1.0); // exactly the loaded state again
+      },
+      [=] {
+        applyGeometry(index, baked);
+        scene_.at(index).baked = baked;
+        setPreview(index, preview);
+      }));
+}
+
+bool SceneDocument::modified() const {
+  return !undo_->isClean();
 }
 
 } // namespace qv

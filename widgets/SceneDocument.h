@@ -1,11 +1,15 @@
 #pragma once
-// The open scene as a Qt object: it owns qv::Scene, loads files into it and
-// tells the views when it changed. Loading logic itself lives in data/.
+// The open scene as a Qt object: it owns qv::Scene and the undo stack, adds
+// loaded meshes, and tells the views what changed. Every edit a user can make
+// goes through here, as an undoable command where it changes the scene.
+#include "LoadedMeshList.h"
 #include "Scene.h"
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
+
+class QUndoStack;
 
 namespace qv {
 
@@ -13,22 +17,54 @@ class SceneDocument : public QObject {
   Q_OBJECT
 public:
   explicit SceneDocument(QObject* parent = nullptr);
+  ~SceneDocument() override;
 
   Scene& scene() { return scene_; }
   const Scene& scene() const { return scene_; }
+  QUndoStack* undoStack() const { return undo_; }
 
-  // Loads each file and adds it; a file that fails leaves the scene as it was
-  // and its one-line error is returned (the others still load).
+  // Loads each file synchronously and adds it; a file that fails leaves the
+  // scene as it was and its one-line error is returned (the others still load).
   QStringList openFiles(const QStringList& files);
+  // Adds meshes already loaded (by a background loader).
+  void addLoaded(LoadedMeshList meshes);
   // Adds the generated sample mesh.
   void addSample();
 
+  // Edits. Matrix changes, visibility, colour, rename and removal are undoable.
+  void setMatrix(std::size_t index, const Mat4& before, const Mat4& after, const QString& what);
+  void resetTransform(std::size_t index);
+  void setVisible(std::size_t index, bool visible);
+  void setColor(std::size_t index, const Vec3& color);
+  void rename(std::size_t index, const QString& name);
+  void remove(std::size_t index);
+  // Shear/scale preview on the actor only (no vertex touched, not undoable);
+  // bake applies it to OpenMesh's vertices (undoable); resetGeometry undoes
+  // every bake since loading (undoable).
+  void setPreview(std::size_t index, const Mat4& preview);
+  void bakePreview(std::size_t index);
+  void resetGeometry(std::size_t index);
+  void applyGeometry(std::size_t index, const Mat4& x); // bake x into the vertices now
+
+  // For the undo commands: apply without recording.
+  void applyMatrix(std::size_t index, const Mat4& m);
+  void applyVisible(std::size_t index, bool visible);
+  void applyColor(std::size_t index, const Vec3& color);
+  void applyName(std::size_t index, const std::string& name);
+  std::size_t insertObject(std::size_t index, std::unique_ptr<SceneObject> object);
+  std::unique_ptr<SceneObject> takeObject(std::size_t index);
+
+  bool modified() const;
+
 signals:
-  void objectsChanged();
-  void objectChanged(int index);
+  void objectsChanged();           // objects added or removed
+  void objectChanged(int index);   // one object's matrix, visibility, colour or name
+  void geometryChanged(int index); // its vertices moved (bake, reset)
+  void warnings(const QStringList& messages);
 
 private:
   Scene scene_;
+  QUndoStack* undo_;
 };
 
 } // namespace qv

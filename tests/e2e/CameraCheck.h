@@ -4,13 +4,15 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace qvtest {
 
-inline glm::dvec3 vec3(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+inline glm::dvec3 vec3(const nlohmann::json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
 
 inline glm::dquat qrot(const nlohmann::json& state) {
   const auto& q = state["camera"]["q_rot"];
@@ -21,7 +23,8 @@ inline glm::dquat qrot(const nlohmann::json& state) {
 inline glm::dvec2 project(const nlohmann::json& state, const glm::dvec3& world) {
   const auto& c = state["camera"];
   const double w = state["view_size"][0].get<double>(), h = state["view_size"][1].get<double>();
-  const glm::dmat4 view = glm::lookAt(vec3(c["position"]), vec3(c["focal_point"]), vec3(c["view_up"]));
+  const glm::dmat4 view =
+      glm::lookAt(vec3(c["position"]), vec3(c["focal_point"]), vec3(c["view_up"]));
   glm::dmat4 proj;
   if (c["parallel"].get<bool>()) {
     const double dist = glm::length(vec3(c["position"]) - vec3(c["focal_point"]));

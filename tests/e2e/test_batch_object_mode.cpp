@@ -11,8 +11,8 @@ constexpr int W = 800, H = 600;
 std::string boxOff(double x0, double y0, double z0, double size) {
   std::string s = "OFF\n8 6 0\n";
   for (int i = 0; i < 8; ++i) {
-    s += std::to_string(x0 + size * (i & 1)) + " " + std::to_string(y0 + size * ((i >> 1) & 1)) + " " +
-         std::to_string(z0 + size * ((i >> 2) & 1)) + "\n";
+    s += std::to_string(x0 + size * (i & 1)) + " " + std::to_string(y0 + size * ((i >> 1) & 1)) +
+         " " + std::to_string(z0 + size * ((i >> 2) & 1)) + "\n";
   }
   s += "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
   return s;
@@ -40,7 +40,8 @@ struct Scene2 {
   nlohmann::json run(const EventLogBuilder& log, const std::string& tag, bool both = true) {
     const std::string logPath = dir.file(tag + ".log"), state = dir.file(tag + ".json");
     writeText(logPath, log.text());
-    std::vector<std::string> args = {"--batch", "--size", "800x600", "--play-events", logPath, "--dump-state", state};
+    std::vector<std::string> args = {"--batch", "--size",       "800x600", "--play-events",
+                                     logPath,   "--dump-state", state};
     args.push_back(left);
     if (both) {
       args.push_back(right);
@@ -52,7 +53,9 @@ struct Scene2 {
 };
 
 // Display position of a world point in the initial view of a scene.
-glm::dvec2 at(const nlohmann::json& state, const glm::dvec3& p) { return project(state, p); }
+glm::dvec2 at(const nlohmann::json& state, const glm::dvec3& p) {
+  return project(state, p);
+}
 } // namespace
 
 TEST(BatchObjectMode, PickSelectsTheObjectUnderTheCursorAndMovesNothing) {
@@ -135,7 +138,8 @@ TEST(BatchObjectMode, PanMovesTheGrabbedPointWithTheCursor) {
   const glm::dvec3 grabbed(-1.5, 0, 0.5);
   const glm::dvec2 start = at(initial, grabbed);
   EventLogBuilder log;
-  log.key('p', int(start.x), int(start.y)).drag("Right", int(start.x), int(start.y), int(start.x) + 90, int(start.y) - 40, 5);
+  log.key('p', int(start.x), int(start.y))
+      .drag("Right", int(start.x), int(start.y), int(start.x) + 90, int(start.y) - 40, 5);
   const auto st = s.run(log, "pan", false);
   EXPECT_EQ(st["camera"], initial["camera"]);
   const glm::dvec3 moved = glm::dvec3(matrixOf(st["objects"][0]) * glm::dvec4(grabbed, 1));
@@ -173,7 +177,8 @@ TEST(BatchObjectMode, ObjectsSpinAfterARelease) {
     return log;
   };
   const auto a = s.run(spin(0), "a", false), b = s.run(spin(4), "b", false);
-  const glm::dmat3 ra = glm::dmat3(matrixOf(a["objects"][0])), rb = glm::dmat3(matrixOf(b["objects"][0]));
+  const glm::dmat3 ra = glm::dmat3(matrixOf(a["objects"][0])),
+                   rb = glm::dmat3(matrixOf(b["objects"][0]));
   const double perTick = angleBetween(ballVector(430, 300, W, H), ballVector(440, 300, W, H));
   EXPECT_NEAR(rotationAngle(glm::quat_cast(ra), glm::quat_cast(rb)), 4 * perTick, 1e-9);
 }

@@ -12,8 +12,8 @@ nlohmann::json playAndDump(const TempDir& dir, const EventLogBuilder& log, const
                            const std::vector<std::string>& extra = {}) {
   const std::string logPath = dir.file(tag + ".log"), statePath = dir.file(tag + ".json");
   writeText(logPath, log.text());
-  std::vector<std::string> args = {"--batch", "--size", "800x600", "--play-events", logPath,
-                                   "--dump-state", statePath};
+  std::vector<std::string> args = {"--batch", "--size",       "800x600", "--play-events",
+                                   logPath,   "--dump-state", statePath};
   args.insert(args.end(), extra.begin(), extra.end());
   const RunResult r = runQuatview(args);
   EXPECT_EQ(r.exitCode, 0) << r.out;
@@ -30,7 +30,8 @@ TEST(BatchTrackball, InitialStateIsIdentityLookingDownMinusZ) {
   EXPECT_EQ(s["view_size"][0], W);
   EXPECT_EQ(s["view_size"][1], H);
   EXPECT_NEAR(qrot(s).w, 1.0, 1e-15);
-  const auto dir3 = glm::normalize(vec3(s["camera"]["position"]) - vec3(s["camera"]["focal_point"]));
+  const auto dir3 =
+      glm::normalize(vec3(s["camera"]["position"]) - vec3(s["camera"]["focal_point"]));
   EXPECT_NEAR(dir3.z, 1.0, 1e-12);
   ASSERT_EQ(s["objects"].size(), 1u);
   EXPECT_EQ(s["objects"][0]["name"], "trefoil");
@@ -89,7 +90,8 @@ TEST(BatchTrackball, PanKeepsThePointAtTheDepthOfLUnderTheCursor) {
   EventLogBuilder shiftLog;
   shiftLog.drag("Left", 400, 300, 480, 250, 4, /*shift*/ 1);
   const auto shifted = playAndDump(dir, shiftLog, "shift");
-  EXPECT_NEAR(glm::length(vec3(shifted["camera"]["position"]) - vec3(after["camera"]["position"])), 0, 1e-9);
+  EXPECT_NEAR(glm::length(vec3(shifted["camera"]["position"]) - vec3(after["camera"]["position"])),
+              0, 1e-9);
 }
 
 TEST(BatchTrackball, ZoomMovesTheEyeAlongTheViewDirectionOnly) {
@@ -99,9 +101,11 @@ TEST(BatchTrackball, ZoomMovesTheEyeAlongTheViewDirectionOnly) {
   EventLogBuilder log;
   log.drag("Middle", 400, 300, 400, 400, 5);
   const auto after = playAndDump(dir, log, "after");
-  const glm::dvec3 f0 = vec3(before["camera"]["focal_point"]), f1 = vec3(after["camera"]["focal_point"]);
+  const glm::dvec3 f0 = vec3(before["camera"]["focal_point"]),
+                   f1 = vec3(after["camera"]["focal_point"]);
   EXPECT_NEAR(glm::length(f1 - f0), 0, 1e-12);
-  const glm::dvec3 d0 = vec3(before["camera"]["position"]) - f0, d1 = vec3(after["camera"]["position"]) - f1;
+  const glm::dvec3 d0 = vec3(before["camera"]["position"]) - f0,
+                   d1 = vec3(after["camera"]["position"]) - f1;
   EXPECT_NEAR(glm::length(glm::cross(glm::normalize(d0), glm::normalize(d1))), 0, 1e-12);
   EXPECT_GT(glm::dot(d0, d1), 0);
   // Dragging up by 100 of 600 pixels brings the eye 4^(100/600) closer.
@@ -110,7 +114,8 @@ TEST(BatchTrackball, ZoomMovesTheEyeAlongTheViewDirectionOnly) {
   EventLogBuilder ctrl;
   ctrl.drag("Left", 400, 300, 400, 400, 5, /*control*/ 2);
   const auto c = playAndDump(dir, ctrl, "ctrl");
-  EXPECT_NEAR(glm::length(vec3(c["camera"]["position"]) - vec3(after["camera"]["position"])), 0, 1e-9);
+  EXPECT_NEAR(glm::length(vec3(c["camera"]["position"]) - vec3(after["camera"]["position"])), 0,
+              1e-9);
 }
 
 TEST(BatchTrackball, WheelZoomNeverReachesOrPassesL) {
@@ -153,7 +158,9 @@ TEST(BatchTrackball, SpinKeepsTurningByTheSameAnglePerTickAndStopsOnClick) {
 
   // A click stops it: ticks after the click change nothing.
   EventLogBuilder clicked = spinLog(5);
-  clicked.event("LeftButtonPressEvent", 100, 100).event("LeftButtonReleaseEvent", 100, 100).ticks(5);
+  clicked.event("LeftButtonPressEvent", 100, 100)
+      .event("LeftButtonReleaseEvent", 100, 100)
+      .ticks(5);
   const auto c = playAndDump(dir, clicked, "click");
   EXPECT_NEAR(rotationAngle(qrot(s5), qrot(c)), 0.0, 1e-12);
 
@@ -170,14 +177,16 @@ TEST(BatchTrackball, KeysResetPresetsAndProjection) {
   EventLogBuilder log;
   log.drag("Left", 400, 300, 600, 200, 5).key('x', 400, 300);
   const auto s = playAndDump(dir, log, "x");
-  const glm::dvec3 d = glm::normalize(vec3(s["camera"]["position"]) - vec3(s["camera"]["focal_point"]));
+  const glm::dvec3 d =
+      glm::normalize(vec3(s["camera"]["position"]) - vec3(s["camera"]["focal_point"]));
   EXPECT_NEAR(d.x, 1.0, 1e-12);
   EXPECT_NEAR(vec3(s["camera"]["view_up"]).y, 1.0, 1e-12);
 
   EventLogBuilder iso;
   iso.key('i', 400, 300).key('o', 400, 300);
   const auto si = playAndDump(dir, iso, "iso");
-  const glm::dvec3 di = glm::normalize(vec3(si["camera"]["position"]) - vec3(si["camera"]["focal_point"]));
+  const glm::dvec3 di =
+      glm::normalize(vec3(si["camera"]["position"]) - vec3(si["camera"]["focal_point"]));
   EXPECT_NEAR(di.x, 1 / std::sqrt(3.0), 1e-12);
   EXPECT_NEAR(di.y, 1 / std::sqrt(3.0), 1e-12);
   EXPECT_TRUE(si["camera"]["parallel"].get<bool>());
@@ -185,10 +194,15 @@ TEST(BatchTrackball, KeysResetPresetsAndProjection) {
   // 'r' after a pan and zoom frames the scene again: focal point back on the centre.
   const auto initial = playAndDump(dir, EventLogBuilder(), "initial");
   EventLogBuilder reset;
-  reset.drag("Right", 400, 300, 500, 350, 3).drag("Middle", 400, 300, 400, 450, 3).key('r', 400, 300);
+  reset.drag("Right", 400, 300, 500, 350, 3)
+      .drag("Middle", 400, 300, 400, 450, 3)
+      .key('r', 400, 300);
   const auto sr = playAndDump(dir, reset, "reset");
-  EXPECT_NEAR(glm::length(vec3(sr["camera"]["focal_point"]) - vec3(initial["camera"]["focal_point"])), 0, 1e-9);
-  EXPECT_NEAR(glm::length(vec3(sr["camera"]["position"]) - vec3(initial["camera"]["position"])), 0, 1e-9);
+  EXPECT_NEAR(
+      glm::length(vec3(sr["camera"]["focal_point"]) - vec3(initial["camera"]["focal_point"])), 0,
+      1e-9);
+  EXPECT_NEAR(glm::length(vec3(sr["camera"]["position"]) - vec3(initial["camera"]["position"])), 0,
+              1e-9);
 }
 
 TEST(BatchTrackball, VtkQuitKeysAreNotInherited) {
@@ -196,7 +210,11 @@ TEST(BatchTrackball, VtkQuitKeysAreNotInherited) {
   // A stock style quits on 'e'/'q' and a stock recorder stops there; ours go on.
   TempDir dir;
   EventLogBuilder log;
-  log.key('e', 400, 300).key('q', 400, 300).key('3', 400, 300).key('p', 400, 300).drag("Left", 400, 300, 500, 300, 4);
+  log.key('e', 400, 300)
+      .key('q', 400, 300)
+      .key('3', 400, 300)
+      .key('p', 400, 300)
+      .drag("Left", 400, 300, 500, 300, 4);
   const std::string recorded = dir.file("recorded.log");
   const auto s = playAndDump(dir, log, "keys", {"--record-events", recorded});
   EXPECT_GT(rotationAngle(glm::dquat(1, 0, 0, 0), qrot(s)), 0.1);
@@ -206,8 +224,8 @@ TEST(BatchTrackball, VtkQuitKeysAreNotInherited) {
   EXPECT_NE(text.find("CharEvent 400 300 0 113 0 q"), std::string::npos) << text;
   EXPECT_NE(text.find("LeftButtonReleaseEvent 500 300"), std::string::npos) << text;
   const std::string replayState = dir.file("replay.json");
-  const RunResult r = runQuatview({"--batch", "--size", "800x600", "--play-events", recorded,
-                                   "--dump-state", replayState});
+  const RunResult r = runQuatview(
+      {"--batch", "--size", "800x600", "--play-events", recorded, "--dump-state", replayState});
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(readJson(replayState)["camera"], s["camera"]);
 }
@@ -219,7 +237,8 @@ TEST(BatchTrackball, DoubleClickOnTheSurfaceMovesTheCentreThere) {
   // Find a pixel on the knot: the initial view is known (trefoil, from +z).
   EventLogBuilder log;
   // (240, 400) lies on the upper-left lobe of the knot in the initial view.
-  log.event("LeftButtonPressEvent", 240, 400, 0, 0, "0", 1).event("LeftButtonReleaseEvent", 240, 400);
+  log.event("LeftButtonPressEvent", 240, 400, 0, 0, "0", 1)
+      .event("LeftButtonReleaseEvent", 240, 400);
   log.ticks(20);
   const auto after = playAndDump(dir, log, "dbl");
   const glm::dvec3 L0 = vec3(before["camera"]["center"]), L1 = vec3(after["camera"]["center"]);

@@ -8,7 +8,8 @@ namespace {
 std::string render(const TempDir& dir, const std::string& name, const EventLogBuilder& log) {
   const std::string logPath = dir.file(name + ".log"), png = dir.file(name + ".png");
   writeText(logPath, log.text());
-  const RunResult r = runQuatview({"--batch", "--size", "400x300", "--play-events", logPath, "--screenshot", png});
+  const RunResult r =
+      runQuatview({"--batch", "--size", "400x300", "--play-events", logPath, "--screenshot", png});
   EXPECT_EQ(r.exitCode, 0) << r.out;
   return png;
 }
@@ -32,7 +33,9 @@ TEST(Images, SampleIsometricPannedAndZoomed) {
   QV_REQUIRE_DISPLAY();
   TempDir dir;
   EventLogBuilder log;
-  log.key('i', 200, 150).drag("Right", 200, 150, 240, 170, 4).event("MouseWheelForwardEvent", 200, 150);
+  log.key('i', 200, 150)
+      .drag("Right", 200, 150, 240, 170, 4)
+      .event("MouseWheelForwardEvent", 200, 150);
   EXPECT_TRUE(matchesBaseline(render(dir, "sample_iso", log), "sample_iso"));
 }
 

@@ -1,13 +1,12 @@
 #pragma once
 // Runs the real quatview executable the way a user (or a script) would, and
 // reads back what it wrote. Header-only, shared by the end-to-end tests.
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -83,19 +82,21 @@ inline std::string readText(const std::string& path) {
   return s.str();
 }
 
-inline nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(readText(path)); }
+inline nlohmann::json readJson(const std::string& path) {
+  return nlohmann::json::parse(readText(path));
+}
 
 // Tests that render need an X server (dev.sh runs CTest under xvfb-run).
 // QUATVIEW_REQUIRE_DISPLAY=1 turns a missing display into a failure, so CI
 // cannot pass by skipping.
-#define QV_REQUIRE_DISPLAY()                                                                      \
-  do {                                                                                            \
-    if (!std::getenv("DISPLAY")) {                                                                \
-      if (std::getenv("QUATVIEW_REQUIRE_DISPLAY")) {                                              \
-        FAIL() << "no X display (DISPLAY unset) but QUATVIEW_REQUIRE_DISPLAY is set";             \
-      }                                                                                           \
-      GTEST_SKIP() << "no X display: run under xvfb-run -a (./dev.sh test does)";                 \
-    }                                                                                             \
+#define QV_REQUIRE_DISPLAY()                                                                       \
+  do {                                                                                             \
+    if (!std::getenv("DISPLAY")) {                                                                 \
+      if (std::getenv("QUATVIEW_REQUIRE_DISPLAY")) {                                               \
+        FAIL() << "no X display (DISPLAY unset) but QUATVIEW_REQUIRE_DISPLAY is set";              \
+      }                                                                                            \
+      GTEST_SKIP() << "no X display: run under xvfb-run -a (./dev.sh test does)";                  \
+    }                                                                                              \
   } while (0)
 
 // An event log in vtkInteractorEventRecorder's format, built line by line.
@@ -104,8 +105,9 @@ public:
   EventLogBuilder() { text_ = "# StreamVersion 1.1\n"; }
   EventLogBuilder& event(const std::string& name, int x, int y, int modifiers = 0, int key = 0,
                          const std::string& sym = "0", int repeat = 0) {
-    text_ += name + " " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(modifiers) +
-             " " + std::to_string(key) + " " + std::to_string(repeat) + " " + sym + "\n";
+    text_ += name + " " + std::to_string(x) + " " + std::to_string(y) + " " +
+             std::to_string(modifiers) + " " + std::to_string(key) + " " + std::to_string(repeat) +
+             " " + sym + "\n";
     return *this;
   }
   EventLogBuilder& drag(const std::string& button, int x0, int y0, int x1, int y1, int steps,

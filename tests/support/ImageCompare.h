@@ -3,8 +3,6 @@
 // vtkImageDifference (thresholded, tolerant of a pixel's shift). A failing
 // run keeps its image under build/tests/failed/ and prints the path;
 // QUATVIEW_UPDATE_BASELINES=1 writes the baseline instead.
-#include <gtest/gtest.h>
-
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
 #include <vtkNew.h>
@@ -12,12 +10,13 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <string>
 
 namespace qvtest {
 
-inline ::testing::AssertionResult matchesBaseline(const std::string& rendered, const std::string& name,
-                                                  double threshold = 15.0) {
+inline ::testing::AssertionResult
+matchesBaseline(const std::string& rendered, const std::string& name, double threshold = 15.0) {
   namespace fs = std::filesystem;
   const fs::path baseline = fs::path(QUATVIEW_SOURCE_DIR) / "tests" / "baselines" / (name + ".png");
   if (std::getenv("QUATVIEW_UPDATE_BASELINES")) {
@@ -33,8 +32,8 @@ inline ::testing::AssertionResult matchesBaseline(const std::string& rendered, c
     return kept.string();
   };
   if (!fs::exists(baseline)) {
-    return ::testing::AssertionFailure() << "no baseline " << baseline << "; the render is at " << keep()
-                                         << " (QUATVIEW_UPDATE_BASELINES=1 creates it)";
+    return ::testing::AssertionFailure() << "no baseline " << baseline << "; the render is at "
+                                         << keep() << " (QUATVIEW_UPDATE_BASELINES=1 creates it)";
   }
   vtkNew<vtkPNGReader> a, b;
   a->SetFileName(rendered.c_str());
@@ -45,8 +44,9 @@ inline ::testing::AssertionResult matchesBaseline(const std::string& rendered, c
   a->GetOutput()->GetDimensions(da);
   b->GetOutput()->GetDimensions(db);
   if (da[0] != db[0] || da[1] != db[1]) {
-    return ::testing::AssertionFailure() << "size " << da[0] << "x" << da[1] << " differs from baseline "
-                                         << db[0] << "x" << db[1] << "; render kept at " << keep();
+    return ::testing::AssertionFailure()
+           << "size " << da[0] << "x" << da[1] << " differs from baseline " << db[0] << "x" << db[1]
+           << "; render kept at " << keep();
   }
   vtkNew<vtkImageDifference> diff;
   diff->SetInputConnection(a->GetOutputPort());
@@ -54,8 +54,9 @@ inline ::testing::AssertionResult matchesBaseline(const std::string& rendered, c
   diff->Update();
   const double error = diff->GetThresholdedError();
   if (error > threshold) {
-    return ::testing::AssertionFailure() << "image differs from " << baseline << " by " << error
-                                         << " (threshold " << threshold << "); render kept at " << keep();
+    return ::testing::AssertionFailure()
+           << "image differs from " << baseline << " by " << error << " (threshold " << threshold
+           << "); render kept at " << keep();
   }
   return ::testing::AssertionSuccess() << "error " << error;
 }

@@ -5,15 +5,19 @@
 #include "Quaternion.h"
 #include "Transforms.h"
 
-#include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <gtest/gtest.h>
 #include <random>
 
 namespace {
 std::mt19937 rng(9506);
-double uni(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-qv::Vec3 randomVec(double s) { return {uni(-s, s), uni(-s, s), uni(-s, s)}; }
+double uni(double a, double b) {
+  return std::uniform_real_distribution<double>(a, b)(rng);
+}
+qv::Vec3 randomVec(double s) {
+  return {uni(-s, s), uni(-s, s), uni(-s, s)};
+}
 qv::Quat randomUnitQuat() {
   return qv::renormalize(qv::Quat(uni(-1, 1), uni(-1, 1), uni(-1, 1), uni(-1, 1)));
 }
@@ -22,7 +26,9 @@ qv::Mat4 randomView() {
   const qv::Vec3 eye = randomVec(10), target = randomVec(2);
   return glm::lookAt(eye, target, glm::normalize(randomVec(1) + qv::Vec3(0, 2, 0)));
 }
-double maxDiff(const qv::Mat4& a, const qv::Mat4& b) { return qv::maxAbsDifference(a, b); }
+double maxDiff(const qv::Mat4& a, const qv::Mat4& b) {
+  return qv::maxAbsDifference(a, b);
+}
 } // namespace
 
 TEST(ObjectMath, ViewTransformIsTheReferenceProduct) {
@@ -31,7 +37,8 @@ TEST(ObjectMath, ViewTransformIsTheReferenceProduct) {
     const qv::Vec3 t = randomVec(3), c = randomVec(5);
     // (9.6) built independently from GLM: translate(t) translate(c) R(q*) translate(-c).
     const glm::dmat4 r = glm::mat4_cast(glm::conjugate(q));
-    const glm::dmat4 expected = glm::translate(glm::dmat4(1), t) * glm::translate(glm::dmat4(1), c) * r *
+    const glm::dmat4 expected = glm::translate(glm::dmat4(1), t) *
+                                glm::translate(glm::dmat4(1), c) * r *
                                 glm::translate(glm::dmat4(1), -c);
     EXPECT_LT(maxDiff(qv::objectViewTransform(q, t, c), expected), 1e-12);
   }
@@ -56,7 +63,8 @@ TEST(ObjectMath, PureRotationKeepsTheCentreFixedInWorldSpace) {
     const qv::Mat4 mView = randomView();
     const qv::Vec3 cWorld = randomVec(5);
     // The object may already carry any transform x0: its centre is given in world.
-    const qv::Mat4 x0 = qv::translation(randomVec(2)) * qv::rotationY(uni(-3, 3)) * qv::scaling({1.5, 0.5, 2});
+    const qv::Mat4 x0 =
+        qv::translation(randomVec(2)) * qv::rotationY(uni(-3, 3)) * qv::scaling({1.5, 0.5, 2});
     const qv::Mat4 m = qv::manipulatedMatrix(x0, mView, randomUnitQuat(), qv::Vec3(0.0), cWorld);
     const qv::Vec3 movedCentre = qv::transformPoint(m * qv::inverseGeneral(x0), cWorld);
     EXPECT_LT(glm::length(movedCentre - cWorld), 1e-9);
@@ -81,10 +89,12 @@ TEST(ObjectMath, ComposesWithTheTransformTheObjectAlreadyHas) {
   const qv::Vec3 c = qv::transformPoint(x0, qv::Vec3(0.0));
   const qv::Mat4 m = qv::manipulatedMatrix(x0, mView, q, qv::Vec3(0.0), c);
   // The same as applying the world-space rotation after x0.
-  const qv::Mat4 xWorld = qv::objectWorldTransform(mView, qv::objectViewTransform(q, qv::Vec3(0.0), qv::transformPoint(mView, c)));
+  const qv::Mat4 xWorld = qv::objectWorldTransform(
+      mView, qv::objectViewTransform(q, qv::Vec3(0.0), qv::transformPoint(mView, c)));
   EXPECT_LT(maxDiff(m, xWorld * x0), 1e-12);
   // And no manipulation leaves x0 exactly as it was: nothing jumps on a new pick.
-  EXPECT_LT(maxDiff(qv::manipulatedMatrix(x0, mView, qv::quatIdentity(), qv::Vec3(0.0), c), x0), 1e-12);
+  EXPECT_LT(maxDiff(qv::manipulatedMatrix(x0, mView, qv::quatIdentity(), qv::Vec3(0.0), c), x0),
+            1e-12);
 }
 
 TEST(ObjectMath, PanOffsetMatchesTheViewHeightAtThatDepth) {

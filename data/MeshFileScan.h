@@ -1,0 +1,33 @@
+#pragma once
+// What a format validator learned about a mesh file before OpenMesh reads it.
+// OpenMesh 9.0's readers misbehave on malformed input (heap writes, hangs,
+// silent loss), so every file is parsed and checked here first and then
+// rewritten into a canonical copy in the subset each reader handles correctly.
+#include "MeshFormatError.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qv {
+
+struct MeshFileScan {
+  std::string canonical;            // the normalised bytes OpenMesh reads
+  std::string canonicalExtension;   // the reader that gets them: obj, off, ply, stl, om
+  std::string detail;               // e.g. "binary big-endian PLY", "ASCII STL"
+  std::size_t vertices = 0;         // vertex records (STL: distinct corner points)
+  std::size_t faces = 0;            // face records
+  std::size_t degenerateFaces = 0;  // fewer than 3 distinct vertices: readers drop them
+  std::size_t nonManifoldEdges = 0; // edges used by more than two faces
+  std::optional<std::size_t> unreferencedVertices; // used by no kept face (when known)
+  bool normals = false;                            // the canonical copy carries per-vertex normals
+  bool colors = false;                             // ... and per-vertex colours
+  // Which vertices the reader fills with a normal or colour (empty: all).
+  // OpenMesh's OBJ reader sets them only through face corners.
+  std::vector<bool> normalFilled;
+  std::vector<bool> colorFilled;
+  std::vector<std::string> warnings;
+};
+
+} // namespace qv

@@ -1,0 +1,14 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace qv {
+
+// A problem found in a file's bytes, thrown by the validators. One line; the
+// loader turns it into MeshLoadError("FILE", problem).
+class MeshFormatError : public std::runtime_error {
+public:
+  explicit MeshFormatError(const std::string& problem) : std::runtime_error(problem) {}
+};
+
+} // namespace qv

@@ -1,0 +1,318 @@
+// GUI tests: the real main window, driven with QTest under Xvfb.
+#include "BatchHarness.h"
+#include "EventLog.h"
+#include "MainWindow.h"
+#include "MeshInfoDock.h"
+#include "ObjectMode.h"
+#include "RenderView.h"
+#include "SceneDock.h"
+#include "SceneDocument.h"
+#include "TransformDock.h"
+#include "Transforms.h"
+#include "ViewActions.h"
+#include "ViewArea.h"
+#include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QFileDialog>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <QUrl>
+
+#include <gtest/gtest.h>
+
+using namespace qvtest;
+
+namespace {
+
+std::string cubeOff(double shift) {
+  std::string s = "OFF\n8 6 0\n";
+  for (int i = 0; i < 8; ++i) {
+    s += std::to_string(shift + (i & 1)) + " " + std::to_string((i >> 1) & 1) + " " +
+         std::to_string((i >> 2) & 1) + "\n";
+  }
+  return s + "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+}
+
+struct Window {
+  qv::SceneDocument document;
+  qv::MainWindow window{&document};
+  Window() {
+    window.resize(1000, 700);
+    window.show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(&window));
+  }
+  ~Window() {
+    document.undoStack()->setClean(); // no "quit anyway?" question
+    window.close();
+  }
+};
+
+// Calls `answer` on the next modal dialog of type D once it is shown
+// (polling, up to 10 s), so a test never hangs on a dialog.
+template <typename D, typename F> void whenDialog(F answer, int triesLeft = 100) {
+  QTimer::singleShot(100, [answer, triesLeft] {
+    // Without a window manager nothing is "active": look for a visible one.
+    D* found = nullptr;
+    for (QWidget* w : QApplication::topLevelWidgets()) {
+      if (auto* d = qobject_cast<D*>(w); d && d->isVisible()) {
+        found = d;
+      }
+    }
+    if (found) {
+      answer(found);
+    } else if (triesLeft > 0) {
+      whenDialog<D>(answer, triesLeft - 1);
+    }
+  });
+}
+
+// Closes the next message box, returning its text.
+void closeNextDialog(QString* text) {
+  whenDialog<QMessageBox>([text](QMessageBox* box) {
+    *text = box->text();
+    box->accept();
+  });
+}
+
+std::vector<unsigned char> pixels(qv::RenderView* view) {
+  view->render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view->renderWindow());
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto* data = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(data->GetPointer(0),
+                                    data->GetPointer(0) + data->GetNumberOfValues());
+}
+
+void play(qv::RenderView* view, const EventLogBuilder& log) {
+  const auto events = qv::parseEventLog(log.text(), "test");
+  for (const auto& e : events) {
+    vtkRenderWindowInteractor* i = view->renderWindow()->GetInteractor();
+    i->SetEventInformation(e.x, e.y, e.control(), e.shift(), static_cast<char>(e.keyCode),
+                           e.repeatCount, e.keySym == "0" ? nullptr : e.keySym.c_str());
+    i->InvokeEvent(vtkCommand::GetEventIdFromString(e.name.c_str()), nullptr);
+  }
+}
+} // namespace
+
+TEST(MainWindow, ActionsExistWithStandardShortcuts) {
+  Window w;
+  auto shortcut = [&](const char* name) {
+    QAction* a = w.window.action(QString::fromLatin1(name));
+    EXPECT_NE(a, nullptr) << name;
+    return a ? a->shortcuts() : QList<QKeySequence>();
+  };
+  EXPECT_TRUE(shortcut("actionOpen").contains(QKeySequence(QKeySequence::Open)));
+  EXPECT_TRUE(shortcut("actionQuit").contains(QKeySequence(QKeySequence::Quit)));
+  EXPECT_TRUE(shortcut("actionUndo").contains(QKeySequence(Qt::CTRL | Qt::Key_Z)));
+  EXPECT_TRUE(shortcut("actionRedo").contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+  EXPECT_FALSE(shortcut("actionSaveMeshAs").isEmpty());
+  EXPECT_FALSE(shortcut("actionScreenshot").isEmpty());
+  EXPECT_TRUE(shortcut("actionShortcuts").contains(QKeySequence(QKeySequence::HelpContents)));
+  for (const char* name : {"actionResetView", "actionSpin", "actionLinkCameras", "actionPick",
+                           "actionResetTransform", "actionAbout"}) {
+    EXPECT_NE(w.window.action(QString::fromLatin1(name)), nullptr) << name;
+  }
+}
+
+TEST(MainWindow, OpenThroughTheActionAddsAnObjectAndUpdatesTheDocks) {
+  TempDir dir;
+  const std::string cube = dir.file("cube.off");
+  writeText(cube, cubeOff(0));
+  Window w;
+  QSignalSpy loaded(&w.window, &qv::MainWindow::loadFinished);
+  w.window.action(QStringLiteral("actionOpen"))->trigger();
+  auto* dialog = w.window.findChild<QFileDialog*>(QStringLiteral("openDialog"));
+  const bool dialogShown = dialog && dialog->isVisible();
+  ASSERT_TRUE(dialogShown) << "File > Open shows a file dialog";
+  dialog->selectFile(QString::fromStdString(cube));
+  static_cast<QDialog*>(dialog)->accept();
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(10000));
+  EXPECT_TRUE(dialogShown) << "File > Open shows a file dialog";
+  ASSERT_EQ(w.document.scene().size(), 1u);
+  EXPECT_EQ(w.document.scene().at(0).name, "cube");
+  EXPECT_EQ(w.window.sceneDock()->list()->count(), 1);
+  EXPECT_EQ(w.window.sceneDock()->list()->item(0)->text(), "cube");
+  EXPECT_TRUE(w.window.meshInfoDock()->text().contains("Vertices    8"))
+      << w.window.meshInfoDock()->text().toStdString();
+  EXPECT_TRUE(w.window.meshInfoDock()->text().contains("Volume      1"))
+      << w.window.meshInfoDock()->text().toStdString();
+}
+
+TEST(MainWindow, DragAndDropOpensMeshes) {
+  TempDir dir;
+  const std::string a = dir.file("a.off"), b = dir.file("b.off");
+  writeText(a, cubeOff(0));
+  writeText(b, cubeOff(3));
+  Window w;
+  auto* mime = new QMimeData;
+  mime->setUrls({QUrl::fromLocalFile(QString::fromStdString(a)),
+                 QUrl::fromLocalFile(QString::fromStdString(b))});
+  QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w.window, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QSignalSpy loaded(&w.window, &qv::MainWindow::loadFinished);
+  QDropEvent drop(QPointF(50, 50), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&w.window, &drop);
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(10000));
+  EXPECT_EQ(w.document.scene().size(), 2u);
+  delete mime;
+}
+
+TEST(MainWindow, ABadFileShowsAnErrorAndLeavesTheSceneAsItWas) {
+  TempDir dir;
+  const std::string good = dir.file("good.off"), bad = dir.file("bad.off");
+  writeText(good, cubeOff(0));
+  writeText(bad, "OFF\n1000000000 1000000000 0\n0 0 0\n");
+  Window w;
+  ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(good)}).isEmpty());
+  const qv::Mat4 before = w.document.scene().at(0).matrix;
+  QString shown;
+  closeNextDialog(&shown);
+  QSignalSpy loaded(&w.window, &qv::MainWindow::loadFinished);
+  w.window.openFiles({QString::fromStdString(bad)});
+  ASSERT_TRUE(loaded.count() > 0 || loaded.wait(10000));
+  QTest::qWait(400);
+  EXPECT_TRUE(shown.contains("bad.off")) << shown.toStdString();
+  EXPECT_EQ(w.document.scene().size(), 1u);
+  EXPECT_EQ(w.document.scene().at(0).matrix, before);
+}
+
+TEST(MainWindow, LinkedCamerasShowTheSameImage) {
+  Window w;
+  w.document.addSample();
+  w.window.viewActions()->layoutAction(1)->trigger(); // two side by side
+  ASSERT_EQ(w.window.viewArea()->viewCount(), 2);
+  QTest::qWait(200);
+  qv::RenderView* left = w.window.viewArea()->view(0);
+  qv::RenderView* right = w.window.viewArea()->view(1);
+  // Two columns of an odd width differ by a pixel; make them equal.
+  for (int k = 0; k < 3 && left->vtkWidget()->width() != right->vtkWidget()->width(); ++k) {
+    w.window.resize(w.window.width() + 1, w.window.height());
+    QTest::qWait(100);
+  }
+  EventLogBuilder drag;
+  drag.drag("Left", 150, 150, 250, 190, 5);
+  play(left, drag);
+  EXPECT_EQ(left->controller().style()->GetCameraState(),
+            right->controller().style()->GetCameraState());
+  const int* ls = left->renderWindow()->GetSize();
+  const int* rs = right->renderWindow()->GetSize();
+  ASSERT_EQ(ls[0], rs[0]);
+  ASSERT_EQ(ls[1], rs[1]);
+  EXPECT_TRUE(pixels(left) == pixels(right)) << "linked views render different images";
+
+  w.window.viewActions()->linkAction()->setChecked(false);
+  play(left, drag);
+  EXPECT_NE(left->controller().style()->GetCameraState(),
+            right->controller().style()->GetCameraState());
+  EXPECT_FALSE(pixels(left) == pixels(right));
+}
+
+TEST(MainWindow, ObjectModeStatusAndUndoRestoreTheMatrixExactly) {
+  Window w;
+  w.document.addSample();
+  QTest::qWait(100);
+  qv::RenderView* view = w.window.activeView();
+  const auto size = view->renderWindow()->GetSize();
+  const int cx = size[0] / 2, cy = size[1] / 2;
+  // The trefoil is framed at the view centre; its lobe at (cx - 0.2 w, cy + 0.17 h).
+  const int px = cx - size[0] / 5, py = cy + size[1] / 6;
+  EventLogBuilder pick;
+  pick.key('p', px, py);
+  play(view, pick);
+  ASSERT_TRUE(view->controller().objectMode().active()) << "P over the knot selects it";
+  EXPECT_EQ(w.window.statusMode().toStdString(), "Object: trefoil");
+  const qv::Mat4 before = w.document.scene().at(0).matrix;
+  const qv::CameraState camera = view->controller().style()->GetCameraState();
+  EventLogBuilder drag;
+  drag.drag("Left", px, py, px + 80, py - 30, 6);
+  play(view, drag);
+  const qv::Mat4 after = w.document.scene().at(0).matrix;
+  EXPECT_GT(qv::maxAbsDifference(before, after), 1e-3);
+  EXPECT_EQ(view->controller().style()->GetCameraState(), camera); // frozen
+  EXPECT_EQ(w.document.undoStack()->count(), 1);
+  w.window.action(QStringLiteral("actionUndo"))->trigger();
+  EXPECT_EQ(w.document.scene().at(0).matrix, before);
+  w.window.action(QStringLiteral("actionRedo"))->trigger();
+  EXPECT_EQ(w.document.scene().at(0).matrix, after);
+  w.window.action(QStringLiteral("actionResetTransform"))->trigger();
+  EXPECT_EQ(w.document.scene().at(0).matrix, qv::Mat4(1.0));
+  EventLogBuilder esc;
+  esc.event("KeyPressEvent", px, py, 0, 27, "Escape");
+  play(view, esc);
+  EXPECT_FALSE(view->controller().objectMode().active());
+  EXPECT_EQ(w.window.statusMode().toStdString(), "Camera");
+}
+
+TEST(MainWindow, ShearPreviewTouchesNoVertexAndApplyBakesUndoably) {
+  TempDir dir;
+  const std::string cube = dir.file("cube.off");
+  writeText(cube, cubeOff(0));
+  Window w;
+  ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(cube)}).isEmpty());
+  w.window.sceneDock()->setCurrentIndex(0);
+  const auto pointsBefore = w.document.scene().at(0).mesh->point(qv::PolyMesh::VertexHandle(7));
+  qv::ShearScale v;
+  v.shear[0] = 0.5; // xy
+  w.window.transformDock()->setValues(v);
+  EXPECT_EQ(w.document.scene().at(0).mesh->point(qv::PolyMesh::VertexHandle(7)), pointsBefore);
+  EXPECT_NE(w.document.scene().at(0).preview, qv::Mat4(1.0));
+  w.window.transformDock()->apply();
+  const auto baked = w.document.scene().at(0).mesh->point(qv::PolyMesh::VertexHandle(7));
+  // x += 0.5 (y - 0.5): the shear is about the cube's centre, so it stays in place.
+  EXPECT_NEAR(baked[0], pointsBefore[0] + 0.5 * (pointsBefore[1] - 0.5), 1e-6);
+  EXPECT_EQ(w.document.scene().at(0).preview, qv::Mat4(1.0));
+  w.window.action(QStringLiteral("actionUndo"))->trigger();
+  const auto undone = w.document.scene().at(0).mesh->point(qv::PolyMesh::VertexHandle(7));
+  EXPECT_NEAR(undone[0], pointsBefore[0], 1e-6);
+  w.window.action(QStringLiteral("actionRedo"))->trigger();
+  w.window.transformDock()->reset();
+  const auto reset = w.document.scene().at(0).mesh->point(qv::PolyMesh::VertexHandle(7));
+  EXPECT_NEAR(reset[0], pointsBefore[0], 1e-6);
+}
+
+TEST(MainWindow, SettingsPersistAcrossARestart) {
+  QSettings().clear();
+  {
+    Window w;
+    w.window.viewActions()->spinAction()->setChecked(false);
+    w.window.viewActions()->linkAction()->setChecked(false);
+  } // closing writes the settings
+  Window again;
+  EXPECT_FALSE(again.window.viewActions()->spinAction()->isChecked());
+  EXPECT_FALSE(again.window.viewActions()->linkAction()->isChecked());
+  QSettings().clear();
+}
+
+TEST(MainWindow, RecentFilesAreRemembered) {
+  QSettings().clear();
+  TempDir dir;
+  const std::string cube = dir.file("recent.off");
+  writeText(cube, cubeOff(0));
+  {
+    Window w;
+    w.window.openFilesNow({QString::fromStdString(cube)});
+  }
+  EXPECT_TRUE(
+      QSettings().value("recentFiles").toStringList().contains(QString::fromStdString(cube)));
+  QSettings().clear();
+}

@@ -1,0 +1,86 @@
+// Files OpenMesh 9.0 alone mishandles that quatview loads, with the counts
+// and warnings expected (the second table of docs/reliability.md).
+#include "HostileCases.h"
+
+namespace qvtest {
+namespace {
+
+const std::string kXyz = "property float x\nproperty float y\nproperty float z\n";
+const std::string kFaceList = "property list uchar int vertex_indices\n";
+const std::string kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+const std::string kTriangleOffBody = "0 0 0\n1 0 0\n0 1 0\n";
+
+std::string plyHeader(const std::string& format, const std::string& elements) {
+  return "ply\nformat " + format + " 1.0\n" + elements + "end_header\n";
+}
+
+} // namespace
+
+std::vector<AcceptedCase> acceptedCases() {
+  qvtest::Bytes lists;
+  lists.text("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + kXyz +
+             "property list uchar float weights\nelement material 1\n"
+             "property list uchar uchar name\nelement face 1\n" +
+             kFaceList + "property list uchar float texcoord\nend_header\n");
+  for (int i = 0; i < 3; ++i) {
+    lists.f32(i == 1 ? 1.f : 0.f).f32(i == 2 ? 1.f : 0.f).f32(0).u8(1).f32(0.5f);
+  }
+  lists.u8(1).u8('m');
+  lists.u8(3).i32(0).i32(1).i32(2).u8(2).f32(0).f32(1);
+  qvtest::Bytes stripsAndFaces;
+  stripsAndFaces.text(plyHeader("ascii", "element vertex 3\n" + kXyz + "element face 1\n" +
+                                             kFaceList +
+                                             "element tristrips 1\n"
+                                             "property list int int vertex_indices\n"));
+  stripsAndFaces.text("0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n");
+  return {
+      {"off-comment-after-header.off", "OFF with comments after the header and a vertex",
+       qvtest::kCubeOff, 8, 6, ""},
+      {"off-counts-on-header-line.off", "`OFF 3 1 0` on one line, a face colour",
+       "OFF 3 1 0\n" + kTriangleOffBody + "3 0 1 2 255 0 0\n", 3, 1, ""},
+      {"ply-comment-before-end-header.ply", "binary PLY whose header ends with a comment",
+       binaryPlyTetrahedron(false), 4, 4, ""},
+      {"ply-list-properties.ply", "lists on vertices, an extra element, texcoords on faces",
+       lists.str(), 3, 1, ""},
+      {"ply-tristrips-and-faces.ply", "faces and triangle strips", stripsAndFaces.str(), 3, 1,
+       "element 'tristrips' ignored"},
+      {"stl-solid-header-binary.stl", "binary STL whose 80-byte header starts with `solid`",
+       binaryStl(cubeTriangles(), "solid cube"), 8, 12, ""},
+      {"obj-missing-mtllib.obj", "OBJ naming a material file that does not exist", kCubeObj, 8, 6,
+       ""},
+      {"obj-lines.obj", "OBJ with polyline elements", kTriangleObj + "f 1 2 3\nl 1 2\n", 3, 1,
+       "1 line, point or curve element was ignored"},
+      {"obj-partial-normals.obj", "normals on some face corners only",
+       kTriangleObj + "v 1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 2 4 3\n", 4, 2,
+       "1 vertex has no usable normal in the file; all normals were computed instead"},
+      {"coff-partial-colours.off", "COFF where one vertex has no colour",
+       "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0\n0 1 0 0 0 255\n3 0 1 2\n", 3, 1,
+       "vertex colours ignored: only 2 of 3 vertices have RGB values"},
+      {"fin.off", "three triangles sharing one edge", kFinOff, 8, 3,
+       "1 face was non-manifold and could not be attached"},
+      {"bowtie.off", "two triangles sharing one vertex", kBowtieOff, 5, 2, ""},
+      {"degenerate.off", "faces with a repeated vertex or two vertices",
+       "OFF\n4 3 0\n" + kTriangleOffBody + "5 5 5\n3 0 1 2\n3 0 0 1\n2 1 2\n", 4, 1,
+       "2 faces were dropped: they have fewer than 3 distinct vertices"},
+      {"point-cloud.ply", "vertices without faces",
+       plyHeader("ascii", "element vertex 2\n" + kXyz) + "0 0 0\n1 2 3\n", 2, 0,
+       "the file has no faces (a point cloud of 2 vertices)"},
+  };
+}
+
+std::string describeLoad(const qv::LoadedMesh& loaded) {
+  std::string s = std::to_string(loaded.mesh.n_vertices()) +
+                  (loaded.mesh.n_vertices() == 1 ? " vertex, " : " vertices, ") +
+                  std::to_string(loaded.mesh.n_faces()) +
+                  (loaded.mesh.n_faces() == 1 ? " face" : " faces");
+  if (loaded.warnings.empty()) {
+    return s + "; no warnings";
+  }
+  s += "; warnings: ";
+  for (std::size_t i = 0; i < loaded.warnings.size(); ++i) {
+    s += (i ? "; " : "") + loaded.warnings[i];
+  }
+  return s;
+}
+
+} // namespace qvtest

@@ -1,0 +1,336 @@
+#include "HostileCases.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+namespace qvtest {
+namespace {
+
+using K = HostileCase::Kind;
+
+const std::string kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+const std::string kTriangleOffBody = "0 0 0\n1 0 0\n0 1 0\n";
+
+std::string plyHeader(const std::string& format, const std::string& elements) {
+  return "ply\nformat " + format + " 1.0\n" + elements + "end_header\n";
+}
+
+const std::string kXyz = "property float x\nproperty float y\nproperty float z\n";
+const std::string kFaceList = "property list uchar int vertex_indices\n";
+
+// Binary PLY: a triangle whose faces carry colours (OpenMesh writes out of
+// bounds for those when an index is out of range).
+std::string binaryPlyBadIndex(bool bigEndian) {
+  Bytes b(bigEndian);
+  b.text(plyHeader(bigEndian ? "binary_big_endian" : "binary_little_endian",
+                   "element vertex 3\n" + kXyz + "element face 1\n" + kFaceList +
+                       "property uchar red\nproperty uchar green\nproperty uchar blue\n"));
+  b.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0);
+  b.u8(3).i32(0).i32(1).i32(1000000).u8(255).u8(0).u8(0);
+  return b.str();
+}
+
+std::vector<HostileCase> pathCases() {
+  return {
+      {"missing.obj", "a path that does not exist", "", "no such file", K::Missing},
+      {"folder.ply", "a directory named like a mesh", "", "is a directory", K::Directory},
+      {"empty.off", "an empty file", "", "is empty"},
+      {"mesh.xyz", "an unknown extension", "v 0 0 0\n",
+       "has an unknown extension '.xyz'; quatview reads .obj, .off, .ply, .stl and .om files"},
+      {"noextension", "no extension at all", "v 0 0 0\n", "has no extension"},
+  };
+}
+
+std::vector<HostileCase> objCases() {
+  const std::string normals = "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\n";
+  const std::string texcoords = "vt 0 0\nvt 1 0\nvt 0 1\n";
+  return {
+      {"obj-normal-ref-huge.obj", "face `f 1//1 2//2 1000000//3` with normals",
+       kTriangleObj + normals + "f 1//1 2//2 1000000//3\n",
+       "face 1 (line 7) refers to vertex 1000000 but there are 3 vertices"},
+      {"obj-texcoord-ref-huge.obj", "face `f 1/1 2/2 1000000/3` with texture coordinates",
+       kTriangleObj + texcoords + "f 1/1 2/2 1000000/3\n",
+       "face 1 (line 7) refers to vertex 1000000 but there are 3 vertices"},
+      {"obj-normal-out-of-range.obj", "normal index past the last `vn`",
+       kTriangleObj + normals + "f 1//1 2//2 3//7\n", "refers to normal 7 but there are 3 normals"},
+      {"obj-texcoord-out-of-range.obj", "texture index past the last `vt`",
+       kTriangleObj + texcoords + "f 1/1 2/2 3/9\n",
+       "refers to texture coordinate 9 but there are 3 texture coordinates"},
+      {"obj-negative-index.obj", "relative index before the first vertex",
+       kTriangleObj + "f -1 -2 -5\n", "refers to vertex -5 but only 3 vertices precede it"},
+      {"obj-zero-index.obj", "index 0", kTriangleObj + "f 0 1 2\n",
+       "refers to vertex 0; OBJ counts from 1"},
+      {"obj-nan.obj", "NaN coordinate", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n",
+       "vertex 2 (line 2) has a non-finite coordinate (nan)"},
+      {"obj-inf.obj", "infinite coordinate", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n",
+       "vertex 2 (line 2) has a non-finite coordinate (inf)"},
+      {"obj-huge-coordinate.obj", "coordinate beyond float range", "v 1e39 0 0\n",
+       "vertex 1 (line 1) has a coordinate outside the float range (1e39)"},
+      {"obj-garbage-coordinate.obj", "a word where a number belongs", "v 1 abc 0\n",
+       "vertex 1 (line 1) has an invalid coordinate 'abc'"},
+      {"obj-short-vertex.obj", "vertex with two coordinates", "v 1 2\n",
+       "vertex 1 (line 1) has 2 coordinates; a vertex needs 3"},
+      {"obj-bad-reference.obj", "face corner that is not an index", kTriangleObj + "f 1 2 x\n",
+       "face 1 (line 4) has an invalid vertex reference 'x'"},
+      {"obj-degenerate-only.obj", "only faces with repeated vertices",
+       kTriangleObj + "f 1 1 1\nf 2 2\n",
+       "none of its 2 faces can be loaded: each has fewer than 3 distinct vertices"},
+      {"obj-no-vertices.obj", "comments and names only", "# nothing\no empty\n",
+       "contains no vertices"},
+      {"obj-binary.obj", "binary bytes in a text file", std::string("v 0 0 0\n\0\0\0", 11),
+       "contains a NUL byte at offset 8, so it is not a text OBJ file"},
+      {"obj-line-continuation.obj", "a backslash line continuation", "v 0 0 \\\n0\n",
+       "line continuation is not supported"},
+  };
+}
+
+std::vector<HostileCase> offCases() {
+  return {
+      {"off-huge-counts.off", "header `1000000000 1000000000 0`",
+       "OFF\n1000000000 1000000000 0\n" + kTriangleOffBody + "3 0 1 2\n",
+       "header declares 1000000000 vertices but the file has room for at most 4"},
+      {"off-negative-counts.off", "header `-1 -1 0`", "OFF\n-1 -1 0\n" + kTriangleOffBody,
+       "header has a negative vertex count (-1)"},
+      {"off-huge-face-count.off", "header `3 1000000000 0` with one real face",
+       "OFF\n3 1000000000 0\n" + kTriangleOffBody + "3 0 1 2\n",
+       "header declares 1000000000 faces but the file has room for at most 1"},
+      {"coff-bad-index.off", "COFF with face colours and an out-of-range index",
+       "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 7 255 0 0\n",
+       "face 0 (line 6) refers to vertex 7 but there are 3 vertices"},
+      {"off-nan.off", "NaN coordinate", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
+       "vertex 1 (line 4) has a non-finite coordinate (nan)"},
+      {"off-no-header.off", "counts without the OFF keyword", "3 1 0\n" + kTriangleOffBody,
+       "does not start with an OFF header"},
+      {"off-truncated.off", "file ends before the last vertex", "OFF\n3 1 0\n0 0 0\n1 0 0\n",
+       "header declares 3 vertices but the file has room for at most 2"},
+      {"off-short-face.off", "face line with fewer indices than it says",
+       "OFF\n3 1 0\n" + kTriangleOffBody + "3 0 1\n",
+       "face 0 (line 6) says it has 3 vertices but lists 2"},
+      {"off-binary.off", "binary OFF", "OFF BINARY\n3 1 0\n", "is a binary OFF file"},
+      {"off-4d.off", "4D vertices (4OFF)", "4OFF\n1 0 0\n0 0 0 1\n",
+       "declares vertices that are not 3D (4OFF/nOFF)"},
+      {"off-bad-count.off", "a word for a count", "OFF\nthree 1 0\n",
+       "header has an invalid vertex count 'three'"},
+      {"off-short-vertex.off", "vertex with two numbers", "OFF\n3 0 0\n0 0\n1 0 0\n0 1 0\n",
+       "vertex 0 (line 3) has 2 values; this OFF variant needs at least 3"},
+  };
+}
+
+std::vector<HostileCase> plyCases() {
+  const std::string asciiTriangle = "0 0 0\n1 0 0\n0 1 0\n";
+  std::string bigComment = "ply\nformat ascii 1.0\n";
+  while (bigComment.size() < 70000) {
+    bigComment += "comment this header never ends\n";
+  }
+  Bytes hugeVertices;
+  hugeVertices.text(plyHeader("binary_little_endian", "element vertex 1000000000\n" + kXyz +
+                                                          "element face 0\n" + kFaceList));
+  for (int i = 0; i < 36; ++i) {
+    hugeVertices.f32(float(i));
+  }
+  Bytes hugeFaces;
+  hugeFaces.text(plyHeader("binary_little_endian",
+                           "element vertex 3\n" + kXyz + "element face 1000000000\n" + kFaceList));
+  hugeFaces.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0);
+  hugeFaces.u8(3).i32(0).i32(1).i32(2);
+  Bytes strips;
+  strips.text(plyHeader("binary_little_endian",
+                        "element vertex 3\n" + kXyz +
+                            "element tristrips 1\nproperty list int int vertex_indices\n"));
+  strips.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0);
+  strips.i32(3).i32(0).i32(1).i32(2);
+  Bytes truncated;
+  truncated.text(plyHeader("binary_little_endian", "element vertex 3\n" + kXyz +
+                                                       "element face 2\n" + kFaceList +
+                                                       "property uchar flags\n"));
+  truncated.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0);
+  truncated.u8(3).i32(0).i32(1).i32(2).u8(0).u8(3).i32(0).i32(2).i32(1);
+  Bytes nanBinary;
+  nanBinary.text(plyHeader("binary_little_endian", "element vertex 2\n" + kXyz));
+  nanBinary.f32(0).f32(0).f32(0).f32(std::numeric_limits<float>::quiet_NaN()).f32(0).f32(0);
+  Bytes negativeCount;
+  negativeCount.text(plyHeader("binary_little_endian",
+                               "element vertex 3\n" + kXyz +
+                                   "element face 1\nproperty list int int vertex_indices\n"));
+  negativeCount.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0);
+  negativeCount.i32(-1).i32(0);
+  const std::string tri = "element vertex 3\n" + kXyz + "element face 1\n" + kFaceList;
+  return {
+      {"ply-no-end-header.ply", "header without end_header",
+       "ply\nformat ascii 1.0\nelement vertex 3\n" + kXyz + asciiTriangle,
+       "PLY header has no end_header within the first 65536 bytes"},
+      {"ply-endless-header.ply", "70 KB of header comments", bigComment,
+       "PLY header has no end_header within the first 65536 bytes"},
+      {"ply-huge-vertex-count.ply", "binary, `element vertex 1000000000`", hugeVertices.str(),
+       "header declares 1000000000 vertices but the file has room for at most 12"},
+      {"ply-huge-vertex-count-ascii.ply", "ASCII, `element vertex 1000000000`",
+       plyHeader("ascii", "element vertex 1000000000\n" + kXyz) + asciiTriangle,
+       "header declares 1000000000 vertices but the file has room for at most 3"},
+      {"ply-huge-face-count.ply", "binary, `element face 1000000000`", hugeFaces.str(),
+       "header declares 1000000000 faces but the file has room for at most 13"},
+      {"ply-tristrips.ply", "triangle strips instead of faces (like igea.ply)", strips.str(),
+       "holds triangle strips, which are not supported"},
+      {"ply-truncated-ascii.ply", "ASCII, ends after 2 of 3 vertices",
+       plyHeader("ascii", tri) + "0 0 0\n1 0 0\n",
+       "header declares 3 vertices but the file has room for at most 2"},
+      {"ply-truncated-face.ply", "ASCII, ends inside a face list",
+       plyHeader("ascii", tri) + asciiTriangle + "3 0 1\n",
+       "face 0 says it has 3 vertices but the file ends first"},
+      {"ply-truncated-binary.ply", "binary, ends inside the last face", truncated.str(),
+       "PLY data ends inside face 1 (the header declares 2 faces)"},
+      {"ply-bad-index-le.ply", "binary little-endian, face colours, index 1000000",
+       binaryPlyBadIndex(false), "face 0 refers to vertex 1000000 but there are 3 vertices"},
+      {"ply-bad-index-be.ply", "binary big-endian, face colours, index 1000000",
+       binaryPlyBadIndex(true), "face 0 refers to vertex 1000000 but there are 3 vertices"},
+      {"ply-negative-index.ply", "ASCII, index -1",
+       plyHeader("ascii", tri) + asciiTriangle + "3 0 1 -1\n",
+       "face 0 refers to vertex -1 but there are 3 vertices"},
+      {"ply-nan-ascii.ply", "ASCII, NaN coordinate",
+       plyHeader("ascii", tri) + "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+       "vertex 1 has a non-finite coordinate (nan)"},
+      {"ply-nan-binary.ply", "binary, NaN coordinate", nanBinary.str(),
+       "vertex 1 has a non-finite coordinate (nan)"},
+      {"ply-unknown-format.ply", "`format binary_middle_endian`",
+       "ply\nformat binary_middle_endian 1.0\nend_header\n",
+       "unknown PLY format 'binary_middle_endian'"},
+      {"ply-no-magic.ply", "does not start with `ply`", "PLX\nformat ascii 1.0\nend_header\n",
+       "does not start with 'ply'"},
+      {"ply-unknown-type.ply", "property of type float128",
+       plyHeader("ascii", "element vertex 1\nproperty float128 x\n") + "0\n",
+       "property 'x' has unknown type 'float128'"},
+      {"ply-no-z.ply", "vertices without z",
+       plyHeader("ascii", "element vertex 1\nproperty float x\nproperty float y\n") + "0 0\n",
+       "PLY vertex element has no scalar 'z' property"},
+      {"ply-float-indices.ply", "face indices stored as float",
+       plyHeader("ascii", "element vertex 3\n" + kXyz +
+                              "element face 1\nproperty list uchar float vertex_indices\n") +
+           asciiTriangle + "3 0 1 2\n",
+       "vertex indices must be integers"},
+      {"ply-noninteger-index.ply", "ASCII, index 2.5",
+       plyHeader("ascii", tri) + asciiTriangle + "3 0 1 2.5\n",
+       "face 0 has an invalid vertex index '2.5'"},
+      {"ply-negative-list-count.ply", "binary, face with -1 vertices", negativeCount.str(),
+       "face 0 has an invalid list length '-1' for 'vertex_indices'"},
+      {"ply-bad-element-count.ply", "`element vertex -5`",
+       plyHeader("ascii", "element vertex -5\n" + kXyz),
+       "element 'vertex' has an invalid count '-5'"},
+      {"ply-property-before-element.ply", "property before any element",
+       plyHeader("ascii", kXyz + "element vertex 1\n") + "0 0 0\n", "property before any element"},
+      {"ply-no-properties.ply", "4000000000 records of an element without properties",
+       plyHeader("ascii", "element junk 4000000000\nelement vertex 1\n" + kXyz) + "0 0 0\n",
+       "PLY element 'junk' has 4000000000 records but no properties"},
+      {"ply-no-vertex.ply", "faces but no vertex element",
+       plyHeader("ascii", "element face 1\n" + kFaceList) + "3 0 1 2\n",
+       "PLY header declares no vertex element"},
+  };
+}
+
+std::vector<HostileCase> stlCases() {
+  const std::vector<Triangle> cube = cubeTriangles();
+  std::string hugeCount = binaryStl({cube[0]});
+  hugeCount[80] = '\x00';
+  hugeCount[81] = '\xca';
+  hugeCount[82] = '\x9a';
+  hugeCount[83] = '\x3b'; // 1000000000
+  std::vector<Triangle> nanTri = {cube[0]};
+  nanTri[0][4] = std::numeric_limits<float>::quiet_NaN();
+  const std::string facet = "solid x\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n";
+  return {
+      {"stl-size-mismatch.stl", "binary STL with 16 stray bytes",
+       binaryStl(cube, "cube") + std::string(16, 'x'),
+       "as a binary STL its header declares 12 triangles (684 bytes) but the file has 700 bytes, "
+       "and it does not start with 'solid' as an ASCII STL would"},
+      {"stl-huge-count.stl", "binary STL header says 1000000000 triangles", hugeCount + "\n",
+       "header declares 1000000000 triangles (50000000084 bytes) but the file has 135 bytes"},
+      {"stl-solid-binary.stl", "binary STL whose header starts with `solid`, wrong size",
+       binaryStl(cube, "solid cube") + "xx",
+       "starts with 'solid' but contains NUL bytes, so it is not an ASCII STL"},
+      {"stl-nan-binary.stl", "binary STL, NaN coordinate", binaryStl(nanTri),
+       "triangle 0 has a non-finite coordinate (nan)"},
+      {"stl-nan-ascii.stl", "ASCII STL, NaN coordinate",
+       facet + "  vertex nan 0 0\n  vertex 0 1 0\n endloop\nendfacet\nendsolid x\n",
+       "facet 0 (line 2) has a non-finite coordinate (nan)"},
+      {"stl-quad-facet.stl", "ASCII STL facet with 4 vertices",
+       facet + "  vertex 1 0 0\n  vertex 1 1 0\n  vertex 0 1 0\n endloop\nendfacet\nendsolid x\n",
+       "facet 0 (line 2) has 4 vertices; STL facets are triangles"},
+      {"stl-truncated-ascii.stl", "ASCII STL that ends inside a facet", facet + "  vertex 1 0 0\n",
+       "ASCII STL ends inside facet 0 (line 2)"},
+      {"stl-empty-ascii.stl", "ASCII STL without facets", "solid x\nendsolid x\n",
+       "contains no triangles"},
+      {"stl-empty-binary.stl", "binary STL with 0 triangles", binaryStl({}),
+       "contains no triangles"},
+      {"stl-too-short.stl", "5 bytes", "hello",
+       "is too short for a binary STL (5 bytes; the header alone is 84)"},
+      {"stl-garbage-ascii.stl", "ASCII STL with a stray word", facet + "  foo\n",
+       "ASCII STL line 5: expected 'vertex' or 'endloop' in facet 0 (line 2), found 'foo'"},
+  };
+}
+
+std::vector<HostileCase> omCases() {
+  OmQuad newer = omQuad();
+  newer.version = (3 << 5) | 2;
+  OmQuad huge = omQuad();
+  huge.vertices = 1000000000;
+  const std::string good = omFile(omQuad());
+  OmQuad badVertex = omQuad();
+  badVertex.halfedges[0][1] = 99;
+  OmQuad badNext = omQuad();
+  badNext.halfedges[0][0] = -1;
+  OmQuad early = omQuad();
+  early.topologyBeforePositions = true;
+  OmQuad twice = omQuad();
+  twice.halfedges[0][0] = 4; // halfedge 4 becomes the next of halfedges 0 and 2
+  std::string nanPoint = good;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(&nanPoint[16 + 2 + 12], &nan, 4); // x of vertex 1 (the file is little-endian)
+  OmQuad unknown = omQuad();
+  unknown.extraChunk = 0x16a0; // vertex entity, type 5: not a chunk type OpenMesh reads
+  return {
+      {"om-bad-magic.om", "does not start with `OM`", "XM" + good.substr(2),
+       "does not start with the OpenMesh 'OM' signature"},
+      {"om-new-version.om", "file format version 3.2", omFile(newer),
+       "uses .om version 3.2; this OpenMesh reads up to 2.2"},
+      {"om-huge-vertex-count.om", "header says 1000000000 vertices", omFile(huge),
+       "header declares 1000000000 vertices but the file has room for at most 7"},
+      {"om-truncated.om", "cut in the middle of the halfedge topology", good.substr(0, 80),
+       "OM chunk 1 (halfedge topology) runs past the end of the file (needs 24 bytes, 12 left)"},
+      {"om-nan.om", "NaN coordinate", nanPoint, "vertex 1 has a non-finite coordinate (nan)"},
+      {"om-bad-halfedge.om", "halfedge pointing to vertex 99", omFile(badVertex),
+       "halfedge 0 points to vertex 99 but there are 4 vertices"},
+      {"om-next-minus-one.om", "halfedge whose next is -1", omFile(badNext),
+       "halfedge 0 has next halfedge -1 but there are 8"},
+      {"om-topology-first.om", "vertex topology before the positions", omFile(early),
+       "OM chunk 0 (vertex topology) comes before the vertex positions"},
+      {"om-inconsistent.om", "two halfedges with the same next", omFile(twice),
+       "OM topology is inconsistent: halfedge 4 is the next of two halfedges"},
+      {"om-unknown-chunk.om", "a chunk type OpenMesh cannot skip", omFile(unknown),
+       "is a chunk this reader cannot skip safely"},
+  };
+}
+
+} // namespace
+
+std::vector<HostileCase> hostileCases() {
+  std::vector<HostileCase> all;
+  for (auto part : {pathCases(), objCases(), offCases(), plyCases(), stlCases(), omCases()}) {
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  return all;
+}
+
+std::string materialize(const HostileCase& c, const TempDir& dir) {
+  switch (c.kind) {
+  case HostileCase::Kind::Missing:
+    return dir.file(c.file);
+  case HostileCase::Kind::Directory:
+    std::filesystem::create_directories(dir.path() / c.file);
+    return dir.file(c.file);
+  case HostileCase::Kind::File:
+    break;
+  }
+  return dir.write(c.file, c.bytes);
+}
+
+} // namespace qvtest

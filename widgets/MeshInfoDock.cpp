@@ -1,0 +1,74 @@
+#include "MeshInfoDock.h"
+
+#include "MeshInfo.h"
+#include "SceneDocument.h"
+
+#include <QFontDatabase>
+#include <QPlainTextEdit>
+
+namespace qv {
+
+MeshInfoDock::MeshInfoDock(SceneDocument* document, QWidget* parent)
+    : QDockWidget(tr("Mesh Info"), parent), document_(document), text_(new QPlainTextEdit) {
+  setObjectName(QStringLiteral("MeshInfoDock"));
+  text_->setReadOnly(true);
+  text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  setWidget(text_);
+  connect(document_, &SceneDocument::objectsChanged, this, [this] { showObject(index_); });
+}
+
+QString MeshInfoDock::text() const {
+  return text_->toPlainText();
+}
+
+void MeshInfoDock::showObject(int index) {
+  index_ = index;
+  const Scene& scene = document_->scene();
+  if (index < 0 || index >= static_cast<int>(scene.size())) {
+    text_->setPlainText(tr("No object selected."));
+    return;
+  }
+  const SceneObject& o = scene.at(static_cast<std::size_t>(index));
+  const MeshInfo info = computeMeshInfo(*o.mesh);
+  QString faceSizes;
+  for (const auto& [size, count] : info.faceSizes) {
+    faceSizes += QStringLiteral("%1-gons: %2  ").arg(size).arg(count);
+  }
+  QString s;
+  s += tr("Name        %1\n").arg(QString::fromStdString(o.name));
+  s += tr("File        %1\n")
+           .arg(o.file.empty() ? tr("(generated)") : QString::fromStdString(o.file));
+  s += tr("Vertices    %1\nFaces       %2\nEdges       %3\n")
+           .arg(info.vertices)
+           .arg(info.faces)
+           .arg(info.edges);
+  s += tr("Face sizes  %1\n").arg(faceSizes.trimmed());
+  if (info.bounds) {
+    const auto& b = *info.bounds;
+    s += tr("Bounds      x %1 .. %2\n            y %3 .. %4\n            z %5 .. %6\n")
+             .arg(b[0])
+             .arg(b[1])
+             .arg(b[2])
+             .arg(b[3])
+             .arg(b[4])
+             .arg(b[5]);
+  }
+  s += tr("Area        %1\n").arg(info.area, 0, 'g', 8);
+  s += tr("Volume      %1\n")
+           .arg(info.volume ? QString::number(*info.volume, 'g', 8) : tr("(not closed)"));
+  s += tr("Closed      %1\n").arg(info.closed ? tr("yes") : tr("no"));
+  s += tr("Boundary    %1 edges in %2 loops\n").arg(info.boundaryEdges).arg(info.boundaryLoops);
+  s += tr("Non-manifold vertices %1\nIsolated vertices     %2\n")
+           .arg(info.nonManifoldVertices)
+           .arg(info.isolatedVertices);
+  s += tr("Euler characteristic  %1\n").arg(info.eulerCharacteristic);
+  s += tr("Normals     %1\nColours     %2\n")
+           .arg(o.normalsFromFile ? tr("from file") : tr("computed"))
+           .arg(o.colorsFromFile ? tr("from file") : tr("none"));
+  for (const auto& w : o.loadWarnings) {
+    s += tr("Warning: %1\n").arg(QString::fromStdString(w));
+  }
+  text_->setPlainText(s);
+}
+
+} // namespace qv

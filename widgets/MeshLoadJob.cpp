@@ -1,0 +1,54 @@
+#include "MeshLoadJob.h"
+
+#include "MeshLoadError.h"
+
+#include <QProgressDialog>
+#include <QTimer>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <memory>
+
+namespace qv {
+
+MeshLoadJob::MeshLoadJob(const QStringList& files, QWidget* dialogParent) {
+  if (dialogParent) {
+    dialog_ = new QProgressDialog(tr("Loading %n mesh(es)...", nullptr, files.size()), tr("Cancel"),
+                                  0, 0, dialogParent);
+    dialog_->setWindowModality(Qt::WindowModal);
+    dialog_->setMinimumDuration(300); // quick loads show no dialog
+    connect(dialog_, &QProgressDialog::canceled, this, &MeshLoadJob::cancel);
+  }
+  connect(&watcher_, &QFutureWatcher<MeshLoadResult*>::finished, this, [this] {
+    std::unique_ptr<MeshLoadResult> result(watcher_.result());
+    if (dialog_) {
+      dialog_->reset();
+      dialog_->deleteLater();
+      dialog_ = nullptr;
+    }
+    emit finished(result.get(), cancelled_);
+    deleteLater();
+  });
+  watcher_.setFuture(QtConcurrent::run([files]() {
+    auto* r = new MeshLoadResult;
+    for (const QString& f : files) {
+      try {
+        r->meshes.push_back(loadMesh(f.toStdString()));
+      } catch (const MeshLoadError& e) {
+        r->errors << QString::fromStdString(e.what());
+      } catch (const std::exception& e) {
+        r->errors << QStringLiteral("%1: %2").arg(f, QString::fromLocal8Bit(e.what()));
+      }
+    }
+    return r;
+  }));
+}
+
+MeshLoadJob::~MeshLoadJob() {
+  watcher_.waitForFinished();
+}
+
+void MeshLoadJob::cancel() {
+  cancelled_ = true;
+}
+
+} // namespace qv

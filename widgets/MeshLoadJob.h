@@ -1,0 +1,38 @@
+#pragma once
+// Loads mesh files on a worker thread, so the window stays responsive. A
+// progress dialog offers Cancel: the reader cannot be interrupted mid-file,
+// so a cancelled job's result is dropped when it arrives.
+#include "LoadedMeshList.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QStringList>
+
+class QProgressDialog;
+class QWidget;
+
+namespace qv {
+
+struct MeshLoadResult {
+  LoadedMeshList meshes;
+  QStringList errors; // one line each: "FILE: problem"
+};
+
+class MeshLoadJob : public QObject {
+  Q_OBJECT
+public:
+  // Starts at once; the job deletes itself after finished().
+  MeshLoadJob(const QStringList& files, QWidget* dialogParent);
+  ~MeshLoadJob() override;
+  void cancel();
+
+signals:
+  void finished(qv::MeshLoadResult* result, bool cancelled);
+
+private:
+  QFutureWatcher<MeshLoadResult*> watcher_;
+  QProgressDialog* dialog_ = nullptr;
+  bool cancelled_ = false;
+};
+
+} // namespace qv

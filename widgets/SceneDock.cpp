@@ -1,0 +1,126 @@
+#include "SceneDock.h"
+
+#include "SceneDocument.h"
+
+#include <QColorDialog>
+#include <QHBoxLayout>
+#include <QListWidget>
+#include <QPainter>
+#include <QPixmap>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace qv {
+namespace {
+QColor toQColor(const Vec3& c) {
+  return QColor::fromRgbF(c.x, c.y, c.z);
+}
+QIcon swatch(const Vec3& c) {
+  QPixmap pm(14, 14);
+  pm.fill(toQColor(c));
+  return QIcon(pm);
+}
+} // namespace
+
+SceneDock::SceneDock(SceneDocument* document, QWidget* parent)
+    : QDockWidget(tr("Scene"), parent), document_(document), list_(new QListWidget) {
+  setObjectName(QStringLiteral("SceneDock"));
+  auto* body = new QWidget;
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  list_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  layout->addWidget(list_);
+  auto* buttons = new QHBoxLayout;
+  auto* color = new QPushButton(tr("Colour..."));
+  auto* remove = new QPushButton(tr("Remove"));
+  buttons->addWidget(color);
+  buttons->addWidget(remove);
+  layout->addLayout(buttons);
+  setWidget(body);
+
+  connect(color, &QPushButton::clicked, this, &SceneDock::chooseColor);
+  connect(remove, &QPushButton::clicked, this, &SceneDock::removeCurrent);
+  connect(list_, &QListWidget::itemChanged, this, &SceneDock::onItemChanged);
+  connect(list_, &QListWidget::currentRowChanged, this, &SceneDock::currentChanged);
+  connect(document_, &SceneDocument::objectsChanged, this, &SceneDock::rebuild);
+  connect(document_, &SceneDocument::objectChanged, this, &SceneDock::refreshRow);
+  rebuild();
+}
+
+int SceneDock::currentIndex() const {
+  return list_->currentRow();
+}
+
+void SceneDock::setCurrentIndex(int index) {
+  list_->setCurrentRow(index);
+}
+
+void SceneDock::rebuild() {
+  const int keep = list_->currentRow();
+  updating_ = true;
+  list_->clear();
+  const Scene& scene = document_->scene();
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    auto* item = new QListWidgetItem(list_);
+    item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
+  }
+  updating_ = false;
+  for (int i = 0; i < list_->count(); ++i) {
+    refreshRow(i);
+  }
+  const int n = list_->count();
+  setCurrentIndex(n == 0 ? -1 : std::clamp(keep < 0 ? n - 1 : keep, 0, n - 1));
+  emit currentChanged(list_->currentRow());
+}
+
+void SceneDock::refreshRow(int index) {
+  QListWidgetItem* item = list_->item(index);
+  if (!item || index >= static_cast<int>(document_->scene().size())) {
+    return;
+  }
+  const SceneObject& o = document_->scene().at(static_cast<std::size_t>(index));
+  updating_ = true;
+  item->setText(QString::fromStdString(o.name));
+  item->setCheckState(o.visible ? Qt::Checked : Qt::Unchecked);
+  item->setIcon(swatch(o.color));
+  item->setToolTip(o.file.empty() ? tr("generated") : QString::fromStdString(o.file));
+  updating_ = false;
+}
+
+void SceneDock::onItemChanged(QListWidgetItem* item) {
+  if (updating_) {
+    return;
+  }
+  const int row = list_->row(item);
+  if (row < 0) {
+    return;
+  }
+  const auto index = static_cast<std::size_t>(row);
+  document_->setVisible(index, item->checkState() == Qt::Checked);
+  if (item->text().toStdString() != document_->scene().at(index).name) {
+    document_->rename(index, item->text());
+    refreshRow(row); // shows the unique name actually given, or the old one
+  }
+}
+
+void SceneDock::chooseColor() {
+  const int row = currentIndex();
+  if (row < 0) {
+    return;
+  }
+  const auto index = static_cast<std::size_t>(row);
+  const QColor c = QColorDialog::getColor(toQColor(document_->scene().at(index).color), this,
+                                          tr("Object Colour"));
+  if (c.isValid()) {
+    document_->setColor(index, Vec3(c.redF(), c.greenF(), c.blueF()));
+  }
+}
+
+void SceneDock::removeCurrent() {
+  const int row = currentIndex();
+  if (row >= 0) {
+    document_->remove(static_cast<std::size_t>(row));
+  }
+}
+
+} // namespace qv

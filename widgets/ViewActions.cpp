@@ -1,0 +1,119 @@
+#include "ViewActions.h"
+
+#include "RenderView.h"
+#include "SceneDocument.h"
+#include "ViewArea.h"
+#include "ViewController.h"
+#include "ViewPreset.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QMenu>
+
+namespace qv {
+
+ViewActions::ViewActions(ViewArea* area, SceneDocument* document,
+                         std::function<int()> currentObject, QObject* parent)
+    : QObject(parent), area_(area), document_(document), currentObject_(std::move(currentObject)) {}
+
+QAction* ViewActions::layoutAction(int i) const {
+  return layouts_->actions().value(i);
+}
+
+void ViewActions::populate(QMenu* menu) {
+  QMenu* layout = menu->addMenu(tr("&Layout"));
+  layouts_ = new QActionGroup(this);
+  const std::pair<const char*, ViewArea::Layout> kinds[] = {
+      {"&1 View", ViewArea::Layout::Single},
+      {"&2 Side by Side", ViewArea::Layout::SideBySide},
+      {"2 S&tacked", ViewArea::Layout::Stacked},
+      {"&4 Views", ViewArea::Layout::Quad}};
+  for (const auto& [name, kind] : kinds) {
+    QAction* a = layout->addAction(tr(name));
+    a->setCheckable(true);
+    a->setChecked(kind == area_->layoutMode());
+    layouts_->addAction(a);
+    const ViewArea::Layout k = kind;
+    connect(a, &QAction::triggered, this, [this, k] {
+      area_->setLayoutMode(k);
+      applyToViews();
+    });
+  }
+  link_ = menu->addAction(tr("Lin&k Cameras"));
+  link_->setCheckable(true);
+  link_->setChecked(area_->linked());
+  connect(link_, &QAction::toggled, area_, &ViewArea::setLinked);
+  menu->addSeparator();
+
+  reset_ = menu->addAction(tr("&Reset View\tr"), this,
+                           [this] { area_->activeView()->controller().resetView(); });
+  QMenu* presets = menu->addMenu(tr("&Presets"));
+  const std::pair<const char*, ViewPreset> views[] = {
+      {"From +X\tx", ViewPreset::PlusX},      {"From -X\tShift+X", ViewPreset::MinusX},
+      {"From +Y\ty", ViewPreset::PlusY},      {"From -Y\tShift+Y", ViewPreset::MinusY},
+      {"From +Z\tz", ViewPreset::PlusZ},      {"From -Z\tShift+Z", ViewPreset::MinusZ},
+      {"Isometric\ti", ViewPreset::Isometric}};
+  for (const auto& [name, preset] : views) {
+    const ViewPreset p = preset;
+    presets->addAction(tr(name), this,
+                       [this, p] { area_->activeView()->controller().style()->ApplyPreset(p); });
+  }
+  parallel_ = menu->addAction(tr("&Parallel Projection\to"));
+  parallel_->setCheckable(true);
+  connect(parallel_, &QAction::toggled, this, [this](bool on) {
+    area_->activeView()->controller().style()->SetParallelProjection(on);
+  });
+  menu->addSeparator();
+
+  QMenu* style = menu->addMenu(tr("&Display Style"));
+  const std::pair<const char*, Representation> reps[] = {
+      {"&Surface", Representation::Surface},
+      {"&Wireframe", Representation::Wireframe},
+      {"Surface with &Edges", Representation::SurfaceWithEdges},
+      {"&Points", Representation::Points}};
+  for (const auto& [name, rep] : reps) {
+    const Representation r = rep;
+    style->addAction(tr(name), this,
+                     [this, r] { setDisplay([r](SceneObject& o) { o.representation = r; }); });
+  }
+  style->addSeparator();
+  style->addAction(tr("&Flat Shading"), this,
+                   [this] { setDisplay([](SceneObject& o) { o.flatShading = true; }); });
+  style->addAction(tr("S&mooth Shading"), this,
+                   [this] { setDisplay([](SceneObject& o) { o.flatShading = false; }); });
+  style->addAction(tr("Show/Hide &Normals"), this,
+                   [this] { setDisplay([](SceneObject& o) { o.showNormals = !o.showNormals; }); });
+  style->addAction(tr("Show/Hide &Bounding Box"), this,
+                   [this] { setDisplay([](SceneObject& o) { o.showBounds = !o.showBounds; }); });
+
+  spin_ = menu->addAction(tr("&Spin After Release"));
+  spin_->setCheckable(true);
+  spin_->setChecked(true);
+  connect(spin_, &QAction::toggled, this, [this] { applyToViews(); });
+  axes_ = menu->addAction(tr("Orientation &Axes"));
+  axes_->setCheckable(true);
+  axes_->setChecked(true);
+  connect(axes_, &QAction::toggled, this, [this] { applyToViews(); });
+  menu->addSeparator();
+}
+
+void ViewActions::applyToViews() {
+  for (int i = 0; i < area_->viewCount(); ++i) {
+    RenderView* v = area_->view(i);
+    v->controller().style()->SetSpinEnabled(spin_->isChecked());
+    v->setOrientationMarkerVisible(axes_->isChecked());
+  }
+  area_->renderAll();
+}
+
+void ViewActions::setDisplay(const std::function<void(SceneObject&)>& edit) {
+  const int i = currentObject_();
+  if (i < 0 || i >= static_cast<int>(document_->scene().size())) {
+    return;
+  }
+  edit(document_->scene().at(static_cast<std::size_t>(i)));
+  emit document_->objectChanged(i);
+}
+
+} // namespace qv

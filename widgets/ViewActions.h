@@ -1,0 +1,50 @@
+#pragma once
+// The View menu: layout, camera linking, reset and presets, projection,
+// display style of the current object, spin, orientation axes. Acts on the
+// active view (and the current object for display styles).
+#include <QObject>
+
+#include <functional>
+
+class QAction;
+class QMenu;
+class QActionGroup;
+
+namespace qv {
+
+class SceneDocument;
+class ViewArea;
+
+class ViewActions : public QObject {
+  Q_OBJECT
+public:
+  ViewActions(ViewArea* area, SceneDocument* document, std::function<int()> currentObject,
+              QObject* parent);
+
+  // Fills `menu`; the dock toggles are added by the window.
+  void populate(QMenu* menu);
+
+  QAction* resetAction() const { return reset_; }
+  QAction* spinAction() const { return spin_; }
+  QAction* linkAction() const { return link_; }
+  QAction* parallelAction() const { return parallel_; }
+  QAction* layoutAction(int i) const;
+
+  // Reapplies spin and projection to every view (after a layout change).
+  void applyToViews();
+
+private:
+  void setDisplay(const std::function<void(struct SceneObject&)>& edit);
+
+  ViewArea* area_;
+  SceneDocument* document_;
+  std::function<int()> currentObject_;
+  QAction* reset_ = nullptr;
+  QAction* spin_ = nullptr;
+  QAction* link_ = nullptr;
+  QAction* parallel_ = nullptr;
+  QAction* axes_ = nullptr;
+  QActionGroup* layouts_ = nullptr;
+};
+
+} // namespace qv
