@@ -3,6 +3,8 @@
 #include <QCommandLineParser>
 #include <QRegularExpression>
 
+#include <cmath>
+
 namespace qv {
 
 QSize parseSize(const QString& text) {
@@ -50,7 +52,35 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption dump(
       QStringLiteral("dump-state"),
       QStringLiteral("Write camera, mode and objects as JSON at the end."), QStringLiteral("JSON"));
-  for (const auto* opt : {&help, &version, &info, &batch, &size, &record, &play, &shot, &dump}) {
+  const QCommandLineOption session(QStringLiteral("session"),
+                                   QStringLiteral("Open a camera session and the meshes it names."),
+                                   QStringLiteral("SESSION.json"));
+  const QCommandLineOption frames(
+      QStringLiteral("export-frames"),
+      QStringLiteral("Render the session's replay to DIR/frame_00000.png ..."),
+      QStringLiteral("DIR"));
+  const QCommandLineOption video(
+      QStringLiteral("export-video"),
+      QStringLiteral("Render the session's replay to an Ogg/Theora video."),
+      QStringLiteral("FILE.ogv"));
+  const QCommandLineOption fps(
+      QStringLiteral("fps"),
+      QStringLiteral("Frames per second of an export (default: the session's)."),
+      QStringLiteral("N"));
+  const QCommandLineOption time(
+      QStringLiteral("time"),
+      QStringLiteral("Show the session at time T (seconds) before --screenshot/--dump-state."),
+      QStringLiteral("T"));
+  const QCommandLineOption saveSession(
+      QStringLiteral("save-session"),
+      QStringLiteral("Save the session at the end (K in --play-events adds key frames)."),
+      QStringLiteral("SESSION.json"));
+  const QCommandLineOption paraview(
+      QStringLiteral("export-paraview"),
+      QStringLiteral("Write a pvbatch script that renders --session with ParaView."),
+      QStringLiteral("DIR"));
+  for (const auto* opt : {&help, &version, &info, &batch, &size, &record, &play, &shot, &dump,
+                          &session, &frames, &video, &fps, &time, &saveSession, &paraview}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -70,6 +100,37 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   o.screenshot = parser.value(shot);
   o.dumpState = parser.value(dump);
   o.files = parser.positionalArguments();
+  o.session = parser.value(session);
+  o.exportFrames = parser.value(frames);
+  o.exportVideo = parser.value(video);
+  o.saveSession = parser.value(saveSession);
+  o.exportParaView = parser.value(paraview);
+  auto number = [&](const QCommandLineOption& opt, const char* name, double min, double& out) {
+    if (!parser.isSet(opt) || !o.error.isEmpty()) {
+      return;
+    }
+    bool ok = false;
+    const double v = parser.value(opt).toDouble(&ok);
+    if (!ok || !std::isfinite(v) || v < min) {
+      o.error = QStringLiteral("--%1 wants a number of at least %2, got '%3'")
+                    .arg(name)
+                    .arg(min)
+                    .arg(parser.value(opt));
+      return;
+    }
+    out = v;
+  };
+  number(fps, "fps", 0.001, o.fps);
+  number(time, "time", 0.0, o.time);
+  if (o.fps > 1000.0) {
+    o.error = QStringLiteral("--fps must be at most 1000");
+  }
+  if ((!o.exportFrames.isEmpty() || !o.exportVideo.isEmpty() || o.time >= 0.0 ||
+       !o.exportParaView.isEmpty()) &&
+      o.session.isEmpty() && o.error.isEmpty()) {
+    o.error = QStringLiteral(
+        "--export-frames, --export-video, --export-paraview and --time need --session");
+  }
   if (parser.isSet(size)) {
     o.size = parseSize(parser.value(size));
     o.sizeGiven = true;

@@ -15,10 +15,17 @@ struct AppOptions {
   bool batch = false;   // --batch: no window; render offscreen
   QSize size{800, 600}; // --size WxH
   bool sizeGiven = false;
-  QString recordEvents; // --record-events LOG
-  QString playEvents;   // --play-events LOG
-  QString screenshot;   // --screenshot PNG
-  QString dumpState;    // --dump-state JSON
+  QString recordEvents;   // --record-events LOG
+  QString playEvents;     // --play-events LOG
+  QString screenshot;     // --screenshot PNG
+  QString dumpState;      // --dump-state JSON
+  QString session;        // --session S.json: open a camera session (and its meshes)
+  QString exportFrames;   // --export-frames DIR
+  QString exportVideo;    // --export-video FILE.ogv
+  QString saveSession;    // --save-session S.json (K in a played log adds key frames)
+  QString exportParaView; // --export-paraview DIR (with --session)
+  double fps = 0.0;       // --fps N (0: the session's own)
+  double time = -1.0;     // --time T (negative: not given)
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

@@ -4,17 +4,22 @@
 #include "EventLog.h"
 #include "EventPlayer.h"
 #include "EventRecorder.h"
+#include "FrameExporter.h"
 #include "MeshLoadError.h"
 #include "MeshLoader.h"
+#include "OffscreenView.h"
 #include "Primitives.h"
+#include "QuatviewEvents.h"
 #include "Scene.h"
 #include "Screenshot.h"
+#include "SessionInterpolation.h"
+#include "SessionJson.h"
+#include "SessionPlayback.h"
 #include "ViewController.h"
 #include "vtkQuatviewTrackballStyle.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
-#include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 
 #include <QFileInfo>
 
@@ -27,27 +32,63 @@ int fail(const std::string& message) {
   std::fprintf(stderr, "quatview: %s\n", message.c_str());
   return 1;
 }
+
+void addMesh(Scene& scene, const std::string& name, const std::string& file) {
+  LoadedMesh loaded = loadMesh(file);
+  const std::size_t i =
+      scene.add(name, QFileInfo(QString::fromStdString(file)).absoluteFilePath().toStdString(),
+                loaded.format, std::move(loaded.mesh));
+  scene.at(i).normalsFromFile = loaded.normalsFromFile;
+  scene.at(i).colorsFromFile = loaded.colorsFromFile;
+  scene.at(i).loadWarnings = loaded.warnings;
+  for (const auto& w : loaded.warnings) {
+    std::fprintf(stderr, "quatview: warning: %s: %s\n", file.c_str(), w.c_str());
+  }
+}
+
+// The scene's meshes, as a session lists them.
+std::vector<MeshEntry> meshEntries(const Scene& scene) {
+  std::vector<MeshEntry> out;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (!scene.at(i).file.empty()) {
+      out.push_back({scene.at(i).name, scene.at(i).file});
+    }
+  }
+  return out;
+}
+
+// K in a played log: a key frame at the timeline's cursor, which then moves
+// on by the session's spacing.
+struct KeyframeCollector {
+  Session* session;
+  const ViewController* view;
+  const Scene* scene;
+  double cursor;
+  static void onRequest(vtkObject*, unsigned long, void* clientData, void*) {
+    auto* self = static_cast<KeyframeCollector*>(clientData);
+    addKeyframe(*self->session, captureKeyframe(self->cursor, *self->view, *self->scene));
+    self->cursor += self->session->keyframeSpacing;
+  }
+};
 } // namespace
 
 int runBatch(const AppOptions& options) {
   Scene scene;
+  Session session;
   try {
-    if (options.files.isEmpty()) {
-      scene.add("trefoil", "", "generated", makeTrefoilKnot());
-    }
-    for (const QString& file : options.files) {
-      LoadedMesh loaded = loadMesh(file.toStdString());
-      const std::size_t i = scene.add(QFileInfo(file).completeBaseName().toStdString(),
-                                      QFileInfo(file).absoluteFilePath().toStdString(),
-                                      loaded.format, std::move(loaded.mesh));
-      scene.at(i).normalsFromFile = loaded.normalsFromFile;
-      scene.at(i).colorsFromFile = loaded.colorsFromFile;
-      for (const auto& w : loaded.warnings) {
-        std::fprintf(stderr, "quatview: warning: %s: %s\n", file.toLocal8Bit().constData(),
-                     w.c_str());
+    if (!options.session.isEmpty()) {
+      session = loadSession(options.session.toStdString());
+      for (const MeshEntry& m : resolveMeshPaths(session, options.session.toStdString())) {
+        addMesh(scene, m.name, m.path);
       }
     }
-  } catch (const MeshLoadError& e) {
+    for (const QString& file : options.files) {
+      addMesh(scene, QFileInfo(file).completeBaseName().toStdString(), file.toStdString());
+    }
+    if (scene.empty()) {
+      scene.add("trefoil", "", "generated", makeTrefoilKnot());
+    }
+  } catch (const std::exception& e) { // MeshLoadError, SessionError: one line naming the file
     return fail(e.what());
   }
 
@@ -60,36 +101,63 @@ int runBatch(const AppOptions& options) {
     }
   }
 
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0); // deterministic frames, and what llvmpipe draws fastest
-  window->SetSize(options.size.width(), options.size.height());
-  auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  window->AddRenderer(renderer);
-  auto interactor = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
-  interactor->SetRenderWindow(window);
-  interactor->SetSize(options.size.width(), options.size.height());
-  ViewController view(renderer);
-  view.attach(interactor);
-  view.style()->SetPlaybackMode(true);
-  window->Render(); // sizes are known from here on
-  view.syncScene(scene);
+  QSize size = options.size;
+  if (!options.sizeGiven && session.size) {
+    size = QSize(session.size->width, session.size->height);
+  }
+  OffscreenView view(size.width(), size.height());
+  ViewController& controller = view.controller();
+  controller.style()->SetPlaybackMode(true);
+  controller.syncScene(scene);
+  if (!session.keyframes.empty()) {
+    applySessionSample(sample(session, 0.0), controller, scene);
+  }
+
+  KeyframeCollector collector{&session, &controller, &scene, nextKeyframeTime(session)};
+  auto onKey = vtkSmartPointer<vtkCallbackCommand>::New();
+  onKey->SetClientData(&collector);
+  onKey->SetCallback(&KeyframeCollector::onRequest);
+  controller.style()->AddObserver(AddKeyframeRequestEvent, onKey);
 
   std::unique_ptr<EventRecorder> recorder;
   if (!options.recordEvents.isEmpty()) {
-    recorder = std::make_unique<EventRecorder>(interactor, options.recordEvents.toStdString());
+    recorder =
+        std::make_unique<EventRecorder>(view.interactor(), options.recordEvents.toStdString());
   }
-  playEvents(interactor, events);
+  playEvents(view.interactor(), events);
 
   try {
     if (recorder) {
       recorder->stop();
     }
+    const double fps = options.fps > 0.0 ? options.fps : session.fps;
+    auto progress = [](int done, int total) {
+      std::fprintf(stderr, "\rquatview: frame %d/%d", done, total);
+      if (done == total) {
+        std::fputc('\n', stderr);
+      }
+      return true;
+    };
+    if (!options.exportFrames.isEmpty()) {
+      exportPngFrames(view, scene, session, options.exportFrames.toStdString(), fps, progress);
+    }
+    if (!options.exportVideo.isEmpty()) {
+      exportVideo(view, scene, session, options.exportVideo.toStdString(), fps, progress);
+    }
+    if (options.time >= 0.0 && !session.keyframes.empty()) {
+      applySessionSample(sample(session, localTime(session, options.time)), controller, scene);
+    }
     if (!options.screenshot.isEmpty()) {
-      saveScreenshot(window, options.screenshot.toStdString());
+      saveScreenshot(view.window(), options.screenshot.toStdString());
     }
     if (!options.dumpState.isEmpty()) {
-      writeFileAtomically(options.dumpState.toStdString(), stateDumpJson(view.snapshot(), scene));
+      writeFileAtomically(options.dumpState.toStdString(),
+                          stateDumpJson(controller.snapshot(), scene));
+    }
+    if (!options.saveSession.isEmpty()) {
+      session.meshes = meshEntries(scene);
+      saveSession(withRelativeMeshPaths(session, options.saveSession.toStdString()),
+                  options.saveSession.toStdString());
     }
   } catch (const std::exception& e) {
     return fail(e.what());

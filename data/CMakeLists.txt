@@ -10,6 +10,7 @@ add_library(quatview_data STATIC
   EventLog.cpp
   ObjectMath.cpp
   ShearScale.cpp
+  SessionFrames.cpp
   AtomicFile.cpp
   CameraJson.cpp
   StateDump.cpp

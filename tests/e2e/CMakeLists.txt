@@ -15,3 +15,9 @@ quatview_add_gtest(test_e2e_object_mode
   LIBS glm::glm nlohmann_json::nlohmann_json
   LABELS e2e object)
 add_dependencies(test_e2e_object_mode quatview)
+
+quatview_add_gtest(test_e2e_session
+  SOURCES test_batch_session.cpp
+  LIBS glm::glm nlohmann_json::nlohmann_json
+  LABELS e2e session)
+add_dependencies(test_e2e_session quatview)

@@ -3,11 +3,14 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <QApplication>
+#include <QDir>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 
 #include <cstdlib>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
@@ -25,7 +28,14 @@ int main(int argc, char** argv) {
   // Qt's own dialogs, so the tests can find and answer them.
   QCoreApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   QApplication app(argc, argv);
+  // CTest runs the GUI tests in parallel processes: each gets its own settings.
+  const QString settingsDir =
+      QDir::temp().filePath(QStringLiteral("quatview-gui-settings-%1").arg(getpid()));
+  QSettings::setDefaultFormat(QSettings::IniFormat);
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir);
   QCoreApplication::setOrganizationName(QStringLiteral("quatview-tests"));
   QCoreApplication::setApplicationName(QStringLiteral("quatview-gui-tests"));
-  return RUN_ALL_TESTS();
+  const int rc = RUN_ALL_TESTS();
+  QDir(settingsDir).removeRecursively();
+  return rc;
 }

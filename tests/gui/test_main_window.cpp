@@ -199,6 +199,7 @@ TEST(MainWindow, ABadFileShowsAnErrorAndLeavesTheSceneAsItWas) {
 TEST(MainWindow, LinkedCamerasShowTheSameImage) {
   Window w;
   w.document.addSample();
+  w.window.viewActions()->linkAction()->setChecked(true);
   w.window.viewActions()->layoutAction(1)->trigger(); // two side by side
   ASSERT_EQ(w.window.viewArea()->viewCount(), 2);
   QTest::qWait(200);

@@ -1,0 +1,93 @@
+#include "FrameExporter.h"
+
+#include "AtomicFile.h"
+#include "OffscreenView.h"
+#include "Screenshot.h"
+#include "SessionFrames.h"
+#include "SessionInterpolation.h"
+#include "SessionPlayback.h"
+#include "ViewController.h"
+
+#include <vtkOggTheoraWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace qv {
+namespace {
+// Renders frame i; returns false if cancelled.
+template <typename Each>
+int renderFrames(OffscreenView& view, Scene& scene, const Session& session, double fps,
+                 const ExportProgress& progress, Each each) {
+  const int total = exportFrameCount(session, fps);
+  for (int i = 0; i < total; ++i) {
+    const double t = localTime(session, exportFrameTime(i, fps));
+    applySessionSample(sample(session, t), view.controller(), scene); // renders
+    each(i);
+    if (progress && !progress(i + 1, total)) {
+      return -1;
+    }
+  }
+  return total;
+}
+} // namespace
+
+int exportPngFrames(OffscreenView& view, Scene& scene, const Session& session,
+                    const std::string& dir, double fps, const ExportProgress& progress) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw std::runtime_error(dir + ": cannot create the folder: " + ec.message());
+  }
+  return renderFrames(view, scene, session, fps, progress, [&](int i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", i);
+    saveScreenshot(view.window(), (std::filesystem::path(dir) / name).string());
+  });
+}
+
+int exportVideo(OffscreenView& view, Scene& scene, const Session& session, const std::string& path,
+                double fps, const ExportProgress& progress) {
+  const std::string tmp = temporarySibling(path);
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(view.window());
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  auto writer = vtkSmartPointer<vtkOggTheoraWriter>::New();
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(tmp.c_str());
+  writer->SetRate(static_cast<int>(std::lround(fps)));
+  writer->SetQuality(2);
+  bool started = false;
+  const int n = renderFrames(view, scene, session, fps, progress, [&](int) {
+    grab->Modified();
+    if (!started) {
+      writer->Start();
+      started = true;
+    }
+    writer->Write();
+  });
+  if (started) {
+    writer->End();
+  }
+  std::error_code ec;
+  if (n < 0 || writer->GetError()) {
+    std::filesystem::remove(tmp, ec);
+    if (n < 0) {
+      return -1;
+    }
+    throw std::runtime_error(path + ": the video writer failed");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(path + ": cannot write the video: " + ec.message());
+  }
+  return n;
+}
+
+} // namespace qv

@@ -1,0 +1,28 @@
+#include "SessionPlayback.h"
+
+#include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+namespace qv {
+
+void applySessionSample(const SessionSample& sample, ViewController& view, Scene& scene) {
+  for (const auto& [name, matrix] : sample.objects) {
+    if (const auto i = scene.find(name)) {
+      scene.at(*i).matrix = matrix;
+      view.updateObject(*i);
+    }
+  }
+  view.style()->SetCameraState(sample.camera); // updates the camera and renders
+}
+
+Keyframe captureKeyframe(double time, const ViewController& view, const Scene& scene) {
+  Keyframe k;
+  k.time = time;
+  k.camera = view.style()->GetCameraState();
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    k.objects[scene.at(i).name] = scene.at(i).matrix;
+  }
+  return k;
+}
+
+} // namespace qv

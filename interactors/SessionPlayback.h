@@ -1,0 +1,19 @@
+#pragma once
+// Between a camera session and a view: apply a sample (camera and object
+// matrices) or capture the current state as a key frame.
+#include "Scene.h"
+#include "Session.h"
+#include "SessionInterpolation.h"
+
+namespace qv {
+
+class ViewController;
+
+// Sets the trackball state and the matrices of the objects the sample names
+// (by name; unknown names are ignored), and refreshes the actors.
+void applySessionSample(const SessionSample& sample, ViewController& view, Scene& scene);
+
+// A key frame at `time` holding the camera and every object's world matrix.
+Keyframe captureKeyframe(double time, const ViewController& view, const Scene& scene);
+
+} // namespace qv
