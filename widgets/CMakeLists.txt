@@ -9,6 +9,9 @@ add_library(quatview_widgets STATIC
   SceneDock.cpp
   MeshInfoDock.cpp
   TransformDock.cpp
+  SessionController.cpp
+  SessionDock.cpp
+  SessionActions.cpp
   MainWindow.cpp
 )
 target_include_directories(quatview_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,9 @@
 #include "SceneDocument.h"
 #include "SceneRenderer.h"
 #include "Screenshot.h"
+#include "SessionActions.h"
+#include "SessionController.h"
+#include "SessionDock.h"
 #include "TransformDock.h"
 #include "ViewActions.h"
 #include "ViewArea.h"
@@ -52,6 +55,9 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   setObjectName(QStringLiteral("MainWindow"));
   setCentralWidget(area_);
   setAcceptDrops(true);
+  session_ = new SessionController(document_, this);
+  session_->setView(area_->activeView());
+  sessionActions_ = new SessionActions(this, document_, session_, area_);
   createDocks();
   createMenus();
   createStatusBar();
@@ -64,7 +70,10 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
     }
     updateStatus();
   });
-  connect(area_, &ViewArea::activeViewChanged, this, [this] { updateStatus(); });
+  connect(area_, &ViewArea::activeViewChanged, this, [this](RenderView* v) {
+    session_->setView(v);
+    updateStatus();
+  });
   connect(document_, &SceneDocument::objectsChanged, this, &MainWindow::onObjectsChanged);
   connect(document_, &SceneDocument::objectChanged, this, [this](int i) {
     area_->updateObject(i);
@@ -101,6 +110,8 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
   addDockWidget(Qt::RightDockWidgetArea, transformDock_);
+  sessionDock_ = new SessionDock(session_, this);
+  addDockWidget(Qt::BottomDockWidgetArea, sessionDock_);
   connect(sceneDock_, &SceneDock::currentChanged, this, [this](int i) {
     infoDock_->showObject(i);
     transformDock_->setObject(i);
@@ -122,6 +133,9 @@ void MainWindow::createMenus() {
       ->setShortcut(QKeySequence::Open);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   recentMenu_->setObjectName(QStringLiteral("menuRecent"));
+  file->addSeparator();
+  sessionActions_->populateFile(file);
+  file->addSeparator();
   // Qt's SaveAs binding is empty on a desktop without a platform theme.
   named(file->addAction(tr("Save Mesh &As..."), this, &MainWindow::saveMeshAs), "actionSaveMeshAs")
       ->setShortcut(QKeySequence::keyBindings(QKeySequence::SaveAs)
@@ -141,6 +155,7 @@ void MainWindow::createMenus() {
   redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
   edit->addAction(undo);
   edit->addAction(redo);
+  sessionActions_->populateEdit(edit);
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   viewActions_ = new ViewActions(
@@ -186,6 +201,8 @@ void MainWindow::createMenus() {
         "actionResetTransform");
   object->addAction(transformDock_->toggleViewAction());
 
+  sessionActions_->populateSession(menuBar()->addMenu(tr("&Session")));
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   named(help->addAction(tr("&Keyboard and Mouse..."), this, &MainWindow::showShortcuts),
         "actionShortcuts")
@@ -226,6 +243,11 @@ void MainWindow::connectView(RenderView* view) {
     }
   });
   connect(view, &RenderView::pickModeChanged, this, &MainWindow::updateStatus);
+  connect(view, &RenderView::keyframeRequested, this, [this, view] {
+    session_->setView(view);
+    session_->addKeyframeAtCursor();
+  });
+  connect(view, &RenderView::cameraChanged, session_, &SessionController::onCameraChanged);
   connect(view, &RenderView::interactionEnded, this, &MainWindow::updateStatus);
 }
 
@@ -391,7 +413,8 @@ void MainWindow::showAbout() {
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (event->mimeData()->hasUrls()) {
     for (const QUrl& url : event->mimeData()->urls()) {
-      if (url.isLocalFile() && isMeshPath(url.toLocalFile())) {
+      if (url.isLocalFile() &&
+          (isMeshPath(url.toLocalFile()) || url.toLocalFile().endsWith(QLatin1String(".json")))) {
         event->acceptProposedAction();
         return;
       }
@@ -402,12 +425,17 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
 void MainWindow::dropEvent(QDropEvent* event) {
   QStringList files;
   for (const QUrl& url : event->mimeData()->urls()) {
-    if (url.isLocalFile()) {
+    if (!url.isLocalFile()) {
+      continue;
+    }
+    if (url.toLocalFile().endsWith(QLatin1String(".json"))) {
+      sessionActions_->openSession(url.toLocalFile());
+    } else {
       files << url.toLocalFile();
     }
   }
+  event->acceptProposedAction();
   if (!files.isEmpty()) {
-    event->acceptProposedAction();
     openFiles(files);
   }
 }
@@ -431,9 +459,11 @@ void MainWindow::writeSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (document_->modified()) {
+  if (document_->modified() || session_->modified()) {
     const auto answer = QMessageBox::question(
-        this, tr("Quit quatview"), tr("The scene has changes that are not saved. Quit anyway?"),
+        this, tr("Quit quatview"),
+        session_->modified() ? tr("The camera session has changes that are not saved. Quit anyway?")
+                             : tr("The scene has changes that are not saved. Quit anyway?"),
         QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
     if (answer != QMessageBox::Discard) {
       event->ignore();

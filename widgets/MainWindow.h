@@ -16,6 +16,9 @@ class MeshInfoDock;
 class RenderView;
 class SceneDock;
 class SceneDocument;
+class SessionActions;
+class SessionController;
+class SessionDock;
 class TransformDock;
 class ViewActions;
 class ViewArea;
@@ -33,6 +36,9 @@ public:
   MeshInfoDock* meshInfoDock() const { return infoDock_; }
   TransformDock* transformDock() const { return transformDock_; }
   ViewActions* viewActions() const { return viewActions_; }
+  SessionController* session() const { return session_; }
+  SessionActions* sessionActions() const { return sessionActions_; }
+  SessionDock* sessionDock() const { return sessionDock_; }
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
 
@@ -79,6 +85,9 @@ private:
   MeshInfoDock* infoDock_ = nullptr;
   TransformDock* transformDock_ = nullptr;
   ViewActions* viewActions_ = nullptr;
+  SessionController* session_ = nullptr;
+  SessionDock* sessionDock_ = nullptr;
+  SessionActions* sessionActions_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* modeLabel_ = nullptr;

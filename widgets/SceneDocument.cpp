@@ -34,16 +34,23 @@ QStringList SceneDocument::openFiles(const QStringList& files) {
   return errors;
 }
 
-void SceneDocument::addLoaded(LoadedMeshList meshes) {
+void SceneDocument::clearScene() {
+  undo_->clear();
+  scene_.clear();
+  emit objectsChanged();
+}
+
+void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names) {
   if (meshes.empty()) {
     return;
   }
   QStringList warned;
-  for (LoadedMesh& m : meshes) {
+  for (std::size_t k = 0; k < meshes.size(); ++k) {
+    LoadedMesh& m = meshes[k];
     const QFileInfo info(QString::fromStdString(m.file));
+    const std::string name = k < names.size() ? names[k] : info.completeBaseName().toStdString();
     const std::size_t i =
-        scene_.add(info.completeBaseName().toStdString(), info.absoluteFilePath().toStdString(),
-                   m.format, std::move(m.mesh));
+        scene_.add(name, info.absoluteFilePath().toStdString(), m.format, std::move(m.mesh));
     scene_.at(i).normalsFromFile = m.normalsFromFile;
     scene_.at(i).colorsFromFile = m.colorsFromFile;
     scene_.at(i).loadWarnings = m.warnings;

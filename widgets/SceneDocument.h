@@ -26,8 +26,11 @@ public:
   // Loads each file synchronously and adds it; a file that fails leaves the
   // scene as it was and its one-line error is returned (the others still load).
   QStringList openFiles(const QStringList& files);
-  // Adds meshes already loaded (by a background loader).
-  void addLoaded(LoadedMeshList meshes);
+  // Adds meshes already loaded (by a background loader), named after their
+  // files unless `names` gives one per mesh.
+  void addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names = {});
+  // Removes every object and forgets the undo history (a new scene).
+  void clearScene();
   // Adds the generated sample mesh.
   void addSample();
 

@@ -1,0 +1,167 @@
+// GUI tests of camera sessions in the window: K in the view, the session dock,
+// save and reopen, copy/paste of views, export with progress.
+#include "BatchHarness.h"
+#include "MainWindow.h"
+#include "Quaternion.h"
+#include "RenderView.h"
+#include "SceneDocument.h"
+#include "SessionActions.h"
+#include "SessionController.h"
+#include "SessionDock.h"
+#include "ViewArea.h"
+#include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+#include <vtkCommand.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QMessageBox>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+using namespace qvtest;
+
+namespace {
+struct SessionWindow {
+  qv::SceneDocument document;
+  qv::MainWindow window{&document};
+  SessionWindow() {
+    window.resize(900, 700);
+    window.show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(&window));
+    document.addSample();
+  }
+  ~SessionWindow() {
+    document.undoStack()->setClean();
+    window.session()->setModified(false);
+    window.close();
+  }
+  void press(char c) {
+    vtkRenderWindowInteractor* i = window.activeView()->renderWindow()->GetInteractor();
+    const char sym[2] = {c, 0};
+    i->SetEventInformation(100, 100, 0, 0, c, 0, sym);
+    i->InvokeEvent(vtkCommand::KeyPressEvent, nullptr);
+    i->InvokeEvent(vtkCommand::CharEvent, nullptr);
+  }
+  void turn(double angle) {
+    auto* style = window.activeView()->controller().style();
+    qv::CameraState s = style->GetCameraState();
+    s.qRot = s.qRot * glm::angleAxis(angle, glm::dvec3(0, 1, 0));
+    style->SetCameraState(s);
+  }
+};
+} // namespace
+
+TEST(SessionWindow, KInTheViewBuildsAThreeKeyframeOrbitShownInTheDock) {
+  SessionWindow w;
+  w.press('k');
+  w.turn(2.0);
+  w.press('k');
+  w.turn(2.0);
+  w.press('k');
+  const qv::Session& s = w.window.session()->session();
+  ASSERT_EQ(s.keyframes.size(), 3u);
+  EXPECT_EQ(s.keyframes[2].time, 2.0);
+  EXPECT_EQ(w.window.sessionDock()->table()->rowCount(), 3);
+  EXPECT_TRUE(w.window.session()->modified());
+  // Scrubbing to a key frame shows it.
+  w.window.session()->seek(1.0);
+  EXPECT_LT(qv::rotationDistance(w.window.activeView()->controller().style()->GetCameraState().qRot,
+                                 s.keyframes[1].camera.qRot),
+            1e-9);
+}
+
+TEST(SessionWindow, PlaybackIsDrivenByTheClockAndLoops) {
+  SessionWindow w;
+  w.press('k');
+  w.turn(1.0);
+  w.press('k');
+  qv::SessionController* c = w.window.session();
+  c->setCycle(qv::CycleMode::Repeat);
+  c->setSpeed(4.0);
+  c->play();
+  QTest::qWait(700); // 0.7 s at 4x: 2.8 s of a 1 s session, so it has looped
+  EXPECT_TRUE(c->playing());
+  EXPECT_GT(c->time(), 1.5);
+  c->pause();
+  EXPECT_FALSE(c->playing());
+}
+
+TEST(SessionWindow, SaveAndReopenRestoresTheSessionAndItsScene) {
+  TempDir dir;
+  const std::string mesh = dir.file("box.off");
+  writeText(mesh, "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+                  "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n");
+  const QString path = QString::fromStdString(dir.file("s.json"));
+  qv::Session saved;
+  {
+    SessionWindow w;
+    ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(mesh)}).isEmpty());
+    w.press('k');
+    w.turn(0.5);
+    w.press('k');
+    w.window.session()->addBookmark("side");
+    ASSERT_TRUE(w.window.sessionActions()->saveSession(path));
+    EXPECT_FALSE(w.window.session()->modified());
+    saved = w.window.session()->session();
+  }
+  SessionWindow again;
+  ASSERT_TRUE(again.window.sessionActions()->openSession(path));
+  EXPECT_EQ(again.window.session()->session().keyframes, saved.keyframes);
+  EXPECT_EQ(again.window.session()->session().bookmarks.count("side"), 1u);
+  // The scene is the session's: the box (the generated sample has no file).
+  ASSERT_EQ(again.document.scene().size(), 1u);
+  EXPECT_EQ(again.document.scene().at(0).name, "box");
+}
+
+TEST(SessionWindow, ABadSessionFileLeavesEverythingAsItWas) {
+  TempDir dir;
+  const std::string bad = dir.file("bad.json");
+  writeText(bad, "{\"format\": \"quatview-session\", \"version\": 1, \"keyframes\": [ {\"time\": "
+                 "\"soon\"} ]}");
+  SessionWindow w;
+  w.press('k');
+  const auto before = w.window.session()->session();
+  QTimer::singleShot(300, [] {
+    for (QWidget* top : QApplication::topLevelWidgets()) {
+      if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
+        box->accept();
+      }
+    }
+  });
+  EXPECT_FALSE(w.window.sessionActions()->openSession(QString::fromStdString(bad)));
+  EXPECT_EQ(w.window.session()->session(), before);
+  EXPECT_EQ(w.document.scene().size(), 1u);
+}
+
+TEST(SessionWindow, CopyAndPasteTheViewAsJson) {
+  SessionWindow w;
+  w.turn(0.7);
+  const qv::CameraState s = w.window.activeView()->controller().style()->GetCameraState();
+  w.window.sessionActions()->copyView();
+  EXPECT_TRUE(QApplication::clipboard()->text().contains("q_rot"));
+  w.turn(1.0);
+  ASSERT_TRUE(w.window.sessionActions()->pasteView());
+  EXPECT_EQ(w.window.activeView()->controller().style()->GetCameraState(), s);
+}
+
+TEST(SessionWindow, ExportsAVideoThatStartsLikeOgg) {
+  TempDir dir;
+  SessionWindow w;
+  w.press('k');
+  w.turn(2.0);
+  w.press('k');
+  const std::string video = dir.file("orbit.ogv");
+  ASSERT_TRUE(w.window.sessionActions()->exportReplay(QString::fromStdString(video), true, 10));
+  EXPECT_EQ(readText(video).substr(0, 4), "OggS");
+  const std::string frames = dir.file("frames");
+  ASSERT_TRUE(w.window.sessionActions()->exportReplay(QString::fromStdString(frames), false, 10));
+  EXPECT_TRUE(std::filesystem::exists(frames + "/frame_00010.png"));
+}

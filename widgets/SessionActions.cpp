@@ -1,0 +1,241 @@
+#include "SessionActions.h"
+
+#include "CameraJson.h"
+#include "FrameExporter.h"
+#include "MeshLoadError.h"
+#include "MeshLoader.h"
+#include "OffscreenView.h"
+#include "RenderView.h"
+#include "SceneDocument.h"
+#include "SessionController.h"
+#include "SessionJson.h"
+#include "ViewArea.h"
+#include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+#include <vtkRenderWindow.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProgressDialog>
+
+namespace qv {
+
+SessionActions::SessionActions(QWidget* window, SceneDocument* document, SessionController* session,
+                               ViewArea* area)
+    : QObject(window), window_(window), document_(document), session_(session), area_(area) {
+  connect(session_, &SessionController::changed, this, &SessionActions::rebuildBookmarks);
+}
+
+void SessionActions::error(const QString& title, const QString& message) {
+  QMessageBox::warning(window_, title, message);
+}
+
+void SessionActions::populateFile(QMenu* file) {
+  QAction* open = file->addAction(tr("Open &Session..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(window_, tr("Open Session"), QString(),
+                                                   tr("Sessions (*.json)"));
+    if (!p.isEmpty()) {
+      openSession(p);
+    }
+  });
+  open->setObjectName(QStringLiteral("actionOpenSession"));
+  open->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  QAction* save = file->addAction(tr("Save Sessio&n..."), this, [this] {
+    const QString p =
+        QFileDialog::getSaveFileName(window_, tr("Save Session"), path_, tr("Sessions (*.json)"));
+    if (!p.isEmpty()) {
+      saveSession(p);
+    }
+  });
+  save->setObjectName(QStringLiteral("actionSaveSession"));
+  save->setShortcut(QKeySequence::Save);
+  QAction* frames = file->addAction(tr("Export &Frames..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(window_, tr("Export Frames To"));
+    bool ok = false;
+    const double fps =
+        QInputDialog::getDouble(window_, tr("Export Frames"), tr("Frames per second"),
+                                session_->session().fps, 1, 240, 1, &ok);
+    if (!dir.isEmpty() && ok) {
+      exportReplay(dir, false, fps);
+    }
+  });
+  frames->setObjectName(QStringLiteral("actionExportFrames"));
+  QAction* video = file->addAction(tr("Export &Video..."), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(
+        window_, tr("Export Video"), QStringLiteral("session.ogv"), tr("Ogg/Theora video (*.ogv)"));
+    bool ok = false;
+    const double fps = QInputDialog::getDouble(window_, tr("Export Video"), tr("Frames per second"),
+                                               session_->session().fps, 1, 120, 1, &ok);
+    if (!p.isEmpty() && ok) {
+      exportReplay(p, true, fps);
+    }
+  });
+  video->setObjectName(QStringLiteral("actionExportVideo"));
+}
+
+void SessionActions::populateEdit(QMenu* edit) {
+  edit->addSeparator();
+  QAction* copy = edit->addAction(tr("&Copy View"), this, &SessionActions::copyView);
+  copy->setObjectName(QStringLiteral("actionCopyView"));
+  copy->setShortcut(QKeySequence::Copy);
+  QAction* paste = edit->addAction(tr("&Paste View"), this, [this] { pasteView(); });
+  paste->setObjectName(QStringLiteral("actionPasteView"));
+  paste->setShortcut(QKeySequence::Paste);
+}
+
+void SessionActions::populateSession(QMenu* menu) {
+  // No shortcut on the action: K reaches the view, so recorded logs hold it.
+  menu->addAction(tr("Add &Key Frame\tK"), this, [this] { session_->addKeyframeAtCursor(); })
+      ->setObjectName(QStringLiteral("actionAddKeyframe"));
+  QAction* record = menu->addAction(tr("&Record Camera"));
+  record->setObjectName(QStringLiteral("actionRecord"));
+  record->setCheckable(true);
+  connect(record, &QAction::toggled, session_, &SessionController::setRecording);
+  menu->addAction(tr("&Play / Pause"), this,
+                  [this] { session_->playing() ? session_->pause() : session_->play(); })
+      ->setObjectName(QStringLiteral("actionPlay"));
+  menu->addAction(tr("&Stop"), session_, &SessionController::stop);
+  QMenu* cycle = menu->addMenu(tr("&Cycle"));
+  cycle->addAction(tr("Play &Once"), this, [this] { session_->setCycle(CycleMode::Once); });
+  cycle->addAction(tr("&Repeat"), this, [this] { session_->setCycle(CycleMode::Repeat); });
+  cycle->addAction(tr("&Ping-pong"), this, [this] { session_->setCycle(CycleMode::PingPong); });
+}
+
+void SessionActions::populateBookmarks(QMenu* menu) {
+  bookmarks_ = menu;
+  rebuildBookmarks();
+}
+
+void SessionActions::rebuildBookmarks() {
+  if (!bookmarks_) {
+    return;
+  }
+  bookmarks_->clear();
+  bookmarks_->addAction(tr("&Add Bookmark..."), this, [this] {
+    bool ok = false;
+    const QString name = QInputDialog::getText(window_, tr("Add Bookmark"), tr("Name of this view"),
+                                               QLineEdit::Normal, QString(), &ok);
+    if (ok && !name.trimmed().isEmpty()) {
+      session_->addBookmark(name.trimmed().toStdString());
+    }
+  });
+  bookmarks_->addSeparator();
+  for (const auto& [name, state] : session_->session().bookmarks) {
+    const std::string n = name;
+    bookmarks_->addAction(QString::fromStdString(name), this,
+                          [this, n] { session_->goToBookmark(n); });
+  }
+}
+
+bool SessionActions::openSession(const QString& path) {
+  try {
+    Session s = loadSession(path.toStdString());
+    LoadedMeshList meshes;
+    std::vector<std::string> names;
+    for (const MeshEntry& m : resolveMeshPaths(s, path.toStdString())) {
+      meshes.push_back(loadMesh(m.path));
+      names.push_back(m.name);
+    }
+    // Only now, with everything read, is the open scene replaced.
+    if (!s.meshes.empty()) {
+      document_->clearScene();
+      document_->addLoaded(std::move(meshes), names);
+    }
+    session_->setSession(std::move(s));
+    path_ = path;
+    return true;
+  } catch (const std::exception& e) {
+    error(tr("Could not open session"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool SessionActions::saveSession(const QString& path) {
+  Session s = session_->session();
+  s.meshes.clear();
+  const Scene& scene = document_->scene();
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (!scene.at(i).file.empty()) {
+      s.meshes.push_back({scene.at(i).name, scene.at(i).file});
+    }
+  }
+  try {
+    qv::saveSession(withRelativeMeshPaths(s, path.toStdString()),
+                    path.toStdString()); // write, then rename
+    session_->setModified(false);
+    path_ = path;
+    return true;
+  } catch (const std::exception& e) {
+    error(tr("Could not save session"), QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool SessionActions::exportReplay(const QString& target, bool isVideo, double fps) {
+  if (session_->session().keyframes.empty()) {
+    error(tr("Export"), tr("The session has no key frames yet: add some with K."));
+    return false;
+  }
+  RenderView* active = area_->activeView();
+  const int* size = active->renderWindow()->GetSize();
+  Scene& scene = document_->scene();
+  std::vector<Mat4> matrices;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    matrices.push_back(scene.at(i).matrix);
+  }
+  QProgressDialog progress(tr("Exporting..."), tr("Cancel"), 0, 100, window_);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(0);
+  int result = 0;
+  QString failure;
+  try {
+    OffscreenView view(size[0], size[1]);
+    view.controller().syncScene(scene);
+    view.controller().style()->SetCameraState(active->controller().style()->GetCameraState());
+    auto onFrame = [&](int done, int total) {
+      progress.setMaximum(total);
+      progress.setValue(done);
+      QCoreApplication::processEvents(); // responsive, and Cancel works
+      return !progress.wasCanceled();
+    };
+    result =
+        isVideo
+            ? exportVideo(view, scene, session_->session(), target.toStdString(), fps, onFrame)
+            : exportPngFrames(view, scene, session_->session(), target.toStdString(), fps, onFrame);
+  } catch (const std::exception& e) {
+    failure = QString::fromStdString(e.what());
+  }
+  for (std::size_t i = 0; i < scene.size() && i < matrices.size(); ++i) {
+    scene.at(i).matrix = matrices[i]; // the export played the objects too
+  }
+  emit document_->objectsChanged();
+  if (!failure.isEmpty()) {
+    error(tr("Export failed"), failure);
+    return false;
+  }
+  return result >= 0;
+}
+
+void SessionActions::copyView() {
+  const CameraState s = area_->activeView()->controller().style()->GetCameraState();
+  QApplication::clipboard()->setText(QString::fromStdString(cameraStateToJson(s).dump(2)));
+}
+
+bool SessionActions::pasteView() {
+  try {
+    const auto j = nlohmann::json::parse(QApplication::clipboard()->text().toStdString());
+    area_->activeView()->controller().style()->SetCameraState(cameraStateFromJson(j, "clipboard"));
+    return true;
+  } catch (const std::exception& e) {
+    error(tr("Paste View"), tr("The clipboard does not hold a quatview view: %1").arg(e.what()));
+    return false;
+  }
+}
+
+} // namespace qv

@@ -1,0 +1,41 @@
+#pragma once
+// The Session dock: the timeline of key frames (time, interpolation, ease),
+// transport (play, pause, stop, speed), cycle mode, recording, scrubbing.
+#include <QDockWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QTableWidget;
+
+namespace qv {
+
+class SessionController;
+
+class SessionDock : public QDockWidget {
+  Q_OBJECT
+public:
+  explicit SessionDock(SessionController* session, QWidget* parent = nullptr);
+  QTableWidget* table() const { return table_; }
+
+private:
+  void rebuild();
+  void onTimeChanged(double t);
+  int selectedRow() const;
+
+  SessionController* session_;
+  QTableWidget* table_;
+  QSlider* scrub_;
+  QLabel* timeLabel_;
+  QPushButton* play_;
+  QPushButton* record_;
+  QComboBox* cycle_;
+  QCheckBox* closed_;
+  QDoubleSpinBox* speed_;
+  bool updating_ = false;
+};
+
+} // namespace qv
