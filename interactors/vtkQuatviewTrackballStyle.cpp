@@ -54,7 +54,10 @@ void vtkQuatviewTrackballStyle::PrintSelf(ostream& os, vtkIndent indent) {
 
 void vtkQuatviewTrackballStyle::SetCameraState(const qv::CameraState& state) {
   this->State_ = state;
-  this->State_.qRot = qv::renormalize(state.qRot);
+  // Kept bit for bit when already unit, so copied states compare equal.
+  if (std::abs(qv::quatNorm(state.qRot) - 1.0) > 1e-14) {
+    this->State_.qRot = qv::renormalize(state.qRot);
+  }
   this->Changed();
 }
 

@@ -18,6 +18,7 @@
 #include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
@@ -233,10 +234,23 @@ TEST(MainWindow, ObjectModeStatusAndUndoRestoreTheMatrixExactly) {
   w.document.addSample();
   QTest::qWait(100);
   qv::RenderView* view = w.window.activeView();
-  const auto size = view->renderWindow()->GetSize();
-  const int cx = size[0] / 2, cy = size[1] / 2;
-  // The trefoil is framed at the view centre; its lobe at (cx - 0.2 w, cy + 0.17 h).
-  const int px = cx - size[0] / 5, py = cy + size[1] / 6;
+  // A pixel on the knot: where one of its vertices on the tube's outside
+  // lands on screen (found with VTK's own world-to-display transform).
+  vtkRenderer* ren = view->renderer();
+  const auto& mesh = *w.document.scene().at(0).mesh;
+  int px = 0, py = 0;
+  double nearest = 1e300;
+  for (int k = 0; k < 24; ++k) {
+    const auto p = mesh.point(qv::PolyMesh::VertexHandle(k));
+    ren->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    ren->WorldToDisplay();
+    const double* d = ren->GetDisplayPoint();
+    if (d[2] < nearest) { // the vertex nearest the eye is not hidden
+      nearest = d[2];
+      px = static_cast<int>(d[0]);
+      py = static_cast<int>(d[1]);
+    }
+  }
   EventLogBuilder pick;
   pick.key('p', px, py);
   play(view, pick);
