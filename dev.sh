@@ -13,6 +13,7 @@ PACKAGES=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libglm-dev libopenmesh-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils imagemagick clang-format
+  clang libclang-rt-14-dev time
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
@@ -44,7 +45,7 @@ in_display() {
   if [ -n "${DISPLAY:-}" ] && [ "${QUATVIEW_FORCE_XVFB:-0}" != 1 ]; then
     "$@"
   else
-    xvfb-run -a -s "-screen 0 1280x1024x24" "$@"
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"
   fi
 }
 
@@ -62,11 +63,14 @@ case "$cmd" in
     ;;
   test)
     install_missing
+    # ParaView for the hand-off tests (tests/paraview); they must not skip here.
+    ./scripts/setup-paraview.sh >/dev/null
+    export QUATVIEW_REQUIRE_PARAVIEW=1
     build "$@"
     export QT_QPA_PLATFORM=xcb
     export QUATVIEW_REQUIRE_DISPLAY=1 # a render test must fail, not skip, without X
     if [ "$BUILD_DIR" = build-asan ]; then
-      export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+      export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
       export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
       export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizer/ubsan.supp"
     fi

@@ -77,10 +77,15 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("SESSION.json"));
   const QCommandLineOption paraview(
       QStringLiteral("export-paraview"),
-      QStringLiteral("Write a pvbatch script that renders --session with ParaView."),
+      QStringLiteral("Write DIR/render_session.py, a pvbatch script that renders the session\n"
+                     "(--session or a positional SESSION.json) with ParaView; no display needed."),
       QStringLiteral("DIR"));
+  const QCommandLineOption pvcc(
+      QStringLiteral("export-pvcc"),
+      QStringLiteral("Save the final camera as a ParaView camera file (Load Camera)."),
+      QStringLiteral("FILE.pvcc"));
   for (const auto* opt : {&help, &version, &info, &batch, &size, &record, &play, &shot, &dump,
-                          &session, &frames, &video, &fps, &time, &saveSession, &paraview}) {
+                          &session, &frames, &video, &fps, &time, &saveSession, &paraview, &pvcc}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -105,6 +110,12 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   o.exportVideo = parser.value(video);
   o.saveSession = parser.value(saveSession);
   o.exportParaView = parser.value(paraview);
+  o.exportPvcc = parser.value(pvcc);
+  // `--export-paraview DIR SESSION.json`: the session may come positionally.
+  if (!o.exportParaView.isEmpty() && o.session.isEmpty() && o.files.size() == 1 &&
+      o.files.front().endsWith(QStringLiteral(".json"), Qt::CaseInsensitive)) {
+    o.session = o.files.takeFirst();
+  }
   auto number = [&](const QCommandLineOption& opt, const char* name, double min, double& out) {
     if (!parser.isSet(opt) || !o.error.isEmpty()) {
       return;

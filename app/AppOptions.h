@@ -24,12 +24,15 @@ struct AppOptions {
   QString exportVideo;    // --export-video FILE.ogv
   QString saveSession;    // --save-session S.json (K in a played log adds key frames)
   QString exportParaView; // --export-paraview DIR (with --session)
+  QString exportPvcc;     // --export-pvcc FILE.pvcc: the final camera for ParaView
   double fps = 0.0;       // --fps N (0: the session's own)
   double time = -1.0;     // --time T (negative: not given)
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 
-  bool wantsOutputs() const { return !screenshot.isEmpty() || !dumpState.isEmpty(); }
+  bool wantsOutputs() const {
+    return !screenshot.isEmpty() || !dumpState.isEmpty() || !exportPvcc.isEmpty();
+  }
 };
 
 AppOptions parseCommandLine(const QStringList& arguments);

@@ -6,11 +6,14 @@
 #include "EventRecorder.h"
 #include "MainWindow.h"
 #include "MeshInfoJson.h"
+#include "ParaViewCommand.h"
+#include "ParaViewExport.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "Screenshot.h"
 #include "StateDump.h"
 #include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkRenderWindow.h>
@@ -60,6 +63,9 @@ int runQuatview(int argc, char** argv) {
     }
     return runInfoCommand(files, std::cout, std::cerr);
   }
+  if (!options.exportParaView.isEmpty()) {
+    return runParaViewExport(options);
+  }
   if (options.batch) {
     // Offscreen rendering still needs an X display (xvfb-run on a headless
     // machine), but no QApplication and no window.
@@ -105,6 +111,10 @@ int runQuatview(int argc, char** argv) {
         writeFileAtomically(
             options.dumpState.toStdString(),
             stateDumpJson(window.activeView()->controller().snapshot(), document.scene()));
+      }
+      if (!options.exportPvcc.isEmpty()) {
+        exportParaViewCamera(window.activeView()->controller().style()->GetCameraState(),
+                             options.exportPvcc.toStdString());
       }
     } catch (const std::exception& e) {
       QMessageBox::warning(&window, QObject::tr("Could not write"),

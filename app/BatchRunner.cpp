@@ -8,6 +8,7 @@
 #include "MeshLoadError.h"
 #include "MeshLoader.h"
 #include "OffscreenView.h"
+#include "ParaViewExport.h"
 #include "Primitives.h"
 #include "QuatviewEvents.h"
 #include "Scene.h"
@@ -153,6 +154,9 @@ int runBatch(const AppOptions& options) {
     if (!options.dumpState.isEmpty()) {
       writeFileAtomically(options.dumpState.toStdString(),
                           stateDumpJson(controller.snapshot(), scene));
+    }
+    if (!options.exportPvcc.isEmpty()) {
+      exportParaViewCamera(controller.style()->GetCameraState(), options.exportPvcc.toStdString());
     }
     if (!options.saveSession.isEmpty()) {
       session.meshes = meshEntries(scene);

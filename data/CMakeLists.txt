@@ -30,6 +30,7 @@ add_library(quatview_data STATIC
   FaceList.cpp
   TextScan.cpp
   ScratchFile.cpp
+  FileOutBuf.cpp
   MeshInfo.cpp
   MeshInfoJson.cpp
   MeshWriter.cpp
@@ -39,6 +40,7 @@ add_library(quatview_data STATIC
   QuatInterp.cpp
   SessionInterpolation.cpp
   SessionJson.cpp
+  ParaViewExport.cpp
 )
 target_include_directories(quatview_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel

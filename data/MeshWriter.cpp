@@ -1,5 +1,6 @@
 #include "MeshWriter.h"
 
+#include "FileOutBuf.h"
 #include "MeshLoader.h"
 #include "MeshSaveError.h"
 #include "OpenMeshQuiet.h"
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <ostream>
 #include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
@@ -95,15 +97,26 @@ void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOption
   }
 
   ScratchFile scratch(dir, "." + target.filename().string() + ".tmp-", "." + ext);
-  bool ok = false;
   {
-    OpenMeshQuiet quiet;
-    ok = OpenMesh::IO::write_mesh(source, scratch.path(), opt, 9); // 9 digits: floats round-trip
+    // Through our own buffer: OpenMesh returns true even when its writes
+    // fail (a full disk left a truncated file that then replaced the old one).
+    FileOutBuf out(scratch.path());
+    std::ostream stream(&out);
+    bool ok = false;
+    {
+      OpenMeshQuiet quiet;
+      ok = OpenMesh::IO::write_mesh(source, stream, ext, opt, 9); // 9 digits: floats round-trip
+    }
+    try {
+      out.finish();
+    } catch (const std::system_error& e) {
+      throw MeshSaveError(path, "cannot be written (" + e.code().message() +
+                                    "); the old file, if any, is unchanged");
+    }
+    if (!ok || fs::file_size(scratch.path(), ec) == 0) {
+      throw MeshSaveError(path, "OpenMesh could not write the mesh as ." + ext);
+    }
   }
-  if (!ok || fs::file_size(scratch.path(), ec) == 0) {
-    throw MeshSaveError(path, "OpenMesh could not write the mesh as ." + ext);
-  }
-  scratch.sync();
   const mode_t mode = fs::exists(targetStatus)
                           ? static_cast<mode_t>(targetStatus.permissions() & fs::perms::mask)
                           : static_cast<mode_t>(0666 & ~currentUmask());

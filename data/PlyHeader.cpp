@@ -177,11 +177,11 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
       const char* end = tokens[2].data() + tokens[2].size();
       auto r = std::from_chars(tokens[2].data(), end, e.count);
       if (r.ec != std::errc() || r.ptr != end) {
-        throw MeshFormatError(at + ": element '" + e.name + "' has an invalid count " +
+        throw MeshFormatError(at + ": element " + quoted(e.name) + " has an invalid count " +
                               quoted(tokens[2]));
       }
       if (header.find(e.name) != nullptr) {
-        throw MeshFormatError(at + ": element '" + e.name + "' is declared twice");
+        throw MeshFormatError(at + ": element " + quoted(e.name) + " is declared twice");
       }
       header.elements.push_back(std::move(e));
     } else if (k == "property") {
@@ -207,14 +207,14 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
       } else if (tokens.size() < 3) {
         throw MeshFormatError(at + ": property " + quoted(t) + " needs a type and a name");
       } else if (!parseType(tokens[1], p.type)) {
-        throw MeshFormatError(at + ": property '" + std::string(tokens[2]) + "' has unknown type " +
+        throw MeshFormatError(at + ": property " + quoted(tokens[2]) + " has unknown type " +
                               quoted(tokens[1]));
       }
       p.name = std::string(tokens[nameAt]);
       PlyElement& e = header.elements.back();
       if (e.find(p.name) != nullptr) {
-        throw MeshFormatError(at + ": property '" + p.name + "' of element '" + e.name +
-                              "' is declared twice");
+        throw MeshFormatError(at + ": property " + quoted(p.name) + " of element " +
+                              quoted(e.name) + " is declared twice");
       }
       e.properties.push_back(std::move(p));
     } else {
@@ -226,7 +226,7 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
   }
   for (const PlyElement& e : header.elements) {
     if (e.properties.empty() && e.count > 0) {
-      throw MeshFormatError("PLY element '" + e.name + "' has " + std::to_string(e.count) +
+      throw MeshFormatError("PLY element " + quoted(e.name) + " has " + std::to_string(e.count) +
                             " records but no properties");
     }
   }

@@ -17,7 +17,7 @@ std::string recordName(const PlyElement& e, std::uint64_t i) {
   if (e.name == "vertex" || e.name == "face") {
     return e.name + " " + std::to_string(i);
   }
-  return "'" + e.name + "' record " + std::to_string(i);
+  return quoted(e.name) + " record " + std::to_string(i);
 }
 
 std::string elementPlural(const PlyElement& e) {
@@ -27,7 +27,7 @@ std::string elementPlural(const PlyElement& e) {
   if (e.name == "face") {
     return "faces";
   }
-  return "'" + e.name + "' records";
+  return quoted(e.name) + " records";
 }
 
 // The fixed part of one record: bytes (binary) or tokens (ASCII).
@@ -194,7 +194,7 @@ MeshFileScan validatePly(std::string_view bytes) {
           }
           if (value.status != NumberStatus::Ok || value.integer < 0) {
             throw MeshFormatError(recordName(e, r) + " has an invalid list length '" +
-                                  value.text() + "' for '" + p.name + "'");
+                                  value.text() + "' for " + quoted(p.name));
           }
           const auto count = static_cast<std::uint64_t>(value.integer);
           if (!(isFace && at == indicesAt)) {
@@ -232,7 +232,8 @@ MeshFileScan validatePly(std::string_view bytes) {
         }
         if (value.status == NumberStatus::Invalid) {
           throw MeshFormatError(recordName(e, r) + " has an invalid value '" + value.text() +
-                                "' for property '" + p.name + "' (" + plyTypeName(p.type) + ")");
+                                "' for property " + quoted(p.name) + " (" + plyTypeName(p.type) +
+                                ")");
         }
         if (!isVertex) {
           continue;

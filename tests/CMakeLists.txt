@@ -4,11 +4,25 @@ include(GoogleTest)
 # Where tests may find public meshes; tests skip with a message when absent.
 get_filename_component(QUATVIEW_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 
-# quatview_add_gtest(NAME SOURCES a.cpp b.cpp LIBS lib... LABELS l1 l2 [DISPLAY])
-# Every TEST() becomes its own CTest entry carrying the labels. DISPLAY tests
-# need an X server: CTest runs them under the xvfb-run the suite is started in.
+# In the sanitizer build, processes that render run without LeakSanitizer:
+# Mesa's llvmpipe keeps JIT allocations that LSan reports as leaks with frames
+# it cannot name (so no suppression can target them). Address and undefined
+# behaviour checks stay on there; every other test keeps leak detection.
+set(QUATVIEW_RENDER_TEST_ENV "")
+if(QUATVIEW_SANITIZE)
+  set(QUATVIEW_RENDER_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0")
+endif()
+function(quatview_mark_render_tests)
+  if(QUATVIEW_RENDER_TEST_ENV)
+    set_tests_properties(${ARGN} PROPERTIES ENVIRONMENT "${QUATVIEW_RENDER_TEST_ENV}")
+  endif()
+endfunction()
+
+# quatview_add_gtest(NAME SOURCES a.cpp b.cpp LIBS lib... LABELS l1 l2 [RENDERS])
+# Every TEST() becomes its own CTest entry carrying the labels. RENDERS tests
+# draw with OpenGL (an X server: CTest runs under xvfb-run).
 function(quatview_add_gtest name)
-  cmake_parse_arguments(ARG "DISPLAY" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RENDERS;DISPLAY" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
@@ -22,6 +36,9 @@ function(quatview_add_gtest name)
   # its own CTest entry, and the label list reaches it intact.
   gtest_add_tests(TARGET ${name} SOURCES ${ARG_SOURCES} TEST_PREFIX "${name}." TEST_LIST tests)
   set_tests_properties(${tests} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+  if(ARG_RENDERS OR ARG_DISPLAY)
+    quatview_mark_render_tests(${tests})
+  endif()
 endfunction()
 
 add_subdirectory(unit)
@@ -29,3 +46,10 @@ add_subdirectory(mesh)
 add_subdirectory(e2e)
 add_subdirectory(session)
 add_subdirectory(gui)
+add_subdirectory(fuzz)
+add_subdirectory(reliability)
+
+if(QUATVIEW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(paraview)

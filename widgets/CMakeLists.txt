@@ -12,6 +12,7 @@ add_library(quatview_widgets STATIC
   SessionController.cpp
   SessionDock.cpp
   SessionActions.cpp
+  ParaViewActions.cpp
   MainWindow.cpp
 )
 target_include_directories(quatview_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

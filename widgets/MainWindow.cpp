@@ -7,6 +7,7 @@
 #include "MeshLoader.h"
 #include "MeshWriter.h"
 #include "ObjectMode.h"
+#include "ParaViewActions.h"
 #include "RenderView.h"
 #include "SceneDock.h"
 #include "SceneDocument.h"
@@ -58,6 +59,7 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   session_ = new SessionController(document_, this);
   session_->setView(area_->activeView());
   sessionActions_ = new SessionActions(this, document_, session_, area_);
+  paraViewActions_ = new ParaViewActions(this, document_, session_, area_);
   createDocks();
   createMenus();
   createStatusBar();
@@ -135,6 +137,9 @@ void MainWindow::createMenus() {
   recentMenu_->setObjectName(QStringLiteral("menuRecent"));
   file->addSeparator();
   sessionActions_->populateFile(file);
+  QMenu* paraview = file->addMenu(tr("Export to &ParaView"));
+  paraview->setObjectName(QStringLiteral("menuExportParaView"));
+  paraViewActions_->populate(paraview);
   file->addSeparator();
   // Qt's SaveAs binding is empty on a desktop without a platform theme.
   named(file->addAction(tr("Save Mesh &As..."), this, &MainWindow::saveMeshAs), "actionSaveMeshAs")

@@ -16,6 +16,7 @@ class MeshInfoDock;
 class RenderView;
 class SceneDock;
 class SceneDocument;
+class ParaViewActions;
 class SessionActions;
 class SessionController;
 class SessionDock;
@@ -38,6 +39,7 @@ public:
   ViewActions* viewActions() const { return viewActions_; }
   SessionController* session() const { return session_; }
   SessionActions* sessionActions() const { return sessionActions_; }
+  ParaViewActions* paraViewActions() const { return paraViewActions_; }
   SessionDock* sessionDock() const { return sessionDock_; }
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
@@ -88,6 +90,7 @@ private:
   SessionController* session_ = nullptr;
   SessionDock* sessionDock_ = nullptr;
   SessionActions* sessionActions_ = nullptr;
+  ParaViewActions* paraViewActions_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* modeLabel_ = nullptr;

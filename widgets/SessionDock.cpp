@@ -32,6 +32,7 @@ SessionDock::SessionDock(SessionController* session, QWidget* parent)
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setMaximumHeight(140); // the view, not the timeline, should get the room
   layout->addWidget(table_);
 
   auto* keys = new QHBoxLayout;

@@ -1,23 +1,27 @@
 quatview_add_gtest(test_e2e_trackball
   SOURCES test_batch_trackball.cpp
   LIBS glm::glm nlohmann_json::nlohmann_json
-  LABELS e2e trackball)
+  LABELS e2e trackball
+  RENDERS)
 add_dependencies(test_e2e_trackball quatview)
 
 quatview_add_gtest(test_e2e_images
   SOURCES test_images.cpp
   LIBS VTK::IOImage VTK::ImagingCore
-  LABELS e2e image)
+  LABELS e2e image
+  RENDERS)
 add_dependencies(test_e2e_images quatview)
 
 quatview_add_gtest(test_e2e_object_mode
   SOURCES test_batch_object_mode.cpp
   LIBS glm::glm nlohmann_json::nlohmann_json
-  LABELS e2e object)
+  LABELS e2e object
+  RENDERS)
 add_dependencies(test_e2e_object_mode quatview)
 
 quatview_add_gtest(test_e2e_session
   SOURCES test_batch_session.cpp
   LIBS glm::glm nlohmann_json::nlohmann_json
-  LABELS e2e session)
+  LABELS e2e session
+  RENDERS)
 add_dependencies(test_e2e_session quatview)

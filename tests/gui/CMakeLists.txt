@@ -5,3 +5,4 @@ target_compile_definitions(test_gui PRIVATE QUATVIEW_EXECUTABLE="$<TARGET_FILE:q
 quatview_target_options(test_gui)
 gtest_add_tests(TARGET test_gui SOURCES test_main_window.cpp test_session_window.cpp TEST_PREFIX "test_gui." TEST_LIST gui_tests)
 set_tests_properties(${gui_tests} PROPERTIES LABELS "gui" TIMEOUT 300)
+quatview_mark_render_tests(${gui_tests})

@@ -5,6 +5,7 @@
 #include "Quaternion.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "ParaViewActions.h"
 #include "SessionActions.h"
 #include "SessionController.h"
 #include "SessionDock.h"
@@ -164,4 +165,40 @@ TEST(SessionWindow, ExportsAVideoThatStartsLikeOgg) {
   const std::string frames = dir.file("frames");
   ASSERT_TRUE(w.window.sessionActions()->exportReplay(QString::fromStdString(frames), false, 10));
   EXPECT_TRUE(std::filesystem::exists(frames + "/frame_00010.png"));
+}
+
+// File > Export to ParaView: the sample has no file, so it is written as PLY
+// beside the script, and a previewed shear reaches the script as a matrix.
+TEST(SessionWindow, ExportsAParaViewScriptWithTheSampleAndItsPreviewedShear) {
+  SessionWindow w;
+  TempDir dir;
+  const QString out = QString::fromStdString(dir.file("pv"));
+  QString refusal;
+  QTimer::singleShot(300, [&] {
+    for (QWidget* top : QApplication::topLevelWidgets()) {
+      if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
+        refusal = box->text();
+        box->accept();
+      }
+    }
+  });
+  EXPECT_FALSE(w.window.paraViewActions()->exportScript(out));
+  EXPECT_TRUE(refusal.contains(QStringLiteral("key frames"))) << refusal.toStdString();
+
+  w.press('k');
+  w.turn(0.8);
+  w.press('k');
+  qv::Mat4 shear(1.0);
+  shear[1][0] = 0.5; // x += 0.5 y
+  w.document.setPreview(0, shear);
+  ASSERT_TRUE(w.window.paraViewActions()->exportScript(out));
+  const std::string script = readText(dir.file("pv/render_session.py"));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("pv/meshes/trefoil.ply")));
+  EXPECT_NE(script.find("meshes/trefoil.ply"), std::string::npos);
+  // The matrix, row-major, holds the shear in row 0: [1, 0.5, 0, 0, ...].
+  EXPECT_NE(script.find("[1, 0.5, 0, 0, 0, 1, 0, 0"), std::string::npos) << script.substr(0, 3000);
+
+  const QString pvcc = QString::fromStdString(dir.file("view.pvcc"));
+  ASSERT_TRUE(w.window.paraViewActions()->exportCamera(pvcc));
+  EXPECT_NE(readText(pvcc.toStdString()).find("<PVCameraConfiguration"), std::string::npos);
 }

@@ -27,11 +27,8 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-inline RunResult runQuatview(const std::vector<std::string>& args) {
-  std::string cmd = shellQuote(QUATVIEW_EXECUTABLE);
-  for (const auto& a : args) {
-    cmd += " " + shellQuote(a);
-  }
+// Runs a shell command line; stdout and stderr together.
+inline RunResult runShell(std::string cmd) {
   cmd += " 2>&1";
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -46,6 +43,14 @@ inline RunResult runQuatview(const std::vector<std::string>& args) {
   const int status = pclose(pipe);
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+inline RunResult runQuatview(const std::vector<std::string>& args) {
+  std::string cmd = shellQuote(QUATVIEW_EXECUTABLE);
+  for (const auto& a : args) {
+    cmd += " " + shellQuote(a);
+  }
+  return runShell(cmd);
 }
 
 // A fresh folder per test, removed at the end.

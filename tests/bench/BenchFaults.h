@@ -1,0 +1,29 @@
+#pragma once
+// Page faults per iteration as a Google Benchmark counter. On some virtual
+// machines a first touch of a fresh page costs tens of microseconds, so how
+// much new memory a case touches can matter more than what it computes.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+namespace qvbench {
+
+inline long minorFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
+// Create before the timing loop; call report() after it.
+class FaultCounter {
+public:
+  FaultCounter() : start_(minorFaults()) {}
+  void report(benchmark::State& state) const {
+    const auto n = static_cast<double>(state.iterations());
+    state.counters["faults"] = n > 0 ? static_cast<double>(minorFaults() - start_) / n : 0.0;
+  }
+
+private:
+  long start_;
+};
+
+} // namespace qvbench

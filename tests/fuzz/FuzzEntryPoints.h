@@ -1,0 +1,47 @@
+#pragma once
+// The three fuzzed entry points as plain functions, shared by the libFuzzer
+// targets (fuzz_*.cpp) and by test_fuzz_regressions, which replays the kept
+// inputs in every CI run without libFuzzer.
+//
+// Each function feeds one input to quatview's parser and catches only the
+// exception that parser documents. Anything else escapes: any other
+// exception, and FuzzInvariantError when a result breaks a documented
+// promise (a message that is not one printable line, a parsed session that
+// does not write back identically, ...). Under libFuzzer an escaping
+// exception aborts, so it is reported and kept like a crash.
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace qvfuzz {
+
+// What the parser made of an input.
+enum class Outcome { Accepted, Refused };
+
+class FuzzInvariantError : public std::logic_error {
+public:
+  using std::logic_error::logic_error;
+};
+
+// The first byte picks the extension (byte % 5: obj, off, ply, stl, om); the
+// rest is written to a scratch file of that extension and given to
+// qv::loadMesh, which may throw qv::MeshLoadError only.
+Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size);
+
+// The bytes as the text of a session file, to qv::sessionFromJson (which may
+// throw qv::SessionError or qv::JsonFieldError). A session that parses must
+// write back and parse again to the same text.
+Outcome fuzzSessionParser(const std::uint8_t* data, std::size_t size);
+
+// The bytes as an event log, to qv::parseEventLog (which may throw
+// qv::EventLogError). Parsed events must format and parse back unchanged.
+Outcome fuzzEventLog(const std::uint8_t* data, std::size_t size);
+
+// The extension fuzzMeshLoader uses for a first byte.
+std::string meshExtensionForByte(std::uint8_t first);
+// The first byte that selects an extension ("obj" -> 0, ...); throws
+// std::invalid_argument for an extension loadMesh does not read.
+std::uint8_t byteForMeshExtension(const std::string& extension);
+
+} // namespace qvfuzz

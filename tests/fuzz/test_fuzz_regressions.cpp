@@ -1,0 +1,133 @@
+// Replays, without libFuzzer, every input kept in tests/fuzz/regressions/<target>/
+// through the fuzz targets' entry points (FuzzEntryPoints.h), and the seed
+// corpora too, so a fixed crash stays fixed in every CI run. Under the
+// sanitizer build (./dev.sh test --sanitize) memory errors show here as well.
+#include "CorpusSeeds.h"
+#include "FuzzEntryPoints.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace {
+namespace fs = std::filesystem;
+using qvfuzz::Outcome;
+using qvfuzz::Seed;
+using Entry = std::function<Outcome(const std::uint8_t*, std::size_t)>;
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs one input; a failure names it and says what escaped.
+::testing::AssertionResult replay(const Entry& entry, const std::string& name,
+                                  const std::string& bytes, Outcome* outcome = nullptr) {
+  try {
+    const Outcome o = entry(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    if (outcome) {
+      *outcome = o;
+    }
+    return ::testing::AssertionSuccess();
+  } catch (const qvfuzz::FuzzInvariantError& e) {
+    return ::testing::AssertionFailure() << name << ": broken promise: " << e.what();
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << name << ": exception escaped: " << e.what();
+  } catch (...) {
+    return ::testing::AssertionFailure() << name << ": a non-std exception escaped";
+  }
+}
+
+std::vector<fs::path> regressionInputs(const std::string& target) {
+  const fs::path dir = fs::path(QUATVIEW_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / target;
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    return files;
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && !name.empty() && name[0] != '.') {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void replayRegressions(const std::string& target, const Entry& entry) {
+  const auto files = regressionInputs(target);
+  for (const fs::path& file : files) {
+    EXPECT_TRUE(replay(entry, file.string(), readFile(file)));
+  }
+  std::cout << "[          ] " << files.size() << " regression inputs for " << target << "\n";
+}
+
+void replaySeeds(const std::vector<Seed>& seeds, const Entry& entry) {
+  ASSERT_FALSE(seeds.empty());
+  std::size_t accepted = 0;
+  for (const Seed& s : seeds) {
+    Outcome o = Outcome::Refused;
+    ASSERT_TRUE(replay(entry, s.name, s.bytes, &o));
+    accepted += o == Outcome::Accepted ? 1 : 0;
+    if (s.expect == Seed::Expect::Accept) {
+      EXPECT_EQ(o, Outcome::Accepted) << s.name << " should load";
+    } else if (s.expect == Seed::Expect::Refuse) {
+      EXPECT_EQ(o, Outcome::Refused) << s.name << " should be refused";
+    }
+  }
+  std::cout << "[          ] " << seeds.size() << " seeds, " << accepted << " accepted\n";
+}
+
+const std::string kSessionsDoc = std::string(QUATVIEW_SOURCE_DIR) + "/docs/sessions.md";
+
+TEST(FuzzRegressions, MeshLoader) {
+  replayRegressions(qvfuzz::kMeshTarget, qvfuzz::fuzzMeshLoader);
+}
+
+TEST(FuzzRegressions, SessionParser) {
+  replayRegressions(qvfuzz::kSessionTarget, qvfuzz::fuzzSessionParser);
+}
+
+TEST(FuzzRegressions, EventLog) {
+  replayRegressions(qvfuzz::kEventLogTarget, qvfuzz::fuzzEventLog);
+}
+
+TEST(FuzzSeeds, MeshLoader) {
+  replaySeeds(qvfuzz::meshSeeds(), qvfuzz::fuzzMeshLoader);
+}
+
+TEST(FuzzSeeds, SessionParser) {
+  replaySeeds(qvfuzz::sessionSeeds(kSessionsDoc), qvfuzz::fuzzSessionParser);
+}
+
+TEST(FuzzSeeds, EventLog) {
+  replaySeeds(qvfuzz::eventLogSeeds(), qvfuzz::fuzzEventLog);
+}
+
+// The docs example is the valid session the broken variants start from.
+TEST(FuzzSeeds, SessionDocExampleIsASeed) {
+  const auto seeds = qvfuzz::sessionSeeds(kSessionsDoc);
+  const auto it = std::find_if(seeds.begin(), seeds.end(),
+                               [](const Seed& s) { return s.name == "doc-example.json"; });
+  ASSERT_NE(it, seeds.end());
+  EXPECT_NE(it->bytes.find("\"format\": \"quatview-session\""), std::string::npos);
+}
+
+// The first byte picks the extension, as the seeds assume.
+TEST(FuzzSeeds, MeshExtensionByte) {
+  for (const std::string ext : {"obj", "off", "ply", "stl", "om"}) {
+    EXPECT_EQ(qvfuzz::meshExtensionForByte(qvfuzz::byteForMeshExtension(ext)), ext);
+    EXPECT_EQ(qvfuzz::meshExtensionForByte(
+                  static_cast<std::uint8_t>(qvfuzz::byteForMeshExtension(ext) + 5)),
+              ext);
+  }
+  EXPECT_THROW(qvfuzz::byteForMeshExtension("xyz"), std::invalid_argument);
+}
+
+} // namespace

@@ -1,0 +1,130 @@
+#include "ParaViewActions.h"
+
+#include "MeshWriter.h"
+#include "ParaViewExport.h"
+#include "RenderView.h"
+#include "SceneDocument.h"
+#include "SessionController.h"
+#include "ViewArea.h"
+#include "ViewController.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+#include <vtkRenderWindow.h>
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include <cctype>
+#include <filesystem>
+
+namespace qv {
+namespace {
+namespace fs = std::filesystem;
+
+bool paraViewReads(const std::string& file) {
+  std::string ext = fs::path(file).extension().string();
+  for (char& c : ext) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return ext == ".ply" || ext == ".stl" || ext == ".obj";
+}
+
+// A file name from an object name: letters, digits, '-', '_' and '.'.
+std::string fileStem(const std::string& name) {
+  std::string s;
+  for (const char c : name) {
+    s +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  }
+  return s.empty() ? std::string("mesh") : s;
+}
+} // namespace
+
+ParaViewActions::ParaViewActions(QWidget* window, SceneDocument* document,
+                                 SessionController* session, ViewArea* area)
+    : QObject(window), window_(window), document_(document), session_(session), area_(area) {}
+
+void ParaViewActions::populate(QMenu* menu) {
+  QAction* script = menu->addAction(tr("ParaView &Script..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(window_, tr("Export ParaView Script To"));
+    if (!dir.isEmpty()) {
+      exportScript(dir);
+    }
+  });
+  script->setObjectName(QStringLiteral("actionExportParaViewScript"));
+  QAction* camera = menu->addAction(tr("ParaView &Camera..."), this, [this] {
+    const QString p =
+        QFileDialog::getSaveFileName(window_, tr("Export ParaView Camera"),
+                                     QStringLiteral("view.pvcc"), tr("ParaView cameras (*.pvcc)"));
+    if (!p.isEmpty()) {
+      exportCamera(p);
+    }
+  });
+  camera->setObjectName(QStringLiteral("actionExportParaViewCamera"));
+}
+
+bool ParaViewActions::exportScript(const QString& dir) {
+  Session s = session_->session();
+  if (s.keyframes.empty()) {
+    QMessageBox::warning(window_, tr("Export to ParaView"),
+                         tr("The session has no key frames yet: add some with K."));
+    return false;
+  }
+  const std::string out = dir.toStdString();
+  ParaViewExportOptions opts = paraViewExportOptionsFor(s);
+  const int* size = area_->activeView()->renderWindow()->GetSize();
+  opts.width = size[0];
+  opts.height = size[1];
+  s.meshes.clear();
+  try {
+    const Scene& scene = document_->scene();
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      const SceneObject& o = scene.at(i);
+      if (!o.visible) {
+        continue; // what the view shows
+      }
+      if (!o.file.empty() && paraViewReads(o.file)) {
+        s.meshes.push_back({o.name, o.file});
+        opts.geometry[o.name] = o.preview * o.baked; // the file holds neither
+      } else {
+        const fs::path copy = fs::path(out) / "meshes" / (fileStem(o.name) + ".ply");
+        fs::create_directories(copy.parent_path());
+        saveMesh(*o.mesh, copy.string()); // as it is now: baked geometry included
+        s.meshes.push_back({o.name, copy.string()});
+        opts.geometry[o.name] = o.preview;
+      }
+    }
+    // The mesh paths are absolute; the script gets them relative to `out`.
+    exportParaViewScript(s, (fs::path(out) / "session.json").string(), out, opts);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(window_, tr("Export to ParaView failed"),
+                         QString::fromStdString(e.what()));
+    return false;
+  }
+  if (auto* main = qobject_cast<QMainWindow*>(window_)) {
+    main->statusBar()->showMessage(
+        tr("Wrote %1: render it with xvfb-run -a pvbatch %1")
+            .arg(QDir(dir).filePath(QString::fromLatin1(kParaViewScriptName))),
+        10000);
+  }
+  return true;
+}
+
+bool ParaViewActions::exportCamera(const QString& pvccPath) {
+  try {
+    exportParaViewCamera(area_->activeView()->controller().style()->GetCameraState(),
+                         pvccPath.toStdString());
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(window_, tr("Export ParaView Camera failed"),
+                         QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+} // namespace qv
