@@ -2,10 +2,10 @@
 // save and reopen, copy/paste of views, export with progress.
 #include "BatchHarness.h"
 #include "MainWindow.h"
+#include "ParaViewActions.h"
 #include "Quaternion.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
-#include "ParaViewActions.h"
 #include "SessionActions.h"
 #include "SessionController.h"
 #include "SessionDock.h"
