@@ -1,5 +1,6 @@
 #include "SceneRenderer.h"
 
+#include "LevelOfDetail.h"
 #include "Transforms.h"
 
 #include <vtkActor.h>
@@ -169,13 +170,46 @@ std::size_t SceneRenderer::triangleCount() const {
   std::size_t n = 0;
   for (const auto& e : entries_) {
     if (e.object && e.surface->GetVisibility()) {
-      vtkCellArray* polys = e.object->polyData->GetPolys();
-      // A polygon of k corners draws k - 2 triangles.
-      n += static_cast<std::size_t>(polys->GetNumberOfConnectivityIds() -
-                                    2 * polys->GetNumberOfCells());
+      n += static_cast<std::size_t>(drawnTriangles(e.object->polyData));
     }
   }
   return n;
+}
+
+vtkPolyData* SceneRenderer::drawn(std::size_t index) const {
+  if (index >= entries_.size()) {
+    return nullptr;
+  }
+  return vtkPolyData::SafeDownCast(entries_[index].surface->GetMapper()->GetInput());
+}
+
+void SceneRenderer::showProxy(Entry& e, bool on) {
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(e.surface->GetMapper());
+  vtkPolyData* full = e.object->polyData;
+  on =
+      on && lodThreshold_ > 0 && e.surface->GetVisibility() && drawnTriangles(full) > lodThreshold_;
+  if (on && (!e.proxy || e.proxyOf != full->GetMTime())) {
+    e.proxy = makeLodProxy(full, lodBudget_); // after a bake the old one is stale
+    e.proxyOf = full->GetMTime();
+  }
+  vtkPolyData* want = on ? e.proxy.Get() : full;
+  if (mapper->GetInput() != want) {
+    mapper->SetInputData(want);
+  }
+}
+
+void SceneRenderer::setInteracting(bool on) {
+  interacting_ = on;
+  for (auto& e : entries_) {
+    if (e.object) {
+      showProxy(e, on);
+    }
+  }
+}
+
+void SceneRenderer::setLodThreshold(vtkIdType triangles) {
+  lodThreshold_ = std::max<vtkIdType>(triangles, 0);
+  setInteracting(interacting_);
 }
 
 } // namespace qv

@@ -5,10 +5,12 @@
 #include "Scene.h"
 
 #include <vtkSmartPointer.h>
+#include <vtkType.h>
 
 #include <vector>
 
 class vtkActor;
+class vtkPolyData;
 class vtkProp;
 class vtkRenderer;
 
@@ -16,6 +18,11 @@ namespace qv {
 
 class SceneRenderer {
 public:
+  // At 800x600 on llvmpipe (2 cores, no MSAA) 1M triangles take ~76 ms a
+  // frame and 200k well under 50 ms (tests/bench, orbit rows).
+  static constexpr vtkIdType kDefaultLodThreshold = 400'000;
+  static constexpr vtkIdType kDefaultLodBudget = 200'000;
+
   explicit SceneRenderer(vtkRenderer* renderer);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
@@ -33,18 +40,37 @@ public:
   // Triangles drawn (quads count two), for the status bar.
   std::size_t triangleCount() const;
 
+  // While `on` (a drag), objects of more than lodThreshold() triangles are
+  // drawn with a proxy of about lodBudget() triangles (LevelOfDetail.h),
+  // made on the first drag after the geometry changed. Off again: the full
+  // meshes. A threshold of 0 turns level of detail off.
+  void setInteracting(bool on);
+  bool interacting() const { return interacting_; }
+  void setLodThreshold(vtkIdType triangles);
+  vtkIdType lodThreshold() const { return lodThreshold_; }
+  vtkIdType lodBudget() const { return lodBudget_; }
+  // What the object's mapper draws now: its polydata or its proxy.
+  vtkPolyData* drawn(std::size_t index) const;
+
 private:
   struct Entry {
     const SceneObject* object = nullptr;
     vtkSmartPointer<vtkActor> surface;
     vtkSmartPointer<vtkActor> normals; // made on first use
     vtkSmartPointer<vtkActor> bounds;
+    vtkSmartPointer<vtkPolyData> proxy;
+    vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
   };
   Entry makeEntry(const SceneObject& o);
   void removeEntry(Entry& e);
 
+  void showProxy(Entry& e, bool on);
+
   vtkRenderer* renderer_;
   std::vector<Entry> entries_;
+  bool interacting_ = false;
+  vtkIdType lodThreshold_ = kDefaultLodThreshold;
+  vtkIdType lodBudget_ = kDefaultLodBudget;
 };
 
 // Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.

@@ -22,6 +22,10 @@ ViewController::ViewController(vtkRenderer* renderer)
   styleObserver_->SetCallback(&ViewController::onStyleEvent);
   style_->AddObserver(PickToggleRequestEvent, styleObserver_);
   style_->AddObserver(ReleasePickRequestEvent, styleObserver_);
+  // A drag (Start*/End* of the style) draws big meshes with their proxies;
+  // the style's closing render after EndInteractionEvent is full resolution.
+  style_->AddObserver(vtkCommand::StartInteractionEvent, styleObserver_);
+  style_->AddObserver(vtkCommand::EndInteractionEvent, styleObserver_);
 }
 
 ViewController::~ViewController() {
@@ -44,7 +48,9 @@ void ViewController::setStepCallback(ObjectManipulator::StepCallback cb) {
 void ViewController::onStyleEvent(vtkObject*, unsigned long eventId, void* clientData, void*) {
   auto* self = static_cast<ViewController*>(clientData);
   vtkRenderWindowInteractor* iren = self->style_->GetInteractor();
-  if (eventId == PickToggleRequestEvent && iren) {
+  if (eventId == vtkCommand::StartInteractionEvent || eventId == vtkCommand::EndInteractionEvent) {
+    self->sceneRenderer_->setInteracting(eventId == vtkCommand::StartInteractionEvent);
+  } else if (eventId == PickToggleRequestEvent && iren) {
     const int* pos = iren->GetEventPosition();
     if (self->objectMode_->togglePick(pos[0], pos[1])) {
       iren->Render();

@@ -168,6 +168,7 @@ void MainWindow::createMenus() {
   viewActions_->populate(viewMenu_);
   named(viewActions_->resetAction(), "actionResetView");
   named(viewActions_->spinAction(), "actionSpin");
+  named(viewActions_->lodAction(), "actionLevelOfDetail");
   named(viewActions_->linkAction(), "actionLinkCameras");
   QMenu* docks = viewMenu_->addMenu(tr("Doc&ks"));
   for (QDockWidget* d :
@@ -451,6 +452,8 @@ void MainWindow::readSettings() {
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
   viewActions_->spinAction()->setChecked(
       settings.value(QStringLiteral("view/spin"), true).toBool());
+  viewActions_->lodAction()->setChecked(
+      settings.value(QStringLiteral("view/levelOfDetail"), true).toBool());
   viewActions_->linkAction()->setChecked(
       settings.value(QStringLiteral("view/linked"), true).toBool());
 }
@@ -460,6 +463,7 @@ void MainWindow::writeSettings() {
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
   settings.setValue(QStringLiteral("view/spin"), viewActions_->spinAction()->isChecked());
+  settings.setValue(QStringLiteral("view/levelOfDetail"), viewActions_->lodAction()->isChecked());
   settings.setValue(QStringLiteral("view/linked"), viewActions_->linkAction()->isChecked());
 }
 

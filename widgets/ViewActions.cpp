@@ -2,6 +2,7 @@
 
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "SceneRenderer.h"
 #include "ViewArea.h"
 #include "ViewController.h"
 #include "ViewPreset.h"
@@ -91,6 +92,12 @@ void ViewActions::populate(QMenu* menu) {
   spin_->setCheckable(true);
   spin_->setChecked(true);
   connect(spin_, &QAction::toggled, this, [this] { applyToViews(); });
+  lod_ = menu->addAction(tr("Simplify Big Meshes While &Dragging"));
+  lod_->setCheckable(true);
+  lod_->setChecked(true);
+  lod_->setToolTip(tr("Meshes of more than 400k triangles are drawn with a 200k-triangle proxy "
+                      "while the mouse drags; full resolution when it stops"));
+  connect(lod_, &QAction::toggled, this, [this] { applyToViews(); });
   axes_ = menu->addAction(tr("Orientation &Axes"));
   axes_->setCheckable(true);
   axes_->setChecked(true);
@@ -102,6 +109,8 @@ void ViewActions::applyToViews() {
   for (int i = 0; i < area_->viewCount(); ++i) {
     RenderView* v = area_->view(i);
     v->controller().style()->SetSpinEnabled(spin_->isChecked());
+    SceneRenderer& scene = v->controller().sceneRenderer();
+    scene.setLodThreshold(lod_->isChecked() ? SceneRenderer::kDefaultLodThreshold : 0);
     v->setOrientationMarkerVisible(axes_->isChecked());
   }
   area_->renderAll();

@@ -26,6 +26,7 @@ public:
 
   QAction* resetAction() const { return reset_; }
   QAction* spinAction() const { return spin_; }
+  QAction* lodAction() const { return lod_; }
   QAction* linkAction() const { return link_; }
   QAction* parallelAction() const { return parallel_; }
   QAction* layoutAction(int i) const;
@@ -41,6 +42,7 @@ private:
   std::function<int()> currentObject_;
   QAction* reset_ = nullptr;
   QAction* spin_ = nullptr;
+  QAction* lod_ = nullptr;
   QAction* link_ = nullptr;
   QAction* parallel_ = nullptr;
   QAction* axes_ = nullptr;

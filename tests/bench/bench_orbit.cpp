@@ -18,6 +18,7 @@
 #include "BenchMesh.h"
 #include "EventLog.h"
 #include "EventPlayer.h"
+#include "LevelOfDetail.h"
 #include "Scene.h"
 #include "SceneRenderer.h"
 #include "vtkQuatviewTrackballStyle.h"
@@ -79,7 +80,18 @@ struct View {
   std::vector<Pose> path; // the camera after each move of the drag
   long frames = 0;
   Clock::time_point renderStart;
+  // The "lod" case: quatview's level of detail (ViewController's wiring:
+  // the style's Start/EndInteractionEvent switch the SceneRenderer).
+  bool lod = false;
+  vtkSmartPointer<vtkCallbackCommand> lodSwitch;
 };
+
+void switchLod(vtkObject*, unsigned long event, void* clientData, void*) {
+  auto* v = static_cast<View*>(clientData);
+  if (v->lod) {
+    v->sceneRenderer->setInteracting(event == vtkCommand::StartInteractionEvent);
+  }
+}
 
 void countFrame(vtkObject*, unsigned long, void* clientData, void*) {
   ++static_cast<View*>(clientData)->frames;
@@ -141,6 +153,11 @@ View& view(const qvbench::GridSize& g) {
   v.renderTimer->SetClientData(&v);
   v.renderTimer->SetCallback(markRenderStart);
   v.window->AddObserver(vtkCommand::StartEvent, v.renderTimer);
+  v.lodSwitch = vtkSmartPointer<vtkCallbackCommand>::New();
+  v.lodSwitch->SetClientData(&v);
+  v.lodSwitch->SetCallback(switchLod);
+  v.ours->AddObserver(vtkCommand::StartInteractionEvent, v.lodSwitch);
+  v.ours->AddObserver(vtkCommand::EndInteractionEvent, v.lodSwitch);
   // One untimed drag: warms the pipeline up and records the camera path.
   vtkCamera* cam = v.renderer->GetActiveCamera();
   for (const qv::LoggedEvent& e : dragLog(g)) {
@@ -186,10 +203,15 @@ void report(benchmark::State& state, const Frames& f, const View& v) {
 }
 
 // Plays the drag through a style; each mouse move must render one frame.
-void orbitStyle(benchmark::State& state, const qvbench::GridSize& g, bool useOurs) {
+// With `lod`, quatview's shipping configuration: big meshes drawn with their
+// proxy while the mouse is down (counters: the proxy's cost and size, the
+// press and the full-resolution frame after the release).
+void orbitStyle(benchmark::State& state, const qvbench::GridSize& g, bool useOurs, bool lod) {
   View& v = view(g);
   const std::vector<qv::LoggedEvent> log = dragLog(g);
   Frames frames;
+  std::vector<double> presses, releases;
+  v.lod = lod;
   for (auto _ : state) {
     v.interactor->SetInteractorStyle(nullptr);
     v.ours->SetCameraState(v.start); // the same camera for both styles
@@ -222,10 +244,26 @@ void orbitStyle(benchmark::State& state, const qvbench::GridSize& g, bool useOur
         // is the style's (and the event dispatch's).
         const double render = std::chrono::duration<double>(t1 - v.renderStart).count();
         frames.outside.push_back(std::max(0.0, frames.wall.back() - render));
+      } else if (e.name == "LeftButtonPressEvent") {
+        presses.push_back(std::chrono::duration<double>(t1 - t0).count());
+      } else if (e.name == "LeftButtonReleaseEvent") {
+        releases.push_back(std::chrono::duration<double>(t1 - t0).count());
       }
     }
   }
+  v.lod = false;
+  v.sceneRenderer->setInteracting(false);
   report(state, frames, v);
+  if (lod) {
+    // What the first drag after loading (or a bake) pays once, on the press.
+    const auto t0 = Clock::now();
+    const auto proxy =
+        qv::makeLodProxy(v.scene.at(0).polyData, qv::SceneRenderer::kDefaultLodBudget);
+    state.counters["proxy_ms"] = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+    state.counters["proxy_triangles"] = static_cast<double>(qv::drawnTriangles(proxy));
+    state.counters["press_ms"] = 1e3 * percentile(presses, 0.5);
+    state.counters["release_ms"] = 1e3 * percentile(releases, 0.5);
+  }
 }
 
 // The cameras of the same drag set directly: the render cost only.
@@ -297,8 +335,9 @@ int main(int argc, char** argv) {
   };
   for (const auto& g : qvbench::enabledSizes()) {
     const std::string base = std::string("orbit/") + g.name + "/";
-    setup(benchmark::RegisterBenchmark((base + "ours").c_str(), orbitStyle, g, true));
-    setup(benchmark::RegisterBenchmark((base + "vtk").c_str(), orbitStyle, g, false));
+    setup(benchmark::RegisterBenchmark((base + "ours").c_str(), orbitStyle, g, true, false));
+    setup(benchmark::RegisterBenchmark((base + "vtk").c_str(), orbitStyle, g, false, false));
+    setup(benchmark::RegisterBenchmark((base + "lod").c_str(), orbitStyle, g, true, true));
     setup(benchmark::RegisterBenchmark((base + "bare").c_str(), orbitBare, g, nullptr));
     if (extra) {
       setup(benchmark::RegisterBenchmark((base + "proxy").c_str(), orbitProxy, g));

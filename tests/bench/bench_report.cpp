@@ -388,6 +388,17 @@ int main(int argc, char** argv) {
           times(styleRatio, ratio(cpu("ours"), cpu("vtk"))),
           times(ratio(ours, bare), ratio(cpu("ours"), cpu("bare"))), "≤ 50 ms",
           ours ? (fast ? "**yes**" : "no") : "n/a");
+    if (r.count(k + "lod")) {
+      const auto lod = r.med(k + "lod"), release = r.med(k + "lod#release_ms");
+      const auto proxyMs = r.med(k + "lod#proxy_ms"), proxyTri = r.med(k + "lod#proxy_triangles");
+      char what[160];
+      std::snprintf(what, sizeof what, "proxy %.0fk triangles, made in %s; release frame %s",
+                    proxyTri ? *proxyTri / 1e3 : 0.0, fmt(proxyMs, "ms").c_str(),
+                    fmt(release, "ms").c_str());
+      r.row("orbit frame, level of detail", "800x600, " + size + reps(r, k + "lod"), fmt(lod, "ms"),
+            fmt(ours, "ms") + " full resolution", what, times(ratio(lod, ours)), "—",
+            "≤ 50 ms while dragging", lod ? (*lod <= 50.0 ? "**yes**" : "no") : "n/a");
+    }
     const auto so = r.med(k + "ours#style_ms"), sv = r.med(k + "vtk#style_ms");
     r.row("orbit style cost", "per frame, " + size, fmt(so, "ms", 3),
           fmt(sv, "ms", 3) + " VTK trackball style", "—", "—", "—",

@@ -25,3 +25,10 @@ quatview_add_gtest(test_e2e_session
   LABELS e2e session
   RENDERS)
 add_dependencies(test_e2e_session quatview)
+
+quatview_add_gtest(test_level_of_detail
+  SOURCES test_level_of_detail.cpp
+  LIBS quatview_interactors
+  LABELS e2e lod
+  RENDERS)
+vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)

@@ -20,3 +20,11 @@ quatview_add_gtest(test_soak
   SOURCES test_soak.cpp
   LIBS quatview_data
   LABELS soak)
+
+# The real camera style under 10^6 random events (draws once, so RENDERS).
+quatview_add_gtest(test_soak_style
+  SOURCES test_soak_style.cpp
+  LIBS quatview_interactors
+  LABELS soak
+  RENDERS)
+vtk_module_autoinit(TARGETS test_soak_style MODULES VTK::RenderingOpenGL2)

@@ -1,0 +1,151 @@
+// Level of detail while dragging (issue: interaction stays fluid on big
+// meshes): during a drag a big mesh is drawn with its proxy, the frame after
+// the release is the full mesh again, pixel for pixel, and small meshes are
+// never simplified. In-process, through the real interactor and style.
+#include "LevelOfDetail.h"
+#include "MeshBridge.h"
+#include "OffscreenView.h"
+#include "Primitives.h"
+#include "Scene.h"
+#include "SceneRenderer.h"
+#include "ViewController.h"
+
+#include <vtkCommand.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <gtest/gtest.h>
+#include <vector>
+
+namespace {
+
+constexpr int kW = 400, kH = 300;
+
+std::vector<unsigned char> grab(vtkRenderWindow* w) {
+  vtkNew<vtkWindowToImageFilter> f;
+  f->SetInput(w);
+  f->SetInputBufferTypeToRGB();
+  f->ReadFrontBufferOff();
+  f->Update();
+  auto* a = vtkUnsignedCharArray::SafeDownCast(f->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
+}
+
+// Pixels that are not the background's gradient, as a mask.
+std::vector<bool> silhouette(const std::vector<unsigned char>& rgb,
+                             const std::vector<unsigned char>& empty) {
+  std::vector<bool> m(rgb.size() / 3);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) {
+      d = std::max(d, std::abs(int(rgb[3 * i + c]) - int(empty[3 * i + c])));
+    }
+    m[i] = d > 6;
+  }
+  return m;
+}
+
+double agreement(const std::vector<bool>& a, const std::vector<bool>& b) {
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    same += a[i] == b[i];
+  }
+  return static_cast<double>(same) / static_cast<double>(a.size());
+}
+
+struct Fixture {
+  qv::Scene scene;
+  qv::OffscreenView view{kW, kH};
+  std::vector<unsigned char> empty;
+  explicit Fixture(qv::PolyMesh mesh) {
+    empty = grab(view.window()); // the background alone
+    scene.add("big", "", "generated", std::move(mesh));
+    view.controller().syncScene(scene);
+    view.render();
+  }
+  qv::SceneRenderer& renderer() { return view.controller().sceneRenderer(); }
+  void send(unsigned long event, int x, int y) {
+    view.interactor()->SetEventInformation(x, y, 0, 0, 0, 0, nullptr);
+    view.interactor()->InvokeEvent(event, nullptr);
+  }
+};
+
+TEST(LevelOfDetail, ABigMeshIsDrawnWithItsProxyWhileDraggingAndInFullAfter) {
+  Fixture f(qv::makeTorus(900, 300, 1.0, 0.35)); // 540k triangles
+  vtkPolyData* full = f.scene.at(0).polyData;
+  ASSERT_GT(qv::drawnTriangles(full), qv::SceneRenderer::kDefaultLodThreshold);
+  EXPECT_EQ(f.renderer().drawn(0), full);
+
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  EXPECT_TRUE(f.renderer().interacting());
+  vtkPolyData* proxy = f.renderer().drawn(0);
+  ASSERT_NE(proxy, full);
+  const vtkIdType proxyTriangles = qv::drawnTriangles(proxy);
+  std::cout << "[          ] proxy: " << proxyTriangles << " of " << qv::drawnTriangles(full)
+            << " triangles\n";
+  EXPECT_LE(proxyTriangles, qv::SceneRenderer::kDefaultLodBudget * 5 / 4);
+  EXPECT_GE(proxyTriangles, qv::SceneRenderer::kDefaultLodBudget / 8);
+
+  f.send(vtkCommand::MouseMoveEvent, 240, 170); // renders a frame with the proxy
+  const auto moving = grab(f.view.window());
+  EXPECT_EQ(f.renderer().drawn(0), proxy);
+
+  f.send(vtkCommand::LeftButtonReleaseEvent, 240, 170);
+  EXPECT_FALSE(f.renderer().interacting());
+  EXPECT_EQ(f.renderer().drawn(0), full);
+  const auto still = grab(f.view.window()); // the style's closing render
+
+  // The same camera with level of detail off: the frame after the release is it.
+  f.renderer().setLodThreshold(0);
+  f.view.render();
+  EXPECT_EQ(still, grab(f.view.window())) << "the frame after release is not full resolution";
+
+  // The proxy shows the same shape to within a few pixels.
+  const double a = agreement(silhouette(moving, f.empty), silhouette(still, f.empty));
+  std::cout << "[          ] proxy silhouette agrees on " << 100.0 * a << "% of the pixels\n";
+  EXPECT_GT(a, 0.98);
+}
+
+TEST(LevelOfDetail, SmallMeshesAndLevelOfDetailOffAreNeverSimplified) {
+  Fixture small(qv::makeTorus(120, 60, 1.0, 0.35));
+  small.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  EXPECT_EQ(small.renderer().drawn(0), small.scene.at(0).polyData.Get());
+  small.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
+
+  Fixture big(qv::makeTorus(900, 300, 1.0, 0.35));
+  big.renderer().setLodThreshold(0);
+  big.send(vtkCommand::RightButtonPressEvent, 200, 150);
+  EXPECT_EQ(big.renderer().drawn(0), big.scene.at(0).polyData.Get());
+  big.send(vtkCommand::RightButtonReleaseEvent, 200, 150);
+}
+
+TEST(LevelOfDetail, ChangedGeometryGetsANewProxy) {
+  Fixture f(qv::makeTorus(900, 300, 1.0, 0.35));
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  double before[6];
+  f.renderer().drawn(0)->GetBounds(before);
+  f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
+  // What a bake does: new vertex positions in the same polydata.
+  vtkPolyData* full = f.scene.at(0).polyData;
+  vtkPoints* pts = full->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) {
+    double p[3];
+    pts->GetPoint(i, p);
+    pts->SetPoint(i, 2.0 * p[0], p[1], p[2]);
+  }
+  pts->Modified();
+  full->Modified();
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  double after[6];
+  f.renderer().drawn(0)->GetBounds(after);
+  f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
+  EXPECT_NEAR(after[1] - after[0], 2.0 * (before[1] - before[0]), 0.05 * (before[1] - before[0]));
+}
+
+} // namespace
