@@ -210,6 +210,14 @@ MeshFileScan validateOm(std::string_view bytes) {
     }
     const std::size_t intSize = std::size_t(1) << h.bits;
     const std::size_t realSize = h.bits == 0 ? 4 : h.bits == 1 ? 8 : 0;
+    // OpenMesh asserts each standard property's dimension (a failed assert
+    // aborts the process): refuse any other here.
+    auto requireDimensions = [&](unsigned dims, const char* kind) {
+      if (h.dim + 1 != dims) {
+        throw MeshFormatError(what + " stores " + kind + " with " + std::to_string(h.dim + 1) +
+                              " components; OpenMesh reads only " + std::to_string(dims));
+      }
+    };
     auto vectors = [&](std::size_t elementBytes) {
       if (count > 0 && elementBytes > in.left() / count) {
         need(count * elementBytes); // throws with the sizes
@@ -248,10 +256,12 @@ MeshFileScan validateOm(std::string_view bytes) {
       if (realSize == 0) {
         throw MeshFormatError(what + " stores normals in an unsupported layout");
       }
+      requireDimensions(3, "normals");
       scan.normals = scan.normals || h.entity == kVertex;
       vectors(3 * realSize);
     } else if ((h.entity == kVertex || h.entity == kFace) && h.type == kColor) {
       h.entity == kVertex ? needPositions() : needFaces();
+      requireDimensions(3, "colours");
       scan.colors = scan.colors || h.entity == kVertex;
       vectors(3);
     } else if (h.type == kStatus && h.entity != kMesh) {
@@ -260,11 +270,13 @@ MeshFileScan validateOm(std::string_view bytes) {
       } else if (h.entity == kFace) {
         needFaces();
       }
+      requireDimensions(1, "status flags");
       vectors(4);
     } else if (h.type == kTexcoord && (h.entity == kVertex || h.entity == kHalfedge)) {
       if (h.entity == kVertex) {
         needPositions();
       }
+      requireDimensions(2, "texture coordinates");
       vectors(8);
     } else if (h.type == kTopology && h.entity == kVertex) {
       needPositions();
