@@ -27,6 +27,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
 find_package(glm REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(data)
 add_subdirectory(interactors)

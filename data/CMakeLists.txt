@@ -44,7 +44,7 @@ add_library(quatview_data STATIC
 )
 target_include_directories(quatview_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json Threads::Threads)
 # OpenMesh's headers want _USE_MATH_DEFINES semantics on some platforms; GLM
 # needs its experimental extensions for gtx headers.
 target_compile_definitions(quatview_data PUBLIC GLM_ENABLE_EXPERIMENTAL)

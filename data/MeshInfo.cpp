@@ -93,7 +93,7 @@ MeshInfo computeMeshInfo(const PolyMesh& mesh) {
 }
 
 MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
-  MeshInfo info = computeMeshInfo(loaded.mesh);
+  MeshInfo info = computeMeshInfo(*loaded.mesh);
   info.file = loaded.file;
   info.format = loaded.format;
   info.formatDetail = loaded.formatDetail;

@@ -100,7 +100,7 @@ bool filled(const std::vector<bool>& marks, std::size_t v) {
 // non-manifold faces get neither normal nor colour. Then normals from the file
 // must cover every used vertex; otherwise all are computed.
 void settleAttributes(const MeshFileScan& scan, LoadedMesh& out) {
-  PolyMesh& m = out.mesh;
+  PolyMesh& m = *out.mesh;
   const bool normals = out.normalsFromFile;
   const bool colors = out.colorsFromFile;
   const std::size_t fileVertices = std::min(scan.vertices, m.n_vertices());
@@ -159,7 +159,7 @@ void settleAttributes(const MeshFileScan& scan, LoadedMesh& out) {
 
 // Compares what the file declared with what OpenMesh built.
 void compareCounts(const MeshFileScan& scan, LoadedMesh& out) {
-  const PolyMesh& m = out.mesh;
+  const PolyMesh& m = *out.mesh;
   if (m.n_vertices() < scan.vertices) {
     throw MeshFormatError("OpenMesh read only " + std::to_string(m.n_vertices()) + " of its " +
                           counted(scan.vertices, "vertex", "vertices"));
@@ -246,15 +246,15 @@ LoadedMesh loadChecked(const std::string& path) {
   out.formatDetail = scan.detail;
   out.warnings = scan.warnings;
   // Status bits let the importer mark the faces it had to re-add.
-  out.mesh.request_vertex_status();
-  out.mesh.request_face_status();
+  out.mesh->request_vertex_status();
+  out.mesh->request_face_status();
   OpenMesh::IO::Options opt;
   if (scan.normals) {
-    out.mesh.request_vertex_normals();
+    out.mesh->request_vertex_normals();
     opt += OpenMesh::IO::Options::VertexNormal;
   }
   if (scan.colors) {
-    out.mesh.request_vertex_colors();
+    out.mesh->request_vertex_colors();
     opt += OpenMesh::IO::Options::VertexColor;
   }
   bool ok = false;
@@ -263,22 +263,22 @@ LoadedMesh loadChecked(const std::string& path) {
     copy.write(scan.canonical);
     std::string().swap(scan.canonical); // the mesh is about to take the memory
     OpenMeshQuiet quiet;
-    ok = OpenMesh::IO::read_mesh(out.mesh, copy.path(), opt);
+    ok = OpenMesh::IO::read_mesh(*out.mesh, copy.path(), opt);
   }
   if (!ok) {
     throw MeshFormatError("OpenMesh could not read it as " + scan.detail);
   }
   if (ext == "om") {
-    checkOmTopology(out.mesh); // before anything circulates
+    checkOmTopology(*out.mesh); // before anything circulates
   }
   compareCounts(scan, out);
-  out.mesh.release_vertex_status();
-  out.mesh.release_face_status();
+  out.mesh->release_vertex_status();
+  out.mesh->release_face_status();
 
   out.normalsFromFile = scan.normals && opt.check(OpenMesh::IO::Options::VertexNormal);
   out.colorsFromFile = scan.colors && opt.check(OpenMesh::IO::Options::VertexColor);
-  if (!out.colorsFromFile && out.mesh.has_vertex_colors()) {
-    out.mesh.release_vertex_colors();
+  if (!out.colorsFromFile && out.mesh->has_vertex_colors()) {
+    out.mesh->release_vertex_colors();
   }
   settleAttributes(scan, out);
   return out;

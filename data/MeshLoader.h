@@ -5,13 +5,16 @@
 #include "Mesh.h"
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace qv {
 
 struct LoadedMesh {
-  PolyMesh mesh;
+  // Shared, not a value: OpenMesh meshes have no move constructor, so every
+  // hand-over of a value would copy the whole mesh (twice into a Scene).
+  std::shared_ptr<PolyMesh> mesh = std::make_shared<PolyMesh>();
   std::string file;
   std::string format;       // "obj", "off", "ply", "stl", "om"
   std::string formatDetail; // e.g. "binary big-endian PLY", "ASCII STL"

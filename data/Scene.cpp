@@ -36,11 +36,17 @@ Bounds meshBounds(const PolyMesh& mesh) {
 }
 
 std::size_t Scene::add(std::string name, std::string file, std::string format, PolyMesh mesh) {
+  // A generated mesh: the one copy OpenMesh's missing move constructor costs.
+  return add(std::move(name), std::move(file), std::move(format), std::make_shared<PolyMesh>(mesh));
+}
+
+std::size_t Scene::add(std::string name, std::string file, std::string format,
+                       std::shared_ptr<PolyMesh> mesh) {
   auto object = std::make_unique<SceneObject>();
   object->name = uniqueName(name);
   object->file = std::move(file);
   object->format = std::move(format);
-  object->mesh = std::make_shared<PolyMesh>(std::move(mesh));
+  object->mesh = mesh ? std::move(mesh) : std::make_shared<PolyMesh>();
   object->polyData = toPolyData(*object->mesh);
   objects_.push_back(std::move(object));
   return objects_.size() - 1;

@@ -23,6 +23,9 @@ public:
   // Takes the mesh, makes its polydata, and gives it a name unique in the
   // scene ("bunny", "bunny (2)", ...). Returns the new object's index.
   std::size_t add(std::string name, std::string file, std::string format, PolyMesh mesh);
+  // Takes the mesh without copying it (a loaded mesh: LoadedMesh::mesh).
+  std::size_t add(std::string name, std::string file, std::string format,
+                  std::shared_ptr<PolyMesh> mesh);
   void remove(std::size_t index);
   void clear();
   // Moves an object out of / back into the scene (undoable removal).

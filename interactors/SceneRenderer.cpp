@@ -9,6 +9,7 @@
 #include <vtkMaskPoints.h>
 #include <vtkMatrix4x4.h>
 #include <vtkOutlineFilter.h>
+#include <vtkPlaneSource.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -46,6 +47,9 @@ SceneRenderer::SceneRenderer(vtkRenderer* renderer) : renderer_(renderer) {
 SceneRenderer::~SceneRenderer() {
   for (auto& e : entries_) {
     removeEntry(e);
+  }
+  if (grid_) {
+    renderer_->RemoveActor(grid_);
   }
 }
 
@@ -97,6 +101,38 @@ void SceneRenderer::sync(const Scene& scene) {
   for (std::size_t i = 0; i < scene.size(); ++i) {
     updateObject(scene, i);
   }
+  updateGrid();
+}
+
+void SceneRenderer::setGridVisible(bool on) {
+  gridVisible_ = on;
+  updateGrid();
+}
+
+void SceneRenderer::updateGrid() {
+  if (!grid_) {
+    auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+    plane->SetResolution(20, 20);
+    grid_ = lineActor(plane, 0.55, 0.57, 0.62);
+    grid_->GetProperty()->SetRepresentationToWireframe();
+    grid_->GetProperty()->SetOpacity(0.6);
+    grid_->UseBoundsOff(); // not part of "frame all" nor of the clipping range
+    renderer_->AddActor(grid_);
+  }
+  grid_->SetVisibility(0);
+  double b[6];
+  renderer_->ComputeVisiblePropBounds(b);
+  if (!gridVisible_ || !(b[0] <= b[1])) {
+    return; // hidden, or nothing to stand on
+  }
+  // Exactly the objects' footprint: inside their bounds, so the clipping
+  // range (which ignores the grid, like framing does) never cuts it.
+  const double pad = 1e-6 * std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1.0});
+  auto* plane = vtkPlaneSource::SafeDownCast(grid_->GetMapper()->GetInputAlgorithm());
+  plane->SetOrigin(b[0], b[2], b[4]);
+  plane->SetPoint1(std::max(b[1], b[0] + pad), b[2], b[4]);
+  plane->SetPoint2(b[0], b[2], std::max(b[5], b[4] + pad));
+  grid_->SetVisibility(1);
 }
 
 void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
@@ -184,17 +220,26 @@ vtkPolyData* SceneRenderer::drawn(std::size_t index) const {
 }
 
 void SceneRenderer::showProxy(Entry& e, bool on) {
-  auto* mapper = vtkPolyDataMapper::SafeDownCast(e.surface->GetMapper());
   vtkPolyData* full = e.object->polyData;
   on =
       on && lodThreshold_ > 0 && e.surface->GetVisibility() && drawnTriangles(full) > lodThreshold_;
   if (on && (!e.proxy || e.proxyOf != full->GetMTime())) {
     e.proxy = makeLodProxy(full, lodBudget_); // after a bake the old one is stale
     e.proxyOf = full->GetMTime();
+    if (!e.proxyMapper) {
+      e.proxyMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      e.proxyMapper->ScalarVisibilityOff(); // the proxy has no colours
+    }
+    e.proxyMapper->SetInputData(e.proxy);
   }
-  vtkPolyData* want = on ? e.proxy.Get() : full;
-  if (mapper->GetInput() != want) {
-    mapper->SetInputData(want);
+  if (!e.fullMapper) {
+    e.fullMapper = e.surface->GetMapper();
+  }
+  // Two mappers, swapped on the actor: each keeps its uploaded buffers, so
+  // the frame after a release does not upload the full mesh again.
+  vtkMapper* want = on ? static_cast<vtkMapper*>(e.proxyMapper) : e.fullMapper.Get();
+  if (e.surface->GetMapper() != want) {
+    e.surface->SetMapper(want);
   }
 }
 

@@ -10,6 +10,8 @@
 #include <vector>
 
 class vtkActor;
+class vtkMapper;
+class vtkPolyDataMapper;
 class vtkPolyData;
 class vtkProp;
 class vtkRenderer;
@@ -52,6 +54,12 @@ public:
   // What the object's mapper draws now: its polydata or its proxy.
   vtkPolyData* drawn(std::size_t index) const;
 
+  // A ground grid under the visible objects: their world bounds' footprint
+  // in the plane y = lowest y, 20 cells a side. It follows the objects on
+  // sync() and counts for neither framing nor picking.
+  void setGridVisible(bool on);
+  bool gridVisible() const { return gridVisible_; }
+
 private:
   struct Entry {
     const SceneObject* object = nullptr;
@@ -59,16 +67,21 @@ private:
     vtkSmartPointer<vtkActor> normals; // made on first use
     vtkSmartPointer<vtkActor> bounds;
     vtkSmartPointer<vtkPolyData> proxy;
+    vtkSmartPointer<vtkMapper> fullMapper;
+    vtkSmartPointer<vtkPolyDataMapper> proxyMapper;
     vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
   };
   Entry makeEntry(const SceneObject& o);
   void removeEntry(Entry& e);
 
   void showProxy(Entry& e, bool on);
+  void updateGrid();
 
   vtkRenderer* renderer_;
   std::vector<Entry> entries_;
   bool interacting_ = false;
+  bool gridVisible_ = false;
+  vtkSmartPointer<vtkActor> grid_;
   vtkIdType lodThreshold_ = kDefaultLodThreshold;
   vtkIdType lodBudget_ = kDefaultLodBudget;
 };

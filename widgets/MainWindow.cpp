@@ -169,6 +169,7 @@ void MainWindow::createMenus() {
   named(viewActions_->resetAction(), "actionResetView");
   named(viewActions_->spinAction(), "actionSpin");
   named(viewActions_->lodAction(), "actionLevelOfDetail");
+  named(viewActions_->gridAction(), "actionGrid");
   named(viewActions_->linkAction(), "actionLinkCameras");
   QMenu* docks = viewMenu_->addMenu(tr("Doc&ks"));
   for (QDockWidget* d :
@@ -454,6 +455,8 @@ void MainWindow::readSettings() {
       settings.value(QStringLiteral("view/spin"), true).toBool());
   viewActions_->lodAction()->setChecked(
       settings.value(QStringLiteral("view/levelOfDetail"), true).toBool());
+  viewActions_->gridAction()->setChecked(
+      settings.value(QStringLiteral("view/grid"), false).toBool());
   viewActions_->linkAction()->setChecked(
       settings.value(QStringLiteral("view/linked"), true).toBool());
 }
@@ -464,6 +467,7 @@ void MainWindow::writeSettings() {
   settings.setValue(QStringLiteral("window/state"), saveState());
   settings.setValue(QStringLiteral("view/spin"), viewActions_->spinAction()->isChecked());
   settings.setValue(QStringLiteral("view/levelOfDetail"), viewActions_->lodAction()->isChecked());
+  settings.setValue(QStringLiteral("view/grid"), viewActions_->gridAction()->isChecked());
   settings.setValue(QStringLiteral("view/linked"), viewActions_->linkAction()->isChecked());
 }
 

@@ -98,6 +98,9 @@ void ViewActions::populate(QMenu* menu) {
   lod_->setToolTip(tr("Meshes of more than 400k triangles are drawn with a 200k-triangle proxy "
                       "while the mouse drags; full resolution when it stops"));
   connect(lod_, &QAction::toggled, this, [this] { applyToViews(); });
+  grid_ = menu->addAction(tr("Ground &Grid"));
+  grid_->setCheckable(true);
+  connect(grid_, &QAction::toggled, this, [this] { applyToViews(); });
   axes_ = menu->addAction(tr("Orientation &Axes"));
   axes_->setCheckable(true);
   axes_->setChecked(true);
@@ -111,6 +114,7 @@ void ViewActions::applyToViews() {
     v->controller().style()->SetSpinEnabled(spin_->isChecked());
     SceneRenderer& scene = v->controller().sceneRenderer();
     scene.setLodThreshold(lod_->isChecked() ? SceneRenderer::kDefaultLodThreshold : 0);
+    scene.setGridVisible(grid_->isChecked());
     v->setOrientationMarkerVisible(axes_->isChecked());
   }
   area_->renderAll();

@@ -27,6 +27,7 @@ public:
   QAction* resetAction() const { return reset_; }
   QAction* spinAction() const { return spin_; }
   QAction* lodAction() const { return lod_; }
+  QAction* gridAction() const { return grid_; }
   QAction* linkAction() const { return link_; }
   QAction* parallelAction() const { return parallel_; }
   QAction* layoutAction(int i) const;
@@ -43,6 +44,7 @@ private:
   QAction* reset_ = nullptr;
   QAction* spin_ = nullptr;
   QAction* lod_ = nullptr;
+  QAction* grid_ = nullptr;
   QAction* link_ = nullptr;
   QAction* parallel_ = nullptr;
   QAction* axes_ = nullptr;

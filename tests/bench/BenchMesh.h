@@ -21,7 +21,7 @@ inline qv::PolyMesh& loadedPly(const GridSize& g) {
   if (!slot) {
     slot = std::make_unique<qv::LoadedMesh>(qv::loadMesh(inputPath(inputDir(), g, "ply")));
   }
-  return slot->mesh;
+  return *slot->mesh;
 }
 
 // The grid added face by face (OpenMesh's own way to build a mesh).

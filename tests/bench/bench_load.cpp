@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       registerCase(base + "ours", g, [path](benchmark::State& state) {
         for (auto _ : state) {
           qv::LoadedMesh m = qv::loadMesh(path);
-          benchmark::DoNotOptimize(m.mesh.n_faces());
+          benchmark::DoNotOptimize(m.mesh->n_faces());
         }
       });
       if (ext != "off") { // VTK has no OFF reader

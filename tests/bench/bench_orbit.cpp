@@ -254,7 +254,7 @@ void orbitStyle(benchmark::State& state, const qvbench::GridSize& g, bool useOur
   v.lod = false;
   v.sceneRenderer->setInteracting(false);
   report(state, frames, v);
-  if (lod) {
+  if (lod && qv::drawnTriangles(v.scene.at(0).polyData) > v.sceneRenderer->lodThreshold()) {
     // What the first drag after loading (or a bake) pays once, on the press.
     const auto t0 = Clock::now();
     const auto proxy =

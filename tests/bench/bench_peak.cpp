@@ -64,9 +64,9 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--handover") {
     try {
       qv::LoadedMesh loaded = qv::loadMesh(argv[2]);
-      auto pd = qv::toPolyData(loaded.mesh);
-      std::printf("%zu %zu %zu %zu\n", loaded.mesh.n_vertices(), loaded.mesh.n_faces(),
-                  qvbench::openMeshBytes(loaded.mesh), arrayBytes(loaded.mesh, pd));
+      auto pd = qv::toPolyData(*loaded.mesh);
+      std::printf("%zu %zu %zu %zu\n", loaded.mesh->n_vertices(), loaded.mesh->n_faces(),
+                  qvbench::openMeshBytes(*loaded.mesh), arrayBytes(*loaded.mesh, pd));
     } catch (const qv::MeshLoadError& e) {
       std::fprintf(stderr, "bench_peak: %s\n", e.what());
       return 1;

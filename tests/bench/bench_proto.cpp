@@ -101,7 +101,7 @@ void registerAll() {
       add(base + "ours", g, [path](benchmark::State& state) {
         for (auto _ : state) {
           auto m = qv::loadMesh(path);
-          benchmark::DoNotOptimize(m.mesh.n_faces());
+          benchmark::DoNotOptimize(m.mesh->n_faces());
         }
       });
       add(base + "vtk", g, [ext, path](benchmark::State& state) {
@@ -285,7 +285,7 @@ void checkFile(const std::string& path) {
                 path.c_str(), real.fileNonManifoldEdges, real.nonManifoldFaces);
     return;
   }
-  const qv::PolyMesh& r = real.mesh;
+  const qv::PolyMesh& r = *real.mesh;
   expect(fast.n_vertices() == r.n_vertices() && fast.n_faces() == r.n_faces() &&
              fast.n_edges() == r.n_edges() && boundaryHalfedges(fast) == boundaryHalfedges(r),
          path + ": direct build has the same counts and boundary");
@@ -317,7 +317,7 @@ int check(int argc, char** argv) {
       expect(parse(ext, readBytes(path), a), what + "prototype parser accepts the file");
       expect(qvproto::buildDirect(a, fast), what + "direct build succeeds (manifold)");
       qvproto::normalsDirect(fast);
-      const qv::PolyMesh& r = real.mesh;
+      const qv::PolyMesh& r = *real.mesh;
       expect(fast.n_vertices() == r.n_vertices() && fast.n_faces() == r.n_faces() &&
                  fast.n_edges() == r.n_edges(),
              what + "same vertex, face and edge counts");

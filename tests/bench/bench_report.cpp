@@ -69,7 +69,9 @@ void readBenchmarkJson(const std::string& path, Samples& out) {
   // Google Benchmark writes nan and inf (a coefficient of variation of 0 / 0)
   // as bare words, which JSON does not have.
   std::string json = text.str();
-  for (const std::string word : {"-nan", "nan", "-inf", "inf"}) {
+  // Google Benchmark writes NaN and Infinity, which JSON does not have.
+  for (const std::string word :
+       {"-NaN", "NaN", "-Infinity", "Infinity", "-nan", "nan", "-inf", "inf"}) {
     for (std::size_t at = json.find(": " + word); at != std::string::npos;
          at = json.find(": " + word, at)) {
       json.replace(at + 2, word.size(), "null");
@@ -392,9 +394,13 @@ int main(int argc, char** argv) {
       const auto lod = r.med(k + "lod"), release = r.med(k + "lod#release_ms");
       const auto proxyMs = r.med(k + "lod#proxy_ms"), proxyTri = r.med(k + "lod#proxy_triangles");
       char what[160];
-      std::snprintf(what, sizeof what, "proxy %.0fk triangles, made in %s; release frame %s",
-                    proxyTri ? *proxyTri / 1e3 : 0.0, fmt(proxyMs, "ms").c_str(),
-                    fmt(release, "ms").c_str());
+      if (proxyTri) {
+        std::snprintf(what, sizeof what, "proxy %.0fk triangles, made in %s; release frame %s",
+                      *proxyTri / 1e3, fmt(proxyMs, "ms").c_str(), fmt(release, "ms").c_str());
+      } else {
+        std::snprintf(what, sizeof what, "no proxy (below the threshold); release frame %s",
+                      fmt(release, "ms").c_str());
+      }
       r.row("orbit frame, level of detail", "800x600, " + size + reps(r, k + "lod"), fmt(lod, "ms"),
             fmt(ours, "ms") + " full resolution", what, times(ratio(lod, ours)), "—",
             "≤ 50 ms while dragging", lod ? (*lod <= 50.0 ? "**yes**" : "no") : "n/a");

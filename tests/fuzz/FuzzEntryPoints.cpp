@@ -144,15 +144,15 @@ Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size) {
   for (const std::string& w : loaded.warnings) {
     require(printableLine(w), "a warning is not one printable line: " + visible(w));
   }
-  for (const auto vh : loaded.mesh.vertices()) {
-    const auto& p = loaded.mesh.point(vh);
+  for (const auto vh : loaded.mesh->vertices()) {
+    const auto& p = loaded.mesh->point(vh);
     require(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]),
             "vertex " + std::to_string(vh.idx()) + " loaded with a non-finite coordinate");
   }
   // What the viewer does next with a loaded mesh.
-  const auto polyData = qv::toPolyData(loaded.mesh);
+  const auto polyData = qv::toPolyData(*loaded.mesh);
   require(polyData &&
-              polyData->GetNumberOfPoints() == static_cast<vtkIdType>(loaded.mesh.n_vertices()),
+              polyData->GetNumberOfPoints() == static_cast<vtkIdType>(loaded.mesh->n_vertices()),
           "toPolyData lost points");
   return Outcome::Accepted;
 }

@@ -1,6 +1,7 @@
 // GUI tests: the real main window, driven with QTest under Xvfb.
 #include "BatchHarness.h"
 #include "EventLog.h"
+#include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MeshInfoDock.h"
 #include "ObjectMode.h"
@@ -26,17 +27,22 @@
 #include <QAction>
 #include <QApplication>
 #include <QFileDialog>
+#include <QImage>
 #include <QListWidget>
+#include <QMainWindow>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
 #include <QUrl>
 
+#include <filesystem>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 using namespace qvtest;
 
@@ -330,4 +336,55 @@ TEST(MainWindow, RecentFilesAreRemembered) {
   EXPECT_TRUE(
       QSettings().value("recentFiles").toStringList().contains(QString::fromStdString(cube)));
   QSettings().clear();
+}
+
+// The whole window as a person sees it (QWidget::grab includes the render
+// views' OpenGL content), against baselines in tests/baselines with the same
+// threshold as the render tests; a failing run keeps its image under
+// build/tests/failed/ and prints the path (ImageCompare.h).
+namespace {
+// The status bar is left out: it shows the last frame's time, which no two
+// runs share.
+::testing::AssertionResult windowMatches(QMainWindow& window, const std::string& name,
+                                         const std::string& keepAs = "") {
+  QApplication::processEvents();
+  QTest::qWait(300); // docks laid out, views rendered
+  const std::string png = (std::filesystem::temp_directory_path() /
+                           ("quatview-" + std::to_string(::getpid()) + "-" + name + ".png"))
+                              .string();
+  const QRect above(0, 0, window.width(), window.statusBar()->y());
+  if (!window.grab(above)
+           .toImage()
+           .convertToFormat(QImage::Format_RGB888)
+           .save(QString::fromStdString(png))) {
+    return ::testing::AssertionFailure() << "cannot write " << png;
+  }
+  auto result = qvtest::matchesBaseline(png, name, 15.0, keepAs);
+  std::filesystem::remove(png);
+  return result;
+}
+} // namespace
+
+TEST(MainWindow, WholeWindowScreenshotsMatchTheirBaselines) {
+  Window w;
+  w.document.addSample();
+  EXPECT_TRUE(windowMatches(w.window, "window_sample"));
+
+  // Four views, the ground grid, the sample turned in the active view (no
+  // spin after the release: the image must not depend on timing).
+  w.window.viewActions()->spinAction()->setChecked(false);
+  w.window.viewActions()->linkAction()->setChecked(false);
+  w.window.viewActions()->layoutAction(3)->trigger();
+  ASSERT_EQ(w.window.viewArea()->viewCount(), 4);
+  w.window.viewActions()->gridAction()->setChecked(true);
+  EventLogBuilder drag;
+  drag.drag("Left", 120, 100, 170, 130, 5);
+  play(w.window.viewArea()->view(0), drag);
+  EXPECT_TRUE(windowMatches(w.window, "window_quad_grid"));
+
+  // And the comparison can fail: one view is not the same window.
+  w.window.viewActions()->layoutAction(0)->trigger();
+  if (!std::getenv("QUATVIEW_UPDATE_BASELINES")) {
+    EXPECT_FALSE(windowMatches(w.window, "window_quad_grid", "window_single_vs_quad"));
+  }
 }

@@ -69,10 +69,10 @@ std::vector<AcceptedCase> acceptedCases() {
 }
 
 std::string describeLoad(const qv::LoadedMesh& loaded) {
-  std::string s = std::to_string(loaded.mesh.n_vertices()) +
-                  (loaded.mesh.n_vertices() == 1 ? " vertex, " : " vertices, ") +
-                  std::to_string(loaded.mesh.n_faces()) +
-                  (loaded.mesh.n_faces() == 1 ? " face" : " faces");
+  std::string s = std::to_string(loaded.mesh->n_vertices()) +
+                  (loaded.mesh->n_vertices() == 1 ? " vertex, " : " vertices, ") +
+                  std::to_string(loaded.mesh->n_faces()) +
+                  (loaded.mesh->n_faces() == 1 ? " face" : " faces");
   if (loaded.warnings.empty()) {
     return s + "; no warnings";
   }

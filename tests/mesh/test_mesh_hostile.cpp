@@ -140,8 +140,8 @@ TEST(MeshAccepted, FilesOpenMeshAloneMishandlesLoadWithTheRightCounts) {
     SCOPED_TRACE(c.file + " (" + c.what + ")");
     qv::LoadedMesh m;
     ASSERT_NO_THROW(m = qv::loadMesh(dir.write(c.file, c.bytes)));
-    EXPECT_EQ(m.mesh.n_vertices(), c.vertices);
-    EXPECT_EQ(m.mesh.n_faces(), c.faces);
+    EXPECT_EQ(m.mesh->n_vertices(), c.vertices);
+    EXPECT_EQ(m.mesh->n_faces(), c.faces);
     if (c.warning.empty()) {
       EXPECT_TRUE(m.warnings.empty()) << qvtest::describeLoad(m);
     } else {

@@ -64,8 +64,8 @@ TEST(MeshLoading, ObjCubeKeepsQuadsAndMatchesVtk) {
   EXPECT_FALSE(m.normalsFromFile);
   EXPECT_FALSE(m.colorsFromFile);
   EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
-  EXPECT_TRUE(m.mesh.has_vertex_normals());
-  EXPECT_NEAR(m.mesh.normal(qv::PolyMesh::VertexHandle(7)).norm(), 1.0f, 1e-6f);
+  EXPECT_TRUE(m.mesh->has_vertex_normals());
+  EXPECT_NEAR(m.mesh->normal(qv::PolyMesh::VertexHandle(7)).norm(), 1.0f, 1e-6f);
   expectSameAsVtk(path);
 }
 
@@ -77,8 +77,8 @@ TEST(MeshLoading, ObjNormalsAndTexcoordsFromFile) {
                                                 "f 1/1/1 2/2/1 3/3/1\n");
   const qv::LoadedMesh m = qv::loadMesh(path);
   EXPECT_TRUE(m.normalsFromFile);
-  for (const auto vh : m.mesh.vertices()) {
-    EXPECT_NEAR(m.mesh.normal(vh)[2], 1.0f, 1e-6f); // normalised
+  for (const auto vh : m.mesh->vertices()) {
+    EXPECT_NEAR(m.mesh->normal(vh)[2], 1.0f, 1e-6f); // normalised
   }
   // vtkOBJReader splits vertices by texture coordinates and normals.
   expectSameAsVtk(path, false);
@@ -91,7 +91,7 @@ TEST(MeshLoading, ObjPartialNormalsAreRecomputedWithAWarning) {
   const qv::LoadedMesh m = qv::loadMesh(path);
   EXPECT_FALSE(m.normalsFromFile);
   EXPECT_TRUE(hasWarning(m, "no usable normal"));
-  EXPECT_NEAR(m.mesh.normal(qv::PolyMesh::VertexHandle(3))[2], 1.0f, 1e-6f);
+  EXPECT_NEAR(m.mesh->normal(qv::PolyMesh::VertexHandle(3))[2], 1.0f, 1e-6f);
 }
 
 TEST(MeshLoading, ObjVertexColoursCrlfAndBom) {
@@ -100,8 +100,8 @@ TEST(MeshLoading, ObjVertexColoursCrlfAndBom) {
                                                 "v 0 1 0 0 0 1\r\nf 1 2 3 # a comment\r\n");
   const qv::LoadedMesh m = qv::loadMesh(path);
   EXPECT_TRUE(m.colorsFromFile);
-  EXPECT_EQ(m.mesh.n_faces(), 1u);
-  const auto c = m.mesh.color(qv::PolyMesh::VertexHandle(1));
+  EXPECT_EQ(m.mesh->n_faces(), 1u);
+  const auto c = m.mesh->color(qv::PolyMesh::VertexHandle(1));
   EXPECT_EQ(int(c[0]), 0);
   EXPECT_EQ(int(c[1]), 255);
 }
@@ -117,8 +117,8 @@ TEST(MeshLoading, OffCountsOnTheHeaderLine) {
   TempDir dir;
   const qv::LoadedMesh m =
       qv::loadMesh(dir.write("one.off", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n"));
-  EXPECT_EQ(m.mesh.n_vertices(), 3u);
-  EXPECT_EQ(m.mesh.n_faces(), 1u);
+  EXPECT_EQ(m.mesh->n_vertices(), 3u);
+  EXPECT_EQ(m.mesh->n_faces(), 1u);
 }
 
 TEST(MeshLoading, CoffColoursAndNoffNormals) {
@@ -127,8 +127,8 @@ TEST(MeshLoading, CoffColoursAndNoffNormals) {
       "c.off", "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0.0 0.0 1.0 1.0\n"
                "3 0 1 2\n"));
   ASSERT_TRUE(c.colorsFromFile);
-  EXPECT_EQ(int(c.mesh.color(qv::PolyMesh::VertexHandle(0))[0]), 255);
-  EXPECT_EQ(int(c.mesh.color(qv::PolyMesh::VertexHandle(2))[2]), 255); // 1.0 as a float colour
+  EXPECT_EQ(int(c.mesh->color(qv::PolyMesh::VertexHandle(0))[0]), 255);
+  EXPECT_EQ(int(c.mesh->color(qv::PolyMesh::VertexHandle(2))[2]), 255); // 1.0 as a float colour
   const qv::LoadedMesh n = qv::loadMesh(
       dir.write("n.off", "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n"));
   EXPECT_TRUE(n.normalsFromFile);
@@ -149,10 +149,10 @@ TEST(MeshLoading, BinaryPlyBothByteOrdersMatchVtk) {
         dir.write(big ? "be.ply" : "le.ply", qvtest::binaryPlyTetrahedron(big));
     const qv::LoadedMesh m = qv::loadMesh(path);
     EXPECT_EQ(m.formatDetail, big ? "binary big-endian PLY" : "binary little-endian PLY");
-    EXPECT_EQ(m.mesh.n_vertices(), 4u);
-    EXPECT_EQ(m.mesh.n_faces(), 4u);
+    EXPECT_EQ(m.mesh->n_vertices(), 4u);
+    EXPECT_EQ(m.mesh->n_faces(), 4u);
     ASSERT_TRUE(m.colorsFromFile);
-    EXPECT_EQ(int(m.mesh.color(qv::PolyMesh::VertexHandle(2))[0]), 120);
+    EXPECT_EQ(int(m.mesh->color(qv::PolyMesh::VertexHandle(2))[0]), 120);
     const qv::MeshInfo info = qv::computeMeshInfo(m);
     EXPECT_TRUE(info.closed);
     EXPECT_NEAR(*info.volume, 1.0 / 6.0, 1e-7);
@@ -176,9 +176,9 @@ TEST(MeshLoading, PlyWithListsOpenMeshWouldMisread) {
   b.u8(3).u8('a').u8('b').u8('c');
   b.u8(3).u32(0).u32(1).u32(2).u8(6).f32(0).f32(0).f32(1).f32(0).f32(0).f32(1);
   const qv::LoadedMesh m = qv::loadMesh(dir.write("lists.ply", b.str()));
-  EXPECT_EQ(m.mesh.n_vertices(), 3u);
-  ASSERT_EQ(m.mesh.n_faces(), 1u);
-  EXPECT_EQ(m.mesh.point(qv::PolyMesh::VertexHandle(2))[1], 1.0f);
+  EXPECT_EQ(m.mesh->n_vertices(), 3u);
+  ASSERT_EQ(m.mesh->n_faces(), 1u);
+  EXPECT_EQ(m.mesh->point(qv::PolyMesh::VertexHandle(2))[1], 1.0f);
 }
 
 TEST(MeshLoading, PointCloudLoadsWithAWarning) {
@@ -186,7 +186,7 @@ TEST(MeshLoading, PointCloudLoadsWithAWarning) {
   const qv::LoadedMesh m = qv::loadMesh(
       dir.write("cloud.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\n"
                              "property double y\nproperty double z\nend_header\n0 0 0\n1 2 3\n"));
-  EXPECT_EQ(m.mesh.n_vertices(), 2u);
+  EXPECT_EQ(m.mesh->n_vertices(), 2u);
   EXPECT_TRUE(hasWarning(m, "point cloud"));
 }
 
@@ -198,10 +198,10 @@ TEST(MeshLoading, AsciiAndBinaryStlMatchVtk) {
   const std::string binary = dir.write("cube-binary.stl", qvtest::binaryStl(cube, "solid cube"));
   for (const std::string& path : {ascii, binary}) {
     const qv::LoadedMesh m = qv::loadMesh(path);
-    EXPECT_EQ(m.mesh.n_vertices(), 8u); // merged, as OpenMesh and VTK do
-    EXPECT_EQ(m.mesh.n_faces(), 12u);
+    EXPECT_EQ(m.mesh->n_vertices(), 8u); // merged, as OpenMesh and VTK do
+    EXPECT_EQ(m.mesh->n_faces(), 12u);
     EXPECT_FALSE(m.normalsFromFile);
-    EXPECT_NEAR(m.mesh.normal(m.mesh.face_handle(0)).norm(), 1.0f, 1e-6f);
+    EXPECT_NEAR(m.mesh->normal(m.mesh->face_handle(0)).norm(), 1.0f, 1e-6f);
     const qv::MeshInfo info = qv::computeMeshInfo(m);
     EXPECT_TRUE(info.closed);
     EXPECT_NEAR(*info.volume, 1.0, 1e-9);
@@ -220,11 +220,11 @@ TEST(MeshLoading, OmWrittenByOpenMeshRoundTrips) {
     ASSERT_TRUE(OpenMesh::IO::write_mesh(torus, path, OpenMesh::IO::Options::VertexNormal));
   }
   const qv::LoadedMesh m = qv::loadMesh(path);
-  EXPECT_EQ(m.mesh.n_vertices(), torus.n_vertices());
-  EXPECT_EQ(m.mesh.n_faces(), torus.n_faces());
+  EXPECT_EQ(m.mesh->n_vertices(), torus.n_vertices());
+  EXPECT_EQ(m.mesh->n_faces(), torus.n_faces());
   EXPECT_TRUE(m.normalsFromFile);
   for (const auto vh : torus.vertices()) {
-    EXPECT_EQ(m.mesh.point(vh), torus.point(vh));
+    EXPECT_EQ(m.mesh->point(vh), torus.point(vh));
   }
   EXPECT_EQ(qv::computeMeshInfo(m).eulerCharacteristic, 0);
 }
@@ -232,9 +232,9 @@ TEST(MeshLoading, OmWrittenByOpenMeshRoundTrips) {
 TEST(MeshLoading, HandBuiltOmQuad) {
   TempDir dir;
   const qv::LoadedMesh m = qv::loadMesh(dir.write("quad.om", qvtest::omFile(qvtest::omQuad())));
-  EXPECT_EQ(m.mesh.n_vertices(), 4u);
-  ASSERT_EQ(m.mesh.n_faces(), 1u);
-  EXPECT_EQ(m.mesh.valence(m.mesh.face_handle(0)), 4u);
+  EXPECT_EQ(m.mesh->n_vertices(), 4u);
+  ASSERT_EQ(m.mesh->n_faces(), 1u);
+  EXPECT_EQ(m.mesh->valence(m.mesh->face_handle(0)), 4u);
   EXPECT_NEAR(qv::computeMeshInfo(m).area, 1.0, 1e-9);
 }
 
@@ -253,7 +253,7 @@ TEST(MeshLoading, DegenerateFacesAreDroppedWithAWarning) {
   const qv::LoadedMesh m =
       qv::loadMesh(dir.write("degenerate.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n5 5 5\n"
                                                "3 0 1 2\n3 0 0 1\n2 1 2\n"));
-  EXPECT_EQ(m.mesh.n_faces(), 1u);
+  EXPECT_EQ(m.mesh->n_faces(), 1u);
   EXPECT_EQ(m.droppedFaces, 2u);
   EXPECT_TRUE(hasWarning(m, "2 faces were dropped: they have fewer than 3 distinct vertices"));
   EXPECT_TRUE(hasWarning(m, "1 vertex is not used by any face"));
@@ -284,7 +284,7 @@ TEST(MeshLoading, ConcurrentLoadsAndSavesGiveTheRightMeshes) {
       for (int i = 0; i < 10; ++i) {
         const auto& [path, faces] = files[static_cast<std::size_t>(t + i) % files.size()];
         try {
-          if (qv::loadMesh(path).mesh.n_faces() != faces) {
+          if (qv::loadMesh(path).mesh->n_faces() != faces) {
             ++wrong;
           }
           qv::saveMesh(qv::makeCube(), dir.file("out" + std::to_string(t) + ".ply"));

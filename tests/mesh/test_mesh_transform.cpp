@@ -98,10 +98,10 @@ TEST(MeshTransform, SavedAndReloadedEqualsTransformed) {
   const std::string path = dir.file("baked.ply");
   qv::saveMesh(torus, path);
   const qv::LoadedMesh back = qv::loadMesh(path);
-  ASSERT_EQ(back.mesh.n_vertices(), torus.n_vertices());
+  ASSERT_EQ(back.mesh->n_vertices(), torus.n_vertices());
   for (const auto vh : torus.vertices()) {
-    EXPECT_EQ(back.mesh.point(vh), torus.point(vh));
-    EXPECT_LT((back.mesh.normal(vh) - torus.normal(vh)).norm(), 1e-6f);
+    EXPECT_EQ(back.mesh->point(vh), torus.point(vh));
+    EXPECT_LT((back.mesh->normal(vh) - torus.normal(vh)).norm(), 1e-6f);
   }
 }
 

@@ -61,12 +61,12 @@ TEST(MeshWriter, EveryFormatRoundTrips) {
     const std::string path = dir.file(std::string("torus.") + ext);
     qv::saveMesh(torus, path);
     const qv::LoadedMesh back = qv::loadMesh(path);
-    expectSameGeometry(torus, back.mesh, ext);
+    expectSameGeometry(torus, *back.mesh, ext);
     const qv::MeshInfo info = qv::computeMeshInfo(back);
     EXPECT_TRUE(info.closed);
     EXPECT_EQ(info.eulerCharacteristic, 0);
     // STL holds triangles: the quads come back split in two.
-    EXPECT_EQ(back.mesh.n_faces(),
+    EXPECT_EQ(back.mesh->n_faces(),
               std::string(ext) == "stl" ? 2 * torus.n_faces() : torus.n_faces());
     if (std::string(ext) != "stl") {
       EXPECT_TRUE(back.normalsFromFile);
@@ -93,7 +93,7 @@ TEST(MeshWriter, BinaryAndAsciiPlyAndColours) {
   for (const std::string& path : {bin, txt}) {
     const qv::LoadedMesh back = qv::loadMesh(path);
     ASSERT_TRUE(back.colorsFromFile);
-    EXPECT_EQ(back.mesh.color(qv::PolyMesh::VertexHandle(5)), qv::PolyMesh::Color(150, 7, 200));
+    EXPECT_EQ(back.mesh->color(qv::PolyMesh::VertexHandle(5)), qv::PolyMesh::Color(150, 7, 200));
     EXPECT_EQ(qv::computeMeshInfo(back).faceSizes.at(4), 6u);
   }
 }
@@ -103,7 +103,7 @@ TEST(MeshWriter, ReplacesAnExistingFileAtomically) {
   const std::string path = dir.write("mesh.off", "old content\n");
   fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   qv::saveMesh(qv::makeCube(), path);
-  EXPECT_EQ(qv::loadMesh(path).mesh.n_faces(), 6u);
+  EXPECT_EQ(qv::loadMesh(path).mesh->n_faces(), 6u);
   EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   EXPECT_EQ(filesIn(dir.path()), 1u);

@@ -100,7 +100,7 @@ TEST(FailedWrites, MeshOnFullDisk) {
           << "a temporary file was left behind";
       fs::remove(disk.file("filler"));
       try {
-        EXPECT_EQ(qv::loadMesh(path).mesh.n_vertices(), 8u) << "the old cube is not there";
+        EXPECT_EQ(qv::loadMesh(path).mesh->n_vertices(), 8u) << "the old cube is not there";
       } catch (const std::exception& e) {
         ADD_FAILURE() << "the old file no longer loads: " << e.what();
       }
@@ -232,7 +232,7 @@ TEST(FailedWrites, SavesSucceedWithRoom) {
     const std::string path = disk.file("model." + ext);
     qv::saveMesh(qv::makeCube(), path);
     EXPECT_NO_THROW(qv::saveMesh(bigMesh(), path)) << ext;
-    EXPECT_EQ(qv::loadMesh(path).mesh.n_faces(), bigMesh().n_faces() * (ext == "stl" ? 2 : 1));
+    EXPECT_EQ(qv::loadMesh(path).mesh->n_faces(), bigMesh().n_faces() * (ext == "stl" ? 2 : 1));
     fs::remove(path);
   }
   const std::string session = disk.file("camera.json");

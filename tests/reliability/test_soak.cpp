@@ -83,9 +83,9 @@ TEST(Soak, TwentyMeshesKeepMemoryFlat) {
   torus = qv::PolyMesh();
   const auto openOne = [&](const std::string& file) {
     qv::LoadedMesh loaded = qv::loadMesh(file);
-    const auto polyData = qv::toPolyData(loaded.mesh);
+    const auto polyData = qv::toPolyData(*loaded.mesh);
     const std::size_t expected = qv::meshExtension(file) == "stl" ? 2 * faces : faces;
-    EXPECT_EQ(loaded.mesh.n_faces(), expected) << file;
+    EXPECT_EQ(loaded.mesh->n_faces(), expected) << file;
     EXPECT_EQ(polyData->GetNumberOfPolys(), static_cast<vtkIdType>(expected)) << file;
   };
   const auto start = std::chrono::steady_clock::now();
@@ -102,7 +102,7 @@ TEST(Soak, TwentyMeshesKeepMemoryFlat) {
   {
     // What one open mesh holds: the test could see it leak 20 times.
     qv::LoadedMesh held = qv::loadMesh(files[2]);
-    const auto polyData = qv::toPolyData(held.mesh);
+    const auto polyData = qv::toPolyData(*held.mesh);
     const double holding = (residentBytes() - after) / kMiB;
     std::cout << "[          ] one open mesh and its polydata: " << holding << " MiB\n";
 #ifndef QV_ASAN

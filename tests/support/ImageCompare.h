@@ -15,8 +15,11 @@
 
 namespace qvtest {
 
-inline ::testing::AssertionResult
-matchesBaseline(const std::string& rendered, const std::string& name, double threshold = 15.0) {
+// `keepAs` names the kept image (default: the baseline's name), so a check
+// that is meant to fail does not overwrite a real failure's image.
+inline ::testing::AssertionResult matchesBaseline(const std::string& rendered,
+                                                  const std::string& name, double threshold = 15.0,
+                                                  const std::string& keepAs = "") {
   namespace fs = std::filesystem;
   const fs::path baseline = fs::path(QUATVIEW_SOURCE_DIR) / "tests" / "baselines" / (name + ".png");
   if (std::getenv("QUATVIEW_UPDATE_BASELINES")) {
@@ -27,7 +30,7 @@ matchesBaseline(const std::string& rendered, const std::string& name, double thr
   const fs::path failedDir = fs::path(QUATVIEW_BINARY_DIR) / "tests" / "failed";
   auto keep = [&]() {
     fs::create_directories(failedDir);
-    const fs::path kept = failedDir / (name + ".png");
+    const fs::path kept = failedDir / ((keepAs.empty() ? name : keepAs) + ".png");
     fs::copy_file(rendered, kept, fs::copy_options::overwrite_existing);
     return kept.string();
   };
