@@ -31,6 +31,9 @@ add_library(quatview_data STATIC
   TextScan.cpp
   ScratchFile.cpp
   FileOutBuf.cpp
+  TriangleMeshBuilder.cpp
+  CanonicalTriangles.cpp
+  PointIds.cpp
   MeshInfo.cpp
   MeshInfoJson.cpp
   MeshWriter.cpp

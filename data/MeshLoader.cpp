@@ -1,5 +1,6 @@
 #include "MeshLoader.h"
 
+#include "CanonicalTriangles.h"
 #include "MeshLoadError.h"
 #include "MeshValidator.h"
 #include "OmTopologyCheck.h"
@@ -257,8 +258,17 @@ LoadedMesh loadChecked(const std::string& path) {
     out.mesh->request_vertex_colors();
     opt += OpenMesh::IO::Options::VertexColor;
   }
-  bool ok = false;
-  {
+  // Plain triangle meshes (binary PLY, STL) skip OpenMesh's reader: the
+  // validated copy goes straight into the halfedge structure. Everything
+  // else, and anything that path refuses, is read by OpenMesh as before.
+  bool ok = buildFromCanonical(scan, *out.mesh);
+  if (ok) {
+    std::string().swap(scan.canonical);
+    scan.nonManifoldEdges = 0; // the direct build allows no edge of more than two faces
+  } else {
+    if (scan.countNonManifoldEdges) {
+      scan.nonManifoldEdges = scan.countNonManifoldEdges();
+    }
     ScratchFile copy(fs::temp_directory_path(), "quatview-load-", "." + scan.canonicalExtension);
     copy.write(scan.canonical);
     std::string().swap(scan.canonical); // the mesh is about to take the memory

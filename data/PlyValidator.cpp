@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 
 namespace qv {
 namespace {
@@ -278,8 +279,10 @@ MeshFileScan validatePly(std::string_view bytes) {
   scan.vertices = nv;
   scan.faces = faceList.faces();
   scan.degenerateFaces = faceList.degenerate();
-  scan.nonManifoldEdges = faceList.nonManifoldEdges();
   scan.unreferencedVertices = faceList.unreferenced(nv);
+  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList))] {
+    return list->nonManifoldEdges();
+  };
   scan.normals = layout.normals;
   scan.colors = layout.colors;
 

@@ -1,6 +1,7 @@
 #include "StlValidator.h"
 
 #include "FaceList.h"
+#include "PointIds.h"
 #include "TextScan.h"
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <unordered_map>
 
 namespace qv {
@@ -55,14 +57,7 @@ MeshFileScan finish(const std::vector<float>& corners, std::string detail) {
   if (triangles == 0) {
     throw MeshFormatError("contains no triangles");
   }
-  struct KeyHash {
-    std::size_t operator()(const std::array<std::uint32_t, 3>& k) const {
-      return (static_cast<std::size_t>(k[0]) * 73856093u) ^
-             (static_cast<std::size_t>(k[1]) * 19349663u) ^
-             (static_cast<std::size_t>(k[2]) * 83492791u);
-    }
-  };
-  std::unordered_map<std::array<std::uint32_t, 3>, std::uint32_t, KeyHash> ids;
+  PointIds ids(triangles); // a closed triangle mesh has about half as many vertices
   FaceList faceList;
   std::vector<std::uint32_t> face;
   std::string& out = scan.canonical;
@@ -74,17 +69,16 @@ MeshFileScan finish(const std::vector<float>& corners, std::string detail) {
     face.clear();
     out.append(12, '\0'); // OpenMesh ignores the facet normal; normals are computed
     for (int c = 0; c < 3; ++c) {
-      std::array<std::uint32_t, 3> key{};
+      std::uint32_t key[3];
       for (int a = 0; a < 3; ++a) {
         float f = corners[9 * t + static_cast<std::size_t>(3 * c + a)];
         if (f == 0.0f) {
           f = 0.0f; // one zero, as OpenMesh's comparison has
         }
-        std::memcpy(&key[static_cast<std::size_t>(a)], &f, 4);
-        appendLE32(out, key[static_cast<std::size_t>(a)]);
+        std::memcpy(&key[a], &f, 4);
+        appendLE32(out, key[a]);
       }
-      auto it = ids.emplace(key, static_cast<std::uint32_t>(ids.size())).first;
-      face.push_back(it->second);
+      face.push_back(ids.id(key));
     }
     out.append(2, '\0');
     faceList.add(face, FaceList::Repeats::Drop);
@@ -92,8 +86,10 @@ MeshFileScan finish(const std::vector<float>& corners, std::string detail) {
   scan.vertices = ids.size();
   scan.faces = faceList.faces();
   scan.degenerateFaces = faceList.degenerate();
-  scan.nonManifoldEdges = faceList.nonManifoldEdges();
   scan.unreferencedVertices = faceList.unreferenced(ids.size());
+  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList))] {
+    return list->nonManifoldEdges();
+  };
   return scan;
 }
 

@@ -38,9 +38,8 @@ void toVtkMatrix(const Mat4& m, double out[16]) {
 }
 
 SceneRenderer::SceneRenderer(vtkRenderer* renderer) : renderer_(renderer) {
-  renderer_->GradientBackgroundOn();
-  renderer_->SetBackground(0.16, 0.17, 0.20);
-  renderer_->SetBackground2(0.38, 0.40, 0.46);
+  setBackground(Vec3(kBackgroundBottom[0], kBackgroundBottom[1], kBackgroundBottom[2]),
+                Vec3(kBackgroundTop[0], kBackgroundTop[1], kBackgroundTop[2]));
   renderer_->AutomaticLightCreationOn(); // VTK's default light is a headlight
 }
 
@@ -102,6 +101,12 @@ void SceneRenderer::sync(const Scene& scene) {
     updateObject(scene, i);
   }
   updateGrid();
+}
+
+void SceneRenderer::setBackground(const Vec3& bottom, const Vec3& top) {
+  renderer_->SetGradientBackground(bottom != top);
+  renderer_->SetBackground(bottom.x, bottom.y, bottom.z);
+  renderer_->SetBackground2(top.x, top.y, top.z);
 }
 
 void SceneRenderer::setGridVisible(bool on) {

@@ -60,6 +60,12 @@ public:
   void setGridVisible(bool on);
   bool gridVisible() const { return gridVisible_; }
 
+  // The background: a vertical gradient from `bottom` to `top`, or one colour
+  // when they are equal. quatview's default is kBackgroundBottom/Top.
+  static constexpr double kBackgroundBottom[3] = {0.16, 0.17, 0.20};
+  static constexpr double kBackgroundTop[3] = {0.38, 0.40, 0.46};
+  void setBackground(const Vec3& bottom, const Vec3& top);
+
 private:
   struct Entry {
     const SceneObject* object = nullptr;

@@ -457,6 +457,8 @@ void MainWindow::readSettings() {
       settings.value(QStringLiteral("view/levelOfDetail"), true).toBool());
   viewActions_->gridAction()->setChecked(
       settings.value(QStringLiteral("view/grid"), false).toBool());
+  viewActions_->setBackground(
+      settings.value(QStringLiteral("view/background"), QStringLiteral("gradient")).toString());
   viewActions_->linkAction()->setChecked(
       settings.value(QStringLiteral("view/linked"), true).toBool());
 }
@@ -468,6 +470,7 @@ void MainWindow::writeSettings() {
   settings.setValue(QStringLiteral("view/spin"), viewActions_->spinAction()->isChecked());
   settings.setValue(QStringLiteral("view/levelOfDetail"), viewActions_->lodAction()->isChecked());
   settings.setValue(QStringLiteral("view/grid"), viewActions_->gridAction()->isChecked());
+  settings.setValue(QStringLiteral("view/background"), viewActions_->background());
   settings.setValue(QStringLiteral("view/linked"), viewActions_->linkAction()->isChecked());
 }
 

@@ -10,6 +10,7 @@
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <QAction>
 #include <QDir>
@@ -80,6 +81,11 @@ bool ParaViewActions::exportScript(const QString& dir) {
   const int* size = area_->activeView()->renderWindow()->GetSize();
   opts.width = size[0];
   opts.height = size[1];
+  vtkRenderer* renderer = area_->activeView()->controller().renderer();
+  const double* b = renderer->GetBackground();
+  const double* t = renderer->GetGradientBackground() ? renderer->GetBackground2() : b;
+  opts.backgroundBottom = Vec3(b[0], b[1], b[2]); // as the view shows it
+  opts.backgroundTop = Vec3(t[0], t[1], t[2]);
   s.meshes.clear();
   try {
     const Scene& scene = document_->scene();

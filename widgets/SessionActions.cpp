@@ -7,6 +7,7 @@
 #include "OffscreenView.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "SceneRenderer.h"
 #include "SessionController.h"
 #include "SessionJson.h"
 #include "ViewArea.h"
@@ -14,6 +15,7 @@
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <QAction>
 #include <QApplication>
@@ -198,6 +200,15 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
     OffscreenView view(size[0], size[1]);
     view.controller().syncScene(scene);
     view.controller().style()->SetCameraState(active->controller().style()->GetCameraState());
+    // The export looks like the view: its background and grid.
+    vtkRenderer* from = active->controller().renderer();
+    const double* b = from->GetBackground();
+    const double* t = from->GetBackground2();
+    SceneRenderer& to = view.controller().sceneRenderer();
+    to.setBackground(Vec3(b[0], b[1], b[2]), from->GetGradientBackground()
+                                                 ? Vec3(t[0], t[1], t[2])
+                                                 : Vec3(b[0], b[1], b[2]));
+    to.setGridVisible(active->controller().sceneRenderer().gridVisible());
     auto onFrame = [&](int done, int total) {
       progress.setMaximum(total);
       progress.setValue(done);

@@ -10,6 +10,8 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QColor>
+#include <QColorDialog>
 #include <QMenu>
 
 namespace qv {
@@ -101,6 +103,26 @@ void ViewActions::populate(QMenu* menu) {
   grid_ = menu->addAction(tr("Ground &Grid"));
   grid_->setCheckable(true);
   connect(grid_, &QAction::toggled, this, [this] { applyToViews(); });
+  QMenu* background = menu->addMenu(tr("Back&ground"));
+  backgrounds_ = new QActionGroup(this);
+  const std::pair<const char*, const char*> kinds2[] = {{"&Gradient", "gradient"},
+                                                        {"&Dark", "#202226"},
+                                                        {"&Black", "#000000"},
+                                                        {"&White", "#ffffff"}};
+  for (const auto& [label, name] : kinds2) {
+    QAction* a = background->addAction(tr(label));
+    a->setCheckable(true);
+    a->setData(QString::fromLatin1(name));
+    backgrounds_->addAction(a);
+    const QString n = QString::fromLatin1(name);
+    connect(a, &QAction::triggered, this, [this, n] { setBackground(n); });
+  }
+  background->addAction(tr("&Colour..."), this, [this] {
+    const QColor c = QColorDialog::getColor(QColor(background_), nullptr, tr("Background"));
+    if (c.isValid()) {
+      setBackground(c.name());
+    }
+  });
   axes_ = menu->addAction(tr("Orientation &Axes"));
   axes_->setCheckable(true);
   axes_->setChecked(true);
@@ -115,9 +137,28 @@ void ViewActions::applyToViews() {
     SceneRenderer& scene = v->controller().sceneRenderer();
     scene.setLodThreshold(lod_->isChecked() ? SceneRenderer::kDefaultLodThreshold : 0);
     scene.setGridVisible(grid_->isChecked());
+    if (background_ == QLatin1String("gradient")) {
+      const double* b = SceneRenderer::kBackgroundBottom;
+      const double* t = SceneRenderer::kBackgroundTop;
+      scene.setBackground(Vec3(b[0], b[1], b[2]), Vec3(t[0], t[1], t[2]));
+    } else {
+      const QColor c(background_);
+      const Vec3 v(c.redF(), c.greenF(), c.blueF());
+      scene.setBackground(v, v);
+    }
     v->setOrientationMarkerVisible(axes_->isChecked());
   }
   area_->renderAll();
+}
+
+void ViewActions::setBackground(const QString& name) {
+  background_ = (name == QLatin1String("gradient") || QColor(name).isValid())
+                    ? name
+                    : QStringLiteral("gradient"); // an unreadable setting
+  for (QAction* a : backgrounds_->actions()) {
+    a->setChecked(a->data().toString() == background_);
+  }
+  applyToViews();
 }
 
 void ViewActions::setDisplay(const std::function<void(SceneObject&)>& edit) {

@@ -1,8 +1,10 @@
 #pragma once
 // The View menu: layout, camera linking, reset and presets, projection,
-// display style of the current object, spin, orientation axes. Acts on the
+// display style of the current object, spin, level of detail, grid,
+// background, orientation axes. Acts on the
 // active view (and the current object for display styles).
 #include <QObject>
+#include <QString>
 
 #include <functional>
 
@@ -35,6 +37,10 @@ public:
   // Reapplies spin and projection to every view (after a layout change).
   void applyToViews();
 
+  // "gradient" (quatview's), or a colour as "#rrggbb"; for QSettings.
+  QString background() const { return background_; }
+  void setBackground(const QString& name);
+
 private:
   void setDisplay(const std::function<void(struct SceneObject&)>& edit);
 
@@ -48,6 +54,8 @@ private:
   QAction* link_ = nullptr;
   QAction* parallel_ = nullptr;
   QAction* axes_ = nullptr;
+  QActionGroup* backgrounds_ = nullptr;
+  QString background_ = QStringLiteral("gradient");
   QActionGroup* layouts_ = nullptr;
 };
 

@@ -7,6 +7,7 @@
 // whenever one of them returns false.
 #include "MathTypes.h"
 #include "Mesh.h"
+#include "TriangleMeshBuilder.h"
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -184,140 +185,11 @@ inline bool parseBinaryStl(std::string_view bytes, Arrays& out) {
   return true;
 }
 
-// Builds the halfedge structure directly, in O(n), instead of add_face:
-// pairs the directed edges of every triangle through a bucket per smaller
-// vertex, links boundaries, and checks that every vertex is one fan. Vertex
-// and face order are the file's, as with add_face (edge order differs).
-// Returns false, leaving the mesh to be rebuilt the usual way, for anything
-// non-manifold: an edge of more than two faces, two faces against each
-// other's orientation, a vertex with more than one fan.
+// The direct halfedge build, now quatview's own (data/TriangleMeshBuilder.h,
+// used by the loader for plain triangle meshes).
 inline bool buildDirect(const Arrays& in, qv::PolyMesh& mesh) {
-  using VH = qv::PolyMesh::VertexHandle;
-  using HH = qv::PolyMesh::HalfedgeHandle;
-  using FH = qv::PolyMesh::FaceHandle;
-  const std::size_t nv = in.points.size() / 3;
-  const std::size_t nf = in.tris.size() / 3;
-  const std::size_t nd = 3 * nf; // directed corners: d = 3f + k runs tris[d] -> tris[next(d)]
-  const std::uint32_t* tri = in.tris.data();
-  auto nextCorner = [](std::size_t d) {
-    return d - d % 3 + (d % 3 + 1) % 3;
-  };
-
-  // Bucket the directed edges by their smaller vertex (counting sort).
-  std::vector<std::uint32_t> start(nv + 1, 0);
-  for (std::size_t d = 0; d < nd; ++d) {
-    ++start[std::min(tri[d], tri[nextCorner(d)]) + 1];
-  }
-  for (std::size_t v = 0; v < nv; ++v) {
-    start[v + 1] += start[v];
-  }
-  std::vector<std::uint32_t> bucket(nd), fill(start.begin(), start.end() - 1);
-  for (std::size_t d = 0; d < nd; ++d) {
-    bucket[fill[std::min(tri[d], tri[nextCorner(d)])]++] = static_cast<std::uint32_t>(d);
-  }
-  std::vector<std::uint32_t>().swap(fill);
-
-  // Pair them: one halfedge per directed corner, a new boundary halfedge for
-  // every corner without a partner.
-  constexpr std::uint32_t kNone = 0xffffffffu;
-  std::vector<std::uint32_t> half(nd, kNone); // directed corner -> halfedge index
-  std::size_t edges = 0, boundary = 0;
-  for (std::size_t v = 0; v < nv; ++v) {
-    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
-      const std::uint32_t d = bucket[i];
-      if (half[d] != kNone) {
-        continue;
-      }
-      const std::uint32_t hi = std::max(tri[d], tri[nextCorner(d)]);
-      std::uint32_t partner = kNone;
-      for (std::uint32_t j = i + 1; j < start[v + 1]; ++j) {
-        const std::uint32_t e = bucket[j];
-        if (std::max(tri[e], tri[nextCorner(e)]) != hi) {
-          continue;
-        }
-        if (partner != kNone || tri[e] == tri[d]) {
-          return false; // a third face on the edge, or the same direction twice
-        }
-        partner = e;
-      }
-      half[d] = static_cast<std::uint32_t>(2 * edges);
-      if (partner != kNone) {
-        half[partner] = static_cast<std::uint32_t>(2 * edges + 1);
-      } else {
-        ++boundary;
-      }
-      ++edges;
-    }
-  }
-  std::vector<std::uint32_t>().swap(bucket);
-  std::vector<std::uint32_t>().swap(start);
-
-  mesh.clear();
-  mesh.resize(nv, edges, nf);
-  const auto* pts = reinterpret_cast<const qv::PolyMesh::Point*>(in.points.data());
-  if (nv > 0) {
-    std::memcpy(pointData(mesh), pts, 12 * nv);
-  }
-  std::vector<std::uint32_t> outBoundary(nv, kNone);
-  std::vector<char> paired(2 * edges, 0);
-  for (std::size_t d = 0; d < nd; ++d) {
-    const HH h(static_cast<int>(half[d]));
-    mesh.set_vertex_handle(h, VH(static_cast<int>(tri[nextCorner(d)])));
-    mesh.set_face_handle(h, FH(static_cast<int>(d / 3)));
-    mesh.set_next_halfedge_handle(h, HH(static_cast<int>(half[nextCorner(d)])));
-    paired[half[d]] = 1;
-    if (d % 3 == 2) { // as add_face: the face's corners then start at tris[3f]
-      mesh.set_halfedge_handle(FH(static_cast<int>(d / 3)), h);
-    }
-    mesh.set_halfedge_handle(VH(static_cast<int>(tri[d])), h); // some outgoing halfedge
-  }
-  // Boundary halfedges: the unpaired twin of a corner u -> v runs v -> u.
-  for (std::size_t d = 0; d < nd; ++d) {
-    const std::uint32_t twin = half[d] ^ 1u;
-    if (paired[twin]) {
-      continue;
-    }
-    const std::uint32_t from = tri[nextCorner(d)];
-    if (outBoundary[from] != kNone) {
-      return false; // two boundary gaps at one vertex
-    }
-    outBoundary[from] = twin;
-    mesh.set_vertex_handle(HH(static_cast<int>(twin)), VH(static_cast<int>(tri[d])));
-  }
-  for (std::size_t v = 0; v < nv; ++v) {
-    if (outBoundary[v] != kNone) {
-      const HH b(static_cast<int>(outBoundary[v]));
-      const VH to = mesh.to_vertex_handle(b);
-      if (outBoundary[static_cast<std::size_t>(to.idx())] == kNone) {
-        return false;
-      }
-      mesh.set_next_halfedge_handle(b, HH(static_cast<int>(outBoundary[to.idx()])));
-      mesh.set_halfedge_handle(VH(static_cast<int>(v)), b); // boundary vertices start there
-    }
-  }
-  // One fan per vertex: circulating from its halfedge must meet all of its
-  // outgoing halfedges.
-  std::vector<std::uint32_t> valence(nv, 0), seen(nv, 0);
-  for (std::size_t d = 0; d < nd; ++d) {
-    ++valence[tri[d]];
-  }
-  for (std::size_t v = 0; v < nv; ++v) {
-    const VH vh(static_cast<int>(v));
-    const HH h0 = mesh.halfedge_handle(vh);
-    if (!h0.is_valid()) {
-      continue; // isolated
-    }
-    HH h = h0;
-    std::uint32_t n = 0;
-    do {
-      n += mesh.face_handle(h).is_valid() ? 1 : 0;
-      h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
-    } while (h != h0 && n <= valence[v]);
-    if (n != valence[v]) {
-      return false;
-    }
-  }
-  return true;
+  return qv::buildTriangleMesh(in.points.data(), in.points.size() / 3, in.tris.data(),
+                               in.tris.size() / 3, mesh);
 }
 
 // The same mesh through add_face (today's way, the fallback).

@@ -8,6 +8,7 @@
 #include "RenderView.h"
 #include "SceneDock.h"
 #include "SceneDocument.h"
+#include "SceneRenderer.h"
 #include "TransformDock.h"
 #include "Transforms.h"
 #include "ViewActions.h"
@@ -317,10 +318,22 @@ TEST(MainWindow, SettingsPersistAcrossARestart) {
     Window w;
     w.window.viewActions()->spinAction()->setChecked(false);
     w.window.viewActions()->linkAction()->setChecked(false);
+    w.window.viewActions()->gridAction()->setChecked(true);
+    w.window.viewActions()->lodAction()->setChecked(false);
+    w.window.viewActions()->setBackground(QStringLiteral("#ffffff"));
   } // closing writes the settings
   Window again;
   EXPECT_FALSE(again.window.viewActions()->spinAction()->isChecked());
   EXPECT_FALSE(again.window.viewActions()->linkAction()->isChecked());
+  EXPECT_TRUE(again.window.viewActions()->gridAction()->isChecked());
+  EXPECT_FALSE(again.window.viewActions()->lodAction()->isChecked());
+  EXPECT_EQ(again.window.viewActions()->background(), QStringLiteral("#ffffff"));
+  qv::ViewController& view = again.window.activeView()->controller();
+  EXPECT_EQ(view.sceneRenderer().lodThreshold(), 0);
+  EXPECT_TRUE(view.sceneRenderer().gridVisible());
+  const double* bg = view.renderer()->GetBackground();
+  EXPECT_EQ(bg[0] + bg[1] + bg[2], 3.0) << "the white background is not applied";
+  EXPECT_FALSE(view.renderer()->GetGradientBackground());
   QSettings().clear();
 }
 

@@ -1,0 +1,124 @@
+#include "CanonicalTriangles.h"
+
+#include "PointIds.h"
+#include "TriangleMeshBuilder.h"
+
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+namespace qv {
+namespace {
+
+std::uint32_t le32(const char* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4); // the copies are little-endian, as this host
+  return v;
+}
+
+struct Parsed {
+  std::vector<float> points, normals;
+  std::vector<unsigned char> colors;
+  std::vector<std::uint32_t> tris;
+};
+
+// PlyValidator's copy: float x y z [nx ny nz] [uchar r g b], then faces as
+// "list int int vertex_indices".
+bool parsePly(const MeshFileScan& scan, Parsed& out) {
+  const std::string_view bytes = scan.canonical;
+  const std::size_t end = bytes.find("end_header\n");
+  if (end == std::string_view::npos) {
+    return false;
+  }
+  const std::size_t nv = scan.vertices, nf = scan.faces;
+  const std::size_t record = 12 + (scan.normals ? 12 : 0) + (scan.colors ? 3 : 0);
+  const std::size_t data = end + 11;
+  if (bytes.size() != data + record * nv + 16 * nf) {
+    return false; // not all triangles (or not our layout)
+  }
+  out.points.resize(3 * nv);
+  out.normals.resize(scan.normals ? 3 * nv : 0);
+  out.colors.resize(scan.colors ? 3 * nv : 0);
+  const char* p = bytes.data() + data;
+  for (std::size_t i = 0; i < nv; ++i, p += record) {
+    std::memcpy(&out.points[3 * i], p, 12);
+    if (scan.normals) {
+      std::memcpy(&out.normals[3 * i], p + 12, 12);
+    }
+    if (scan.colors) {
+      std::memcpy(&out.colors[3 * i], p + (scan.normals ? 24 : 12), 3);
+    }
+  }
+  out.tris.resize(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f, p += 16) {
+    if (le32(p) != 3) {
+      return false;
+    }
+    std::memcpy(&out.tris[3 * f], p + 4, 12);
+  }
+  return true;
+}
+
+// StlValidator's copy: binary STL. Corners are merged by exact position
+// (the copy already has -0 as +0), numbered in order of first appearance, as
+// OpenMesh's STL reader numbers them.
+bool parseStl(const MeshFileScan& scan, Parsed& out) {
+  const std::string_view bytes = scan.canonical;
+  if (bytes.size() < 84) {
+    return false;
+  }
+  const std::size_t nt = le32(bytes.data() + 80);
+  if (bytes.size() != 84 + 50 * nt) {
+    return false;
+  }
+  PointIds ids(scan.vertices);
+  out.points.reserve(3 * scan.vertices);
+  out.tris.resize(3 * nt);
+  const char* rec = bytes.data() + 84;
+  for (std::size_t t = 0; t < nt; ++t, rec += 50) {
+    for (int c = 0; c < 3; ++c) {
+      std::uint32_t k[3];
+      std::memcpy(k, rec + 12 + 12 * c, 12);
+      const std::uint32_t id = ids.id(k);
+      if (id == out.points.size() / 3) { // first seen
+        float f[3];
+        std::memcpy(f, k, 12);
+        out.points.insert(out.points.end(), f, f + 3);
+      }
+      out.tris[3 * t + static_cast<std::size_t>(c)] = id;
+    }
+  }
+  return out.points.size() / 3 == scan.vertices;
+}
+
+} // namespace
+
+bool buildFromCanonical(const MeshFileScan& scan, PolyMesh& mesh) {
+  // Degenerate faces take OpenMesh's path, which drops them and says so (as
+  // it re-adds non-manifold ones: buildTriangleMesh refuses those).
+  if (scan.degenerateFaces > 0 || scan.nonManifoldEdges > 0 || scan.faces == 0) {
+    return false;
+  }
+  Parsed in;
+  const bool parsed = scan.canonicalExtension == "ply"   ? parsePly(scan, in)
+                      : scan.canonicalExtension == "stl" ? parseStl(scan, in)
+                                                         : false;
+  if (!parsed || !buildTriangleMesh(in.points.data(), in.points.size() / 3, in.tris.data(),
+                                    in.tris.size() / 3, mesh)) {
+    mesh.clear();
+    return false;
+  }
+  const std::size_t nv = mesh.n_vertices();
+  if (nv > 0 && !in.normals.empty() && mesh.has_vertex_normals()) {
+    std::memcpy(mesh.property(mesh.vertex_normals_pph()).data_vector()[0].data(), in.normals.data(),
+                12 * nv);
+  }
+  if (nv > 0 && !in.colors.empty() && mesh.has_vertex_colors()) {
+    std::memcpy(mesh.property(mesh.vertex_colors_pph()).data_vector()[0].data(), in.colors.data(),
+                3 * nv);
+  }
+  return true;
+}
+
+} // namespace qv
