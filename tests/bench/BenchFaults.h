@@ -2,7 +2,11 @@
 // Page faults per iteration as a Google Benchmark counter. On some virtual
 // machines a first touch of a fresh page costs tens of microseconds, so how
 // much new memory a case touches can matter more than what it computes.
+#include "BenchInputs.h"
+
 #include <benchmark/benchmark.h>
+#include <functional>
+#include <string>
 #include <sys/resource.h>
 
 namespace qvbench {
@@ -25,5 +29,21 @@ public:
 private:
   long start_;
 };
+
+// A case of one input size, in milliseconds of real time, with its page
+// faults and the size's triangle and vertex counts as counters.
+inline void registerSizedCase(const std::string& name, const GridSize& g,
+                              std::function<void(benchmark::State&)> body) {
+  benchmark::RegisterBenchmark(name.c_str(),
+                               [g, body](benchmark::State& state) {
+                                 const FaultCounter faults;
+                                 body(state);
+                                 faults.report(state);
+                                 state.counters["triangles"] = static_cast<double>(g.triangles());
+                                 state.counters["vertices"] = static_cast<double>(g.vertices());
+                               })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+}
 
 } // namespace qvbench

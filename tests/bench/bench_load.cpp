@@ -54,34 +54,16 @@ vtkIdType vtkLoad(const std::string& ext, const std::string& path) {
   return vtkRead<vtkOBJReader>(path);
 }
 
-void setCounters(benchmark::State& state, const qvbench::GridSize& g) {
-  state.counters["triangles"] = static_cast<double>(g.triangles());
-  state.counters["vertices"] = static_cast<double>(g.vertices());
-}
-
-void registerCase(const std::string& name, const qvbench::GridSize& g,
-                  std::function<void(benchmark::State&)> body) {
-  benchmark::RegisterBenchmark(name.c_str(),
-                               [g, body](benchmark::State& state) {
-                                 const qvbench::FaultCounter faults;
-                                 body(state);
-                                 faults.report(state);
-                                 setCounters(state, g);
-                               })
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
-}
-
 void registerStages(const std::string& ext, const std::string& path, const qvbench::GridSize& g) {
   const std::string base = "stage/" + ext + "/" + g.name + "/";
-  registerCase(base + "validate", g, [ext, path](benchmark::State& state) {
+  qvbench::registerSizedCase(base + "validate", g, [ext, path](benchmark::State& state) {
     for (auto _ : state) {
       const std::string bytes = readBytes(path);
       auto scan = qv::validateMeshBytes(ext, bytes);
       benchmark::DoNotOptimize(scan.faces);
     }
   });
-  registerCase(base + "openmesh_read", g, [path](benchmark::State& state) {
+  qvbench::registerSizedCase(base + "openmesh_read", g, [path](benchmark::State& state) {
     for (auto _ : state) {
       qv::PolyMesh mesh;
       mesh.request_vertex_status();
@@ -94,7 +76,7 @@ void registerStages(const std::string& ext, const std::string& path, const qvben
       benchmark::DoNotOptimize(mesh.n_faces());
     }
   });
-  registerCase(base + "scene_add", g, [path](benchmark::State& state) {
+  qvbench::registerSizedCase(base + "scene_add", g, [path](benchmark::State& state) {
     // Scene::add of a loaded mesh, as app/BatchRunner does it. PolyMesh has
     // no move constructor, so its std::move copies (the argument, then
     // make_shared); the copy prepared for each iteration is not timed.
@@ -111,7 +93,7 @@ void registerStages(const std::string& ext, const std::string& path, const qvben
       state.ResumeTiming();
     }
   });
-  registerCase(base + "normals", g, [path](benchmark::State& state) {
+  qvbench::registerSizedCase(base + "normals", g, [path](benchmark::State& state) {
     qv::PolyMesh mesh;
     OpenMesh::IO::read_mesh(mesh, path);
     for (auto _ : state) {
@@ -135,20 +117,20 @@ int main(int argc, char** argv) {
         continue;
       }
       const std::string base = "load/" + ext + "/" + g.name + "/";
-      registerCase(base + "ours", g, [path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "ours", g, [path](benchmark::State& state) {
         for (auto _ : state) {
           qv::LoadedMesh m = qv::loadMesh(path);
           benchmark::DoNotOptimize(m.mesh->n_faces());
         }
       });
       if (ext != "off") { // VTK has no OFF reader
-        registerCase(base + "vtk", g, [ext, path](benchmark::State& state) {
+        qvbench::registerSizedCase(base + "vtk", g, [ext, path](benchmark::State& state) {
           for (auto _ : state) {
             benchmark::DoNotOptimize(vtkLoad(ext, path));
           }
         });
       }
-      registerCase(base + "bytes", g, [path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "bytes", g, [path](benchmark::State& state) {
         for (auto _ : state) {
           const std::string bytes = readBytes(path);
           benchmark::DoNotOptimize(bytes.data());

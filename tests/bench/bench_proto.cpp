@@ -75,36 +75,19 @@ const qvproto::Arrays& parsed(const std::string& ext, const std::string& path) {
   return *slot;
 }
 
-void counters(benchmark::State& state, const GridSize& g) {
-  state.counters["triangles"] = static_cast<double>(g.triangles());
-  state.counters["vertices"] = static_cast<double>(g.vertices());
-}
-
-void add(const std::string& name, const GridSize& g, std::function<void(benchmark::State&)> fn) {
-  benchmark::RegisterBenchmark(name.c_str(),
-                               [g, fn](benchmark::State& state) {
-                                 const qvbench::FaultCounter faults;
-                                 fn(state);
-                                 faults.report(state);
-                                 counters(state, g);
-                               })
-      ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
-}
-
 void registerAll() {
   const std::string dir = qvbench::inputDir();
   for (const GridSize& g : qvbench::enabledSizes()) {
     for (const std::string ext : {"ply", "stl"}) {
       const std::string path = qvbench::inputPath(dir, g, ext);
       const std::string base = "proto/" + ext + "/" + g.name + "/";
-      add(base + "ours", g, [path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "ours", g, [path](benchmark::State& state) {
         for (auto _ : state) {
           auto m = qv::loadMesh(path);
           benchmark::DoNotOptimize(m.mesh->n_faces());
         }
       });
-      add(base + "vtk", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "vtk", g, [ext, path](benchmark::State& state) {
         for (auto _ : state) {
           vtkSmartPointer<vtkAbstractPolyDataReader> r;
           if (ext == "ply") {
@@ -117,14 +100,14 @@ void registerAll() {
           benchmark::DoNotOptimize(r->GetOutput()->GetNumberOfCells());
         }
       });
-      add(base + "parse", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "parse", g, [ext, path](benchmark::State& state) {
         for (auto _ : state) {
           qvproto::Arrays a;
           const std::string bytes = readBytes(path);
           benchmark::DoNotOptimize(parse(ext, bytes, a));
         }
       });
-      add(base + "build_addface", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "build_addface", g, [ext, path](benchmark::State& state) {
         const auto& a = parsed(ext, path);
         for (auto _ : state) {
           qv::PolyMesh m;
@@ -132,14 +115,14 @@ void registerAll() {
           benchmark::DoNotOptimize(m.n_faces());
         }
       });
-      add(base + "build_direct", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "build_direct", g, [ext, path](benchmark::State& state) {
         const auto& a = parsed(ext, path);
         for (auto _ : state) {
           qv::PolyMesh m;
           benchmark::DoNotOptimize(qvproto::buildDirect(a, m));
         }
       });
-      add(base + "normals", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "normals", g, [ext, path](benchmark::State& state) {
         qv::PolyMesh m;
         qvproto::buildDirect(parsed(ext, path), m);
         for (auto _ : state) {
@@ -147,7 +130,7 @@ void registerAll() {
           benchmark::ClobberMemory();
         }
       });
-      add(base + "normals_direct", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "normals_direct", g, [ext, path](benchmark::State& state) {
         qv::PolyMesh m;
         qvproto::buildDirect(parsed(ext, path), m);
         for (auto _ : state) {
@@ -155,14 +138,14 @@ void registerAll() {
           benchmark::ClobberMemory();
         }
       });
-      add(base + "load_direct", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "load_direct", g, [ext, path](benchmark::State& state) {
         for (auto _ : state) {
           qv::PolyMesh m;
           loadDirect(ext, path, m);
           benchmark::DoNotOptimize(m.n_faces());
         }
       });
-      add(base + "first_arrays", g, [ext, path](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "first_arrays", g, [ext, path](benchmark::State& state) {
         for (auto _ : state) {
           qvproto::Arrays a;
           {
@@ -176,13 +159,13 @@ void registerAll() {
     }
     if (std::string(g.name) != "100k") {
       const std::string base = std::string("proto/convert/") + g.name + "/";
-      add(base + "ours", g, [g](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "ours", g, [g](benchmark::State& state) {
         const auto& m = qvbench::loadedPly(g);
         for (auto _ : state) {
           benchmark::DoNotOptimize(qv::toPolyData(m).Get());
         }
       });
-      add(base + "direct", g, [g](benchmark::State& state) {
+      qvbench::registerSizedCase(base + "direct", g, [g](benchmark::State& state) {
         const auto& m = qvbench::loadedPly(g);
         for (auto _ : state) {
           benchmark::DoNotOptimize(qvproto::toPolyDataDirect(m).Get());
