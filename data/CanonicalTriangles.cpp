@@ -1,11 +1,11 @@
 #include "CanonicalTriangles.h"
 
-#include "PointIds.h"
 #include "TriangleMeshBuilder.h"
 
 #include <cstdint>
 #include <cstring>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace qv {
@@ -60,50 +60,24 @@ bool parsePly(const MeshFileScan& scan, Parsed& out) {
   return true;
 }
 
-// StlValidator's copy: binary STL. Corners are merged by exact position
-// (the copy already has -0 as +0), numbered in order of first appearance, as
-// OpenMesh's STL reader numbers them.
-bool parseStl(const MeshFileScan& scan, Parsed& out) {
-  const std::string_view bytes = scan.canonical;
-  if (bytes.size() < 84) {
-    return false;
-  }
-  const std::size_t nt = le32(bytes.data() + 80);
-  if (bytes.size() != 84 + 50 * nt) {
-    return false;
-  }
-  PointIds ids(scan.vertices);
-  out.points.reserve(3 * scan.vertices);
-  out.tris.resize(3 * nt);
-  const char* rec = bytes.data() + 84;
-  for (std::size_t t = 0; t < nt; ++t, rec += 50) {
-    for (int c = 0; c < 3; ++c) {
-      std::uint32_t k[3];
-      std::memcpy(k, rec + 12 + 12 * c, 12);
-      const std::uint32_t id = ids.id(k);
-      if (id == out.points.size() / 3) { // first seen
-        float f[3];
-        std::memcpy(f, k, 12);
-        out.points.insert(out.points.end(), f, f + 3);
-      }
-      out.tris[3 * t + static_cast<std::size_t>(c)] = id;
-    }
-  }
-  return out.points.size() / 3 == scan.vertices;
-}
-
 } // namespace
 
-bool buildFromCanonical(const MeshFileScan& scan, PolyMesh& mesh) {
+bool buildFromCanonical(MeshFileScan& scan, PolyMesh& mesh) {
   // Degenerate faces take OpenMesh's path, which drops them and says so (as
   // it re-adds non-manifold ones: buildTriangleMesh refuses those).
   if (scan.degenerateFaces > 0 || scan.nonManifoldEdges > 0 || scan.faces == 0) {
     return false;
   }
   Parsed in;
-  const bool parsed = scan.canonicalExtension == "ply"   ? parsePly(scan, in)
-                      : scan.canonicalExtension == "stl" ? parseStl(scan, in)
-                                                         : false;
+  bool parsed = false;
+  if (scan.canonicalExtension == "ply") {
+    parsed = parsePly(scan, in);
+  } else if (scan.canonicalExtension == "stl") {
+    // The validator merged the corners already; take its arrays.
+    in.points = std::move(scan.stlPoints);
+    in.tris = std::move(scan.stlTriangles);
+    parsed = in.points.size() == 3 * scan.vertices && in.tris.size() == 3 * scan.faces;
+  }
   if (!parsed || !buildTriangleMesh(in.points.data(), in.points.size() / 3, in.tris.data(),
                                     in.tris.size() / 3, mesh)) {
     mesh.clear();

@@ -6,6 +6,7 @@
 #include "MeshFormatError.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -33,6 +34,11 @@ struct MeshFileScan {
   std::vector<bool> normalFilled;
   std::vector<bool> colorFilled;
   std::vector<std::string> warnings;
+  // STL only: the merged vertices (packed float triples, in id order) and
+  // every triangle's three ids, as the validator numbered them. The direct
+  // triangle build takes them instead of merging the copy's corners again.
+  std::vector<float> stlPoints;
+  std::vector<std::uint32_t> stlTriangles;
 };
 
 } // namespace qv

@@ -436,6 +436,11 @@ if __name__ == "__main__":
 
 } // namespace
 
+bool paraViewReadsFile(const std::string& path) {
+  const std::string ext = lower(fs::path(path).extension().string());
+  return ext == ".ply" || ext == ".stl" || ext == ".obj" || ext == ".vtk" || ext == ".vtp";
+}
+
 ParaViewExportOptions paraViewExportOptionsFor(const Session& session) {
   ParaViewExportOptions o;
   if (session.size) {
@@ -455,8 +460,8 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   }
   const std::vector<MeshEntry> meshes = resolveMeshPaths(session, sessionPath);
   for (const MeshEntry& m : meshes) {
-    const std::string ext = lower(fs::path(m.path).extension().string());
-    if (ext != ".ply" && ext != ".stl" && ext != ".obj" && ext != ".vtk" && ext != ".vtp") {
+    if (!paraViewReadsFile(m.path)) {
+      const std::string ext = lower(fs::path(m.path).extension().string());
       throw std::invalid_argument(
           "ParaView export: mesh '" + m.name + "' (" + m.path + "): ParaView has no reader for '" +
           ext +

@@ -29,6 +29,10 @@ struct ParaViewExportOptions {
   std::map<std::string, Mat4> geometry;
 };
 
+// Whether ParaView has a reader for the file, by its extension (.ply, .stl,
+// .obj, .vtk, .vtp, any case): the meshes exportParaViewScript accepts.
+bool paraViewReadsFile(const std::string& path);
+
 // The defaults with the session's hints: metadata.size (when set) and fps.
 ParaViewExportOptions paraViewExportOptionsFor(const Session& session);
 

@@ -65,6 +65,7 @@ MeshFileScan finish(const std::vector<float>& corners, std::string detail) {
   out.replace(0, 18, "quatview canonical");
   appendLE32(out, static_cast<std::uint32_t>(triangles));
   out.reserve(kHeader + triangles * kTriangle);
+  scan.stlTriangles.reserve(3 * triangles);
   for (std::size_t t = 0; t < triangles; ++t) {
     face.clear();
     out.append(12, '\0'); // OpenMesh ignores the facet normal; normals are computed
@@ -78,8 +79,15 @@ MeshFileScan finish(const std::vector<float>& corners, std::string detail) {
         std::memcpy(&key[a], &f, 4);
         appendLE32(out, key[a]);
       }
-      face.push_back(ids.id(key));
+      const std::uint32_t id = ids.id(key);
+      if (id == scan.stlPoints.size() / 3) { // first seen
+        float p[3];
+        std::memcpy(p, key, 12);
+        scan.stlPoints.insert(scan.stlPoints.end(), p, p + 3);
+      }
+      face.push_back(id);
     }
+    scan.stlTriangles.insert(scan.stlTriangles.end(), face.begin(), face.end());
     out.append(2, '\0');
     faceList.add(face, FaceList::Repeats::Drop);
   }

@@ -109,6 +109,12 @@ void SceneRenderer::setBackground(const Vec3& bottom, const Vec3& top) {
   renderer_->SetBackground2(top.x, top.y, top.z);
 }
 
+std::pair<Vec3, Vec3> SceneRenderer::background() const {
+  const double* b = renderer_->GetBackground();
+  const double* t = renderer_->GetGradientBackground() ? renderer_->GetBackground2() : b;
+  return {Vec3(b[0], b[1], b[2]), Vec3(t[0], t[1], t[2])};
+}
+
 void SceneRenderer::setGridVisible(bool on) {
   gridVisible_ = on;
   updateGrid();

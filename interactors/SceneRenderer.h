@@ -7,6 +7,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <utility>
 #include <vector>
 
 class vtkActor;
@@ -65,6 +66,8 @@ public:
   static constexpr double kBackgroundBottom[3] = {0.16, 0.17, 0.20};
   static constexpr double kBackgroundTop[3] = {0.38, 0.40, 0.46};
   void setBackground(const Vec3& bottom, const Vec3& top);
+  // The background as set: {bottom, top}, equal for one colour.
+  std::pair<Vec3, Vec3> background() const;
 
 private:
   struct Entry {

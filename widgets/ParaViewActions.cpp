@@ -4,13 +4,13 @@
 #include "ParaViewExport.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "SceneRenderer.h"
 #include "SessionController.h"
 #include "ViewArea.h"
 #include "ViewController.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 
 #include <QAction>
 #include <QDir>
@@ -22,18 +22,11 @@
 
 #include <cctype>
 #include <filesystem>
+#include <tuple>
 
 namespace qv {
 namespace {
 namespace fs = std::filesystem;
-
-bool paraViewReads(const std::string& file) {
-  std::string ext = fs::path(file).extension().string();
-  for (char& c : ext) {
-    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  return ext == ".ply" || ext == ".stl" || ext == ".obj";
-}
 
 // A file name from an object name: letters, digits, '-', '_' and '.'.
 std::string fileStem(const std::string& name) {
@@ -81,11 +74,9 @@ bool ParaViewActions::exportScript(const QString& dir) {
   const int* size = area_->activeView()->renderWindow()->GetSize();
   opts.width = size[0];
   opts.height = size[1];
-  vtkRenderer* renderer = area_->activeView()->controller().renderer();
-  const double* b = renderer->GetBackground();
-  const double* t = renderer->GetGradientBackground() ? renderer->GetBackground2() : b;
-  opts.backgroundBottom = Vec3(b[0], b[1], b[2]); // as the view shows it
-  opts.backgroundTop = Vec3(t[0], t[1], t[2]);
+  // As the view shows it.
+  std::tie(opts.backgroundBottom, opts.backgroundTop) =
+      area_->activeView()->controller().sceneRenderer().background();
   s.meshes.clear();
   try {
     const Scene& scene = document_->scene();
@@ -94,7 +85,7 @@ bool ParaViewActions::exportScript(const QString& dir) {
       if (!o.visible) {
         continue; // what the view shows
       }
-      if (!o.file.empty() && paraViewReads(o.file)) {
+      if (!o.file.empty() && paraViewReadsFile(o.file)) {
         s.meshes.push_back({o.name, o.file});
         opts.geometry[o.name] = o.preview * o.baked; // the file holds neither
       } else {

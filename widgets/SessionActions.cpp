@@ -15,7 +15,6 @@
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkRenderWindow.h>
-#include <vtkRenderer.h>
 
 #include <QAction>
 #include <QApplication>
@@ -201,14 +200,11 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
     view.controller().syncScene(scene);
     view.controller().style()->SetCameraState(active->controller().style()->GetCameraState());
     // The export looks like the view: its background and grid.
-    vtkRenderer* from = active->controller().renderer();
-    const double* b = from->GetBackground();
-    const double* t = from->GetBackground2();
+    const SceneRenderer& from = active->controller().sceneRenderer();
     SceneRenderer& to = view.controller().sceneRenderer();
-    to.setBackground(Vec3(b[0], b[1], b[2]), from->GetGradientBackground()
-                                                 ? Vec3(t[0], t[1], t[2])
-                                                 : Vec3(b[0], b[1], b[2]));
-    to.setGridVisible(active->controller().sceneRenderer().gridVisible());
+    const auto [bottom, top] = from.background();
+    to.setBackground(bottom, top);
+    to.setGridVisible(from.gridVisible());
     auto onFrame = [&](int done, int total) {
       progress.setMaximum(total);
       progress.setValue(done);

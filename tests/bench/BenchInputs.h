@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -136,6 +138,15 @@ inline void gridArrays(const GridSize& g, std::vector<float>& points,
   for (std::size_t t = 0; t < g.triangles(); ++t) {
     gridTriangle(g, t, &triangles[3 * t]);
   }
+}
+
+// The whole file, bytes as they are (the benchmarks' own inputs: no checks).
+inline std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const auto size = std::filesystem::file_size(path);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  return bytes;
 }
 
 } // namespace qvbench

@@ -29,14 +29,6 @@
 
 namespace {
 
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const auto size = std::filesystem::file_size(path);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  return bytes;
-}
-
 template <typename Reader> vtkIdType vtkRead(const std::string& path) {
   auto reader = vtkSmartPointer<Reader>::New();
   reader->SetFileName(path.c_str());
@@ -58,7 +50,7 @@ void registerStages(const std::string& ext, const std::string& path, const qvben
   const std::string base = "stage/" + ext + "/" + g.name + "/";
   qvbench::registerSizedCase(base + "validate", g, [ext, path](benchmark::State& state) {
     for (auto _ : state) {
-      const std::string bytes = readBytes(path);
+      const std::string bytes = qvbench::readBytes(path);
       auto scan = qv::validateMeshBytes(ext, bytes);
       benchmark::DoNotOptimize(scan.faces);
     }
@@ -132,7 +124,7 @@ int main(int argc, char** argv) {
       }
       qvbench::registerSizedCase(base + "bytes", g, [path](benchmark::State& state) {
         for (auto _ : state) {
-          const std::string bytes = readBytes(path);
+          const std::string bytes = qvbench::readBytes(path);
           benchmark::DoNotOptimize(bytes.data());
         }
       });

@@ -37,14 +37,6 @@ namespace {
 
 using qvbench::GridSize;
 
-std::string readBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const auto size = std::filesystem::file_size(path);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  return bytes;
-}
-
 bool parse(const std::string& ext, std::string_view bytes, qvproto::Arrays& a) {
   return ext == "ply" ? qvproto::parseSimplePly(bytes, a) : qvproto::parseBinaryStl(bytes, a);
 }
@@ -53,7 +45,7 @@ bool parse(const std::string& ext, std::string_view bytes, qvproto::Arrays& a) {
 void loadDirect(const std::string& ext, const std::string& path, qv::PolyMesh& mesh) {
   qvproto::Arrays a;
   {
-    const std::string bytes = readBytes(path);
+    const std::string bytes = qvbench::readBytes(path);
     if (!parse(ext, bytes, a)) {
       throw std::runtime_error("prototype parser refused " + path);
     }
@@ -69,7 +61,7 @@ const qvproto::Arrays& parsed(const std::string& ext, const std::string& path) {
   auto& slot = cache[path];
   if (!slot) {
     slot = std::make_unique<qvproto::Arrays>();
-    parse(ext, readBytes(path), *slot);
+    parse(ext, qvbench::readBytes(path), *slot);
   }
   (void)ext;
   return *slot;
@@ -103,7 +95,7 @@ void registerAll() {
       qvbench::registerSizedCase(base + "parse", g, [ext, path](benchmark::State& state) {
         for (auto _ : state) {
           qvproto::Arrays a;
-          const std::string bytes = readBytes(path);
+          const std::string bytes = qvbench::readBytes(path);
           benchmark::DoNotOptimize(parse(ext, bytes, a));
         }
       });
@@ -149,7 +141,7 @@ void registerAll() {
         for (auto _ : state) {
           qvproto::Arrays a;
           {
-            const std::string bytes = readBytes(path);
+            const std::string bytes = qvbench::readBytes(path);
             parse(ext, bytes, a);
           }
           auto pd = qvproto::polyDataFromArrays(a);
@@ -297,7 +289,7 @@ int check(int argc, char** argv) {
       const qv::LoadedMesh real = qv::loadMesh(path);
       qv::PolyMesh fast;
       qvproto::Arrays a;
-      expect(parse(ext, readBytes(path), a), what + "prototype parser accepts the file");
+      expect(parse(ext, qvbench::readBytes(path), a), what + "prototype parser accepts the file");
       expect(qvproto::buildDirect(a, fast), what + "direct build succeeds (manifold)");
       qvproto::normalsDirect(fast);
       const qv::PolyMesh& r = *real.mesh;
