@@ -12,7 +12,7 @@ PACKAGES=(
   cmake ninja-build g++ make pkg-config git
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libglm-dev libopenmesh-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri mesa-utils imagemagick clang-format
+  xvfb xauth xdotool x11-apps libgl1-mesa-dri mesa-utils imagemagick clang-format
   clang libclang-rt-14-dev time
 )
 

@@ -112,7 +112,18 @@ const PlyElement* PlyHeader::find(std::string_view n) const {
 PlyHeader parsePlyHeader(std::string_view bytes) {
   // Look for end_header in a bounded window only.
   const std::string_view window = bytes.substr(0, PlyHeader::kMaxHeaderBytes);
-  // Find end_header first: without it the data would be read as keywords.
+  // The magic line first: a file that is not PLY at all should be told so,
+  // not that its header never ends.
+  {
+    TextLines scan(window);
+    std::string_view first;
+    scan.next(first);
+    const std::string_view t = trimmed(first);
+    if (t != "ply" && t != "PLY") {
+      throw MeshFormatError("does not start with 'ply' (first line: " + quoted(t) + ")");
+    }
+  }
+  // Find end_header next: without it the data would be read as keywords.
   bool ended = false;
   {
     TextLines scan(window);
@@ -139,10 +150,7 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
     }
     const std::string_view t = trimmed(line);
     if (n == 1) {
-      if (t != "ply" && t != "PLY") {
-        throw MeshFormatError("does not start with 'ply' (first line: " + quoted(t) + ")");
-      }
-      continue;
+      continue; // the magic line, checked above
     }
     if (t == "end_header") {
       header.dataOffset = std::min(lines.offset(), bytes.size());

@@ -77,10 +77,15 @@ void ViewController::syncScene(Scene& scene) {
   }
   sceneRenderer_->sync(scene);
   objectMode_->refreshHighlight();
-  if (!framed_ && !scene.empty()) {
+  // Frame what is there when there was nothing to see before, or when the
+  // camera is still where the last framing put it: a user who has not
+  // navigated yet expects a newly opened mesh to be in view, not behind the
+  // eye. A camera the user moved stays where it is.
+  if (!scene.empty() && (!autoFramed_ || wasEmpty_ || style_->GetCameraState() == *autoFramed_)) {
     resetView();
-    framed_ = true;
+    autoFramed_ = style_->GetCameraState();
   }
+  wasEmpty_ = scene.empty();
 }
 
 void ViewController::updateObject(std::size_t index) {

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <memory>
+#include <optional>
 
 class vtkCallbackCommand;
 class vtkObject;
@@ -31,8 +32,9 @@ public:
   // Makes our trackball the interactor's style, on this view's renderer.
   void attach(vtkRenderWindowInteractor* interactor);
 
-  // Matches actors to the scene; the first time there is something to see,
-  // frames it. The scene must outlive the controller (object mode edits it).
+  // Matches actors to the scene and frames it when the user has not moved
+  // the camera since it was last framed. The scene must outlive the
+  // controller (object mode edits it).
   void syncScene(Scene& scene);
   void updateObject(std::size_t index);
   void resetView();
@@ -58,7 +60,8 @@ private:
   std::unique_ptr<ObjectMode> objectMode_;
   vtkSmartPointer<vtkCallbackCommand> styleObserver_;
   Scene* scene_ = nullptr;
-  bool framed_ = false;
+  std::optional<CameraState> autoFramed_; // the camera after the last automatic framing
+  bool wasEmpty_ = true;
 };
 
 } // namespace qv

@@ -368,8 +368,12 @@ void vtkQuatviewTrackballStyle::FocusOn(const qv::Vec3& point) {
 }
 
 void vtkQuatviewTrackballStyle::StartAnimationTimer() {
+  // One shot, armed again after each frame (OnTimer): on a slow renderer a
+  // repeating timer is due again the moment a frame ends, so frames run back
+  // to back and a click waits behind them. Re-arming leaves the event loop
+  // an interval to deliver input, and a click stops the spin at once.
   if (this->AnimationTimerId < 0 && this->Interactor) {
-    this->AnimationTimerId = this->Interactor->CreateRepeatingTimer(kSpinIntervalMs);
+    this->AnimationTimerId = this->Interactor->CreateOneShotTimer(kSpinIntervalMs);
   }
 }
 
@@ -387,6 +391,18 @@ void vtkQuatviewTrackballStyle::StopAnimation() {
 }
 
 void vtkQuatviewTrackballStyle::OnTimer() {
+  if (!this->PlaybackMode) {
+    // Our one-shot has fired (the interactor drops it). In playback the log's
+    // TimerEvent lines drive the animation and no real timer is armed again.
+    this->AnimationTimerId = -1;
+  }
+  this->AnimationStep();
+  if (!this->PlaybackMode && (this->Spinning || this->FocusTick > 0)) {
+    this->StartAnimationTimer();
+  }
+}
+
+void vtkQuatviewTrackballStyle::AnimationStep() {
   if (this->FocusTick > 0) {
     const double s = smoothstep(static_cast<double>(this->FocusTick) / kFocusTicks);
     qv::CameraState st = this->FocusFrom;

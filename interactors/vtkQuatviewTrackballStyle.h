@@ -28,6 +28,8 @@ public:
   void SetSpinEnabled(bool on);
   bool GetSpinEnabled() const { return this->SpinEnabled; }
   bool IsSpinning() const { return this->Spinning; }
+  // The interactor timer driving a spin or focus transition (-1: none).
+  int GetAnimationTimerId() const { return this->AnimationTimerId; }
   // In playback the release-while-moving test cannot use the wall clock (the
   // log plays at full speed): a release right after a drag move spins, and
   // the recorded TimerEvent lines drive it exactly as they did live.
@@ -75,6 +77,7 @@ private:
   void EndGesture();
   void StopAnimation();
   void StartAnimationTimer();
+  void AnimationStep();
   void HandleRotate(int x, int y);
   void HandlePan(int x, int y);
   void HandleZoomDrag(int x, int y);

@@ -12,6 +12,8 @@ add_library(quatview_widgets STATIC
   SessionController.cpp
   SessionDock.cpp
   SessionActions.cpp
+  ExportDialog.cpp
+  ViewKeyForwarder.cpp
   ParaViewActions.cpp
   MainWindow.cpp
 )

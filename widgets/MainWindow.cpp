@@ -20,6 +20,7 @@
 #include "ViewActions.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "ViewKeyForwarder.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkRenderWindow.h>
@@ -45,6 +46,8 @@
 namespace qv {
 namespace {
 constexpr int kMaxRecent = 10;
+constexpr int kLayoutVersion = 2; // docks as in createDocks()
+constexpr int kDockColumnWidth = 280;
 bool isMeshPath(const QString& path) {
   return isSupportedMeshExtension(QFileInfo(path).suffix().toLower().toStdString());
 }
@@ -74,6 +77,7 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   });
   connect(area_, &ViewArea::activeViewChanged, this, [this](RenderView* v) {
     session_->setView(v);
+    viewActions_->syncFromView();
     updateStatus();
   });
   connect(document_, &SceneDocument::objectsChanged, this, &MainWindow::onObjectsChanged);
@@ -86,6 +90,11 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   });
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
+  connect(sessionActions_, &SessionActions::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 15000); });
+  // Single keys reach the view under the pointer whatever has the focus.
+  keys_ = new ViewKeyForwarder(area_, this);
+  qApp->installEventFilter(keys_);
   resize(1280, 860);
   readSettings();
   updateStatus();
@@ -106,14 +115,21 @@ int MainWindow::currentObject() const {
 }
 
 void MainWindow::createDocks() {
+  // The view gets most of the window (as in f3d, ParaView, MeshLab): one
+  // column on the left, the scene over tabbed info and transform, and the
+  // session as a strip along the bottom.
   sceneDock_ = new SceneDock(document_, this);
   infoDock_ = new MeshInfoDock(document_, this);
   transformDock_ = new TransformDock(document_, this);
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
-  addDockWidget(Qt::RightDockWidgetArea, transformDock_);
+  tabifyDockWidget(infoDock_, transformDock_);
+  infoDock_->raise();
   sessionDock_ = new SessionDock(session_, this);
   addDockWidget(Qt::BottomDockWidgetArea, sessionDock_);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  resizeDocks({sceneDock_}, {kDockColumnWidth}, Qt::Horizontal);
+  resizeDocks({sceneDock_, infoDock_}, {170, 400}, Qt::Vertical);
   connect(sceneDock_, &SceneDock::currentChanged, this, [this](int i) {
     infoDock_->showObject(i);
     transformDock_->setObject(i);
@@ -173,7 +189,7 @@ void MainWindow::createMenus() {
   named(viewActions_->linkAction(), "actionLinkCameras");
   QMenu* docks = viewMenu_->addMenu(tr("Doc&ks"));
   for (QDockWidget* d :
-       std::initializer_list<QDockWidget*>{sceneDock_, infoDock_, transformDock_}) {
+       std::initializer_list<QDockWidget*>{sceneDock_, infoDock_, transformDock_, sessionDock_}) {
     docks->addAction(d->toggleViewAction());
   }
 
@@ -238,7 +254,8 @@ void MainWindow::connectView(RenderView* view) {
   }
   view->setProperty("qvConnected", true);
   view->controller().setStepCallback([this](const ManipulationStep& step) {
-    document_->setMatrix(step.index, step.before, step.after, tr("Move Object"));
+    document_->setMatrix(step.index, step.before, step.after,
+                         tr("Move %1").arg(document_->objectName(step.index)));
   });
   connect(view, &RenderView::objectChanged, this, [this, view](int i) {
     // The manipulated view already shows it; the others follow.
@@ -255,11 +272,20 @@ void MainWindow::connectView(RenderView* view) {
     session_->addKeyframeAtCursor();
   });
   connect(view, &RenderView::cameraChanged, session_, &SessionController::onCameraChanged);
+  connect(view, &RenderView::cameraChanged, this, [this, view] {
+    if (view == activeView()) {
+      viewActions_->syncFromView();
+    }
+  });
   connect(view, &RenderView::interactionEnded, this, &MainWindow::updateStatus);
 }
 
 QString MainWindow::statusMode() const {
   return modeLabel_->text();
+}
+
+QString MainWindow::statusTriangles() const {
+  return trianglesLabel_->text();
 }
 
 void MainWindow::updateStatus() {
@@ -291,12 +317,16 @@ void MainWindow::openFiles(const QStringList& files) {
   progress_->show();
   auto* job = new MeshLoadJob(files, this);
   connect(job, &MeshLoadJob::finished, this, &MainWindow::onLoaded);
-  addRecent(files);
 }
 
 QStringList MainWindow::openFilesNow(const QStringList& files) {
+  const std::size_t before = document_->scene().size();
   const QStringList errors = document_->openFiles(files);
-  addRecent(files);
+  QStringList opened; // a file that failed is no recent file
+  for (std::size_t i = before; i < document_->scene().size(); ++i) {
+    opened << QString::fromStdString(document_->scene().at(i).file);
+  }
+  addRecent(opened);
   return errors;
 }
 
@@ -307,7 +337,12 @@ void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
   if (cancelled) {
     statusBar()->showMessage(tr("Loading cancelled"), 5000);
   } else {
+    QStringList opened; // a file that failed is no recent file
+    for (const LoadedMesh& m : result->meshes) {
+      opened << QString::fromStdString(m.file);
+    }
     document_->addLoaded(std::move(result->meshes));
+    addRecent(opened);
     showErrors(tr("Could not open"), result->errors);
   }
   emit loadFinished();
@@ -334,8 +369,10 @@ bool MainWindow::playEventLog(const QString& path, QString* error) {
 
 void MainWindow::showOpenDialog() {
   // open(), not exec(): the window keeps running (renders, loads) meanwhile.
+  // In the folder of the last file opened, not the working directory.
+  const QString folder = QSettings().value(QStringLiteral("lastDirectory")).toString();
   auto* dialog = new QFileDialog(
-      this, tr("Open Meshes"), QString(),
+      this, tr("Open Meshes"), folder,
       tr("Meshes (%1);;All files (*)").arg(QString::fromStdString(meshFileFilter())));
   dialog->setObjectName(QStringLiteral("openDialog"));
   dialog->setFileMode(QFileDialog::ExistingFiles);
@@ -378,7 +415,11 @@ void MainWindow::saveScreenshot() {
 }
 
 void MainWindow::addRecent(const QStringList& files) {
+  if (files.isEmpty()) {
+    return;
+  }
   QSettings settings;
+  settings.setValue(QStringLiteral("lastDirectory"), QFileInfo(files.last()).absolutePath());
   QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
   for (const QString& f : files) {
     const QString abs = QFileInfo(f).absoluteFilePath();
@@ -450,7 +491,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::readSettings() {
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  // A layout saved by an older version (other docks) is not restored.
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
   viewActions_->spinAction()->setChecked(
       settings.value(QStringLiteral("view/spin"), true).toBool());
   viewActions_->lodAction()->setChecked(
@@ -466,7 +508,7 @@ void MainWindow::readSettings() {
 void MainWindow::writeSettings() {
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
   settings.setValue(QStringLiteral("view/spin"), viewActions_->spinAction()->isChecked());
   settings.setValue(QStringLiteral("view/levelOfDetail"), viewActions_->lodAction()->isChecked());
   settings.setValue(QStringLiteral("view/grid"), viewActions_->gridAction()->isChecked());

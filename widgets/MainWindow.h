@@ -23,6 +23,7 @@ class SessionDock;
 class TransformDock;
 class ViewActions;
 class ViewArea;
+class ViewKeyForwarder;
 struct MeshLoadResult;
 
 class MainWindow : public QMainWindow {
@@ -43,6 +44,7 @@ public:
   SessionDock* sessionDock() const { return sessionDock_; }
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
+  QString statusTriangles() const;
 
   // Opens files on a worker thread (progress dialog with Cancel); errors are
   // shown in one dialog. `loadFinished` is emitted when done.
@@ -97,6 +99,7 @@ private:
   QLabel* frameLabel_ = nullptr;
   QLabel* trianglesLabel_ = nullptr;
   QProgressBar* progress_ = nullptr;
+  ViewKeyForwarder* keys_ = nullptr;
   int loadsRunning_ = 0;
 };
 

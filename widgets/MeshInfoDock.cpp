@@ -12,6 +12,9 @@ MeshInfoDock::MeshInfoDock(SceneDocument* document, QWidget* parent)
     : QDockWidget(tr("Mesh Info"), parent), document_(document), text_(new QPlainTextEdit) {
   setObjectName(QStringLiteral("MeshInfoDock"));
   text_->setReadOnly(true);
+  // Columns stay columns: long paths and bounds scroll, they do not wrap
+  // into the label column.
+  text_->setLineWrapMode(QPlainTextEdit::NoWrap);
   text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   setWidget(text_);
   connect(document_, &SceneDocument::objectsChanged, this, [this] { showObject(index_); });

@@ -8,6 +8,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
@@ -15,6 +16,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <QEvent>
 #include <QVBoxLayout>
 
 namespace qv {
@@ -41,6 +43,7 @@ RenderView::RenderView(QWidget* parent)
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(widget_);
   setActiveFrame(false);
+  widget_->installEventFilter(this);
   widget_->setRenderWindow(window_);
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   window_->AddRenderer(renderer);
@@ -59,6 +62,8 @@ RenderView::RenderView(QWidget* parent)
   marker_->SetOrientationMarker(vtkSmartPointer<vtkAxesActor>::New());
   marker_->SetInteractor(window_->GetInteractor());
   marker_->SetViewport(0.0, 0.0, 0.16, 0.22);
+  // Not VTK's 'i' key: that is our isometric view (no VTK default key acts).
+  marker_->KeyPressActivationOff();
   marker_->SetEnabled(1);
   marker_->InteractiveOff();
 
@@ -69,7 +74,11 @@ RenderView::RenderView(QWidget* parent)
   help_->GetTextProperty()->SetColor(1, 1, 1);
   help_->GetTextProperty()->SetBackgroundColor(0, 0, 0);
   help_->GetTextProperty()->SetBackgroundOpacity(0.6);
-  help_->SetPosition(12, 40);
+  // Top left, clear of the orientation axes in the lower-left corner (their
+  // renderer is a layer above this one and would hide the text).
+  help_->GetTextProperty()->SetVerticalJustificationToTop();
+  help_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  help_->SetPosition(0.012, 0.985);
   help_->SetVisibility(0);
   renderer->AddActor2D(help_);
 }
@@ -121,16 +130,46 @@ void RenderView::render() {
 }
 
 void RenderView::setActiveFrame(bool active) {
-  setStyleSheet(active ? QStringLiteral("qv--RenderView { border: 2px solid #f0b020; }")
-                       : QStringLiteral("qv--RenderView { border: 2px solid transparent; }"));
+  active_ = active;
+  updateFrame();
+}
+
+void RenderView::updateFrame() {
+  // Orange: the active one of several views; blue: the view has the keyboard
+  // (its single keys act here). Both are shown so a user knows where K goes.
+  const bool focused = widget_->hasFocus();
+  const QString colour =
+      focused ? QStringLiteral("#3d8ee6")
+              : (active_ ? QStringLiteral("#f0b020") : QStringLiteral("transparent"));
+  setStyleSheet(QStringLiteral("qv--RenderView { border: 2px solid %1; }").arg(colour));
+}
+
+bool RenderView::hasKeyboardFocus() const {
+  return widget_->hasFocus();
+}
+
+bool RenderView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == widget_ &&
+      (event->type() == QEvent::FocusIn || event->type() == QEvent::FocusOut)) {
+    updateFrame();
+  }
+  return QFrame::eventFilter(watched, event);
 }
 
 void RenderView::setHelpVisible(bool visible) {
   help_->SetVisibility(visible ? 1 : 0);
 }
 
+vtkTextActor* RenderView::helpActor() const {
+  return help_;
+}
+
 bool RenderView::helpVisible() const {
   return help_->GetVisibility() != 0;
+}
+
+bool RenderView::orientationMarkerVisible() const {
+  return marker_->GetEnabled() != 0;
 }
 
 void RenderView::setOrientationMarkerVisible(bool visible) {

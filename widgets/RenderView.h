@@ -34,9 +34,12 @@ public:
   void render();
 
   void setActiveFrame(bool active);
+  bool hasKeyboardFocus() const;
   void setHelpVisible(bool visible);
   bool helpVisible() const;
+  vtkTextActor* helpActor() const;
   void setOrientationMarkerVisible(bool visible);
+  bool orientationMarkerVisible() const;
 
   // The text of the in-view shortcuts overlay (also the Help sheet).
   static QString shortcutsText();
@@ -48,7 +51,11 @@ signals:
   void pickModeChanged();
   void keyframeRequested();
 
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
+  void updateFrame();
   static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData,
                            void* callData);
 
@@ -58,6 +65,7 @@ private:
   vtkSmartPointer<vtkCallbackCommand> observer_;
   vtkSmartPointer<vtkOrientationMarkerWidget> marker_;
   vtkSmartPointer<vtkTextActor> help_;
+  bool active_ = false;
 };
 
 } // namespace qv

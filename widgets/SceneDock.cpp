@@ -8,6 +8,7 @@
 #include <QPainter>
 #include <QPixmap>
 #include <QPushButton>
+#include <QScopedValueRollback>
 #include <QVBoxLayout>
 
 namespace qv {
@@ -56,21 +57,40 @@ void SceneDock::setCurrentIndex(int index) {
 }
 
 void SceneDock::rebuild() {
-  const int keep = list_->currentRow();
-  updating_ = true;
-  list_->clear();
-  const Scene& scene = document_->scene();
-  for (std::size_t i = 0; i < scene.size(); ++i) {
-    auto* item = new QListWidgetItem(list_);
-    item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
-  }
-  updating_ = false;
-  for (int i = 0; i < list_->count(); ++i) {
-    refreshRow(i);
+  // A newly opened mesh becomes the current object (the docks show it), as
+  // a new layer does in MeshLab; otherwise the current row stays.
+  const int before = list_->count();
+  const int keep = static_cast<int>(document_->scene().size()) > before ? -1 : list_->currentRow();
+  {
+    // Rows are filled from the scene, not edited by the user: no itemChanged
+    // may turn into a command. The rollback keeps the guard up even when a
+    // slot reached from here (currentRowChanged -> the docks) refreshes a
+    // row itself; a plain flag was reset by that nested call, and the next
+    // new row, not yet checked, read as "hide this object".
+    const QScopedValueRollback<bool> guard(updating_, true);
+    list_->clear();
+    const Scene& scene = document_->scene();
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      auto* item = new QListWidgetItem;
+      item->setFlags(item->flags() | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
+      fillRow(item, scene.at(i));
+      list_->addItem(item);
+    }
   }
   const int n = list_->count();
-  setCurrentIndex(n == 0 ? -1 : std::clamp(keep < 0 ? n - 1 : keep, 0, n - 1));
+  const int row = n == 0 ? -1 : std::clamp(keep < 0 ? n - 1 : keep, 0, n - 1);
+  {
+    const QSignalBlocker block(list_); // one currentChanged below, not two
+    setCurrentIndex(row);
+  }
   emit currentChanged(list_->currentRow());
+}
+
+void SceneDock::fillRow(QListWidgetItem* item, const SceneObject& o) {
+  item->setText(QString::fromStdString(o.name));
+  item->setCheckState(o.visible ? Qt::Checked : Qt::Unchecked);
+  item->setIcon(swatch(o.color));
+  item->setToolTip(o.file.empty() ? tr("generated") : QString::fromStdString(o.file));
 }
 
 void SceneDock::refreshRow(int index) {
@@ -78,13 +98,8 @@ void SceneDock::refreshRow(int index) {
   if (!item || index >= static_cast<int>(document_->scene().size())) {
     return;
   }
-  const SceneObject& o = document_->scene().at(static_cast<std::size_t>(index));
-  updating_ = true;
-  item->setText(QString::fromStdString(o.name));
-  item->setCheckState(o.visible ? Qt::Checked : Qt::Unchecked);
-  item->setIcon(swatch(o.color));
-  item->setToolTip(o.file.empty() ? tr("generated") : QString::fromStdString(o.file));
-  updating_ = false;
+  const QScopedValueRollback<bool> guard(updating_, true);
+  fillRow(item, document_->scene().at(static_cast<std::size_t>(index)));
 }
 
 void SceneDock::onItemChanged(QListWidgetItem* item) {

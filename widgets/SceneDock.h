@@ -10,6 +10,7 @@ class QListWidgetItem;
 namespace qv {
 
 class SceneDocument;
+struct SceneObject;
 
 class SceneDock : public QDockWidget {
   Q_OBJECT
@@ -26,6 +27,7 @@ signals:
 private:
   void rebuild();
   void refreshRow(int index);
+  static void fillRow(QListWidgetItem* item, const SceneObject& o);
   void onItemChanged(QListWidgetItem* item);
   void chooseColor();
   void removeCurrent();

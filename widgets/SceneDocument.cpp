@@ -40,10 +40,12 @@ void SceneDocument::clearScene() {
   emit objectsChanged();
 }
 
-void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names) {
+void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names,
+                              bool undoable) {
   if (meshes.empty()) {
     return;
   }
+  const std::size_t first = scene_.size();
   QStringList warned;
   for (std::size_t k = 0; k < meshes.size(); ++k) {
     LoadedMesh& m = meshes[k];
@@ -58,7 +60,38 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
       warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
     }
   }
+  const std::size_t count = scene_.size() - first;
   emit objectsChanged();
+  if (undoable) {
+    // The objects are in the scene already; the command only moves them out
+    // (undo) and back (redo), so no mesh is copied. Everything pushed after
+    // the Open is undone before it, so its objects are the last ones again.
+    auto held = std::make_shared<std::vector<std::unique_ptr<SceneObject>>>();
+    auto redo = [this, held, first] {
+      if (held->empty()) {
+        return; // the push: already added above
+      }
+      for (std::size_t k = 0; k < held->size(); ++k) {
+        scene_.insert(first + k, std::move((*held)[k]));
+      }
+      held->clear();
+      emit objectsChanged();
+    };
+    auto undo = [this, held, first, count] {
+      for (std::size_t k = 0; k < count && first < scene_.size(); ++k) {
+        held->push_back(scene_.take(first));
+      }
+      emit objectsChanged();
+    };
+    const QString text = count == 1
+                             ? tr("Open %1").arg(QString::fromStdString(scene_.at(first).name))
+                             : tr("Open %1 Meshes").arg(count);
+    const bool wasClean = undo_->isClean();
+    undo_->push(new SceneEditCommand(text, redo, undo));
+    if (wasClean) {
+      undo_->setClean(); // opening a file is no unsaved change
+    }
+  }
   if (!warned.isEmpty()) {
     emit warnings(warned);
   }
@@ -121,7 +154,8 @@ void SceneDocument::resetTransform(std::size_t index) {
   if (index >= scene_.size()) {
     return;
   }
-  setMatrix(index, scene_.at(index).matrix, Mat4(1.0), tr("Reset Transform"));
+  setMatrix(index, scene_.at(index).matrix, Mat4(1.0),
+            tr("Reset Transform of %1").arg(objectName(index)));
 }
 
 void SceneDocument::setVisible(std::size_t index, bool visible) {
@@ -129,8 +163,7 @@ void SceneDocument::setVisible(std::size_t index, bool visible) {
     return;
   }
   undo_->push(new SceneEditCommand(
-      visible ? tr("Show %1").arg(QString::fromStdString(scene_.at(index).name))
-              : tr("Hide %1").arg(QString::fromStdString(scene_.at(index).name)),
+      visible ? tr("Show %1").arg(objectName(index)) : tr("Hide %1").arg(objectName(index)),
       [=] { applyVisible(index, visible); }, [=] { applyVisible(index, !visible); }));
 }
 
@@ -140,7 +173,8 @@ void SceneDocument::setColor(std::size_t index, const Vec3& color) {
   }
   const Vec3 old = scene_.at(index).color;
   undo_->push(new SceneEditCommand(
-      tr("Colour"), [=] { applyColor(index, color); }, [=] { applyColor(index, old); }));
+      tr("Colour %1").arg(objectName(index)), [=] { applyColor(index, color); },
+      [=] { applyColor(index, old); }));
 }
 
 void SceneDocument::rename(std::size_t index, const QString& name) {
@@ -154,7 +188,8 @@ void SceneDocument::rename(std::size_t index, const QString& name) {
   }
   wanted = scene_.uniqueName(wanted);
   undo_->push(new SceneEditCommand(
-      tr("Rename"), [=] { applyName(index, wanted); }, [=] { applyName(index, old); }));
+      tr("Rename %1 to %2").arg(QString::fromStdString(old), QString::fromStdString(wanted)),
+      [=] { applyName(index, wanted); }, [=] { applyName(index, old); }));
 }
 
 void SceneDocument::remove(std::size_t index) {
@@ -164,8 +199,8 @@ void SceneDocument::remove(std::size_t index) {
   // The removed object lives in the command until it is undone or dropped.
   auto held = std::make_shared<std::unique_ptr<SceneObject>>();
   undo_->push(new SceneEditCommand(
-      tr("Remove %1").arg(QString::fromStdString(scene_.at(index).name)),
-      [=] { *held = takeObject(index); }, [=] { insertObject(index, std::move(*held)); }));
+      tr("Remove %1").arg(objectName(index)), [=] { *held = takeObject(index); },
+      [=] { insertObject(index, std::move(*held)); }));
 }
 
 void SceneDocument::setPreview(std::size_t index, const Mat4& preview) {
@@ -193,7 +228,7 @@ void SceneDocument::bakePreview(std::size_t index) {
   }
   const Mat4 p = scene_.at(index).preview;
   undo_->push(new SceneEditCommand(
-      tr("Apply Shear/Scale"),
+      tr("Apply Shear/Scale to %1").arg(objectName(index)),
       [=] {
         scene_.at(index).preview = Mat4(1.0);
         applyGeometry(index, p);
@@ -213,7 +248,7 @@ void SceneDocument::resetGeometry(std::size_t index) {
     return;
   }
   undo_->push(new SceneEditCommand(
-      tr("Reset Geometry"),
+      tr("Reset Geometry of %1").arg(objectName(index)),
       [=] {
         scene_.at(index).preview = Mat4(1.0);
         applyGeometry(index, inverseGeneral(baked));
@@ -224,6 +259,10 @@ void SceneDocument::resetGeometry(std::size_t index) {
         scene_.at(index).baked = baked;
         setPreview(index, preview);
       }));
+}
+
+QString SceneDocument::objectName(std::size_t index) const {
+  return index < scene_.size() ? QString::fromStdString(scene_.at(index).name) : QString();
 }
 
 bool SceneDocument::modified() const {

@@ -27,8 +27,10 @@ public:
   // scene as it was and its one-line error is returned (the others still load).
   QStringList openFiles(const QStringList& files);
   // Adds meshes already loaded (by a background loader), named after their
-  // files unless `names` gives one per mesh.
-  void addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names = {});
+  // files unless `names` gives one per mesh: one undoable "Open" step, or
+  // none when `undoable` is false (a session replacing the scene).
+  void addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names = {},
+                 bool undoable = true);
   // Removes every object and forgets the undo history (a new scene).
   void clearScene();
   // Adds the generated sample mesh.
@@ -58,6 +60,8 @@ public:
   std::unique_ptr<SceneObject> takeObject(std::size_t index);
 
   bool modified() const;
+  // For undo texts: "Hide bunny", not "Hide Object".
+  QString objectName(std::size_t index) const;
 
 signals:
   void objectsChanged();           // objects added or removed

@@ -1,6 +1,7 @@
 #include "SessionActions.h"
 
 #include "CameraJson.h"
+#include "ExportDialog.h"
 #include "FrameExporter.h"
 #include "MeshLoadError.h"
 #include "MeshLoader.h"
@@ -17,6 +18,7 @@
 #include <vtkRenderWindow.h>
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
 #include <QFileDialog>
@@ -58,26 +60,28 @@ void SessionActions::populateFile(QMenu* file) {
   save->setShortcut(QKeySequence::Save);
   QAction* frames = file->addAction(tr("Export &Frames..."), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(window_, tr("Export Frames To"));
-    bool ok = false;
-    const double fps =
-        QInputDialog::getDouble(window_, tr("Export Frames"), tr("Frames per second"),
-                                session_->session().fps, 1, 240, 1, &ok);
-    if (!dir.isEmpty() && ok) {
-      exportReplay(dir, false, fps);
+    if (!dir.isEmpty()) { // cancelled: nothing more is asked
+      askAndExport(dir, false);
     }
   });
   frames->setObjectName(QStringLiteral("actionExportFrames"));
   QAction* video = file->addAction(tr("Export &Video..."), this, [this] {
     const QString p = QFileDialog::getSaveFileName(
         window_, tr("Export Video"), QStringLiteral("session.ogv"), tr("Ogg/Theora video (*.ogv)"));
-    bool ok = false;
-    const double fps = QInputDialog::getDouble(window_, tr("Export Video"), tr("Frames per second"),
-                                               session_->session().fps, 1, 120, 1, &ok);
-    if (!p.isEmpty() && ok) {
-      exportReplay(p, true, fps);
+    if (!p.isEmpty()) {
+      askAndExport(p, true);
     }
   });
   video->setObjectName(QStringLiteral("actionExportVideo"));
+}
+
+void SessionActions::askAndExport(const QString& target, bool isVideo) {
+  const int* size = area_->activeView()->renderWindow()->GetSize();
+  ExportDialog dialog(isVideo ? tr("Export Video") : tr("Export Frames"), session_->session().fps,
+                      size[0], size[1], window_);
+  if (dialog.exec() == QDialog::Accepted) {
+    exportReplay(target, isVideo, dialog.fps(), dialog.imageWidth(), dialog.imageHeight());
+  }
 }
 
 void SessionActions::populateEdit(QMenu* edit) {
@@ -102,10 +106,30 @@ void SessionActions::populateSession(QMenu* menu) {
                   [this] { session_->playing() ? session_->pause() : session_->play(); })
       ->setObjectName(QStringLiteral("actionPlay"));
   menu->addAction(tr("&Stop"), session_, &SessionController::stop);
+  connect(session_, &SessionController::recordingChanged, record, &QAction::setChecked);
   QMenu* cycle = menu->addMenu(tr("&Cycle"));
-  cycle->addAction(tr("Play &Once"), this, [this] { session_->setCycle(CycleMode::Once); });
-  cycle->addAction(tr("&Repeat"), this, [this] { session_->setCycle(CycleMode::Repeat); });
-  cycle->addAction(tr("&Ping-pong"), this, [this] { session_->setCycle(CycleMode::PingPong); });
+  cycles_ = new QActionGroup(this);
+  const std::pair<const char*, CycleMode> modes[] = {{"Play &Once", CycleMode::Once},
+                                                     {"&Repeat", CycleMode::Repeat},
+                                                     {"&Ping-pong", CycleMode::PingPong}};
+  for (const auto& [name, mode] : modes) {
+    const CycleMode m = mode;
+    QAction* a = cycle->addAction(tr(name), this, [this, m] { session_->setCycle(m); });
+    a->setCheckable(true);
+    cycles_->addAction(a);
+  }
+  connect(session_, &SessionController::changed, this, &SessionActions::syncCycle);
+  syncCycle();
+}
+
+void SessionActions::syncCycle() {
+  if (cycles_) {
+    cycles_->actions().value(static_cast<int>(session_->session().cycle))->setChecked(true);
+  }
+}
+
+QAction* SessionActions::cycleAction(CycleMode mode) const {
+  return cycles_ ? cycles_->actions().value(static_cast<int>(mode)) : nullptr;
 }
 
 void SessionActions::populateBookmarks(QMenu* menu) {
@@ -146,7 +170,7 @@ bool SessionActions::openSession(const QString& path) {
     // Only now, with everything read, is the open scene replaced.
     if (!s.meshes.empty()) {
       document_->clearScene();
-      document_->addLoaded(std::move(meshes), names);
+      document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
     }
     session_->setSession(std::move(s));
     path_ = path;
@@ -178,13 +202,16 @@ bool SessionActions::saveSession(const QString& path) {
   }
 }
 
-bool SessionActions::exportReplay(const QString& target, bool isVideo, double fps) {
+bool SessionActions::exportReplay(const QString& target, bool isVideo, double fps, int width,
+                                  int height) {
   if (session_->session().keyframes.empty()) {
     error(tr("Export"), tr("The session has no key frames yet: add some with K."));
     return false;
   }
   RenderView* active = area_->activeView();
-  const int* size = active->renderWindow()->GetSize();
+  const int* viewSize = active->renderWindow()->GetSize();
+  const int size[2] = {ExportDialog::evenSize(width > 0 ? width : viewSize[0]),
+                       ExportDialog::evenSize(height > 0 ? height : viewSize[1])};
   Scene& scene = document_->scene();
   std::vector<Mat4> matrices;
   for (std::size_t i = 0; i < scene.size(); ++i) {
@@ -226,7 +253,22 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
     error(tr("Export failed"), failure);
     return false;
   }
-  return result >= 0;
+  if (result < 0) {
+    emit message(tr("Export cancelled"));
+    return false;
+  }
+  emit message(isVideo ? tr("Wrote %1: %2 frames, %3×%4 at %5 fps")
+                             .arg(target)
+                             .arg(result)
+                             .arg(size[0])
+                             .arg(size[1])
+                             .arg(fps)
+                       : tr("Wrote %1 frames (%2×%3, frame_00000.png ...) to %4")
+                             .arg(result)
+                             .arg(size[0])
+                             .arg(size[1])
+                             .arg(target));
+  return true;
 }
 
 void SessionActions::copyView() {

@@ -1,9 +1,13 @@
 #pragma once
 // Session commands of the window: File > Open/Save Session, Export Frames and
 // Video; the Session menu; Edit > Copy/Paste View; View > Bookmarks.
+#include "Session.h"
+
 #include <QObject>
 #include <QString>
 
+class QAction;
+class QActionGroup;
 class QMenu;
 class QWidget;
 
@@ -28,12 +32,20 @@ public:
   bool openSession(const QString& path);
   bool saveSession(const QString& path);
   QString sessionPath() const { return path_; }
-  // Renders to PNG frames (isVideo false) or an .ogv, with a progress dialog.
-  bool exportReplay(const QString& target, bool isVideo, double fps);
+  // Renders to PNG frames (isVideo false) or an .ogv, with a progress
+  // dialog, at width x height (0: the active view's size), rounded down to
+  // even sizes. Says what it wrote through message().
+  bool exportReplay(const QString& target, bool isVideo, double fps, int width = 0, int height = 0);
+  QAction* cycleAction(CycleMode mode) const;
   void copyView();
   bool pasteView();
 
+signals:
+  void message(const QString& text); // for the status bar
+
 private:
+  void askAndExport(const QString& target, bool isVideo);
+  void syncCycle();
   void error(const QString& title, const QString& message);
   void rebuildBookmarks();
 
@@ -42,6 +54,7 @@ private:
   SessionController* session_;
   ViewArea* area_;
   QMenu* bookmarks_ = nullptr;
+  QActionGroup* cycles_ = nullptr;
   QString path_;
 };
 

@@ -8,6 +8,7 @@
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace qv {
 namespace {
@@ -66,6 +67,7 @@ int SessionController::addKeyframeAtCursor() {
     index = qv::addKeyframe(session_, std::move(k));
   }
   time_ = t + session_.keyframeSpacing;
+  cursorParked_ = true; // waits past the end for the next K
   edited();
   emit timeChanged(time_);
   return static_cast<int>(index);
@@ -123,8 +125,21 @@ void SessionController::goToBookmark(const std::string& name) {
   }
 }
 
+double SessionController::shownTime() const {
+  const double d = duration();
+  if (session_.keyframes.empty()) {
+    return 0.0;
+  }
+  if (cursorParked_) {
+    return d; // the view shows the last key frame; the cursor waits past it
+  }
+  // Playback time runs on while looping; the session shows this moment.
+  return std::clamp(localTime(session_, time_) - session_.keyframes.front().time, 0.0, d);
+}
+
 void SessionController::seek(double time) {
   time_ = std::max(0.0, time);
+  cursorParked_ = false;
   if (view_ && !session_.keyframes.empty()) {
     applying_ = true; // our own camera changes are not recorded
     applySessionSample(sample(session_, localTime(session_, time_)), view_->controller(),
@@ -151,6 +166,7 @@ void SessionController::play() {
   if (session_.cycle == CycleMode::Once && time_ >= duration()) {
     time_ = 0.0;
   }
+  cursorParked_ = false;
   playStart_ = time_;
   clock_.start();
   timer_.start();
@@ -158,6 +174,11 @@ void SessionController::play() {
 }
 
 void SessionController::pause() {
+  if (timer_.isActive() && !session_.keyframes.empty()) {
+    // The cursor stays where the picture is: within the session, not at a
+    // playback time that looped past its end (a K now lands there).
+    time_ = localTime(session_, time_) - session_.keyframes.front().time;
+  }
   timer_.stop();
   emit playingChanged(false);
 }
@@ -191,7 +212,11 @@ void SessionController::tick() {
 }
 
 void SessionController::setRecording(bool on) {
+  if (on == recording_) {
+    return;
+  }
   recording_ = on;
+  emit recordingChanged(on);
   if (on) {
     recordClock_.start();
     lastRecordMs_ = -kRecordEveryMs;

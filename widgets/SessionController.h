@@ -23,7 +23,11 @@ public:
   void setSession(Session s);
   void setView(RenderView* view) { view_ = view; }
 
+  // The cursor: where K adds a key frame and where playback starts. It runs
+  // past the session's end while looping and after K (see shownTime()).
   double time() const { return time_; }
+  // The session time on screen, in [0, duration()], for the timeline.
+  double shownTime() const;
   double duration() const;
   bool playing() const { return timer_.isActive(); }
   bool recording() const { return recording_; }
@@ -56,6 +60,7 @@ signals:
   void changed(); // key frames or settings
   void timeChanged(double time);
   void playingChanged(bool playing);
+  void recordingChanged(bool recording);
 
 private:
   void tick();
@@ -67,6 +72,7 @@ private:
   double time_ = 0.0;
   double speed_ = 1.0;
   bool recording_ = false;
+  bool cursorParked_ = false; // after K: past the end, waiting for the next one
   bool applying_ = false;
   bool modified_ = false;
   QTimer timer_;

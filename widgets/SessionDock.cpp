@@ -9,6 +9,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QScopedValueRollback>
 #include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -26,29 +27,37 @@ SessionDock::SessionDock(SessionController* session, QWidget* parent)
       play_(new QPushButton(tr("Play"))), record_(new QPushButton(tr("Record"))),
       cycle_(new QComboBox), closed_(new QCheckBox(tr("Closed loop"))), speed_(new QDoubleSpinBox) {
   setObjectName(QStringLiteral("SessionDock"));
+  // One strip along the bottom: the key frames on the left, the timeline and
+  // transport on the right, so the dock takes little of the view's height.
   auto* body = new QWidget;
-  auto* layout = new QVBoxLayout(body);
+  auto* layout = new QHBoxLayout(body);
+  layout->setContentsMargins(4, 2, 4, 2);
   table_->setHorizontalHeaderLabels({tr("Time (s)"), tr("Interpolation"), tr("Ease")});
   table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->setDefaultSectionSize(22);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->setMaximumHeight(140); // the view, not the timeline, should get the room
-  layout->addWidget(table_);
+  table_->setFixedHeight(92); // three rows; it scrolls beyond
+  table_->setMinimumWidth(300);
+  layout->addWidget(table_, 2);
 
+  auto* controls = new QVBoxLayout;
+  layout->addLayout(controls, 3);
   auto* keys = new QHBoxLayout;
-  auto* add = new QPushButton(tr("Add Key Frame (K)"));
+  add_ = new QPushButton(tr("Add Key Frame (K)"));
   auto* remove = new QPushButton(tr("Delete"));
-  keys->addWidget(add);
+  keys->addWidget(add_);
   keys->addWidget(remove);
   keys->addWidget(record_);
+  keys->addStretch(1);
   record_->setCheckable(true);
-  layout->addLayout(keys);
+  controls->addLayout(keys);
 
   auto* timeline = new QHBoxLayout;
   scrub_->setRange(0, kScrubSteps);
   timeline->addWidget(scrub_, 1);
   timeline->addWidget(timeLabel_);
-  layout->addLayout(timeline);
+  controls->addLayout(timeline);
 
   auto* transport = new QHBoxLayout;
   auto* stop = new QPushButton(tr("Stop"));
@@ -63,12 +72,14 @@ SessionDock::SessionDock(SessionController* session, QWidget* parent)
   cycle_->addItems({tr("Once"), tr("Repeat"), tr("Ping-pong")});
   transport->addWidget(cycle_);
   transport->addWidget(closed_);
-  layout->addLayout(transport);
+  transport->addStretch(1);
+  controls->addLayout(transport);
   setWidget(body);
 
-  connect(add, &QPushButton::clicked, session_, [this] { session_->addKeyframeAtCursor(); });
+  connect(add_, &QPushButton::clicked, session_, [this] { session_->addKeyframeAtCursor(); });
   connect(remove, &QPushButton::clicked, this, [this] { session_->removeKeyframe(selectedRow()); });
   connect(record_, &QPushButton::toggled, session_, &SessionController::setRecording);
+  connect(session_, &SessionController::recordingChanged, record_, &QPushButton::setChecked);
   connect(play_, &QPushButton::clicked, this,
           [this] { session_->playing() ? session_->pause() : session_->play(); });
   connect(stop, &QPushButton::clicked, session_, &SessionController::stop);
@@ -116,38 +127,46 @@ int SessionDock::selectedRow() const {
   return rows.isEmpty() ? table_->rowCount() - 1 : rows.first().row();
 }
 
+QString SessionDock::timeText() const {
+  return timeLabel_->text();
+}
+
 void SessionDock::rebuild() {
-  updating_ = true;
-  const Session& s = session_->session();
-  table_->setRowCount(static_cast<int>(s.keyframes.size()));
-  for (int row = 0; row < table_->rowCount(); ++row) {
-    const Keyframe& k = s.keyframes[static_cast<std::size_t>(row)];
-    table_->setItem(row, 0, new QTableWidgetItem(QString::number(k.time, 'g', 10)));
-    auto* interp = new QComboBox;
-    interp->addItems({tr("Constant"), tr("Linear"), tr("Smooth")});
-    interp->setCurrentIndex(static_cast<int>(k.interpolation));
-    connect(interp, qOverload<int>(&QComboBox::currentIndexChanged), this,
-            [this, row](int i) { session_->setInterpolation(row, static_cast<Interpolation>(i)); });
-    table_->setCellWidget(row, 1, interp);
-    auto* ease = new QComboBox;
-    ease->addItems({tr("None"), tr("Ease in"), tr("Ease out"), tr("Ease in and out")});
-    ease->setCurrentIndex(static_cast<int>(k.ease));
-    connect(ease, qOverload<int>(&QComboBox::currentIndexChanged), this,
-            [this, row](int i) { session_->setEase(row, static_cast<Ease>(i)); });
-    table_->setCellWidget(row, 2, ease);
+  {
+    const QScopedValueRollback<bool> guard(updating_, true);
+    const Session& s = session_->session();
+    table_->setRowCount(static_cast<int>(s.keyframes.size()));
+    for (int row = 0; row < table_->rowCount(); ++row) {
+      const Keyframe& k = s.keyframes[static_cast<std::size_t>(row)];
+      table_->setItem(row, 0, new QTableWidgetItem(QString::number(k.time, 'g', 10)));
+      auto* interp = new QComboBox;
+      interp->addItems({tr("Constant"), tr("Linear"), tr("Smooth")});
+      interp->setCurrentIndex(static_cast<int>(k.interpolation));
+      connect(interp, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, row](int i) {
+        session_->setInterpolation(row, static_cast<Interpolation>(i));
+      });
+      table_->setCellWidget(row, 1, interp);
+      auto* ease = new QComboBox;
+      ease->addItems({tr("None"), tr("Ease in"), tr("Ease out"), tr("Ease in and out")});
+      ease->setCurrentIndex(static_cast<int>(k.ease));
+      connect(ease, qOverload<int>(&QComboBox::currentIndexChanged), this,
+              [this, row](int i) { session_->setEase(row, static_cast<Ease>(i)); });
+      table_->setCellWidget(row, 2, ease);
+    }
+    cycle_->setCurrentIndex(static_cast<int>(s.cycle));
+    closed_->setChecked(s.closed);
   }
-  cycle_->setCurrentIndex(static_cast<int>(s.cycle));
-  closed_->setChecked(s.closed);
-  updating_ = false;
   onTimeChanged(session_->time());
 }
 
-void SessionDock::onTimeChanged(double t) {
+void SessionDock::onTimeChanged(double) {
+  // What the view shows, never a playback time that looped past the end.
   const double d = session_->duration();
+  const double t = session_->shownTime();
   timeLabel_->setText(tr("%1 / %2 s").arg(t, 0, 'f', 2).arg(d, 0, 'f', 2));
-  updating_ = true;
-  scrub_->setValue(d > 0.0 ? static_cast<int>(std::lround(std::min(t, d) / d * kScrubSteps)) : 0);
-  updating_ = false;
+  add_->setToolTip(tr("Adds the view as a key frame at %1 s").arg(session_->time(), 0, 'f', 2));
+  const QScopedValueRollback<bool> guard(updating_, true);
+  scrub_->setValue(d > 0.0 ? static_cast<int>(std::lround(t / d * kScrubSteps)) : 0);
 }
 
 } // namespace qv

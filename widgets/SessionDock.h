@@ -20,6 +20,8 @@ class SessionDock : public QDockWidget {
 public:
   explicit SessionDock(SessionController* session, QWidget* parent = nullptr);
   QTableWidget* table() const { return table_; }
+  QString timeText() const;
+  QPushButton* recordButton() const { return record_; }
 
 private:
   void rebuild();
@@ -32,6 +34,7 @@ private:
   QLabel* timeLabel_;
   QPushButton* play_;
   QPushButton* record_;
+  QPushButton* add_ = nullptr;
   QComboBox* cycle_;
   QCheckBox* closed_;
   QDoubleSpinBox* speed_;

@@ -7,15 +7,36 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace qv {
 namespace {
 constexpr int kSteps = 1000; // slider resolution over a box's range
+
+// Slider position u in [0, 1] <-> value. Scale is logarithmic (a pixel is the
+// same ratio at 0.1 as at 5, and 1 sits near the middle); shear is a signed
+// square, fine near 0 where most shears of interest are, coarse at +-3.
+double fromUnit(TransformDock::Curve curve, double u, double min, double max) {
+  if (curve == TransformDock::Curve::Log) {
+    return min * std::pow(max / min, u);
+  }
+  const double c = 2.0 * u - 1.0; // [-1, 1]
+  return 0.5 * (min + max) + 0.5 * (max - min) * c * std::abs(c);
 }
+
+double toUnit(TransformDock::Curve curve, double v, double min, double max) {
+  if (curve == TransformDock::Curve::Log) {
+    return std::log(v / min) / std::log(max / min);
+  }
+  const double c = (v - 0.5 * (min + max)) / (0.5 * (max - min)); // c |c|
+  return 0.5 * (1.0 + std::copysign(std::sqrt(std::abs(c)), c));
+}
+} // namespace
 
 TransformDock::TransformDock(SceneDocument* document, QWidget* parent)
     : QDockWidget(tr("Transform"), parent), document_(document) {
@@ -23,18 +44,22 @@ TransformDock::TransformDock(SceneDocument* document, QWidget* parent)
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
   auto* grid = new QGridLayout;
+  grid->setVerticalSpacing(2);
   int row = 0;
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     scale_[static_cast<std::size_t>(i)] =
-        addRow(grid, row++, tr("Scale %1").arg(axes[i]), 0.05, 10.0, 1.0);
+        addRow(grid, row, tr("Scale %1").arg(axes[i]), 0.05, 10.0, 1.0, Curve::Log);
+    row += 2;
   }
-  uniform_ = addRow(grid, row++, tr("Uniform"), 0.05, 10.0, 1.0);
+  uniform_ = addRow(grid, row, tr("Uniform"), 0.05, 10.0, 1.0, Curve::Log);
+  row += 2;
   for (std::size_t i = 0; i < kAllShearPairs.size(); ++i) {
     shear_[i] =
-        addRow(grid, row++,
+        addRow(grid, row,
                tr("Shear %1").arg(QString::fromUtf8(shearPairName(kAllShearPairs[i]).data(), 2)),
-               -3.0, 3.0, 0.0);
+               -3.0, 3.0, 0.0, Curve::SignedSquare);
+    row += 2;
   }
   layout->addLayout(grid);
   auto* buttons = new QHBoxLayout;
@@ -46,7 +71,12 @@ TransformDock::TransformDock(SceneDocument* document, QWidget* parent)
   buttons->addWidget(resetButton);
   layout->addLayout(buttons);
   layout->addStretch(1);
-  setWidget(body);
+  // Ten rows do not fit every window: they scroll instead of squeezing.
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(body);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  setWidget(scroll);
   connect(applyButton, &QPushButton::clicked, this, &TransformDock::apply);
   connect(resetButton, &QPushButton::clicked, this, &TransformDock::reset);
   connect(uniform_.box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double u) {
@@ -63,8 +93,18 @@ TransformDock::TransformDock(SceneDocument* document, QWidget* parent)
   setObject(-1);
 }
 
+int TransformDock::sliderPosition(Curve curve, double value, double min, double max) {
+  return static_cast<int>(
+      std::lround(std::clamp(toUnit(curve, value, min, max), 0.0, 1.0) * kSteps));
+}
+
+double TransformDock::sliderValue(Curve curve, int position, double min, double max) {
+  return fromUnit(curve, static_cast<double>(position) / kSteps, min, max);
+}
+
 TransformDock::Row TransformDock::addRow(QGridLayout* grid, int row, const QString& label,
-                                         double min, double max, double value) {
+                                         double min, double max, double value, Curve curve) {
+  // Label and number on one line, the slider the dock's whole width below.
   Row r;
   r.slider = new QSlider(Qt::Horizontal);
   r.slider->setRange(0, kSteps);
@@ -73,25 +113,22 @@ TransformDock::Row TransformDock::addRow(QGridLayout* grid, int row, const QStri
   r.box->setDecimals(3);
   r.box->setSingleStep(0.01);
   r.box->setValue(value);
-  auto toSlider = [min, max](double v) {
-    return static_cast<int>(std::lround((v - min) / (max - min) * kSteps));
-  };
-  r.slider->setValue(toSlider(value));
+  r.slider->setValue(sliderPosition(curve, value, min, max));
   grid->addWidget(new QLabel(label), row, 0);
-  grid->addWidget(r.slider, row, 1);
-  grid->addWidget(r.box, row, 2);
+  grid->addWidget(r.box, row, 1);
+  grid->addWidget(r.slider, row + 1, 0, 1, 2);
   QDoubleSpinBox* box = r.box;
   QSlider* slider = r.slider;
-  connect(slider, &QSlider::valueChanged, box, [box, min, max](int s) {
-    const double v = min + (max - min) * s / kSteps;
-    if (std::abs(v - box->value()) > 0.5 * (max - min) / kSteps) {
+  connect(slider, &QSlider::valueChanged, box, [box, min, max, curve](int s) {
+    const double v = sliderValue(curve, s, min, max);
+    if (sliderPosition(curve, box->value(), min, max) != s) {
       box->setValue(v);
     }
   });
   connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-          [this, slider, toSlider](double v) {
+          [this, slider, min, max, curve](double v) {
             const QSignalBlocker block(slider);
-            slider->setValue(toSlider(v));
+            slider->setValue(sliderPosition(curve, v, min, max));
             if (!updating_) {
               onValueChanged();
             }

@@ -27,13 +27,20 @@ public:
   void apply();
   void reset();
 
+  // How a slider maps onto its range (see the .cpp); public for the tests.
+  enum class Curve { Log, SignedSquare };
+  static int sliderPosition(Curve curve, double value, double min, double max);
+  static double sliderValue(Curve curve, int position, double min, double max);
+  QSlider* shearSlider(std::size_t i) const { return shear_.at(i).slider; }
+  QSlider* scaleSlider(std::size_t i) const { return scale_.at(i).slider; }
+
 private:
   struct Row {
     QSlider* slider = nullptr;
     QDoubleSpinBox* box = nullptr;
   };
-  Row addRow(QGridLayout* grid, int row, const QString& label, double min, double max,
-             double value);
+  Row addRow(QGridLayout* grid, int row, const QString& label, double min, double max, double value,
+             Curve curve);
   void onValueChanged();
   void clearValues();
 

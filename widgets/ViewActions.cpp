@@ -151,6 +151,19 @@ void ViewActions::applyToViews() {
   area_->renderAll();
 }
 
+void ViewActions::syncFromView() {
+  // Checkable actions show the state, however it was changed (a key in the
+  // view, a session, another view becoming active).
+  RenderView* v = area_->activeView();
+  const QSignalBlocker block(parallel_);
+  parallel_->setChecked(v->controller().style()->GetCameraState().parallel);
+  const QSignalBlocker blockAxes(axes_);
+  axes_->setChecked(v->orientationMarkerVisible());
+  for (int i = 0; i < 4; ++i) {
+    layouts_->actions().value(i)->setChecked(static_cast<int>(area_->layoutMode()) == i);
+  }
+}
+
 void ViewActions::setBackground(const QString& name) {
   background_ = (name == QLatin1String("gradient") || QColor(name).isValid())
                     ? name

@@ -36,6 +36,10 @@ public:
 
   // Reapplies spin and projection to every view (after a layout change).
   void applyToViews();
+  // Ticks the checkable actions after the active view's state (projection,
+  // axes, layout) changed some other way.
+  void syncFromView();
+  QAction* axesAction() const { return axes_; }
 
   // "gradient" (quatview's), or a colour as "#rrggbb"; for QSettings.
   QString background() const { return background_; }

@@ -1,6 +1,7 @@
 // GUI tests: the real main window, driven with QTest under Xvfb.
 #include "BatchHarness.h"
 #include "EventLog.h"
+#include "GuiTestUtil.h"
 #include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MeshInfoDock.h"
@@ -49,55 +50,7 @@ using namespace qvtest;
 
 namespace {
 
-std::string cubeOff(double shift) {
-  std::string s = "OFF\n8 6 0\n";
-  for (int i = 0; i < 8; ++i) {
-    s += std::to_string(shift + (i & 1)) + " " + std::to_string((i >> 1) & 1) + " " +
-         std::to_string((i >> 2) & 1) + "\n";
-  }
-  return s + "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
-}
-
-struct Window {
-  qv::SceneDocument document;
-  qv::MainWindow window{&document};
-  Window() {
-    window.resize(1000, 700);
-    window.show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(&window));
-  }
-  ~Window() {
-    document.undoStack()->setClean(); // no "quit anyway?" question
-    window.close();
-  }
-};
-
-// Calls `answer` on the next modal dialog of type D once it is shown
-// (polling, up to 10 s), so a test never hangs on a dialog.
-template <typename D, typename F> void whenDialog(F answer, int triesLeft = 100) {
-  QTimer::singleShot(100, [answer, triesLeft] {
-    // Without a window manager nothing is "active": look for a visible one.
-    D* found = nullptr;
-    for (QWidget* w : QApplication::topLevelWidgets()) {
-      if (auto* d = qobject_cast<D*>(w); d && d->isVisible()) {
-        found = d;
-      }
-    }
-    if (found) {
-      answer(found);
-    } else if (triesLeft > 0) {
-      whenDialog<D>(answer, triesLeft - 1);
-    }
-  });
-}
-
-// Closes the next message box, returning its text.
-void closeNextDialog(QString* text) {
-  whenDialog<QMessageBox>([text](QMessageBox* box) {
-    *text = box->text();
-    box->accept();
-  });
-}
+using Window = TestWindow; // 1000 x 700, shown
 
 std::vector<unsigned char> pixels(qv::RenderView* view) {
   view->render();
@@ -272,6 +225,7 @@ TEST(MainWindow, ObjectModeStatusAndUndoRestoreTheMatrixExactly) {
   EXPECT_GT(qv::maxAbsDifference(before, after), 1e-3);
   EXPECT_EQ(view->controller().style()->GetCameraState(), camera); // frozen
   EXPECT_EQ(w.document.undoStack()->count(), 1);
+  EXPECT_EQ(w.document.undoStack()->undoText().toStdString(), "Move trefoil");
   w.window.action(QStringLiteral("actionUndo"))->trigger();
   EXPECT_EQ(w.document.scene().at(0).matrix, before);
   w.window.action(QStringLiteral("actionRedo"))->trigger();

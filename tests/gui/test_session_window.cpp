@@ -1,6 +1,7 @@
 // GUI tests of camera sessions in the window: K in the view, the session dock,
 // save and reopen, copy/paste of views, export with progress.
 #include "BatchHarness.h"
+#include "GuiTestUtil.h"
 #include "MainWindow.h"
 #include "ParaViewActions.h"
 #include "Quaternion.h"
@@ -30,20 +31,8 @@
 using namespace qvtest;
 
 namespace {
-struct SessionWindow {
-  qv::SceneDocument document;
-  qv::MainWindow window{&document};
-  SessionWindow() {
-    window.resize(900, 700);
-    window.show();
-    EXPECT_TRUE(QTest::qWaitForWindowExposed(&window));
-    document.addSample();
-  }
-  ~SessionWindow() {
-    document.undoStack()->setClean();
-    window.session()->setModified(false);
-    window.close();
-  }
+struct SessionWindow : TestWindow {
+  SessionWindow() : TestWindow(900, 700) { document.addSample(); }
   void press(char c) {
     vtkRenderWindowInteractor* i = window.activeView()->renderWindow()->GetInteractor();
     const char sym[2] = {c, 0};
