@@ -3,6 +3,7 @@
 #   ./dev.sh run [FILE...]     install what is missing, build, open quatview
 #   ./dev.sh test [--sanitize] install what is missing, build, run every test
 #   ./dev.sh build [--sanitize]
+#   ./dev.sh setup             only install what is missing
 #   ./dev.sh bench             the benchmark table (tests/bench)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -61,6 +62,9 @@ case "$cmd" in
     install_missing
     build "$@"
     ;;
+  setup)
+    install_missing
+    ;;
   test)
     install_missing
     # ParaView for the hand-off tests (tests/paraview); they must not skip here.
@@ -84,7 +88,7 @@ case "$cmd" in
     tests/bench/run_benchmarks.sh "$BUILD_DIR"
     ;;
   *)
-    echo "usage: ./dev.sh run [FILE...] | test [--sanitize] | build [--sanitize] | bench" >&2
+    echo "usage: ./dev.sh run [FILE...] | test [--sanitize] | build [--sanitize] | setup | bench" >&2
     exit 2
     ;;
 esac

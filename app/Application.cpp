@@ -1,18 +1,18 @@
 #include "Application.h"
 
 #include "AppOptions.h"
-#include "AtomicFile.h"
 #include "BatchRunner.h"
 #include "EventRecorder.h"
 #include "MainWindow.h"
-#include "MeshInfoJson.h"
 #include "ParaViewCommand.h"
-#include "ParaViewExport.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "Screenshot.h"
-#include "StateDump.h"
 #include "ViewController.h"
+#include "batch/StateDump.h"
+#include "fileio/AtomicFile.h"
+#include "meshio/MeshInfoJson.h"
+#include "paraview/ParaViewExport.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <QVTKOpenGLNativeWidget.h>

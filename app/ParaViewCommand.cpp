@@ -1,8 +1,8 @@
 #include "ParaViewCommand.h"
 
-#include "ParaViewExport.h"
-#include "SessionInterpolation.h"
-#include "SessionJson.h"
+#include "paraview/ParaViewExport.h"
+#include "session/SessionInterpolation.h"
+#include "session/SessionJson.h"
 
 #include <cstdio>
 #include <filesystem>

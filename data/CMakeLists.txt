@@ -1,54 +1,87 @@
-# data: the math core, meshes and the OpenMesh -> VTK bridge.
+# data: everything below the rendering, one folder per concern. Includes name
+# the folder ("math/Quaternion.h"), with data/ on the include path.
 # May use GLM, OpenMesh and VTK's data model; never Qt, never rendering.
+# The libraries make the layering a compile fact:
+#   quatview_math     math/     GLM only (reference 9.1-9.6)
+#   quatview_fileio   fileio/   the standard library only (atomic writes)
+#   quatview_session  session/  math + fileio + JSON: no OpenMesh, no VTK
+#   quatview_data     mesh/ meshio/ scene/ batch/ paraview/, on top of those
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(quatview_data STATIC
-  Transforms.cpp
-  Quaternion.cpp
-  TrackballMath.cpp
-  ViewPreset.cpp
-  EventLog.cpp
-  ObjectMath.cpp
-  ShearScale.cpp
-  SessionFrames.cpp
-  AtomicFile.cpp
-  CameraJson.cpp
-  StateDump.cpp
-  Mesh.cpp
-  Primitives.cpp
-  MeshBridge.cpp
-  MeshLoader.cpp
-  MeshValidator.cpp
-  ObjValidator.cpp
-  OffValidator.cpp
-  PlyHeader.cpp
-  PlyValueReader.cpp
-  PlyValidator.cpp
-  StlValidator.cpp
-  OmValidator.cpp
-  OmTopologyCheck.cpp
-  FaceList.cpp
-  TextScan.cpp
-  ScratchFile.cpp
-  FileOutBuf.cpp
-  TriangleMeshBuilder.cpp
-  CanonicalTriangles.cpp
-  PointIds.cpp
-  MeshInfo.cpp
-  MeshInfoJson.cpp
-  MeshWriter.cpp
-  MeshTransform.cpp
-  Scene.cpp
-  Session.cpp
-  QuatInterp.cpp
-  SessionInterpolation.cpp
-  SessionJson.cpp
-  ParaViewExport.cpp
+add_library(quatview_math STATIC
+  math/Transforms.cpp
+  math/Quaternion.cpp
+  math/TrackballMath.cpp
+  math/ViewPreset.cpp
+  math/ObjectMath.cpp
+  math/ShearScale.cpp
+  math/QuatInterp.cpp
 )
-target_include_directories(quatview_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatview_data PUBLIC glm::glm OpenMeshCore VTK::CommonCore VTK::CommonDataModel
-  nlohmann_json::nlohmann_json Threads::Threads)
-# OpenMesh's headers want _USE_MATH_DEFINES semantics on some platforms; GLM
-# needs its experimental extensions for gtx headers.
-target_compile_definitions(quatview_data PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_include_directories(quatview_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quatview_math PUBLIC glm::glm)
+# GLM needs its experimental extensions for gtx headers.
+target_compile_definitions(quatview_math PUBLIC GLM_ENABLE_EXPERIMENTAL)
+quatview_target_options(quatview_math)
+
+add_library(quatview_fileio STATIC
+  fileio/AtomicFile.cpp
+  fileio/ScratchFile.cpp
+  fileio/FileOutBuf.cpp
+)
+target_include_directories(quatview_fileio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+quatview_target_options(quatview_fileio)
+
+add_library(quatview_session STATIC
+  session/Session.cpp
+  session/SessionInterpolation.cpp
+  session/SessionJson.cpp
+  session/SessionFrames.cpp
+  session/CameraJson.cpp
+)
+target_link_libraries(quatview_session PUBLIC quatview_math quatview_fileio
+  nlohmann_json::nlohmann_json)
+quatview_target_options(quatview_session)
+
+add_library(quatview_data STATIC
+  mesh/Mesh.cpp
+  mesh/MeshBridge.cpp
+  mesh/MeshTransform.cpp
+  mesh/Primitives.cpp
+  mesh/TriangleMeshBuilder.cpp
+  mesh/PointIds.cpp
+  mesh/FaceList.cpp
+  meshio/MeshLoader.cpp
+  meshio/MeshWriter.cpp
+  meshio/MeshInfo.cpp
+  meshio/MeshInfoJson.cpp
+  meshio/MeshValidator.cpp
+  meshio/CanonicalTriangles.cpp
+  meshio/TextScan.cpp
+  meshio/formats/ObjValidator.cpp
+  meshio/formats/OffValidator.cpp
+  meshio/formats/PlyHeader.cpp
+  meshio/formats/PlyValueReader.cpp
+  meshio/formats/PlyValidator.cpp
+  meshio/formats/StlValidator.cpp
+  meshio/formats/OmValidator.cpp
+  meshio/formats/OmTopologyCheck.cpp
+  scene/Scene.cpp
+  batch/EventLog.cpp
+  batch/StateDump.cpp
+  paraview/ParaViewExport.cpp
+)
+target_link_libraries(quatview_data PUBLIC quatview_session quatview_math quatview_fileio
+  OpenMeshCore VTK::CommonCore VTK::CommonDataModel nlohmann_json::nlohmann_json Threads::Threads)
 quatview_target_options(quatview_data)
+
+# The pvbatch script is a Python file of its own (tools can read and check
+# it); the build embeds its text for exportParaViewScript.
+set(render_session_py ${CMAKE_CURRENT_SOURCE_DIR}/paraview/render_session.py)
+set(render_session_h ${CMAKE_CURRENT_BINARY_DIR}/generated/paraview/RenderSessionScript.h)
+add_custom_command(OUTPUT ${render_session_h}
+  COMMAND ${CMAKE_COMMAND} -DIN=${render_session_py} -DOUT=${render_session_h}
+          -DNAME=kRenderSessionScript -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${render_session_py} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding paraview/render_session.py")
+target_sources(quatview_data PRIVATE ${render_session_h})
+target_include_directories(quatview_data PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,7 +1,7 @@
 #pragma once
 // Plays a parsed event log on an interactor, the way vtkInteractorEventRecorder
 // does: set the event information, then invoke the event.
-#include "EventLog.h"
+#include "batch/EventLog.h"
 
 #include <vector>
 

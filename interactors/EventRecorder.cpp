@@ -1,6 +1,6 @@
 #include "EventRecorder.h"
 
-#include "AtomicFile.h"
+#include "fileio/AtomicFile.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>

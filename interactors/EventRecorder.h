@@ -2,7 +2,7 @@
 // Records the interactor's events to a log in vtkInteractorEventRecorder's
 // format. Unlike the stock recorder it does not stop at 'e' or 'q', and it
 // writes the file atomically when recording stops.
-#include "EventLog.h"
+#include "batch/EventLog.h"
 
 #include <vtkSmartPointer.h>
 

@@ -1,12 +1,12 @@
 #include "FrameExporter.h"
 
-#include "AtomicFile.h"
 #include "OffscreenView.h"
 #include "Screenshot.h"
-#include "SessionFrames.h"
-#include "SessionInterpolation.h"
 #include "SessionPlayback.h"
 #include "ViewController.h"
+#include "fileio/AtomicFile.h"
+#include "session/SessionFrames.h"
+#include "session/SessionInterpolation.h"
 
 #include <vtkOggTheoraWriter.h>
 #include <vtkRenderWindow.h>

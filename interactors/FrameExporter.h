@@ -2,8 +2,8 @@
 // Renders a session's replay to PNG frames or an Ogg/Theora video at a fixed
 // frame rate (frame i at playback time i / fps, see SessionFrames.h), through
 // an OffscreenView. Deterministic: the same session gives the same bytes.
-#include "Scene.h"
-#include "Session.h"
+#include "scene/Scene.h"
+#include "session/Session.h"
 
 #include <functional>
 #include <string>

@@ -1,9 +1,9 @@
 #include "ObjectManipulator.h"
 
-#include "ObjectMath.h"
-#include "Quaternion.h"
-#include "TrackballMath.h"
-#include "Transforms.h"
+#include "math/ObjectMath.h"
+#include "math/Quaternion.h"
+#include "math/TrackballMath.h"
+#include "math/Transforms.h"
 
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>

@@ -2,8 +2,8 @@
 // Object mode's trackball target: the camera's gestures move one scene
 // object in view space by (9.5) and (9.6), composed with the transform the
 // object already had.
-#include "Scene.h"
 #include "TrackballTarget.h"
+#include "scene/Scene.h"
 
 #include <functional>
 

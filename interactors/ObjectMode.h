@@ -3,7 +3,7 @@
 // and the trackball's gestures move the object instead (ObjectManipulator).
 // P again, Esc, or P over empty space gives the mouse back to the camera.
 #include "ObjectManipulator.h"
-#include "Scene.h"
+#include "scene/Scene.h"
 
 #include <vtkSmartPointer.h>
 

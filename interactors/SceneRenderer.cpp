@@ -1,7 +1,7 @@
 #include "SceneRenderer.h"
 
 #include "LevelOfDetail.h"
-#include "Transforms.h"
+#include "math/Transforms.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -38,8 +38,7 @@ void toVtkMatrix(const Mat4& m, double out[16]) {
 }
 
 SceneRenderer::SceneRenderer(vtkRenderer* renderer) : renderer_(renderer) {
-  setBackground(Vec3(kBackgroundBottom[0], kBackgroundBottom[1], kBackgroundBottom[2]),
-                Vec3(kBackgroundTop[0], kBackgroundTop[1], kBackgroundTop[2]));
+  setBackground(kDefaultBackgroundBottom, kDefaultBackgroundTop);
   renderer_->AutomaticLightCreationOn(); // VTK's default light is a headlight
 }
 

@@ -2,7 +2,7 @@
 // Keeps one vtkActor per scene object in a renderer, with quatview's look:
 // lit surfaces, a headlight, a soft gradient background. It also draws each
 // object's optional normals and bounding box.
-#include "Scene.h"
+#include "scene/Scene.h"
 
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
@@ -62,9 +62,8 @@ public:
   bool gridVisible() const { return gridVisible_; }
 
   // The background: a vertical gradient from `bottom` to `top`, or one colour
-  // when they are equal. quatview's default is kBackgroundBottom/Top.
-  static constexpr double kBackgroundBottom[3] = {0.16, 0.17, 0.20};
-  static constexpr double kBackgroundTop[3] = {0.38, 0.40, 0.46};
+  // when they are equal. quatview's default is kDefaultBackgroundBottom/Top
+  // (scene/SceneLook.h).
   void setBackground(const Vec3& bottom, const Vec3& top);
   // The background as set: {bottom, top}, equal for one colour.
   std::pair<Vec3, Vec3> background() const;

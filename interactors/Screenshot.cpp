@@ -1,6 +1,6 @@
 #include "Screenshot.h"
 
-#include "AtomicFile.h"
+#include "fileio/AtomicFile.h"
 
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>

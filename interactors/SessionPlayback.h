@@ -1,9 +1,9 @@
 #pragma once
 // Between a camera session and a view: apply a sample (camera and object
 // matrices) or capture the current state as a key frame.
-#include "Scene.h"
-#include "Session.h"
-#include "SessionInterpolation.h"
+#include "scene/Scene.h"
+#include "session/Session.h"
+#include "session/SessionInterpolation.h"
 
 namespace qv {
 

@@ -1,7 +1,7 @@
 #pragma once
 // What the trackball's gestures move when it is not the camera: object mode
 // implements this. Increments are in view space, as the camera's are.
-#include "MathTypes.h"
+#include "math/MathTypes.h"
 
 namespace qv {
 

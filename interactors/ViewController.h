@@ -3,8 +3,8 @@
 // actors, the trackball style, object mode and the camera. The window and
 // batch differ only in the render window and interactor they attach.
 #include "ObjectManipulator.h"
-#include "Scene.h"
-#include "StateDump.h"
+#include "batch/StateDump.h"
+#include "scene/Scene.h"
 
 #include <vtkSmartPointer.h>
 

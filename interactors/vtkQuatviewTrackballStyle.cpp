@@ -1,9 +1,10 @@
 #include "vtkQuatviewTrackballStyle.h"
 
-#include "Quaternion.h"
+#include "KeyBindings.h"
 #include "QuatviewEvents.h"
-#include "TrackballMath.h"
 #include "TrackballTarget.h"
+#include "math/Quaternion.h"
+#include "math/TrackballMath.h"
 
 #include <vtkCamera.h>
 #include <vtkCellPicker.h>
@@ -124,9 +125,12 @@ void vtkQuatviewTrackballStyle::Changed() {
   }
 }
 
-void vtkQuatviewTrackballStyle::StartGesture(Gesture g) {
+// One state machine, VTK's own: Start*/End* set this->State (VTKIS_ROTATE,
+// VTKIS_PAN, VTKIS_DOLLY) and fire Start/EndInteractionEvent; OnMouseMove
+// dispatches on it to Rotate(), Pan() and Dolly(), as
+// vtkInteractorStyleTrackballCamera does.
+void vtkQuatviewTrackballStyle::StartGesture(int vtkState) {
   this->StopAnimation();
-  this->Current = g;
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
   this->LastPos[0] = pos[0];
@@ -141,39 +145,35 @@ void vtkQuatviewTrackballStyle::StartGesture(Gesture g) {
   if (this->Target) {
     this->Target->beginDrag(pos[0], pos[1]);
   }
-  switch (g) {
-  case Gesture::Rotate:
+  switch (vtkState) {
+  case VTKIS_ROTATE:
     this->StartRotate();
     break;
-  case Gesture::Pan:
+  case VTKIS_PAN:
     this->StartPan();
     break;
-  case Gesture::Zoom:
+  case VTKIS_DOLLY:
     this->StartDolly();
     break;
-  case Gesture::None:
+  default:
     break;
   }
 }
 
 void vtkQuatviewTrackballStyle::EndGesture() {
-  if (this->Current == Gesture::None) {
-    return;
-  }
-  switch (this->Current) {
-  case Gesture::Rotate:
+  switch (this->State) {
+  case VTKIS_ROTATE:
     this->EndRotate();
     break;
-  case Gesture::Pan:
+  case VTKIS_PAN:
     this->EndPan();
     break;
-  case Gesture::Zoom:
+  case VTKIS_DOLLY:
     this->EndDolly();
     break;
-  case Gesture::None:
-    break;
+  default:
+    return; // no gesture
   }
-  this->Current = Gesture::None;
   if (this->Target) {
     this->Target->endDrag();
   }
@@ -181,28 +181,43 @@ void vtkQuatviewTrackballStyle::EndGesture() {
 }
 
 void vtkQuatviewTrackballStyle::OnMouseMove() {
-  if (this->Current == Gesture::None || !this->Interactor) {
+  if (!this->Interactor) {
+    return;
+  }
+  switch (this->State) {
+  case VTKIS_ROTATE:
+    this->Rotate();
+    break;
+  case VTKIS_PAN:
+    this->Pan();
+    break;
+  case VTKIS_DOLLY:
+    this->Dolly();
+    break;
+  default:
     this->LastEventWasDragMove = false;
     return;
   }
   const int* pos = this->Interactor->GetEventPosition();
-  switch (this->Current) {
-  case Gesture::Rotate:
-    this->HandleRotate(pos[0], pos[1]);
-    break;
-  case Gesture::Pan:
-    this->HandlePan(pos[0], pos[1]);
-    break;
-  case Gesture::Zoom:
-    this->HandleZoomDrag(pos[0], pos[1]);
-    break;
-  case Gesture::None:
-    break;
-  }
   this->LastPos[0] = pos[0];
   this->LastPos[1] = pos[1];
   this->LastMoveTime = nowSeconds();
   this->LastEventWasDragMove = true;
+}
+
+void vtkQuatviewTrackballStyle::Rotate() {
+  const int* pos = this->Interactor->GetEventPosition();
+  this->HandleRotate(pos[0], pos[1]);
+}
+
+void vtkQuatviewTrackballStyle::Pan() {
+  const int* pos = this->Interactor->GetEventPosition();
+  this->HandlePan(pos[0], pos[1]);
+}
+
+void vtkQuatviewTrackballStyle::Dolly() {
+  const int* pos = this->Interactor->GetEventPosition();
+  this->HandleZoomDrag(pos[0], pos[1]);
 }
 
 void vtkQuatviewTrackballStyle::HandleRotate(int x, int y) {
@@ -267,16 +282,16 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDown() {
     return;
   }
   if (this->Interactor->GetShiftKey()) {
-    this->StartGesture(Gesture::Pan);
+    this->StartGesture(VTKIS_PAN);
   } else if (this->Interactor->GetControlKey()) {
-    this->StartGesture(Gesture::Zoom);
+    this->StartGesture(VTKIS_DOLLY);
   } else {
-    this->StartGesture(Gesture::Rotate);
+    this->StartGesture(VTKIS_ROTATE);
   }
 }
 
 void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
-  const bool wasRotating = this->Current == Gesture::Rotate;
+  const bool wasRotating = this->State == VTKIS_ROTATE;
   const bool moving = this->PlaybackMode ? this->LastEventWasDragMove
                                          : (this->LastEventWasDragMove &&
                                             nowSeconds() - this->LastMoveTime < kSpinReleaseWindow);
@@ -290,13 +305,13 @@ void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
 }
 
 void vtkQuatviewTrackballStyle::OnMiddleButtonDown() {
-  this->StartGesture(Gesture::Zoom);
+  this->StartGesture(VTKIS_DOLLY);
 }
 void vtkQuatviewTrackballStyle::OnMiddleButtonUp() {
   this->EndGesture();
 }
 void vtkQuatviewTrackballStyle::OnRightButtonDown() {
-  this->StartGesture(Gesture::Pan);
+  this->StartGesture(VTKIS_PAN);
 }
 void vtkQuatviewTrackballStyle::OnRightButtonUp() {
   this->EndGesture();
@@ -460,61 +475,59 @@ void vtkQuatviewTrackballStyle::OnKeyPress() {
 }
 
 void vtkQuatviewTrackballStyle::OnChar() {
-  // VTK's default bindings (e/q quit, 3 stereo, p pick, w/s, j/t, f, u) are
-  // deliberately not inherited: none of them is ours.
+  // Keys come from one table (KeyBindings.h). VTK's default bindings (e/q
+  // quit, 3 stereo, p pick, w/s, j/t, f, u) are deliberately not inherited:
+  // a key the table does not name does nothing.
   if (!this->Interactor) {
     return;
   }
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
-  const char key = this->Interactor->GetKeyCode();
-  if (key == 'p' || key == 'P') {
-    this->InvokeEvent(qv::PickToggleRequestEvent);
-    return;
-  }
-  if (this->Target && key != 'k' && key != 'K' && key != 'h' && key != '?') {
+  const qv::KeyBinding* binding = qv::findKeyBinding(this->Interactor->GetKeyCode());
+  if (!binding || (this->Target && !binding->inObjectMode)) {
     return; // object mode: the camera is frozen, keys included
   }
-  switch (key) {
-  case 'r':
-  case 'R':
+  this->RunKeyAction(binding->action);
+}
+
+void vtkQuatviewTrackballStyle::RunKeyAction(qv::KeyAction action) {
+  using qv::KeyAction;
+  switch (action) {
+  case KeyAction::PickToggle:
+    this->InvokeEvent(qv::PickToggleRequestEvent);
+    break;
+  case KeyAction::ResetView:
     this->ResetView();
     break;
-  case 'x':
+  case KeyAction::ViewPlusX:
     this->ApplyPreset(qv::ViewPreset::PlusX);
     break;
-  case 'X':
+  case KeyAction::ViewMinusX:
     this->ApplyPreset(qv::ViewPreset::MinusX);
     break;
-  case 'y':
+  case KeyAction::ViewPlusY:
     this->ApplyPreset(qv::ViewPreset::PlusY);
     break;
-  case 'Y':
+  case KeyAction::ViewMinusY:
     this->ApplyPreset(qv::ViewPreset::MinusY);
     break;
-  case 'z':
+  case KeyAction::ViewPlusZ:
     this->ApplyPreset(qv::ViewPreset::PlusZ);
     break;
-  case 'Z':
+  case KeyAction::ViewMinusZ:
     this->ApplyPreset(qv::ViewPreset::MinusZ);
     break;
-  case 'i':
-  case 'I':
+  case KeyAction::Isometric:
     this->ApplyPreset(qv::ViewPreset::Isometric);
     break;
-  case 'o':
-  case 'O':
+  case KeyAction::ToggleProjection:
     this->SetParallelProjection(!this->State_.parallel);
     break;
-  case 'k':
-  case 'K':
+  case KeyAction::AddKeyframe:
     this->InvokeEvent(qv::AddKeyframeRequestEvent);
     break;
-  case 'h':
-  case '?':
+  case KeyAction::ToggleHelp:
     this->InvokeEvent(qv::HelpToggleRequestEvent);
-    break;
-  default:
     break;
   }
 }

@@ -2,20 +2,24 @@
 // quatview's camera navigation: the quaternion virtual trackball of reference
 // section 9.3. Its state is a qv::CameraState; the VTK camera is derived from
 // it after every change, never read back.
-#include "CameraState.h"
-#include "ViewPreset.h"
+#include "math/CameraState.h"
+#include "math/ViewPreset.h"
 
 #include <vtkInteractorStyle.h>
 
 namespace qv {
 class TrackballTarget;
-}
+enum class KeyAction;
+} // namespace qv
 
 class vtkQuatviewTrackballStyle : public vtkInteractorStyle {
 public:
   static vtkQuatviewTrackballStyle* New();
-  vtkTypeMacro(vtkQuatviewTrackballStyle,
-               vtkInteractorStyle) void PrintSelf(ostream& os, vtkIndent indent) override;
+  // No semicolon after it: the macro ends in a member definition, and
+  // -Wpedantic rejects the empty declaration; .clang-format knows it as a
+  // statement macro, so it keeps its own line.
+  vtkTypeMacro(vtkQuatviewTrackballStyle, vtkInteractorStyle)
+  void PrintSelf(ostream& os, vtkIndent indent) override;
 
   // The trackball state; setting it updates the camera and renders.
   const qv::CameraState& GetCameraState() const { return this->State_; }
@@ -60,6 +64,12 @@ public:
   void OnChar() override;
   void OnKeyPress() override;
   void OnTimer() override;
+  // The gestures, dispatched from OnMouseMove on VTK's State.
+  void Rotate() override;
+  void Pan() override;
+  void Dolly() override;
+  // What a key of the binding table does (also for menus that mirror keys).
+  void RunKeyAction(qv::KeyAction action);
 
   // The camera applied from the state (also after the renderer changes).
   void ApplyCamera();
@@ -72,8 +82,7 @@ protected:
   ~vtkQuatviewTrackballStyle() override;
 
 private:
-  enum class Gesture { None, Rotate, Pan, Zoom };
-  void StartGesture(Gesture g);
+  void StartGesture(int vtkState); // VTKIS_ROTATE, VTKIS_PAN or VTKIS_DOLLY
   void EndGesture();
   void StopAnimation();
   void StartAnimationTimer();
@@ -95,7 +104,6 @@ private:
   bool Spinning = false;
   bool PlaybackMode = false;
   qv::TrackballTarget* Target = nullptr;
-  Gesture Current = Gesture::None;
   int LastPos[2] = {0, 0};
   qv::Vec3 LastBall{0, 0, 1};
   qv::Quat SpinIncrement{1, 0, 0, 0};
@@ -106,7 +114,6 @@ private:
   int FocusTick = 0;
   qv::CameraState FocusFrom, FocusTo;
 
-public:
   vtkQuatviewTrackballStyle(const vtkQuatviewTrackballStyle&) = delete;
   void operator=(const vtkQuatviewTrackballStyle&) = delete;
 };

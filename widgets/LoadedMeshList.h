@@ -1,5 +1,5 @@
 #pragma once
-#include "MeshLoader.h"
+#include "meshio/MeshLoader.h"
 
 #include <vector>
 

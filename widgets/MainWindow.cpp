@@ -1,11 +1,8 @@
 #include "MainWindow.h"
 
-#include "EventLog.h"
 #include "EventPlayer.h"
 #include "MeshInfoDock.h"
 #include "MeshLoadJob.h"
-#include "MeshLoader.h"
-#include "MeshWriter.h"
 #include "ObjectMode.h"
 #include "ParaViewActions.h"
 #include "RenderView.h"
@@ -21,6 +18,9 @@
 #include "ViewArea.h"
 #include "ViewController.h"
 #include "ViewKeyForwarder.h"
+#include "batch/EventLog.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkRenderWindow.h>

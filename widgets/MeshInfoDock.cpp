@@ -1,7 +1,7 @@
 #include "MeshInfoDock.h"
 
-#include "MeshInfo.h"
 #include "SceneDocument.h"
+#include "meshio/MeshInfo.h"
 
 #include <QFontDatabase>
 #include <QPlainTextEdit>

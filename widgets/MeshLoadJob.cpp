@@ -1,6 +1,6 @@
 #include "MeshLoadJob.h"
 
-#include "MeshLoadError.h"
+#include "meshio/MeshLoadError.h"
 
 #include <QProgressDialog>
 #include <QTimer>

@@ -1,13 +1,13 @@
 #include "ParaViewActions.h"
 
-#include "MeshWriter.h"
-#include "ParaViewExport.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "SceneRenderer.h"
 #include "SessionController.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "meshio/MeshWriter.h"
+#include "paraview/ParaViewExport.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkRenderWindow.h>

@@ -1,5 +1,6 @@
 #include "RenderView.h"
 
+#include "KeyBindings.h"
 #include "ObjectMode.h"
 #include "QuatviewEvents.h"
 #include "ViewController.h"
@@ -22,17 +23,7 @@
 namespace qv {
 
 QString RenderView::shortcutsText() {
-  return QStringLiteral("Left drag        rotate (release while moving: spin)\n"
-                        "Right drag       pan          Shift+Left drag  pan\n"
-                        "Middle drag      zoom         Ctrl+Left drag   zoom\n"
-                        "Wheel            zoom         Double click     orbit about that point\n"
-                        "P                pick the object under the cursor / release it\n"
-                        "Esc              release the picked object\n"
-                        "r                reset view   o                parallel / perspective\n"
-                        "x y z / X Y Z    view from +x +y +z / -x -y -z   i  isometric\n"
-                        "K                add a keyframe\n"
-                        "h or ?           show / hide this help\n"
-                        "Ctrl+Z / Ctrl+Shift+Z   undo / redo");
+  return QString::fromStdString(qv::shortcutsText()); // from the binding table (KeyBindings.h)
 }
 
 RenderView::RenderView(QWidget* parent)

@@ -1,11 +1,11 @@
 #include "SceneDocument.h"
 
-#include "MeshBridge.h"
-#include "MeshLoadError.h"
-#include "MeshTransform.h"
-#include "Primitives.h"
 #include "SceneEditCommand.h"
-#include "Transforms.h"
+#include "math/Transforms.h"
+#include "mesh/MeshBridge.h"
+#include "mesh/MeshTransform.h"
+#include "mesh/Primitives.h"
+#include "meshio/MeshLoadError.h"
 
 #include <vtkPolyData.h>
 

@@ -3,7 +3,7 @@
 // loaded meshes, and tells the views what changed. Every edit a user can make
 // goes through here, as an undoable command where it changes the scene.
 #include "LoadedMeshList.h"
-#include "Scene.h"
+#include "scene/Scene.h"
 
 #include <QObject>
 #include <QString>

@@ -1,18 +1,18 @@
 #include "SessionActions.h"
 
-#include "CameraJson.h"
 #include "ExportDialog.h"
 #include "FrameExporter.h"
-#include "MeshLoadError.h"
-#include "MeshLoader.h"
 #include "OffscreenView.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "SceneRenderer.h"
 #include "SessionController.h"
-#include "SessionJson.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "meshio/MeshLoadError.h"
+#include "meshio/MeshLoader.h"
+#include "session/CameraJson.h"
+#include "session/SessionJson.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkRenderWindow.h>

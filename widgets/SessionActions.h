@@ -1,7 +1,7 @@
 #pragma once
 // Session commands of the window: File > Open/Save Session, Export Frames and
 // Video; the Session menu; Edit > Copy/Paste View; View > Bookmarks.
-#include "Session.h"
+#include "session/Session.h"
 
 #include <QObject>
 #include <QString>

@@ -2,9 +2,9 @@
 
 #include "RenderView.h"
 #include "SceneDocument.h"
-#include "SessionInterpolation.h"
 #include "SessionPlayback.h"
 #include "ViewController.h"
+#include "session/SessionInterpolation.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // The session being built and played in the window: key frames, the timeline
 // cursor, clock-driven playback (right speed whatever the frame rate) and
 // continuous recording. Applies samples to a view through SessionPlayback.
-#include "Session.h"
+#include "session/Session.h"
 
 #include <QElapsedTimer>
 #include <QObject>

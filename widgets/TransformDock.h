@@ -2,7 +2,7 @@
 // The Transform dock: per-axis and uniform scale and the six shears of the
 // current object (reference 9.1), previewed live on the actor's matrix;
 // Apply bakes them into the vertices, Reset returns to the loaded geometry.
-#include "ShearScale.h"
+#include "math/ShearScale.h"
 
 #include <QDockWidget>
 

@@ -5,7 +5,7 @@
 #include "SceneRenderer.h"
 #include "ViewArea.h"
 #include "ViewController.h"
-#include "ViewPreset.h"
+#include "math/ViewPreset.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <QAction>
@@ -138,9 +138,7 @@ void ViewActions::applyToViews() {
     scene.setLodThreshold(lod_->isChecked() ? SceneRenderer::kDefaultLodThreshold : 0);
     scene.setGridVisible(grid_->isChecked());
     if (background_ == QLatin1String("gradient")) {
-      const double* b = SceneRenderer::kBackgroundBottom;
-      const double* t = SceneRenderer::kBackgroundTop;
-      scene.setBackground(Vec3(b[0], b[1], b[2]), Vec3(t[0], t[1], t[2]));
+      scene.setBackground(kDefaultBackgroundBottom, kDefaultBackgroundTop);
     } else {
       const QColor c(background_);
       const Vec3 v(c.redF(), c.greenF(), c.blueF());

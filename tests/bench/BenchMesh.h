@@ -2,8 +2,8 @@
 // Meshes the benchmark programs share: a loaded input (cached per process)
 // and the grid built straight into OpenMesh.
 #include "BenchInputs.h"
-#include "Mesh.h"
-#include "MeshLoader.h"
+#include "mesh/Mesh.h"
+#include "meshio/MeshLoader.h"
 
 #include <map>
 #include <memory>

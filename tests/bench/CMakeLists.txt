@@ -37,6 +37,3 @@ quatview_add_bench(bench_peak SOURCES bench_peak.cpp LIBS quatview_data)
 
 quatview_add_bench(bench_report SOURCES bench_report.cpp LIBS nlohmann_json::nlohmann_json)
 
-# Prototypes of faster paths (FastPaths.h), measured next to the real code.
-quatview_add_bench(bench_proto SOURCES bench_proto.cpp
-  LIBS quatview_data VTK::IOPLY VTK::IOGeometry benchmark::benchmark)

@@ -4,7 +4,7 @@
 //   convert/<size>/{ours,memcpy}   normals/<size>/{ours,vtk,memcpy}
 #include "BenchFaults.h"
 #include "BenchMesh.h"
-#include "MeshBridge.h"
+#include "mesh/MeshBridge.h"
 
 #include <vtkCellArray.h>
 #include <vtkPointData.h>

@@ -6,11 +6,11 @@
 // openmesh_read, normals, scene_add), which the performance notes analyse.
 #include "BenchFaults.h"
 #include "BenchInputs.h"
-#include "Mesh.h"
-#include "MeshBridge.h"
-#include "MeshLoader.h"
-#include "MeshValidator.h"
-#include "Scene.h"
+#include "mesh/Mesh.h"
+#include "mesh/MeshBridge.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshValidator.h"
+#include "scene/Scene.h"
 
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>

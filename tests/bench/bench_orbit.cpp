@@ -16,11 +16,11 @@
 // for the duration of a drag).
 #include "BatchHarness.h"
 #include "BenchMesh.h"
-#include "EventLog.h"
 #include "EventPlayer.h"
 #include "LevelOfDetail.h"
-#include "Scene.h"
 #include "SceneRenderer.h"
+#include "batch/EventLog.h"
+#include "scene/Scene.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkActor.h>

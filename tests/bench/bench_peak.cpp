@@ -12,9 +12,9 @@
 //                                constructor: std::move copies them).
 //   bench_peak --fault-probe     microseconds per first touch of a 4 KiB page.
 #include "BenchMesh.h"
-#include "MeshBridge.h"
-#include "MeshLoadError.h"
-#include "Scene.h"
+#include "mesh/MeshBridge.h"
+#include "meshio/MeshLoadError.h"
+#include "scene/Scene.h"
 
 #include <vtkCellArray.h>
 #include <vtkPolyData.h>

@@ -7,7 +7,7 @@
 // rebuilds the mesh with reversed faces).
 #include "BenchFaults.h"
 #include "BenchMesh.h"
-#include "MeshTransform.h"
+#include "mesh/MeshTransform.h"
 
 #include <benchmark/benchmark.h>
 #include <cstdio>

@@ -3,12 +3,12 @@
 // the release is the full mesh again, pixel for pixel, and small meshes are
 // never simplified. In-process, through the real interactor and style.
 #include "LevelOfDetail.h"
-#include "MeshBridge.h"
 #include "OffscreenView.h"
-#include "Primitives.h"
-#include "Scene.h"
 #include "SceneRenderer.h"
 #include "ViewController.h"
+#include "mesh/MeshBridge.h"
+#include "mesh/Primitives.h"
+#include "scene/Scene.h"
 
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>

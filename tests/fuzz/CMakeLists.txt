@@ -8,12 +8,17 @@
 option(QUATVIEW_FUZZ "Build the libFuzzer targets (clang only; see docs/fuzzing.md)" OFF)
 
 # The entry points: quatview's parsers and the promises checked on their results.
+# The session parser's needs no meshes: it links quatview_session alone.
+add_library(quatview_fuzz_session STATIC FuzzSessionEntry.cpp)
+target_include_directories(quatview_fuzz_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quatview_fuzz_session PUBLIC quatview_session)
+quatview_target_options(quatview_fuzz_session)
 add_library(quatview_fuzz_entry STATIC FuzzEntryPoints.cpp)
 target_include_directories(quatview_fuzz_entry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatview_fuzz_entry PUBLIC quatview_data)
+target_link_libraries(quatview_fuzz_entry PUBLIC quatview_data quatview_fuzz_session)
 quatview_target_options(quatview_fuzz_entry)
 
-# The seed inputs, made from tests/mesh's cases, the writers and docs/sessions.md.
+# The seed inputs, made from tests/meshio's cases, the writers and docs/sessions.md.
 add_library(quatview_fuzz_seeds STATIC CorpusSeeds.cpp)
 target_link_libraries(quatview_fuzz_seeds PUBLIC quatview_fuzz_entry quatview_mesh_testsupport)
 quatview_target_options(quatview_fuzz_seeds)
@@ -39,7 +44,11 @@ if(QUATVIEW_FUZZ)
     endif()
     foreach(target fuzz_mesh_loader fuzz_session_parser fuzz_event_log)
       add_executable(${target} ${target}.cpp)
-      target_link_libraries(${target} PRIVATE quatview_fuzz_entry)
+      if(target STREQUAL "fuzz_session_parser")
+        target_link_libraries(${target} PRIVATE quatview_fuzz_session)
+      else()
+        target_link_libraries(${target} PRIVATE quatview_fuzz_entry)
+      endif()
       target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
       target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
       quatview_target_options(${target})

@@ -1,15 +1,15 @@
 #include "CorpusSeeds.h"
 
-#include "EventLog.h"
 #include "FuzzEntryPoints.h"
 #include "HostileCases.h"
 #include "MeshFiles.h"
-#include "MeshLoader.h"
-#include "MeshWriter.h"
-#include "Primitives.h"
-#include "Quaternion.h"
-#include "Session.h"
-#include "SessionJson.h"
+#include "batch/EventLog.h"
+#include "math/Quaternion.h"
+#include "mesh/Primitives.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
+#include "session/Session.h"
+#include "session/SessionJson.h"
 
 #include <fstream>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 // Seed inputs for the fuzz targets, made by code: the mesh cases of
-// tests/mesh (hostile and accepted files, the hand-written binaries, and what
+// tests/meshio (hostile and accepted files, the hand-written binaries, and what
 // saveMesh writes), sessions from docs/sessions.md's example and the writer
 // with broken variants, and event logs written with qv::formatEvent with
 // broken variants. gen_corpus writes them to folders; test_fuzz_regressions

@@ -1,11 +1,10 @@
 #include "FuzzEntryPoints.h"
 
-#include "EventLog.h"
-#include "JsonError.h"
-#include "MeshBridge.h"
-#include "MeshLoadError.h"
-#include "MeshLoader.h"
-#include "SessionJson.h"
+#include "FuzzChecks.h"
+#include "batch/EventLog.h"
+#include "mesh/MeshBridge.h"
+#include "meshio/MeshLoadError.h"
+#include "meshio/MeshLoader.h"
 
 #include <vtkPolyData.h>
 
@@ -22,46 +21,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::array<const char*, 5> kMeshExtensions = {"obj", "off", "ply", "stl", "om"};
-
-void require(bool ok, const std::string& what) {
-  if (!ok) {
-    throw FuzzInvariantError(what);
-  }
-}
-
-// One printable ASCII line: what every quatview message promises.
-bool printableLine(const std::string& s) {
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f) {
-      return false;
-    }
-  }
-  return true;
-}
-
-// The text with every byte outside printable ASCII as \xNN, for messages.
-std::string visible(const std::string& s) {
-  static const char* const kHex = "0123456789abcdef";
-  std::string out;
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f || c == '\\') {
-      out += std::string("\\x") + kHex[u >> 4] + kHex[u & 15];
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
-bool oneLine(const std::string& s) {
-  return s.find_first_of("\r\n") == std::string::npos;
-}
-
-bool startsWith(const std::string& s, const std::string& prefix) {
-  return s.compare(0, prefix.size(), prefix) == 0;
-}
 
 // A folder of this process's own for the mesh inputs, removed at exit.
 class ScratchFolder {
@@ -101,10 +60,6 @@ void writeBytes(const std::string& path, const std::uint8_t* data, std::size_t s
   if (!out) {
     throw std::runtime_error("fuzzMeshLoader: cannot write " + path);
   }
-}
-
-std::string asText(const std::uint8_t* data, std::size_t size) {
-  return size == 0 ? std::string() : std::string(reinterpret_cast<const char*>(data), size);
 }
 
 } // namespace
@@ -154,39 +109,6 @@ Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size) {
   require(polyData &&
               polyData->GetNumberOfPoints() == static_cast<vtkIdType>(loaded.mesh->n_vertices()),
           "toPolyData lost points");
-  return Outcome::Accepted;
-}
-
-Outcome fuzzSessionParser(const std::uint8_t* data, std::size_t size) {
-  const std::string source = "fuzz.json";
-  qv::Session session;
-  try {
-    session = qv::sessionFromJson(asText(data, size), source);
-  } catch (const qv::SessionError& e) {
-    const std::string what = e.what();
-    require(startsWith(what, source + ": "),
-            "SessionError does not start with the source: " + visible(what));
-    return Outcome::Refused;
-  } catch (const qv::JsonFieldError&) {
-    return Outcome::Refused; // documented too (SessionJson.h wraps it, but either is a clean
-                             // refusal)
-  }
-  // A session the reader accepts is one the writer accepts, and the text is
-  // stable from there on (SessionJson.h: doubles keep every bit).
-  std::string first;
-  try {
-    first = qv::sessionToJson(session);
-  } catch (const qv::SessionError& e) {
-    throw FuzzInvariantError(std::string("a parsed session cannot be written: ") + e.what());
-  }
-  qv::Session again;
-  try {
-    again = qv::sessionFromJson(first, "roundtrip.json");
-  } catch (const qv::SessionError& e) {
-    throw FuzzInvariantError(std::string("a written session does not parse: ") + e.what());
-  }
-  require(again == session, "a written session parses to a different session");
-  require(qv::sessionToJson(again) == first, "writing a session twice gives different text");
   return Outcome::Accepted;
 }
 

@@ -1,6 +1,5 @@
 // GUI tests: the real main window, driven with QTest under Xvfb.
 #include "BatchHarness.h"
-#include "EventLog.h"
 #include "GuiTestUtil.h"
 #include "ImageCompare.h"
 #include "MainWindow.h"
@@ -11,10 +10,11 @@
 #include "SceneDocument.h"
 #include "SceneRenderer.h"
 #include "TransformDock.h"
-#include "Transforms.h"
 #include "ViewActions.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "batch/EventLog.h"
+#include "math/Transforms.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <QVTKOpenGLNativeWidget.h>

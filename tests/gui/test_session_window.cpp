@@ -4,7 +4,6 @@
 #include "GuiTestUtil.h"
 #include "MainWindow.h"
 #include "ParaViewActions.h"
-#include "Quaternion.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "SessionActions.h"
@@ -12,6 +11,7 @@
 #include "SessionDock.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "math/Quaternion.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkCommand.h>

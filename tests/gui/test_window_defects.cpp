@@ -14,7 +14,7 @@
 #include "ViewActions.h"
 #include "ViewArea.h"
 #include "ViewController.h"
-#include "ViewPreset.h"
+#include "math/ViewPreset.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <QVTKOpenGLNativeWidget.h>

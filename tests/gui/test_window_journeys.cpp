@@ -12,10 +12,10 @@
 #include "SceneRenderer.h"
 #include "SessionDock.h"
 #include "TransformDock.h"
-#include "Transforms.h"
 #include "ViewActions.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "math/Transforms.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <QVTKOpenGLNativeWidget.h>

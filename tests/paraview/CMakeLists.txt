@@ -1,11 +1,21 @@
-# The ParaView hand-off (data/ParaViewExport.h, docs/scaling.md): the
+# The ParaView hand-off (data/paraview/ParaViewExport.h, docs/scaling.md): the
 # generated pvbatch script against quatview's cameras and silhouettes. The
 # pvbatch tests skip without ParaView (scripts/setup-paraview.sh installs it);
 # QUATVIEW_REQUIRE_PARAVIEW=1 makes that a failure.
 quatview_add_gtest(test_paraview_export
-  SOURCES test_paraview_export.cpp
+  SOURCES test_paraview_export.cpp test_paraview_render.cpp
   LIBS quatview_data VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
        nlohmann_json::nlohmann_json
   LABELS paraview
   DISPLAY)
 vtk_module_autoinit(TARGETS test_paraview_export MODULES VTK::RenderingOpenGL2)
+
+# The pvbatch script is plain Python: it must compile as it is in the tree
+# (byte code goes to the build folder, not the sources).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME paraview.render_session_py_compiles
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPYCACHEPREFIX=${PROJECT_BINARY_DIR}/pycache
+            ${Python3_EXECUTABLE} -m py_compile ${PROJECT_SOURCE_DIR}/data/paraview/render_session.py)
+  set_tests_properties(paraview.render_session_py_compiles PROPERTIES LABELS "paraview;unit")
+endif()

@@ -5,13 +5,13 @@
 // real executable, in test_failed_batch_writes.cpp.
 #include "BatchHarness.h"
 #include "FailingFolder.h"
-#include "MeshLoader.h"
-#include "MeshSaveError.h"
-#include "MeshWriter.h"
-#include "Primitives.h"
-#include "Quaternion.h"
-#include "Session.h"
-#include "SessionJson.h"
+#include "math/Quaternion.h"
+#include "mesh/Primitives.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshSaveError.h"
+#include "meshio/MeshWriter.h"
+#include "session/Session.h"
+#include "session/SessionJson.h"
 
 #include <gtest/gtest.h>
 #include <map>

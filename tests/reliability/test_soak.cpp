@@ -8,14 +8,14 @@
 // not count; a leak does. Under AddressSanitizer (whose quarantine holds
 // freed memory on purpose) the bounds are not checked; LeakSanitizer is.
 #include "BatchHarness.h"
-#include "MeshBridge.h"
-#include "MeshLoader.h"
-#include "MeshWriter.h"
-#include "Primitives.h"
-#include "Quaternion.h"
-#include "Session.h"
-#include "SessionInterpolation.h"
-#include "TrackballMath.h"
+#include "math/Quaternion.h"
+#include "math/TrackballMath.h"
+#include "mesh/MeshBridge.h"
+#include "mesh/Primitives.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
+#include "session/Session.h"
+#include "session/SessionInterpolation.h"
 
 #include <vtkPolyData.h>
 

@@ -6,10 +6,10 @@
 // and the camera it derives, not llvmpipe. Memory must stay flat and the
 // camera orthonormal all the way.
 #include "OffscreenView.h"
-#include "Primitives.h"
-#include "Quaternion.h"
-#include "Scene.h"
 #include "ViewController.h"
+#include "math/Quaternion.h"
+#include "mesh/Primitives.h"
+#include "scene/Scene.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkCamera.h>

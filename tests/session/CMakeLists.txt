@@ -3,5 +3,5 @@
 quatview_add_gtest(test_session
   SOURCES test_quat_interp.cpp test_session_interpolation.cpp test_session_cycles.cpp
           test_session_json.cpp
-  LIBS quatview_data VTK::CommonMath
+  LIBS quatview_session VTK::CommonMath
   LABELS unit session)

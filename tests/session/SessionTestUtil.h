@@ -3,11 +3,11 @@
 // derivatives of sampled curves, and comparisons that print both sides.
 // Nothing here calls the interpolation under test except through the sampler
 // passed in, so the derivatives are an independent check.
-#include "CameraState.h"
-#include "MathTypes.h"
-#include "Quaternion.h"
-#include "Session.h"
-#include "TrackballMath.h"
+#include "math/CameraState.h"
+#include "math/MathTypes.h"
+#include "math/Quaternion.h"
+#include "math/TrackballMath.h"
+#include "session/Session.h"
 
 #include <cmath>
 #include <functional>
@@ -21,7 +21,7 @@ using qv::CameraState;
 using qv::Quat;
 using qv::Vec3;
 
-constexpr double kPi = 3.14159265358979323846;
+using qv::kPi;
 
 inline std::string str(const Vec3& v) {
   std::ostringstream o;

@@ -1,10 +1,10 @@
-// Tests of the quaternion curves (data/QuatInterp.h): slerp and squad against
+// Tests of the quaternion curves (data/math/QuatInterp.h): slerp and squad against
 // VTK's independent vtkQuaternion / vtkQuaternionInterpolator, analytic
 // rotations, constant speed, the antipodal cases, and the non-uniform squad
 // controls.
-#include "QuatInterp.h"
-#include "Quaternion.h"
 #include "SessionTestUtil.h"
+#include "math/QuatInterp.h"
+#include "math/Quaternion.h"
 
 #include <vtkNew.h>
 #include <vtkQuaternion.h>

@@ -1,8 +1,8 @@
 // Tests of cycles (once, repeat, pingpong; closed loops) and of the editing
 // helpers that keep a session's key frames in time order.
-#include "Session.h"
-#include "SessionInterpolation.h"
 #include "SessionTestUtil.h"
+#include "session/Session.h"
+#include "session/SessionInterpolation.h"
 
 #include <gtest/gtest.h>
 #include <stdexcept>

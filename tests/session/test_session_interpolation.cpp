@@ -1,10 +1,10 @@
-// Tests of session replay (data/SessionInterpolation.h): exact key frames,
+// Tests of session replay (data/session/SessionInterpolation.h): exact key frames,
 // linear and smooth curves, C1 continuity at inner keys and across the seam
 // of a closed loop, easing, objects, and the degenerate sessions.
-#include "QuatInterp.h"
-#include "SessionInterpolation.h"
 #include "SessionTestUtil.h"
-#include "Transforms.h"
+#include "math/QuatInterp.h"
+#include "math/Transforms.h"
+#include "session/SessionInterpolation.h"
 
 #include <vtkNew.h>
 #include <vtkQuaternion.h>

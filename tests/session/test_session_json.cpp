@@ -1,9 +1,9 @@
-// Tests of the session file (data/SessionJson.h): byte-identical round trips,
+// Tests of the session file (data/session/SessionJson.h): byte-identical round trips,
 // every field surviving, strict refusal of malformed files with messages that
 // name the field, bounded loading, and mesh paths relative to the file.
-#include "SessionJson.h"
 #include "SessionTestUtil.h"
-#include "Transforms.h"
+#include "math/Transforms.h"
+#include "session/SessionJson.h"
 
 #include <cstdlib>
 #include <filesystem>

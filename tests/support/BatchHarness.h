@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace qvtest {
@@ -53,21 +55,28 @@ inline RunResult runQuatview(const std::vector<std::string>& args) {
   return runShell(cmd);
 }
 
-// A fresh folder per test, removed at the end.
+// A fresh folder of its own, removed at the end: named after the test, made
+// unique by mkdtemp (two in one test, or the suite run twice at once on a
+// shared machine, never share one).
 class TempDir {
 public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("quatview-") + (info ? info->test_suite_name() : "t") + "-" +
-                       (info ? info->name() : "x");
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
+    std::string pattern = (std::filesystem::temp_directory_path() /
+                           (std::string("quatview-") + (info ? info->test_suite_name() : "t") +
+                            "-" + (info ? info->name() : "x") + "-XXXXXX"))
+                              .string();
+    if (!::mkdtemp(pattern.data())) {
+      throw std::runtime_error("mkdtemp failed for " + pattern);
+    }
+    path_ = pattern;
   }
   ~TempDir() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
   }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
   std::string file(const std::string& name) const { return (path_ / name).string(); }
   const std::filesystem::path& path() const { return path_; }
 

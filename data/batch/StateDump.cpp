@@ -1,0 +1,31 @@
+#include "batch/StateDump.h"
+
+#include "math/Transforms.h"
+#include "session/CameraJson.h"
+
+namespace qv {
+
+std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
+  nlohmann::json camera = cameraStateToJson(s.camera);
+  camera["position"] = vec3ToJson(s.frame.eye);
+  camera["focal_point"] = vec3ToJson(s.frame.focal);
+  camera["view_up"] = vec3ToJson(s.frame.up);
+  nlohmann::json objects = nlohmann::json::array();
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const SceneObject& o = scene.at(i);
+    const auto rows = toRowMajor(o.matrix);
+    objects.push_back({{"name", o.name},
+                       {"file", o.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.file)},
+                       {"matrix", rows},
+                       {"visible", o.visible}});
+  }
+  nlohmann::json doc = {
+      {"camera", camera},
+      {"view_size", {s.viewWidth, s.viewHeight}},
+      {"mode", s.objectMode ? "object" : "camera"},
+      {"selected", s.selected ? nlohmann::json(*s.selected) : nlohmann::json(nullptr)},
+      {"objects", objects}};
+  return doc.dump(2) + "\n";
+}
+
+} // namespace qv

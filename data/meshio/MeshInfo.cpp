@@ -1,0 +1,114 @@
+#include "meshio/MeshInfo.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace qv {
+namespace {
+
+glm::dvec3 at(const PolyMesh& mesh, PolyMesh::VertexHandle vh) {
+  const auto& p = mesh.point(vh);
+  return {p[0], p[1], p[2]};
+}
+
+std::size_t countBoundaryLoops(const PolyMesh& mesh) {
+  std::vector<bool> seen(mesh.n_halfedges(), false);
+  std::size_t loops = 0;
+  for (const auto heh : mesh.halfedges()) {
+    if (!mesh.is_boundary(heh) || seen[static_cast<std::size_t>(heh.idx())]) {
+      continue;
+    }
+    ++loops;
+    auto h = heh;
+    // Bounded walk: a loop can never be longer than all halfedges.
+    for (std::size_t steps = 0; steps <= mesh.n_halfedges(); ++steps) {
+      seen[static_cast<std::size_t>(h.idx())] = true;
+      h = mesh.next_halfedge_handle(h);
+      if (h == heh) {
+        break;
+      }
+    }
+  }
+  return loops;
+}
+
+} // namespace
+
+MeshInfo computeMeshInfo(const PolyMesh& mesh) {
+  MeshInfo info;
+  info.vertices = mesh.n_vertices();
+  info.faces = mesh.n_faces();
+  info.edges = mesh.n_edges();
+  info.eulerCharacteristic = static_cast<long long>(info.vertices) -
+                             static_cast<long long>(info.edges) +
+                             static_cast<long long>(info.faces);
+
+  if (info.vertices > 0) {
+    glm::dvec3 lo(at(mesh, *mesh.vertices_begin())), hi(lo);
+    for (const auto vh : mesh.vertices()) {
+      lo = glm::min(lo, at(mesh, vh));
+      hi = glm::max(hi, at(mesh, vh));
+    }
+    info.bounds = std::array<double, 6>{lo.x, hi.x, lo.y, hi.y, lo.z, hi.z};
+    const glm::dvec3 c = 0.5 * (lo + hi);
+    info.center = std::array<double, 3>{c.x, c.y, c.z};
+  }
+
+  // Area and signed volume over a fan of triangles per face.
+  double signedVolume = 0.0;
+  std::vector<glm::dvec3> corners;
+  for (const auto fh : mesh.faces()) {
+    corners.clear();
+    for (const auto vh : mesh.fv_range(fh)) {
+      corners.push_back(at(mesh, vh));
+    }
+    ++info.faceSizes[corners.size()];
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
+      const glm::dvec3& a = corners[0];
+      const glm::dvec3& b = corners[i];
+      const glm::dvec3& c = corners[i + 1];
+      info.area += 0.5 * glm::length(glm::cross(b - a, c - a));
+      signedVolume += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+  }
+
+  for (const auto eh : mesh.edges()) {
+    info.boundaryEdges += mesh.is_boundary(eh) ? 1 : 0;
+  }
+  info.boundaryLoops = countBoundaryLoops(mesh);
+  for (const auto vh : mesh.vertices()) {
+    if (mesh.is_isolated(vh)) {
+      ++info.isolatedVertices;
+    } else if (!mesh.is_manifold(vh)) {
+      ++info.nonManifoldVertices; // more than one boundary gap: several fans
+    }
+  }
+  info.closed = info.faces > 0 && info.boundaryEdges == 0 && info.nonManifoldVertices == 0;
+  if (info.closed) {
+    info.volume = std::fabs(signedVolume);
+  }
+  return info;
+}
+
+MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
+  MeshInfo info = computeMeshInfo(*loaded.mesh);
+  info.file = loaded.file;
+  info.format = loaded.format;
+  info.formatDetail = loaded.formatDetail;
+  info.nonManifoldEdges = loaded.fileNonManifoldEdges;
+  info.droppedFaces = loaded.droppedFaces;
+  info.nonManifoldFaces = loaded.nonManifoldFaces;
+  info.duplicatedVertices = loaded.duplicatedVertices;
+  info.normalsFromFile = loaded.normalsFromFile;
+  info.colorsFromFile = loaded.colorsFromFile;
+  info.warnings = loaded.warnings;
+  if (info.nonManifoldEdges > 0 || info.nonManifoldFaces > 0) {
+    info.closed = false;
+    info.volume.reset();
+  }
+  return info;
+}
+
+} // namespace qv

@@ -1,0 +1,49 @@
+#pragma once
+// Statistics of a mesh: counts, face sizes, bounds, area, volume and the
+// topology checks quatview's "info" reports.
+#include "mesh/Mesh.h"
+#include "meshio/MeshLoader.h"
+
+#include <array>
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qv {
+
+struct MeshInfo {
+  std::string file;
+  std::string format;       // "obj", ... ("" for a generated mesh)
+  std::string formatDetail; // "binary big-endian PLY", ...
+  std::size_t vertices = 0;
+  std::size_t faces = 0;
+  std::size_t edges = 0;
+  std::map<std::size_t, std::size_t> faceSizes; // vertices per face -> number of faces
+  std::optional<std::array<double, 6>> bounds;  // xmin, xmax, ymin, ymax, zmin, zmax
+  std::optional<std::array<double, 3>> center;  // of the bounds
+  double area = 0.0;
+  std::optional<double> volume; // only for closed meshes: |signed volume| (divergence theorem)
+  bool closed = false;          // no boundary edges, nothing non-manifold, at least one face
+  std::size_t boundaryEdges = 0;
+  std::size_t boundaryLoops = 0;
+  std::size_t nonManifoldEdges = 0;    // edges of more than two faces, counted in the file
+  std::size_t nonManifoldVertices = 0; // vertices whose faces do not form one fan
+  std::size_t isolatedVertices = 0;
+  std::size_t droppedFaces = 0;       // degenerate faces the reader dropped
+  std::size_t nonManifoldFaces = 0;   // faces OpenMesh re-added on duplicated vertices
+  std::size_t duplicatedVertices = 0; // vertices it added for them
+  long long eulerCharacteristic = 0;  // V - E + F
+  bool normalsFromFile = false;
+  bool colorsFromFile = false;
+  std::vector<std::string> warnings;
+};
+
+// Geometry and topology of a mesh in memory (a generated one, say).
+MeshInfo computeMeshInfo(const PolyMesh& mesh);
+// The same for a loaded file, plus what its validation found (non-manifold
+// edges exist only in the file: OpenMesh cannot represent them).
+MeshInfo computeMeshInfo(const LoadedMesh& loaded);
+
+} // namespace qv

@@ -1,0 +1,347 @@
+#include "meshio/MeshLoader.h"
+
+#include "fileio/FileNames.h"
+#include "fileio/ScratchFile.h"
+#include "mesh/OpenMeshQuiet.h"
+#include "meshio/CanonicalTriangles.h"
+#include "meshio/MeshLoadError.h"
+#include "meshio/MeshValidator.h"
+#include "meshio/TextScan.h"
+#include "meshio/formats/OmTopologyCheck.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <new>
+
+namespace qv {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kExtensions[] = {"obj", "off", "ply", "stl", "om"};
+
+// ".obj, .off, .ply, .stl and .om files", from the one list above.
+std::string supportedList() {
+  std::string s;
+  const std::size_t n = std::size(kExtensions);
+  for (std::size_t i = 0; i < n; ++i) {
+    s += (i == 0 ? "." : (i + 1 == n ? " and ." : ", .")) + std::string(kExtensions[i]);
+  }
+  return s + " files";
+}
+
+// Path problems, before a byte is read.
+void checkPath(const std::string& path) {
+  if (path.empty()) {
+    throw MeshLoadError(path, "no file name given");
+  }
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (!fs::exists(status)) {
+    if (ec && ec != std::errc::no_such_file_or_directory) {
+      throw MeshLoadError(path, "cannot be examined (" + ec.message() + ")");
+    }
+    throw MeshLoadError(path, "no such file");
+  }
+  if (fs::is_directory(status)) {
+    throw MeshLoadError(path, "is a directory, not a mesh file");
+  }
+  if (!fs::is_regular_file(status)) {
+    throw MeshLoadError(path, "is not a regular file");
+  }
+  const std::string ext = meshExtension(path);
+  if (ext.empty()) {
+    throw MeshLoadError(path, "has no extension; quatview reads " + supportedList());
+  }
+  if (!isSupportedMeshExtension(ext)) {
+    throw MeshLoadError(path, "has an unknown extension '." + ext + "'; quatview reads " +
+                                  supportedList());
+  }
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw MeshLoadError(path,
+                        std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
+  }
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) {
+    throw MeshLoadError(path, "cannot be examined (" + ec.message() + ")");
+  }
+  if (size == 0) {
+    throw MeshLoadError(path, "is empty");
+  }
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    throw MeshLoadError(path, "could not be read completely (it changed while loading?)");
+  }
+  return bytes;
+}
+
+std::size_t countMarked(const PolyMesh& mesh) {
+  std::size_t n = 0;
+  for (const auto fh : mesh.faces()) {
+    n += mesh.status(fh).fixed_nonmanifold() ? 1 : 0;
+  }
+  return n;
+}
+
+bool filled(const std::vector<bool>& marks, std::size_t v) {
+  return marks.empty() || marks[v];
+}
+
+// Gives every vertex defined attributes: readers leave some unset (OBJ
+// vertices without a normal reference), and the copies OpenMesh makes for
+// non-manifold faces get neither normal nor colour. Then normals from the file
+// must cover every used vertex; otherwise all are computed.
+void settleAttributes(const MeshFileScan& scan, LoadedMesh& out) {
+  PolyMesh& m = *out.mesh;
+  const bool normals = out.normalsFromFile;
+  const bool colors = out.colorsFromFile;
+  const std::size_t fileVertices = std::min(scan.vertices, m.n_vertices());
+  for (std::size_t i = 0; i < fileVertices; ++i) {
+    const PolyMesh::VertexHandle vh(static_cast<int>(i));
+    if (normals && !filled(scan.normalFilled, i)) {
+      m.set_normal(vh, PolyMesh::Normal(0, 0, 0));
+    }
+    if (colors && !filled(scan.colorFilled, i)) {
+      m.set_color(vh, PolyMesh::Color(0, 0, 0));
+    }
+  }
+  if (m.n_vertices() > fileVertices && (normals || colors)) {
+    std::map<std::array<float, 3>, int> original;
+    for (std::size_t i = 0; i < fileVertices; ++i) {
+      const auto& p = m.point(PolyMesh::VertexHandle(static_cast<int>(i)));
+      original.emplace(std::array<float, 3>{p[0], p[1], p[2]}, static_cast<int>(i));
+    }
+    for (std::size_t i = fileVertices; i < m.n_vertices(); ++i) {
+      const PolyMesh::VertexHandle vh(static_cast<int>(i));
+      const auto& p = m.point(vh);
+      const auto it = original.find({p[0], p[1], p[2]});
+      const PolyMesh::VertexHandle from(it == original.end() ? -1 : it->second);
+      if (normals) {
+        m.set_normal(vh, from.is_valid() ? m.normal(from) : PolyMesh::Normal(0, 0, 0));
+      }
+      if (colors) {
+        m.set_color(vh, from.is_valid() ? m.color(from) : PolyMesh::Color(0, 0, 0));
+      }
+    }
+  }
+  if (normals) {
+    std::size_t unusable = 0;
+    for (const auto vh : m.vertices()) {
+      const auto n = m.normal(vh);
+      const float len = n.norm();
+      if (!std::isfinite(len) || len < 1e-12f) {
+        unusable += m.is_isolated(vh) ? 0 : 1;
+        continue;
+      }
+      m.set_normal(vh, n / len);
+    }
+    if (unusable > 0) {
+      out.warnings.push_back(counted(unusable, "vertex has", "vertices have") +
+                             " no usable normal in the file; all normals were computed instead");
+      out.normalsFromFile = false;
+    }
+  }
+  if (out.normalsFromFile) {
+    m.request_face_normals();
+    m.update_face_normals();
+  } else {
+    computeNormals(m);
+  }
+}
+
+// Compares what the file declared with what OpenMesh built.
+void compareCounts(const MeshFileScan& scan, LoadedMesh& out) {
+  const PolyMesh& m = *out.mesh;
+  if (m.n_vertices() < scan.vertices) {
+    throw MeshFormatError("OpenMesh read only " + std::to_string(m.n_vertices()) + " of its " +
+                          counted(scan.vertices, "vertex", "vertices"));
+  }
+  for (const auto vh : m.vertices()) {
+    const auto& p = m.point(vh);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      throw MeshFormatError("vertex " + std::to_string(vh.idx()) + " has a non-finite coordinate");
+    }
+  }
+  if (m.n_faces() == 0 && scan.faces > 0) {
+    if (scan.degenerateFaces == scan.faces) {
+      throw MeshFormatError("none of its " + counted(scan.faces, "face", "faces") +
+                            " can be loaded: each has fewer than 3 distinct vertices");
+    }
+    throw MeshFormatError("none of its " + counted(scan.faces, "face", "faces") +
+                          " could be loaded by OpenMesh");
+  }
+  out.fileVertices = scan.vertices;
+  out.fileFaces = scan.faces;
+  out.fileNonManifoldEdges = scan.nonManifoldEdges;
+  out.duplicatedVertices = m.n_vertices() - scan.vertices;
+  out.droppedFaces = m.n_faces() < scan.faces ? scan.faces - m.n_faces() : 0;
+  out.nonManifoldFaces = countMarked(m);
+
+  if (out.droppedFaces > 0) {
+    std::string why =
+        out.droppedFaces == scan.degenerateFaces
+            ? "they have fewer than 3 distinct vertices"
+            : std::to_string(scan.degenerateFaces) + " of them have fewer than 3 distinct vertices";
+    out.warnings.push_back(counted(out.droppedFaces, "face was", "faces were") +
+                           " dropped: " + why);
+  }
+  if (out.nonManifoldFaces > 0 || out.duplicatedVertices > 0) {
+    const bool one = out.nonManifoldFaces == 1;
+    out.warnings.push_back(
+        counted(out.nonManifoldFaces,
+                "face was non-manifold and could not be attached to its neighbours",
+                "faces were non-manifold and could not be attached to their neighbours") +
+        " (an edge of more than two faces, or against the orientation); OpenMesh re-added " +
+        (one ? "it" : "them") + " on " +
+        counted(out.duplicatedVertices, "duplicated vertex", "duplicated vertices"));
+  }
+  if (scan.nonManifoldEdges > 0) {
+    out.warnings.push_back(counted(scan.nonManifoldEdges, "edge is", "edges are") +
+                           " shared by more than two faces in the file");
+  }
+  if (m.n_faces() == 0) {
+    out.warnings.push_back("the file has no faces (a point cloud of " +
+                           counted(m.n_vertices(), "vertex", "vertices") + ")");
+  } else {
+    std::size_t isolated = 0;
+    for (const auto vh : m.vertices()) {
+      isolated += m.is_isolated(vh) ? 1 : 0;
+    }
+    // Those the file never used, and those whose faces moved to copies.
+    const std::size_t unused = std::min(isolated, scan.unreferencedVertices.value_or(isolated));
+    if (unused > 0) {
+      out.warnings.push_back(counted(unused, "vertex is", "vertices are") +
+                             " not used by any face");
+    }
+    if (isolated > unused) {
+      out.warnings.push_back(counted(isolated - unused, "vertex was", "vertices were") +
+                             " left without faces when those were re-added on copies");
+    }
+  }
+}
+
+LoadedMesh loadChecked(const std::string& path) {
+  checkPath(path);
+  const std::string ext = meshExtension(path);
+  MeshFileScan scan;
+  {
+    const std::string bytes = readAll(path);
+    scan = validateMeshBytes(ext, bytes);
+  }
+  if (scan.vertices > static_cast<std::size_t>(INT_MAX)) {
+    throw MeshFormatError("has more vertices than OpenMesh can index");
+  }
+
+  LoadedMesh out;
+  out.file = path;
+  out.format = ext;
+  out.formatDetail = scan.detail;
+  out.warnings = scan.warnings;
+  // Status bits let the importer mark the faces it had to re-add.
+  out.mesh->request_vertex_status();
+  out.mesh->request_face_status();
+  OpenMesh::IO::Options opt;
+  if (scan.normals) {
+    out.mesh->request_vertex_normals();
+    opt += OpenMesh::IO::Options::VertexNormal;
+  }
+  if (scan.colors) {
+    out.mesh->request_vertex_colors();
+    opt += OpenMesh::IO::Options::VertexColor;
+  }
+  // Plain triangle meshes (binary PLY, STL) skip OpenMesh's reader: the
+  // validated copy goes straight into the halfedge structure. Everything
+  // else, and anything that path refuses, is read by OpenMesh as before.
+  bool ok = buildFromCanonical(scan, *out.mesh);
+  if (ok) {
+    std::string().swap(scan.canonical);
+    scan.nonManifoldEdges = 0; // the direct build allows no edge of more than two faces
+  } else {
+    if (scan.countNonManifoldEdges) {
+      scan.nonManifoldEdges = scan.countNonManifoldEdges();
+    }
+    ScratchFile copy(fs::temp_directory_path(), "quatview-load-", "." + scan.canonicalExtension);
+    copy.write(scan.canonical);
+    std::string().swap(scan.canonical); // the mesh is about to take the memory
+    OpenMeshQuiet quiet;
+    ok = OpenMesh::IO::read_mesh(*out.mesh, copy.path(), opt);
+  }
+  if (!ok) {
+    throw MeshFormatError("OpenMesh could not read it as " + scan.detail);
+  }
+  if (ext == "om") {
+    checkOmTopology(*out.mesh); // before anything circulates
+  }
+  compareCounts(scan, out);
+  out.mesh->release_vertex_status();
+  out.mesh->release_face_status();
+
+  out.normalsFromFile = scan.normals && opt.check(OpenMesh::IO::Options::VertexNormal);
+  out.colorsFromFile = scan.colors && opt.check(OpenMesh::IO::Options::VertexColor);
+  if (!out.colorsFromFile && out.mesh->has_vertex_colors()) {
+    out.mesh->release_vertex_colors();
+  }
+  settleAttributes(scan, out);
+  return out;
+}
+
+} // namespace
+
+bool isSupportedMeshExtension(const std::string& extension) {
+  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
+                     [&](const char* k) { return extension == k; });
+}
+
+std::vector<std::string> supportedMeshExtensions() {
+  return {std::begin(kExtensions), std::end(kExtensions)};
+}
+
+std::string meshFileFilter() {
+  std::string s;
+  for (const char* e : kExtensions) {
+    s += (s.empty() ? "*." : " *.") + std::string(e);
+  }
+  return s;
+}
+
+std::string meshExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') {
+    ext.erase(0, 1);
+  }
+  return lowerAscii(ext);
+}
+
+LoadedMesh loadMesh(const std::string& path) {
+  try {
+    return loadChecked(path);
+  } catch (const MeshLoadError&) {
+    throw;
+  } catch (const MeshFormatError& e) {
+    throw MeshLoadError(path, e.what());
+  } catch (const std::bad_alloc&) {
+    throw MeshLoadError(path, "runs out of memory while loading");
+  } catch (const std::exception& e) {
+    throw MeshLoadError(path, std::string("cannot be loaded: ") + e.what());
+  } catch (...) {
+    throw MeshLoadError(path, "cannot be loaded: unknown error");
+  }
+}
+
+} // namespace qv

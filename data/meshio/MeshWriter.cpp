@@ -1,0 +1,155 @@
+#include "meshio/MeshWriter.h"
+
+#include "fileio/FileOutBuf.h"
+#include "fileio/ScratchFile.h"
+#include "mesh/OpenMeshQuiet.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshSaveError.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <cmath>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <sys/stat.h>
+#include <system_error>
+#include <unistd.h>
+
+namespace qv {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The process umask without changing it (umask() would, racily).
+mode_t currentUmask() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "Umask:") {
+      std::string value;
+      status >> value;
+      return static_cast<mode_t>(std::stoul(value, nullptr, 8));
+    }
+  }
+  return 022;
+}
+
+void syncDirectory(const fs::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd); // best effort: the rename is already atomic
+    ::close(fd);
+  }
+}
+
+bool hasPolygons(const PolyMesh& mesh) {
+  for (const auto fh : mesh.faces()) {
+    if (mesh.valence(fh) != 3) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOptions& options) {
+  const std::string ext = meshExtension(path);
+  if (!isSupportedMeshExtension(ext)) {
+    throw MeshSaveError(path, (ext.empty() ? std::string("has no extension")
+                                           : "has an unknown extension '." + ext + "'") +
+                                  "; quatview writes .obj, .off, .ply, .stl and .om files");
+  }
+  for (const auto vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      throw MeshSaveError(path, "vertex " + std::to_string(vh.idx()) +
+                                    " has a non-finite coordinate; nothing was written");
+    }
+  }
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw MeshSaveError(path, "directory '" + dir.string() + "' does not exist");
+  }
+  const auto targetStatus = fs::status(target, ec);
+
+  // STL holds triangles only; OpenMesh's writer skips anything else.
+  std::optional<PolyMesh> triangulated;
+  if (ext == "stl" && hasPolygons(mesh)) {
+    triangulated.emplace(mesh);
+    triangulated->triangulate();
+  }
+  const PolyMesh& source = triangulated ? *triangulated : mesh;
+
+  OpenMesh::IO::Options opt;
+  if (options.binary && (ext == "ply" || ext == "stl")) {
+    opt += OpenMesh::IO::Options::Binary;
+  }
+  if (options.normals && mesh.has_vertex_normals() && ext != "stl") {
+    opt += OpenMesh::IO::Options::VertexNormal;
+  }
+  // OpenMesh's OBJ writer refuses vertex colours; STL has none.
+  if (options.colors && mesh.has_vertex_colors() && (ext == "ply" || ext == "off" || ext == "om")) {
+    opt += OpenMesh::IO::Options::VertexColor;
+  }
+
+  ScratchFile scratch(dir, "." + target.filename().string() + ".tmp-", "." + ext);
+  {
+    // Through our own buffer: OpenMesh returns true even when its writes
+    // fail (a full disk left a truncated file that then replaced the old one).
+    FileOutBuf out(scratch.path());
+    std::ostream stream(&out);
+    bool ok = false;
+    {
+      OpenMeshQuiet quiet;
+      ok = OpenMesh::IO::write_mesh(source, stream, ext, opt, 9); // 9 digits: floats round-trip
+    }
+    try {
+      out.finish();
+    } catch (const std::system_error& e) {
+      throw MeshSaveError(path, "cannot be written (" + e.code().message() +
+                                    "); the old file, if any, is unchanged");
+    }
+    if (!ok || fs::file_size(scratch.path(), ec) == 0) {
+      throw MeshSaveError(path, "OpenMesh could not write the mesh as ." + ext);
+    }
+  }
+  const mode_t mode = fs::exists(targetStatus)
+                          ? static_cast<mode_t>(targetStatus.permissions() & fs::perms::mask)
+                          : static_cast<mode_t>(0666 & ~currentUmask());
+  ::chmod(scratch.path().c_str(), mode);
+  fs::rename(scratch.path(), target, ec);
+  if (ec) {
+    // The scratch file goes with `scratch`; the target is untouched.
+    throw MeshSaveError(path, fs::is_directory(target)
+                                  ? std::string("is a directory")
+                                  : "cannot replace the file (" + ec.message() + ")");
+  }
+  scratch.release();
+  syncDirectory(dir);
+}
+
+} // namespace
+
+void saveMesh(const PolyMesh& mesh, const std::string& path) {
+  saveMesh(mesh, path, {});
+}
+
+void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options) {
+  try {
+    saveChecked(mesh, path, options);
+  } catch (const MeshSaveError&) {
+    throw;
+  } catch (const std::system_error& e) {
+    throw MeshSaveError(path, e.what());
+  } catch (const std::bad_alloc&) {
+    throw MeshSaveError(path, "runs out of memory while saving");
+  } catch (const std::exception& e) {
+    throw MeshSaveError(path, std::string("cannot be saved: ") + e.what());
+  }
+}
+
+} // namespace qv

@@ -1,0 +1,24 @@
+#pragma once
+// Saves meshes through OpenMesh's writers, atomically: the mesh is written to
+// a temporary file next to the target (".NAME.tmp-XXXXXX.EXT", keeping the
+// extension OpenMesh picks its writer by), flushed, and renamed over the
+// target. On any failure the temporary file is removed, the old file survives
+// and MeshSaveError names the file.
+#include "mesh/Mesh.h"
+
+#include <string>
+
+namespace qv {
+
+struct SaveOptions {
+  bool binary = true;  // PLY and STL (OM is always binary; OBJ and OFF never)
+  bool normals = true; // vertex normals, when the mesh has them (not STL)
+  bool colors = true;  // vertex colours, when the mesh has them (PLY, OFF, OM)
+};
+
+// The format follows the extension: obj, off, ply, stl or om. Polygons are
+// triangulated for STL only (a copy; the mesh is not changed).
+void saveMesh(const PolyMesh& mesh, const std::string& path);
+void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options);
+
+} // namespace qv

@@ -1,0 +1,276 @@
+#include "meshio/formats/ObjValidator.h"
+
+#include "mesh/FaceList.h"
+#include "meshio/TextScan.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+namespace qv {
+namespace {
+
+// Statements that carry no surface geometry quatview shows.
+bool isIgnorableKeyword(std::string_view k) {
+  static constexpr std::array<std::string_view, 14> kKnown = {
+      "o",   "g",      "s",      "mtllib", "usemtl", "vp",         "cstype",
+      "deg", "maplib", "usemap", "mg",     "lod",    "shadow_obj", "trace_obj"};
+  return std::find(kKnown.begin(), kKnown.end(), k) != kKnown.end();
+}
+
+bool isUnsupportedElement(std::string_view k) {
+  static constexpr std::array<std::string_view, 12> kElements = {
+      "l", "p", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "bmat"};
+  return std::find(kElements.begin(), kElements.end(), k) != kElements.end();
+}
+
+// Parses tokens[1..] as reals; `what` names the record for messages.
+void parseReals(const std::vector<std::string_view>& tokens, std::size_t maxCount,
+                std::vector<float>& out, const std::string& record, const char* valueName) {
+  out.clear();
+  for (std::size_t i = 1; i < tokens.size() && out.size() < maxCount; ++i) {
+    float f = 0.0f;
+    const NumberStatus st = parseFloat(tokens[i], f);
+    if (st != NumberStatus::Ok) {
+      throw MeshFormatError(record + " has " + numberProblem(st, tokens[i], valueName));
+    }
+    out.push_back(f);
+  }
+}
+
+struct Reference {
+  long long v = 0, t = 0, n = 0; // 0: absent
+};
+
+// Splits "v", "v/t", "v//n" or "v/t/n".
+bool parseReference(std::string_view token, Reference& ref) {
+  std::array<std::string_view, 3> parts{};
+  std::size_t part = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= token.size(); ++i) {
+    if (i == token.size() || token[i] == '/') {
+      if (part >= 3) {
+        return false;
+      }
+      parts[part++] = token.substr(start, i - start);
+      start = i + 1;
+    }
+  }
+  if (parts[0].empty() || !parseInteger(parts[0], ref.v)) {
+    return false;
+  }
+  ref.t = ref.n = 0;
+  if (part > 1 && !parts[1].empty() && !parseInteger(parts[1], ref.t)) {
+    return false;
+  }
+  if (part > 2 && !parts[2].empty() && !parseInteger(parts[2], ref.n)) {
+    return false;
+  }
+  return true;
+}
+
+// Resolves a 1-based or negative (relative) OBJ index to 1-based, or throws.
+long long resolve(long long index, std::size_t seenSoFar, std::size_t total, const char* singular,
+                  const char* pluralForm, const std::string& record) {
+  if (index == 0) {
+    throw MeshFormatError(record + " refers to " + singular + " 0; OBJ counts from 1");
+  }
+  if (index < 0) {
+    const long long resolved = static_cast<long long>(seenSoFar) + index + 1;
+    if (resolved < 1) {
+      throw MeshFormatError(record + " refers to " + singular + " " + std::to_string(index) +
+                            " but only " + counted(seenSoFar, singular, pluralForm) +
+                            " precede it");
+    }
+    return resolved;
+  }
+  if (static_cast<unsigned long long>(index) > total) {
+    throw MeshFormatError(record + " refers to " + singular + " " + std::to_string(index) +
+                          " but there are " + counted(total, singular, pluralForm));
+  }
+  return index;
+}
+
+} // namespace
+
+MeshFileScan validateObj(std::string_view bytes) {
+  const std::string_view text = checkedText(bytes, "OBJ");
+  MeshFileScan scan;
+  scan.canonicalExtension = "obj";
+  scan.detail = "OBJ";
+
+  std::vector<float> positions, colors, normals, values;
+  std::size_t coloredVertices = 0, texcoords = 0;
+  std::size_t ignoredElements = 0, unknownLines = 0;
+  std::string firstUnknown;
+  std::vector<std::string_view> tokens;
+
+  // Pass 1: vertex data. OpenMesh also reads all of it before any face.
+  TextLines lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    if (!line.empty() && line.back() == '\\') {
+      throw MeshFormatError("line " + std::to_string(lines.lineNumber()) +
+                            " ends with '\\'; OBJ line continuation is not supported");
+    }
+    splitTokens(line, tokens);
+    if (tokens.empty()) {
+      continue;
+    }
+    const std::string_view k = tokens[0];
+    const std::string at = " (line " + std::to_string(lines.lineNumber()) + ")";
+    if (k == "v") {
+      const std::string record = "vertex " + std::to_string(positions.size() / 3 + 1) + at;
+      parseReals(tokens, 7, values, record, "coordinate");
+      if (values.size() < 3) {
+        throw MeshFormatError(record + " has " +
+                              counted(values.size(), "coordinate", "coordinates") +
+                              "; a vertex needs 3");
+      }
+      positions.insert(positions.end(), values.begin(), values.begin() + 3);
+      if (values.size() == 6) { // x y z r g b
+        ++coloredVertices;
+        for (int c = 3; c < 6; ++c) {
+          colors.push_back(std::clamp(values[static_cast<std::size_t>(c)], 0.0f, 1.0f));
+        }
+      } else {
+        colors.insert(colors.end(), 3, 0.0f);
+      }
+    } else if (k == "vn") {
+      const std::string record = "normal " + std::to_string(normals.size() / 3 + 1) + at;
+      parseReals(tokens, 3, values, record, "component");
+      if (values.size() < 3) {
+        throw MeshFormatError(record + " has " + counted(values.size(), "component", "components") +
+                              "; a normal needs 3");
+      }
+      normals.insert(normals.end(), values.begin(), values.end());
+    } else if (k == "vt") {
+      parseReals(tokens, 3, values, "texture coordinate " + std::to_string(texcoords + 1) + at,
+                 "value");
+      ++texcoords;
+    } else if (k == "f" || k == "fo") {
+      // pass 2
+    } else if (isUnsupportedElement(k)) {
+      ++ignoredElements;
+    } else if (!isIgnorableKeyword(k)) {
+      if (unknownLines++ == 0) {
+        firstUnknown = "line " + std::to_string(lines.lineNumber()) + " " + quoted(k);
+      }
+    }
+  }
+  const std::size_t nv = positions.size() / 3;
+  const std::size_t nn = normals.size() / 3;
+  if (nv == 0) {
+    throw MeshFormatError("contains no vertices ('v' lines)");
+  }
+
+  // Pass 2: faces, with indices resolved against what precedes them.
+  FaceList faceList;
+  std::string faceText;
+  std::vector<std::uint32_t> face;
+  std::size_t seenV = 0, seenT = 0, seenN = 0, faceNumber = 0;
+  bool anyNormalRef = false;
+  std::vector<bool> normalRef(nv, false), cornerRef(nv, false);
+  TextLines again(text);
+  while (again.next(line)) {
+    splitTokens(line, tokens);
+    if (tokens.empty()) {
+      continue;
+    }
+    const std::string_view k = tokens[0];
+    if (k == "v") {
+      ++seenV;
+    } else if (k == "vt") {
+      ++seenT;
+    } else if (k == "vn") {
+      ++seenN;
+    } else if (k == "f" || k == "fo") {
+      ++faceNumber;
+      const std::string record = "face " + std::to_string(faceNumber) + " (line " +
+                                 std::to_string(again.lineNumber()) + ")";
+      face.clear();
+      faceText += 'f';
+      for (std::size_t i = 1; i < tokens.size(); ++i) {
+        Reference ref;
+        if (!parseReference(tokens[i], ref)) {
+          throw MeshFormatError(record + " has an invalid vertex reference " + quoted(tokens[i]));
+        }
+        const long long v = resolve(ref.v, seenV, nv, "vertex", "vertices", record);
+        if (ref.t != 0) {
+          resolve(ref.t, seenT, texcoords, "texture coordinate", "texture coordinates", record);
+        }
+        faceText += ' ';
+        appendNumber(faceText, v);
+        if (ref.n != 0) {
+          const long long n = resolve(ref.n, seenN, nn, "normal", "normals", record);
+          faceText += "//";
+          appendNumber(faceText, n);
+          anyNormalRef = true;
+          normalRef[static_cast<std::size_t>(v - 1)] = true;
+        }
+        cornerRef[static_cast<std::size_t>(v - 1)] = true;
+        face.push_back(static_cast<std::uint32_t>(v - 1));
+      }
+      faceText += '\n';
+      faceList.add(face, FaceList::Repeats::Remove);
+    }
+  }
+
+  scan.vertices = nv;
+  scan.faces = faceList.faces();
+  scan.degenerateFaces = faceList.degenerate();
+  scan.nonManifoldEdges = faceList.nonManifoldEdges();
+  scan.unreferencedVertices = faceList.unreferenced(nv);
+  scan.normals = anyNormalRef;
+  scan.colors = coloredVertices == nv;
+  scan.normalFilled = std::move(normalRef);
+  if (faceList.faces() > 0) { // without faces OpenMesh colours every vertex
+    scan.colorFilled = std::move(cornerRef);
+  }
+  if (coloredVertices > 0 && coloredVertices < nv) {
+    scan.warnings.push_back("vertex colours ignored: only " + std::to_string(coloredVertices) +
+                            " of " + std::to_string(nv) + " vertices have them");
+  }
+  if (ignoredElements > 0) {
+    scan.warnings.push_back(counted(ignoredElements, "line, point or curve element was",
+                                    "line, point or curve elements were") +
+                            " ignored");
+  }
+  if (unknownLines > 0) {
+    scan.warnings.push_back(counted(unknownLines, "line with an unknown statement was",
+                                    "lines with unknown statements were") +
+                            " ignored (first: " + firstUnknown + ")");
+  }
+
+  // The canonical copy: only what OpenMesh needs, in the order it reads it.
+  std::string& out = scan.canonical;
+  out.reserve(faceText.size() + positions.size() * 12 + normals.size() * 12);
+  for (std::size_t i = 0; i < nv; ++i) {
+    out += 'v';
+    for (int c = 0; c < 3; ++c) {
+      out += ' ';
+      appendNumber(out, positions[3 * i + static_cast<std::size_t>(c)]);
+    }
+    if (scan.colors) {
+      for (int c = 0; c < 3; ++c) {
+        out += ' ';
+        appendNumber(out, colors[3 * i + static_cast<std::size_t>(c)]);
+      }
+    }
+    out += '\n';
+  }
+  if (anyNormalRef) {
+    for (std::size_t i = 0; i < nn; ++i) {
+      out += "vn";
+      for (int c = 0; c < 3; ++c) {
+        out += ' ';
+        appendNumber(out, normals[3 * i + static_cast<std::size_t>(c)]);
+      }
+      out += '\n';
+    }
+  }
+  out += faceText;
+  return scan;
+}
+
+} // namespace qv

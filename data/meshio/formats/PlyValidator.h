@@ -1,0 +1,16 @@
+#pragma once
+#include "meshio/MeshFileScan.h"
+
+#include <string_view>
+
+namespace qv {
+
+// Checks a PLY file (ASCII or binary, either byte order) and rewrites its
+// vertices and faces as a canonical binary little-endian PLY: OpenMesh 9.0
+// trusts header counts (bad_alloc), writes out of bounds for out-of-range face
+// indices with face colours, mis-skips list properties of other elements,
+// returns partial meshes for truncated files and reads tristrips as 0 faces.
+// Numbers in messages are 0-based, as PLY indices count.
+MeshFileScan validatePly(std::string_view bytes);
+
+} // namespace qv

@@ -1,0 +1,286 @@
+#include "paraview/ParaViewExport.h"
+
+#include "fileio/AtomicFile.h"
+#include "fileio/FileNames.h"
+#include "math/TrackballMath.h"
+#include "math/Transforms.h"
+#include "paraview/RenderSessionScript.h" // generated from render_session.py
+#include "scene/SceneLook.h"
+#include "session/SessionInterpolation.h"
+#include "session/SessionJson.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace qv {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kMaxFrameSide = 16384;
+
+// 17 significant digits, '.' whatever the C locale says (the Qt application
+// sets it from the environment), so the number parses back to the same bits.
+std::string num(double v) {
+  if (!std::isfinite(v)) {
+    throw std::invalid_argument("a number to export is not finite");
+  }
+  std::array<char, 40> buf{};
+  const auto r =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, 17);
+  return std::string(buf.data(), r.ptr);
+}
+
+std::string list(const double* v, std::size_t n) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < n; ++i) {
+    s += (i ? ", " : "") + num(v[i]);
+  }
+  return s + "]";
+}
+
+std::string vec(const Vec3& v) {
+  const double a[3] = {v.x, v.y, v.z};
+  return list(a, 3);
+}
+
+// A Python bytes literal holding `s` exactly: paths are bytes on POSIX, and
+// the script turns them back with os.fsdecode, so no encoding can break them.
+std::string pyBytes(const std::string& s) {
+  static const char* hex = "0123456789abcdef";
+  std::string out = "b\"";
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out + "\"";
+}
+
+void checkOptions(const ParaViewExportOptions& o) {
+  if (o.width < 1 || o.height < 1 || o.width > kMaxFrameSide || o.height > kMaxFrameSide) {
+    throw std::invalid_argument("ParaView export: frame size " + std::to_string(o.width) + "x" +
+                                std::to_string(o.height) + " is not within 1..16384");
+  }
+  if (!(o.fps > 0.0) || !std::isfinite(o.fps)) {
+    throw std::invalid_argument("ParaView export: fps must be a positive number");
+  }
+  for (const Vec3& c : {o.backgroundBottom, o.backgroundTop}) {
+    for (int i = 0; i < 3; ++i) {
+      if (!(c[i] >= 0.0 && c[i] <= 1.0)) {
+        throw std::invalid_argument("ParaView export: background colours must be RGB in [0, 1]");
+      }
+    }
+  }
+  for (const auto& [name, m] : o.geometry) {
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        if (!std::isfinite(m[c][r])) {
+          throw std::invalid_argument("ParaView export: the geometry matrix of '" + name +
+                                      "' is not finite");
+        }
+      }
+    }
+  }
+}
+
+// The names a quatview scene gives the session's meshes (Scene::uniqueName):
+// the objects' matrices in key frames are keyed by them.
+std::vector<std::string> sceneNames(const std::vector<MeshEntry>& meshes) {
+  std::vector<std::string> names;
+  for (const MeshEntry& m : meshes) {
+    names.push_back(uniqueSceneName(m.name, [&](const std::string& n) {
+      return std::find(names.begin(), names.end(), n) != names.end();
+    }));
+  }
+  return names;
+}
+
+// `target` relative to the folder `from`, both made absolute and symlink-free
+// where they exist, so the script's realpath-based join finds the file.
+std::string relativePath(const fs::path& target, const fs::path& from) {
+  std::error_code ec;
+  fs::path t = fs::weakly_canonical(fs::absolute(target), ec);
+  if (ec) {
+    t = fs::absolute(target).lexically_normal();
+  }
+  fs::path f = fs::weakly_canonical(fs::absolute(from), ec);
+  if (ec) {
+    f = fs::absolute(from).lexically_normal();
+  }
+  const fs::path rel = t.lexically_relative(f);
+  return rel.empty() ? t.string() : rel.generic_string();
+}
+
+} // namespace
+
+bool paraViewReadsFile(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".ply" || ext == ".stl" || ext == ".obj" || ext == ".vtk" || ext == ".vtp";
+}
+
+ParaViewExportOptions paraViewExportOptionsFor(const Session& session) {
+  ParaViewExportOptions o;
+  if (session.size) {
+    o.width = session.size->width;
+    o.height = session.size->height;
+  }
+  o.fps = session.fps;
+  return o;
+}
+
+std::string paraViewScript(const Session& session, const std::string& sessionPath,
+                           const std::string& outDir, const ParaViewExportOptions& opts) {
+  checkOptions(opts);
+  validateSession(session);
+  if (session.keyframes.empty()) {
+    throw std::invalid_argument("ParaView export: the session has no key frames");
+  }
+  const std::vector<MeshEntry> meshes = resolveMeshPaths(session, sessionPath);
+  for (const MeshEntry& m : meshes) {
+    if (!paraViewReadsFile(m.path)) {
+      const std::string ext = lowerExtension(m.path);
+      throw std::invalid_argument(
+          "ParaView export: mesh '" + m.name + "' (" + m.path + "): ParaView has no reader for '" +
+          ext +
+          "' files; save it as PLY and point the session at that (ParaView reads .ply, "
+          ".stl, .obj, .vtk and .vtp)");
+    }
+  }
+  const std::vector<std::string> names = sceneNames(meshes);
+
+  // render_session.py, embedded at build time, up to and with its marker
+  // line; the session's data follow, then the rest of the script.
+  const std::string_view script = kRenderSessionScript;
+  const std::string_view marker = "# ---- written by quatview for this session ----\n";
+  const std::size_t split = script.find(marker) + marker.size();
+  std::string s(script.substr(0, split));
+  s += "SOURCE_SESSION = os.fsdecode(" + pyBytes(fs::absolute(sessionPath).string()) + ")\n";
+  s += "WIDTH, HEIGHT = " + std::to_string(opts.width) + ", " + std::to_string(opts.height) + "\n";
+  s += "FPS = " + num(opts.fps) + "\n";
+  s += "BACKGROUND_BOTTOM = " + vec(opts.backgroundBottom) + "\n";
+  s += "BACKGROUND_TOP = " + vec(opts.backgroundTop) + "\n";
+  s += "SURFACE_COLOR = " + vec(kDefaultSurfaceColor) + "\n";
+  s += "# (name, path relative to this script's folder)\n";
+  s += "MESHES = [\n";
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    s +=
+        "    (" + pyBytes(names[m]) + ", " + pyBytes(relativePath(meshes[m].path, outDir)) + "),\n";
+  }
+  s += "]\n";
+
+  // Frames as quatview's exporter renders them: frame i shows playback time
+  // exportFrameTime(i); an object the sample does not name keeps the matrix it
+  // had (identity before its first key frame), as in quatview's playback.
+  const int count = exportFrameCount(session, opts.fps);
+  std::vector<Mat4> geometry(meshes.size(), Mat4(1.0));
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    if (const auto it = opts.geometry.find(names[m]); it != opts.geometry.end()) {
+      geometry[m] = it->second;
+    }
+  }
+  std::vector<Mat4> current = geometry;
+  std::vector<std::vector<std::pair<int, Mat4>>> changes(meshes.size());
+  s += "# Per frame: playback time, session time, eye, focal point, view up,\n";
+  s += "# view angle (degrees), parallel projection (0 or 1), parallel scale.\n";
+  s += "FRAMES = [\n";
+  for (int i = 0; i < count; ++i) {
+    const double playback = exportFrameTime(i, opts.fps);
+    const double t = localTime(session, playback);
+    const SessionSample sm = sample(session, t);
+    const CameraFrame f = cameraFrame(sm.camera);
+    s += "    (" + num(playback) + ", " + num(t) + ", " + vec(f.eye) + ", " + vec(f.focal) + ", " +
+         vec(f.up) + ", " + num(sm.camera.viewAngle) + ", " + (sm.camera.parallel ? "1" : "0") +
+         ", " + num(f.parallelScale) + "),\n";
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+      if (const auto it = sm.objects.find(names[m]); it != sm.objects.end()) {
+        current[m] = it->second * geometry[m];
+      }
+      if (changes[m].empty() || changes[m].back().second != current[m]) {
+        changes[m].emplace_back(i, current[m]);
+      }
+    }
+  }
+  s += "]\n";
+  s += "# Per mesh (index in MESHES): [(first frame, 4x4 world matrix, row-major)],\n";
+  s += "# a new entry whenever the matrix changes.\n";
+  s += "MATRICES = {\n";
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    s += "    " + std::to_string(m) + ": [\n";
+    for (const auto& [frame, matrix] : changes[m]) {
+      const auto rows = toRowMajor(matrix);
+      s += "        (" + std::to_string(frame) + ", " + list(rows.data(), rows.size()) + "),\n";
+    }
+    s += "    ],\n";
+  }
+  s += "}\n";
+  s += script.substr(split);
+  return s;
+}
+
+void exportParaViewScript(const Session& session, const std::string& sessionPath,
+                          const std::string& outDir, const ParaViewExportOptions& opts) {
+  const std::string text = paraViewScript(session, sessionPath, outDir, opts);
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec || !fs::is_directory(outDir)) {
+    throw std::runtime_error(outDir + ": cannot create the folder: " +
+                             (ec ? ec.message() : std::string("not a folder")));
+  }
+  writeFileAtomically((fs::path(outDir) / kParaViewScriptName).string(), text);
+}
+
+std::string paraViewCameraConfiguration(const CameraState& state) {
+  const CameraFrame f = cameraFrame(state);
+  // The layout of ParaView's own writer (vtkSMCameraConfigurationWriter).
+  const std::string id = "1";
+  auto property = [&](const std::string& name, const std::vector<std::string>& values,
+                      const std::string& extra = "") {
+    std::string p = "    <Property name=\"" + name + "\" id=\"" + id + "." + name +
+                    "\" number_of_elements=\"" + std::to_string(values.size()) + "\">\n";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      p += "      <Element index=\"" + std::to_string(i) + "\" value=\"" + values[i] + "\"/>\n";
+    }
+    return p + extra + "    </Property>\n";
+  };
+  auto three = [](const Vec3& v) {
+    return std::vector<std::string>{num(v.x), num(v.y), num(v.z)};
+  };
+  std::string x = "<?xml version=\"1.0\"?>\n";
+  x += "<PVCameraConfiguration description=\"ParaView camera configuration\" version=\"1.0\">\n";
+  x += "  <Proxy group=\"views\" type=\"RenderView\" id=\"" + id + "\" servers=\"21\">\n";
+  x += property("CameraPosition", three(f.eye));
+  x += property("CameraFocalPoint", three(f.focal));
+  x += property("CameraViewUp", three(f.up));
+  x += property("CenterOfRotation", three(state.center));
+  x += property("RotationFactor", {"1"});
+  x += property("CameraViewAngle", {num(state.viewAngle)});
+  x += property("CameraParallelScale", {num(f.parallelScale)});
+  x += property("CameraParallelProjection", {state.parallel ? "1" : "0"},
+                "      <Domain name=\"bool\" id=\"" + id + ".CameraParallelProjection.bool\"/>\n");
+  x += "  </Proxy>\n";
+  x += "</PVCameraConfiguration>\n";
+  return x;
+}
+
+void exportParaViewCamera(const CameraState& state, const std::string& pvccPath) {
+  writeFileAtomically(pvccPath, paraViewCameraConfiguration(state));
+}
+
+} // namespace qv

@@ -1,0 +1,78 @@
+#pragma once
+// Hands a scene and its camera session to ParaView (docs/scaling.md): a
+// self-contained pvbatch script that renders every frame of the session with
+// the cameras and object matrices quatview computes, and ParaView camera
+// configuration files (.pvcc). Pure data code: writes text, renders nothing.
+#include "math/CameraState.h"
+#include "math/MathTypes.h"
+#include "scene/SceneLook.h"
+#include "session/Session.h"
+#include "session/SessionFrames.h" // exportFrameCount(), exportFrameTime(): the frames both exporters write
+
+#include <map>
+#include <string>
+
+namespace qv {
+
+// The script exportParaViewScript() writes into its folder.
+inline constexpr const char* kParaViewScriptName = "render_session.py";
+
+struct ParaViewExportOptions {
+  int width = 800; // frame size, pixels (1..16384)
+  int height = 600;
+  double fps = 30.0; // frame i shows playback time exportFrameTime(i, fps)
+  // quatview's gradient background (SceneRenderer), RGB in [0, 1].
+  Vec3 backgroundBottom = kDefaultBackgroundBottom;
+  Vec3 backgroundTop = kDefaultBackgroundTop;
+  // Per object (its scene name): a matrix applied in object space before the
+  // world matrix, for geometry the mesh file does not hold: the window's
+  // baked and previewed shear/scale (preview * baked). Missing: identity.
+  std::map<std::string, Mat4> geometry;
+};
+
+// Whether ParaView has a reader for the file, by its extension (.ply, .stl,
+// .obj, .vtk, .vtp, any case): the meshes exportParaViewScript accepts.
+bool paraViewReadsFile(const std::string& path);
+
+// The defaults with the session's hints: metadata.size (when set) and fps.
+ParaViewExportOptions paraViewExportOptionsFor(const Session& session);
+
+// Writes outDir/render_session.py (creating outDir), a pvbatch script that
+// renders frames frame_00000.png ... of the session, exportFrameCount(session,
+// opts.fps) of them, to `frames/` beside itself (or --out DIR). The meshes are
+// opened by paths relative to outDir (nothing is copied; move outDir and the
+// meshes together), each frame's camera (cameraFrame of the sampled state:
+// eye, focal point, up, view angle, parallel scale and projection) and object
+// matrices are literal numbers in the script, so ParaView's own interpolation
+// is never used. `sessionPath` is the session file the mesh paths are
+// relative to (resolveMeshPaths). The script's options and the MPI commands
+// are in docs/scaling.md.
+//
+// Throws std::invalid_argument for a session validateSession() refuses, one
+// without key frames, a mesh ParaView cannot read (only .ply, .stl, .obj,
+// .vtk, .vtp: convert OFF and OM meshes to PLY first) or options out of
+// range, and std::runtime_error naming the folder or file when writing fails
+// (the write is atomic: an old script survives a failed export).
+void exportParaViewScript(const Session& session, const std::string& sessionPath,
+                          const std::string& outDir, const ParaViewExportOptions& opts);
+
+// The script's text, as exportParaViewScript() writes it into outDir (the
+// relative mesh paths depend on outDir). Same errors, minus the writing.
+std::string paraViewScript(const Session& session, const std::string& sessionPath,
+                           const std::string& outDir, const ParaViewExportOptions& opts);
+
+// A ParaView camera configuration, as ParaView's "Save Camera" writes it
+// (<PVCameraConfiguration version="1.0">, a RenderView proxy with
+// CameraPosition, CameraFocalPoint, CameraViewUp, CenterOfRotation (the
+// trackball centre L), RotationFactor, CameraViewAngle, CameraParallelScale
+// and CameraParallelProjection), from cameraFrame(state). Numbers keep every
+// bit (17 significant digits). Throws std::invalid_argument for a state with
+// numbers that are not finite.
+std::string paraViewCameraConfiguration(const CameraState& state);
+
+// Writes paraViewCameraConfiguration(state) atomically to pvccPath ("Load
+// Camera" in ParaView, or vtkSMCameraConfigurationReader in Python). Throws
+// std::runtime_error naming the file when the write fails.
+void exportParaViewCamera(const CameraState& state, const std::string& pvccPath);
+
+} // namespace qv

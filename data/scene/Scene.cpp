@@ -1,0 +1,128 @@
+#include "scene/Scene.h"
+
+#include "math/Transforms.h"
+#include "mesh/MeshBridge.h"
+
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+namespace qv {
+
+void Bounds::include(const Vec3& p) {
+  if (!valid) {
+    min = max = p;
+    valid = true;
+    return;
+  }
+  min = glm::min(min, p);
+  max = glm::max(max, p);
+}
+
+void Bounds::include(const Bounds& b) {
+  if (b.valid) {
+    include(b.min);
+    include(b.max);
+  }
+}
+
+Bounds meshBounds(const PolyMesh& mesh) {
+  Bounds b;
+  for (const auto vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    b.include(Vec3(p[0], p[1], p[2]));
+  }
+  return b;
+}
+
+std::size_t Scene::add(std::string name, std::string file, std::string format, PolyMesh mesh) {
+  // A generated mesh: the one copy OpenMesh's missing move constructor costs.
+  return add(std::move(name), std::move(file), std::move(format), std::make_shared<PolyMesh>(mesh));
+}
+
+std::size_t Scene::add(std::string name, std::string file, std::string format,
+                       std::shared_ptr<PolyMesh> mesh) {
+  auto object = std::make_unique<SceneObject>();
+  object->name = uniqueName(name);
+  object->file = std::move(file);
+  object->format = std::move(format);
+  object->mesh = mesh ? std::move(mesh) : std::make_shared<PolyMesh>();
+  object->polyData = toPolyData(*object->mesh);
+  objects_.push_back(std::move(object));
+  return objects_.size() - 1;
+}
+
+void Scene::remove(std::size_t index) {
+  if (index < objects_.size()) {
+    objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(index));
+  }
+}
+
+void Scene::clear() {
+  objects_.clear();
+}
+
+std::unique_ptr<SceneObject> Scene::take(std::size_t index) {
+  if (index >= objects_.size()) {
+    return nullptr;
+  }
+  std::unique_ptr<SceneObject> o = std::move(objects_[index]);
+  objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(index));
+  return o;
+}
+
+std::size_t Scene::insert(std::size_t index, std::unique_ptr<SceneObject> object) {
+  index = std::min(index, objects_.size());
+  objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(index), std::move(object));
+  return index;
+}
+
+std::optional<std::size_t> Scene::find(const std::string& name) const {
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->name == name) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string uniqueSceneName(const std::string& base,
+                            const std::function<bool(const std::string&)>& taken) {
+  const std::string stem = base.empty() ? std::string("mesh") : base;
+  std::string name = stem;
+  for (int n = 2; taken(name); ++n) {
+    name = stem + " (" + std::to_string(n) + ")";
+  }
+  return name;
+}
+
+std::string Scene::uniqueName(const std::string& base) const {
+  return uniqueSceneName(base, [this](const std::string& n) { return find(n).has_value(); });
+}
+
+Bounds Scene::objectBounds(std::size_t i) const {
+  const SceneObject& o = at(i);
+  const Bounds local = meshBounds(*o.mesh);
+  Bounds world;
+  if (!local.valid) {
+    return world;
+  }
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 corner((c & 1) ? local.max.x : local.min.x, (c & 2) ? local.max.y : local.min.y,
+                      (c & 4) ? local.max.z : local.min.z);
+    world.include(transformPoint(o.matrix, corner));
+  }
+  return world;
+}
+
+Bounds Scene::visibleBounds() const {
+  Bounds b;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->visible) {
+      b.include(objectBounds(i));
+    }
+  }
+  return b;
+}
+
+} // namespace qv

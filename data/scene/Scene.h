@@ -1,0 +1,55 @@
+#pragma once
+// The objects on screen, in the order they were opened. No rendering here.
+#include "scene/SceneObject.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace qv {
+
+struct Bounds {
+  Vec3 min{0.0};
+  Vec3 max{0.0};
+  bool valid = false;
+  Vec3 center() const { return 0.5 * (min + max); }
+  double radius() const { return 0.5 * glm::length(max - min); }
+  void include(const Vec3& p);
+  void include(const Bounds& b);
+};
+
+class Scene {
+public:
+  // Takes the mesh, makes its polydata, and gives it a name unique in the
+  // scene ("bunny", "bunny (2)", ...). Returns the new object's index.
+  std::size_t add(std::string name, std::string file, std::string format, PolyMesh mesh);
+  // Takes the mesh without copying it (a loaded mesh: LoadedMesh::mesh).
+  std::size_t add(std::string name, std::string file, std::string format,
+                  std::shared_ptr<PolyMesh> mesh);
+  void remove(std::size_t index);
+  void clear();
+  // Moves an object out of / back into the scene (undoable removal).
+  std::unique_ptr<SceneObject> take(std::size_t index);
+  std::size_t insert(std::size_t index, std::unique_ptr<SceneObject> object);
+
+  std::size_t size() const { return objects_.size(); }
+  bool empty() const { return objects_.empty(); }
+  SceneObject& at(std::size_t i) { return *objects_.at(i); }
+  const SceneObject& at(std::size_t i) const { return *objects_.at(i); }
+  std::optional<std::size_t> find(const std::string& name) const;
+
+  std::string uniqueName(const std::string& base) const;
+
+  // World-space bounds of one object (its transform applied to its box
+  // corners) and of all visible ones.
+  Bounds objectBounds(std::size_t i) const;
+  Bounds visibleBounds() const;
+
+private:
+  std::vector<std::unique_ptr<SceneObject>> objects_;
+};
+
+// Local (untransformed) bounds of a mesh.
+Bounds meshBounds(const PolyMesh& mesh);
+
+} // namespace qv

@@ -1,0 +1,45 @@
+#pragma once
+// One mesh in the scene: its geometry (OpenMesh), the polydata VTK draws, and
+// its modelling transform.
+#include "math/MathTypes.h"
+#include "mesh/Mesh.h"
+#include "scene/SceneLook.h"
+
+#include <vtkSmartPointer.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace qv {
+
+enum class Representation { Surface, Wireframe, SurfaceWithEdges, Points };
+
+struct SceneObject {
+  std::string name;
+  std::string file; // empty for generated meshes
+  std::string format;
+  std::shared_ptr<PolyMesh> mesh;
+  vtkSmartPointer<vtkPolyData> polyData;
+  Mat4 matrix{1.0}; // world transform (row/column as GLM: column-major)
+  bool visible = true;
+  Vec3 color = kDefaultSurfaceColor;
+  bool normalsFromFile = false;
+  bool colorsFromFile = false;
+  // How it is drawn.
+  Representation representation = Representation::Surface;
+  bool flatShading = false;
+  bool showNormals = false;
+  bool showBounds = false;
+  // Geometry previewed on the actor before it is baked into the vertices
+  // (the transform dock's shear and scale): drawn as matrix * preview.
+  Mat4 preview{1.0};
+  // Everything applied into the vertices since loading, so Reset can undo it.
+  Mat4 baked{1.0};
+  // What loading reported (shown in the mesh-info dock, never hidden).
+  std::vector<std::string> loadWarnings;
+};
+
+} // namespace qv

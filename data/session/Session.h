@@ -1,0 +1,115 @@
+#pragma once
+// A camera session (reference section 9.2): key frames of the trackball camera
+// and of object transforms, replayed by interpolation. Plain values; the
+// curves are in SessionInterpolation.h, the file format in SessionJson.h.
+#include "math/CameraState.h"
+#include "math/MathTypes.h"
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace qv {
+
+// How the segment that starts at a key frame moves towards the next one.
+enum class Interpolation {
+  Constant, // hold this key frame, jump at the next one
+  Linear,   // slerp / lerp, constant speed within the segment
+  Smooth,   // C1 curve through the key frames (squad and cubic Hermite)
+};
+
+// Reparameterises the segment's local parameter. In: starts at rest, Out:
+// comes to rest, InOut: both. The velocity at the other end is kept.
+enum class Ease { None, In, Out, InOut };
+
+// How playback time maps onto the session (see localTime()).
+enum class CycleMode { Once, Repeat, PingPong };
+
+struct Keyframe {
+  double time = 0.0; // seconds
+  CameraState camera;
+  Interpolation interpolation = Interpolation::Smooth; // of the segment starting here
+  Ease ease = Ease::None;                              // of the segment starting here
+  std::map<std::string, Mat4> objects;                 // object name -> world matrix
+
+  bool operator==(const Keyframe& o) const {
+    return time == o.time && camera == o.camera && interpolation == o.interpolation &&
+           ease == o.ease && objects == o.objects;
+  }
+  bool operator!=(const Keyframe& o) const { return !(*this == o); }
+};
+
+// A mesh the session shows. In a file the path is relative to the session
+// file; resolveMeshPaths() (SessionJson.h) makes it absolute.
+struct MeshEntry {
+  std::string name;
+  std::string path;
+
+  bool operator==(const MeshEntry& o) const { return name == o.name && path == o.path; }
+  bool operator!=(const MeshEntry& o) const { return !(*this == o); }
+};
+
+struct SizeHint {
+  int width = 0;
+  int height = 0;
+
+  bool operator==(const SizeHint& o) const { return width == o.width && height == o.height; }
+  bool operator!=(const SizeHint& o) const { return !(*this == o); }
+};
+
+// Invariant: key frames in non-decreasing time order (the editing helpers keep
+// it; sample() and the file writer refuse anything else). Equal times are
+// allowed and make a jump.
+struct Session {
+  std::vector<Keyframe> keyframes;
+  CycleMode cycle = CycleMode::Once;
+  bool closed = false; // the last key frame flows back into the first
+  // Duration of the closing segment; unset means keyframeSpacing.
+  std::optional<double> closingDuration;
+  double keyframeSpacing = 1.0; // seconds between appended key frames
+  std::vector<MeshEntry> meshes;
+  std::map<std::string, CameraState> bookmarks; // named views
+  double fps = 30.0;                            // playback hint
+  std::optional<SizeHint> size;                 // view size hint, pixels
+
+  bool operator==(const Session& o) const {
+    return keyframes == o.keyframes && cycle == o.cycle && closed == o.closed &&
+           closingDuration == o.closingDuration && keyframeSpacing == o.keyframeSpacing &&
+           meshes == o.meshes && bookmarks == o.bookmarks && fps == o.fps && size == o.size;
+  }
+  bool operator!=(const Session& o) const { return !(*this == o); }
+};
+
+// The closing segment's duration: closingDuration, or the spacing.
+double closingSegmentDuration(const Session& s);
+
+// Throws std::invalid_argument naming the first problem: anything the file
+// format would refuse (times not finite or out of order, spacing or fps not
+// positive, closing duration negative, a camera cameraStateFromJson refuses,
+// a matrix not finite, an empty mesh path, a size hint not positive). An
+// empty session is valid.
+void validateSession(const Session& s);
+
+// Inserts a key frame after any with the same time, so the order holds;
+// returns its index. The new key frame is smooth, not eased, no objects.
+std::size_t addKeyframe(Session& s, double time, const CameraState& camera);
+std::size_t addKeyframe(Session& s, Keyframe keyframe);
+// Throws std::out_of_range for a bad index.
+void removeKeyframe(Session& s, std::size_t index);
+// Gives key frame `index` a new time and re-sorts; returns its new index.
+std::size_t moveKeyframe(Session& s, std::size_t index, double newTime);
+// Where the next appended key frame goes: last time + spacing (0 if empty).
+double nextKeyframeTime(const Session& s);
+
+// The spellings used by the file format and the user interface.
+std::string_view interpolationName(Interpolation i);
+std::string_view easeName(Ease e);
+std::string_view cycleModeName(CycleMode c);
+std::optional<Interpolation> interpolationFromName(std::string_view name);
+std::optional<Ease> easeFromName(std::string_view name);
+std::optional<CycleMode> cycleModeFromName(std::string_view name);
+
+} // namespace qv

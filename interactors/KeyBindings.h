@@ -1,0 +1,51 @@
+#pragma once
+// Every key and mouse gesture of a view, in one table, as f3d's interactor
+// keeps its bindings: the trackball style dispatches keys through it, and the
+// in-view help, Help > Keyboard and Mouse and the README's tables are made
+// from it or checked against it (tests/interactors).
+#include <string>
+#include <vector>
+
+namespace qv {
+
+enum class KeyAction {
+  PickToggle,
+  ResetView,
+  ViewPlusX,
+  ViewMinusX,
+  ViewPlusY,
+  ViewMinusY,
+  ViewPlusZ,
+  ViewMinusZ,
+  Isometric,
+  ToggleProjection,
+  AddKeyframe,
+  ToggleHelp,
+};
+
+struct KeyBinding {
+  std::string keys; // the characters that trigger it ("rR", "?h")
+  KeyAction action;
+  std::string group; // "camera", "object", "session", "help"
+  std::string label; // how the help writes the keys ("x y z / X Y Z" is one row)
+  std::string help;
+  bool inObjectMode; // also while an object is picked (the camera is frozen)
+};
+
+// What the mouse does; the style implements these in its button handlers.
+struct GestureBinding {
+  std::string gesture;
+  std::string help;
+};
+
+const std::vector<KeyBinding>& keyBindings();
+const std::vector<GestureBinding>& gestureBindings();
+
+// The binding a typed character triggers, or nullptr (then the key does
+// nothing: none of VTK's default keys is inherited).
+const KeyBinding* findKeyBinding(char key);
+
+// The in-view help overlay and the Help sheet: gestures, then keys.
+std::string shortcutsText();
+
+} // namespace qv

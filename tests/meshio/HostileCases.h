@@ -1,0 +1,44 @@
+#pragma once
+// Malformed and hostile mesh files, each with the phrase quatview's message
+// must contain. Shared by test_mesh_hostile.cpp and the program that prints
+// the table of docs/reliability.md, so the document shows real messages.
+#include "MeshFiles.h"
+#include "meshio/MeshLoader.h"
+
+#include <string>
+#include <vector>
+
+namespace qvtest {
+
+struct HostileCase {
+  enum class Kind { File, Missing, Directory };
+  std::string file;   // name inside the scratch directory
+  std::string what;   // what the file is, for the table
+  std::string bytes;  // content (Kind::File)
+  std::string phrase; // the message must contain this
+  Kind kind = Kind::File;
+};
+
+std::vector<HostileCase> hostileCases();
+
+// Files that load: most of them OpenMesh 9.0 alone mishandles (loses faces,
+// misreads, or changes the topology silently); quatview reports what changed.
+struct AcceptedCase {
+  std::string file;
+  std::string what;
+  std::string bytes;
+  std::size_t vertices = 0; // after loading
+  std::size_t faces = 0;
+  std::string warning; // a phrase one warning must contain ("" for none at all)
+};
+
+std::vector<AcceptedCase> acceptedCases();
+
+// "8 vertices, 6 faces; warnings: ..." for the table and its test.
+std::string describeLoad(const qv::LoadedMesh& loaded);
+
+// Creates the case inside dir (writes the file, makes the directory, or
+// nothing for a missing file) and returns its path.
+std::string materialize(const HostileCase& c, const TempDir& dir);
+
+} // namespace qvtest

@@ -1,0 +1,155 @@
+// Statistics with known answers, their JSON form, and the info command.
+#include "MeshFiles.h"
+#include "mesh/Primitives.h"
+#include "meshio/MeshInfo.h"
+#include "meshio/MeshInfoJson.h"
+#include "meshio/MeshLoader.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+qv::LoadedMesh loadText(const qvtest::TempDir& dir, const std::string& name, const char* text) {
+  return qv::loadMesh(dir.write(name, text));
+}
+} // namespace
+
+TEST(MeshInfo, CubeFromPrimitives) {
+  const qv::MeshInfo info = qv::computeMeshInfo(qv::makeCube());
+  EXPECT_EQ(info.vertices, 8u);
+  EXPECT_EQ(info.faces, 6u);
+  EXPECT_EQ(info.edges, 12u);
+  EXPECT_EQ(info.faceSizes, (std::map<std::size_t, std::size_t>{{4, 6}}));
+  EXPECT_NEAR(info.area, 6.0, 1e-12);
+  ASSERT_TRUE(info.volume.has_value());
+  EXPECT_NEAR(*info.volume, 1.0, 1e-12);
+  EXPECT_TRUE(info.closed);
+  EXPECT_EQ(info.eulerCharacteristic, 2);
+  EXPECT_EQ(info.boundaryEdges, 0u);
+  EXPECT_EQ(info.boundaryLoops, 0u);
+  ASSERT_TRUE(info.bounds.has_value());
+  EXPECT_EQ(*info.bounds, (std::array<double, 6>{0, 1, 0, 1, 0, 1}));
+  EXPECT_EQ(*info.center, (std::array<double, 3>{0.5, 0.5, 0.5}));
+}
+
+TEST(MeshInfo, OpenCylinderHasTwoBoundaryLoopsAndNoVolume) {
+  const qv::MeshInfo info = qv::computeMeshInfo(qv::makeOpenCylinder(16, 3, 1.0, 2.0));
+  EXPECT_EQ(info.boundaryLoops, 2u);
+  EXPECT_EQ(info.boundaryEdges, 32u);
+  EXPECT_EQ(info.eulerCharacteristic, 0);
+  EXPECT_FALSE(info.closed);
+  EXPECT_FALSE(info.volume.has_value());
+}
+
+TEST(MeshInfo, TorusIsClosedWithEulerCharacteristicZero) {
+  const double R = 2.0, r = 0.5;
+  const qv::MeshInfo info = qv::computeMeshInfo(qv::makeTorus(64, 32, R, r));
+  EXPECT_TRUE(info.closed);
+  EXPECT_EQ(info.eulerCharacteristic, 0);
+  EXPECT_EQ(info.nonManifoldVertices, 0u);
+  const double pi = 3.14159265358979323846;
+  ASSERT_TRUE(info.volume.has_value());
+  EXPECT_NEAR(*info.volume, 2 * pi * pi * R * r * r, 0.01 * 2 * pi * pi * R * r * r);
+  EXPECT_NEAR(info.area, 4 * pi * pi * R * r, 0.01 * 4 * pi * pi * R * r);
+}
+
+TEST(MeshInfo, CubeFileHasTheSameAnswers) {
+  qvtest::TempDir dir;
+  const qv::MeshInfo info = qv::computeMeshInfo(loadText(dir, "cube.obj", qvtest::kCubeObj));
+  EXPECT_EQ(info.edges, 12u);
+  EXPECT_EQ(info.eulerCharacteristic, 2);
+  EXPECT_TRUE(info.closed);
+  EXPECT_EQ(info.format, "obj");
+}
+
+TEST(MeshInfo, BowtieHasOneNonManifoldVertex) {
+  qvtest::TempDir dir;
+  const qv::MeshInfo info = qv::computeMeshInfo(loadText(dir, "bowtie.off", qvtest::kBowtieOff));
+  EXPECT_EQ(info.nonManifoldVertices, 1u);
+  EXPECT_EQ(info.nonManifoldEdges, 0u);
+  EXPECT_EQ(info.boundaryEdges, 6u);
+  EXPECT_FALSE(info.closed);
+}
+
+TEST(MeshInfo, ThreeTrianglesOnOneEdge) {
+  qvtest::TempDir dir;
+  const qv::MeshInfo info = qv::computeMeshInfo(loadText(dir, "fin.off", qvtest::kFinOff));
+  EXPECT_EQ(info.nonManifoldEdges, 1u);
+  EXPECT_EQ(info.nonManifoldFaces, 1u);
+  EXPECT_EQ(info.duplicatedVertices, 3u);
+  EXPECT_FALSE(info.closed);
+  ASSERT_FALSE(info.warnings.empty());
+}
+
+TEST(MeshInfo, JsonHasEveryKey) {
+  qvtest::TempDir dir;
+  const auto j =
+      qv::meshInfoToJson(qv::computeMeshInfo(loadText(dir, "cube.off", qvtest::kCubeOff)));
+  for (const char* key : {"file",
+                          "format",
+                          "vertices",
+                          "faces",
+                          "edges",
+                          "face_sizes",
+                          "bounds",
+                          "center",
+                          "area",
+                          "volume",
+                          "closed",
+                          "boundary_edges",
+                          "boundary_loops",
+                          "non_manifold_edges",
+                          "non_manifold_vertices",
+                          "isolated_vertices",
+                          "dropped_faces",
+                          "euler_characteristic",
+                          "normals_from_file",
+                          "colors_from_file",
+                          "warnings"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["face_sizes"].dump(), R"({"4":6})");
+  EXPECT_EQ(j["bounds"].size(), 6u);
+  EXPECT_NEAR(j["volume"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(j["euler_characteristic"].get<int>(), 2);
+  EXPECT_TRUE(j["warnings"].is_array());
+}
+
+TEST(MeshInfo, JsonVolumeIsNullForAnOpenMesh) {
+  const auto j = qv::meshInfoToJson(qv::computeMeshInfo(qv::makeOpenCylinder(8, 1, 1.0, 1.0)));
+  EXPECT_TRUE(j["volume"].is_null());
+  EXPECT_EQ(j["boundary_loops"].get<int>(), 2);
+}
+
+TEST(MeshInfo, InfoCommandWritesAnArrayPerFile) {
+  qvtest::TempDir dir;
+  const std::string a = dir.write("a.obj", qvtest::kCubeObj);
+  const std::string b = dir.write("b.off", qvtest::kBowtieOff);
+  std::ostringstream out, err;
+  EXPECT_EQ(qv::runInfoCommand({a, b}, out, err), 0);
+  EXPECT_EQ(err.str(), "");
+  const auto j = nlohmann::json::parse(out.str());
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["file"], a);
+  EXPECT_EQ(j[1]["non_manifold_vertices"], 1);
+}
+
+TEST(MeshInfo, InfoCommandReportsEachBadFileAndPrintsNoJson) {
+  qvtest::TempDir dir;
+  const std::string good = dir.write("good.obj", qvtest::kCubeObj);
+  const std::string bad = dir.write("bad.off", "OFF\n-1 -1 0\n");
+  const std::string missing = dir.file("missing.ply");
+  std::ostringstream out, err;
+  EXPECT_EQ(qv::runInfoCommand({good, bad, missing}, out, err), 1);
+  EXPECT_EQ(out.str(), "");
+  EXPECT_EQ(err.str(), "quatview: " + bad + ": header has a negative vertex count (-1)\n" +
+                           "quatview: " + missing + ": no such file\n");
+}
+
+TEST(MeshInfo, InfoCommandWithoutFilesPrintsAnEmptyArray) {
+  std::ostringstream out, err;
+  EXPECT_EQ(qv::runInfoCommand({}, out, err), 0);
+  EXPECT_EQ(out.str(), "[]\n");
+}

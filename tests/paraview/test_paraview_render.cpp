@@ -1,0 +1,175 @@
+// The ParaView hand-off (docs/scaling.md): the generated pvbatch script run
+// serially, under 'mpiexec pvbatch' (one parallel server) and under
+// 'mpiexec pvbatch --no-mpi' (frames split across processes). ParaView's
+// cameras must be quatview's at every frame, the frames the right size, and
+// the silhouettes those of the same frames rendered here with plain VTK the
+// way quatview draws them (camera from cameraFrame, object matrix as the
+// actor's user matrix). And the .pvcc camera file must load into ParaView.
+//
+// Needs pvbatch and ParaView's Python modules (scripts/setup-paraview.sh);
+// without them the pvbatch tests skip, or fail when QUATVIEW_REQUIRE_PARAVIEW
+// is set. They render, so they need an X display like the other image tests.
+//
+// This file: pvbatch renders, serially and under MPI, against quatview.
+#include "ParaViewHarness.h"
+
+#include <gtest/gtest.h>
+
+using namespace qvpv;
+
+TEST(ParaViewExport, PvbatchMatchesQuatview) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  const Scene scene = makeScene(dir);
+  qv::exportParaViewScript(scene.session, scene.sessionPath, scene.exportDir, options());
+  const std::string script = (fs::path(scene.exportDir) / qv::kParaViewScriptName).string();
+  const std::string cameras = dir.file("cameras.json");
+  // Default output folder: frames/ beside the script; quatview's gradient.
+  const auto r = runPvbatch("", {}, script, {"--cameras-json", cameras});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+
+  const auto expected = expectedFrames(scene);
+  ASSERT_EQ(expected.size(), 17u);
+  const double camErr = checkCameras({readJsonFile(cameras)}, expected, 1);
+  const auto reference = quatviewMasks(scene, expected);
+  double mean = 0.0;
+  const double minAgree =
+      checkFrames((fs::path(scene.exportDir) / "frames").string(), reference, false, mean);
+  report("pvbatch", camErr, minAgree, mean);
+
+  // The background is quatview's gradient: bottom and top rows of frame 0.
+  const Image first = readPng((fs::path(scene.exportDir) / "frames" / "frame_00000.png").string());
+  ASSERT_EQ(first.width, kWidth);
+  const qv::ParaViewExportOptions o = options();
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(first.at(0, 0)[c], 255.0 * o.backgroundBottom[c], 4.0) << "channel " << c;
+    EXPECT_NEAR(first.at(0, kHeight - 1)[c], 255.0 * o.backgroundTop[c], 4.0) << "channel " << c;
+  }
+}
+
+TEST(ParaViewExport, MpiexecPvbatchRendersEveryFrameInParallel) {
+  QV_REQUIRE_PARAVIEW(true);
+  TempDir dir;
+  const Scene scene = makeScene(dir);
+  qv::exportParaViewScript(scene.session, scene.sessionPath, scene.exportDir, options());
+  const std::string script = (fs::path(scene.exportDir) / qv::kParaViewScriptName).string();
+  const std::string cameras = dir.file("cameras.json");
+  const std::string out = dir.file("mpi-frames");
+  // One parallel server of two ranks: rank 0 runs the script, each mesh is
+  // spread over both ranks, every frame is composited from both.
+  const auto r =
+      runPvbatch(kMpiexec, {}, script,
+                 {"--out", out, "--cameras-json", cameras, "--mask-background", "--redistribute"});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+
+  const auto expected = expectedFrames(scene);
+  const double camErr = checkCameras({readJsonFile(cameras)}, expected, 2);
+  double mean = 0.0;
+  const double minAgree = checkFrames(out, quatviewMasks(scene, expected), true, mean);
+  report("mpiexec -n 2 pvbatch --redistribute", camErr, minAgree, mean);
+}
+
+TEST(ParaViewExport, MpiexecNoMpiSplitsFramesAcrossProcesses) {
+  QV_REQUIRE_PARAVIEW(true);
+  TempDir dir;
+  const Scene scene = makeScene(dir);
+  qv::exportParaViewScript(scene.session, scene.sessionPath, scene.exportDir, options());
+  const std::string script = (fs::path(scene.exportDir) / qv::kParaViewScriptName).string();
+  const std::string out = dir.file("split-frames");
+  // Two independent pvbatch processes; each renders the frames i % 2 == rank.
+  const auto r =
+      runPvbatch(kMpiexec, {"--no-mpi"}, script,
+                 {"--out", out, "--cameras-json", dir.file("cameras.json"), "--mask-background"});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+
+  const json part0 = readJsonFile(dir.file("cameras.part0.json"));
+  const json part1 = readJsonFile(dir.file("cameras.part1.json"));
+  EXPECT_EQ(part0.value("part", json()), json::array({0, 2}));
+  EXPECT_EQ(part1.value("part", json()), json::array({1, 2}));
+  for (const json& f : part0.at("frames")) {
+    EXPECT_EQ(f.at("frame").get<int>() % 2, 0);
+  }
+  const auto expected = expectedFrames(scene);
+  const double camErr = checkCameras({part0, part1}, expected, 1);
+  double mean = 0.0;
+  const double minAgree = checkFrames(out, quatviewMasks(scene, expected), true, mean);
+  report("mpiexec -n 2 pvbatch --no-mpi", camErr, minAgree, mean);
+}
+
+// The command a user runs: `quatview --export-paraview DIR SESSION.json`
+// needs no display and writes the script and the first frame's camera.
+TEST(ParaViewExport, PvbatchFramesMatchQuatviewsExportedFrames) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  const Scene scene = makeScene(dir);
+  const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
+  const std::string out = dir.file("cli");
+  const auto w = qvtest::runQuatview(
+      {"--export-paraview", out, scene.sessionPath, "--size", size, "--fps", std::to_string(kFps)});
+  ASSERT_EQ(w.exitCode, 0) << w.out;
+  const std::string mine = dir.file("quatview-frames");
+  const auto q = qvtest::runQuatview({"--batch", "--session", scene.sessionPath, "--size", size,
+                                      "--fps", std::to_string(kFps), "--export-frames", mine});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  const auto r = runPvbatch("", {}, (fs::path(out) / qv::kParaViewScriptName).string(), {});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+
+  const std::size_t count = expectedFrames(scene).size();
+  std::vector<Mask> reference;
+  for (std::size_t i = 0; i < count; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+    const std::string path = (fs::path(mine) / name).string();
+    ASSERT_TRUE(fs::exists(path)) << path;
+    reference.push_back(maskOnGradient(readPng(path), options()));
+  }
+  double mean = 0.0;
+  const double minAgree = checkFrames((fs::path(out) / "frames").string(), reference, false, mean);
+  report("quatview --export-frames vs pvbatch", 0.0, minAgree, mean);
+}
+
+TEST(ParaViewExport, PvccLoadsIntoParaView) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  CameraState c;
+  c.qRot = qv::quatFromAxisAngle(glm::normalize(Vec3(0.3, -1.0, 0.2)), 2.1);
+  c.center = Vec3(0.5, -1.25, 2.0);
+  c.zEye = 7.3;
+  c.t = Vec3(0.1, -0.2, -1.1);
+  c.viewAngle = 41.5;
+  c.parallel = true;
+  const std::string pvcc = dir.file("view.pvcc");
+  qv::exportParaViewCamera(c, pvcc);
+
+  // ParaView's own reader, into a view that has something to show.
+  const std::string loader = dir.file("load_pvcc.py");
+  qvtest::writeText(loader, R"PY(import json, sys
+from paraview import servermanager
+import paraview.simple as pv
+view = pv.CreateView("RenderView")
+pv.Show(pv.Sphere(), view)
+pv.Render(view)
+reader = servermanager.vtkSMCameraConfigurationReader()
+reader.SetRenderViewProxy(view.SMProxy)
+ok = reader.ReadConfiguration(sys.argv[1])
+pv.Render(view)
+cam = view.GetActiveCamera()
+with open(sys.argv[2], "w") as f:
+    json.dump({"ok": bool(ok), "position": list(cam.GetPosition()),
+               "focal_point": list(cam.GetFocalPoint()), "view_up": list(cam.GetViewUp()),
+               "view_angle": cam.GetViewAngle(), "parallel": bool(cam.GetParallelProjection()),
+               "parallel_scale": cam.GetParallelScale(),
+               "center_of_rotation": list(view.CenterOfRotation)}, f)
+)PY");
+  const std::string result = dir.file("loaded.json");
+  const auto r = runPvbatch("", {}, loader, {pvcc, result});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+  const json got = readJsonFile(result);
+  ASSERT_TRUE(got.value("ok", false)) << got.dump();
+  Expected e{c, qv::cameraFrame(c), {}};
+  std::string what;
+  const double err = cameraError(got, e, what);
+  EXPECT_LE(err, 1e-12) << what;
+  EXPECT_LE(glm::length(vec3(got.at("center_of_rotation")) - c.center), 1e-15);
+  std::cout << "[paraview] pvcc round trip: max camera error " << err << std::endl;
+}
