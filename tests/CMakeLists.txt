@@ -41,6 +41,12 @@ function(quatview_add_gtest name)
   endif()
 endfunction()
 
+# Shapes known by construction, for the tests only (not in quatview_data).
+add_library(quatview_test_shapes STATIC support/TestShapes.cpp)
+target_include_directories(quatview_test_shapes PUBLIC ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(quatview_test_shapes PUBLIC quatview_data)
+quatview_target_options(quatview_test_shapes)
+
 add_subdirectory(math)
 add_subdirectory(meshio)
 add_subdirectory(interactors)

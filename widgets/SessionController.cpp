@@ -163,7 +163,9 @@ void SessionController::play() {
   if (session_.keyframes.empty()) {
     return;
   }
-  if (session_.cycle == CycleMode::Once && time_ >= duration()) {
+  // From the start after the end of a Once session, and after K parked the
+  // cursor past the end (in Repeat that cursor would wrap to mid-session).
+  if (cursorParked_ || (session_.cycle == CycleMode::Once && time_ >= duration())) {
     time_ = 0.0;
   }
   cursorParked_ = false;

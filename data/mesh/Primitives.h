@@ -1,7 +1,10 @@
 #pragma once
-// Meshes made by code: the bundled sample, and shapes whose properties are
-// known by construction for the tests.
+// Meshes made by code: the bundled sample. The tests' shapes, whose
+// properties are known by construction, are in tests/support/TestShapes.h.
+#include "math/MathTypes.h"
 #include "mesh/Mesh.h"
+
+#include <vector>
 
 namespace qv {
 
@@ -9,16 +12,9 @@ namespace qv {
 // Asymmetric enough that a turn of the trackball is easy to see.
 PolyMesh makeTrefoilKnot(int segments = 240, int sides = 24, double tubeRadius = 0.35);
 
-// The unit cube [0,1]^3 as 8 vertices and 6 outward quads.
-PolyMesh makeCube();
-
-// A torus of quads around the z axis: ring radius R, tube radius r.
-PolyMesh makeTorus(int ringSegments, int tubeSegments, double R, double r);
-
-// An open cylinder (no caps) of quads around the z axis from z=0 to z=height.
-PolyMesh makeOpenCylinder(int segments, int stacks, double radius, double height);
-
-// A UV sphere of triangles and quads with poles.
-PolyMesh makeSphere(int slices, int stacks, double radius);
+// A grid of nu x nv quads from its points (nu x nv, or nu x (nv + 1) when
+// v does not wrap); u always wraps around. The sample's and the test shapes'
+// common construction.
+PolyMesh quadGridMesh(int nu, int nv, bool wrapV, const std::vector<Vec3>& points);
 
 } // namespace qv

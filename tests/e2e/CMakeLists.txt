@@ -28,7 +28,7 @@ add_dependencies(test_e2e_session quatview)
 
 quatview_add_gtest(test_level_of_detail
   SOURCES test_level_of_detail.cpp
-  LIBS quatview_interactors
+  LIBS quatview_interactors quatview_test_shapes
   LABELS e2e lod
   RENDERS)
 vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)

@@ -5,6 +5,7 @@
 #include "LevelOfDetail.h"
 #include "OffscreenView.h"
 #include "SceneRenderer.h"
+#include "TestShapes.h"
 #include "ViewController.h"
 #include "mesh/MeshBridge.h"
 #include "mesh/Primitives.h"
@@ -77,7 +78,7 @@ struct Fixture {
 };
 
 TEST(LevelOfDetail, ABigMeshIsDrawnWithItsProxyWhileDraggingAndInFullAfter) {
-  Fixture f(qv::makeTorus(900, 300, 1.0, 0.35)); // 540k triangles
+  Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35)); // 540k triangles
   vtkPolyData* full = f.scene.at(0).polyData;
   ASSERT_GT(qv::drawnTriangles(full), qv::SceneRenderer::kDefaultLodThreshold);
   EXPECT_EQ(f.renderer().drawn(0), full);
@@ -113,12 +114,12 @@ TEST(LevelOfDetail, ABigMeshIsDrawnWithItsProxyWhileDraggingAndInFullAfter) {
 }
 
 TEST(LevelOfDetail, SmallMeshesAndLevelOfDetailOffAreNeverSimplified) {
-  Fixture small(qv::makeTorus(120, 60, 1.0, 0.35));
+  Fixture small(qvtest::makeTorus(120, 60, 1.0, 0.35));
   small.send(vtkCommand::LeftButtonPressEvent, 200, 150);
   EXPECT_EQ(small.renderer().drawn(0), small.scene.at(0).polyData.Get());
   small.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
 
-  Fixture big(qv::makeTorus(900, 300, 1.0, 0.35));
+  Fixture big(qvtest::makeTorus(900, 300, 1.0, 0.35));
   big.renderer().setLodThreshold(0);
   big.send(vtkCommand::RightButtonPressEvent, 200, 150);
   EXPECT_EQ(big.renderer().drawn(0), big.scene.at(0).polyData.Get());
@@ -126,7 +127,7 @@ TEST(LevelOfDetail, SmallMeshesAndLevelOfDetailOffAreNeverSimplified) {
 }
 
 TEST(LevelOfDetail, ChangedGeometryGetsANewProxy) {
-  Fixture f(qv::makeTorus(900, 300, 1.0, 0.35));
+  Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35));
   f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
   double before[6];
   f.renderer().drawn(0)->GetBounds(before);

@@ -3,9 +3,9 @@
 #include "FuzzEntryPoints.h"
 #include "HostileCases.h"
 #include "MeshFiles.h"
+#include "TestShapes.h"
 #include "batch/EventLog.h"
 #include "math/Quaternion.h"
-#include "mesh/Primitives.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
 #include "session/Session.h"
@@ -68,8 +68,8 @@ void addMesh(SeedList& list, const std::string& name, const std::string& fileNam
 // colours, binary and ASCII.
 void addWrittenMeshes(SeedList& list) {
   qvtest::TempDir dir;
-  qv::PolyMesh cube = qv::makeCube();
-  qv::PolyMesh torus = qv::makeTorus(8, 5, 1.0, 0.3);
+  qv::PolyMesh cube = qvtest::makeCube();
+  qv::PolyMesh torus = qvtest::makeTorus(8, 5, 1.0, 0.3);
   torus.request_vertex_colors();
   int i = 0;
   for (const auto vh : torus.vertices()) {

@@ -284,6 +284,12 @@ TEST(WindowDefects, TheTimelineReadoutStaysWithinTheSessionWhileLoopingAndAfterK
   auto* scrub = dock->findChild<QSlider*>();
   ASSERT_NE(scrub, nullptr);
   EXPECT_EQ(scrub->value(), scrub->maximum());
+  // Play after K starts from the beginning, in Repeat too (not where the
+  // parked cursor would wrap to).
+  s->setCycle(qv::CycleMode::Repeat);
+  s->play();
+  EXPECT_LT(s->shownTime(), 0.5) << dock->timeText().toStdString();
+  s->stop();
   for (qv::CycleMode mode : {qv::CycleMode::Repeat, qv::CycleMode::PingPong}) {
     s->setCycle(mode);
     s->stop();

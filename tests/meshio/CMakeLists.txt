@@ -3,7 +3,8 @@
 add_library(quatview_mesh_testsupport STATIC MeshFiles.cpp HostileCases.cpp AcceptedCases.cpp
   VtkReference.cpp)
 target_include_directories(quatview_mesh_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatview_mesh_testsupport PUBLIC quatview_data VTK::IOPLY VTK::IOGeometry)
+target_link_libraries(quatview_mesh_testsupport PUBLIC quatview_data quatview_test_shapes VTK::IOPLY
+  VTK::IOGeometry)
 quatview_target_options(quatview_mesh_testsupport)
 
 quatview_add_gtest(test_mesh

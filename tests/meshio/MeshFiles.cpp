@@ -1,5 +1,7 @@
 #include "MeshFiles.h"
 
+#include "TestShapes.h"
+
 #include <atomic>
 #include <cstring>
 #include <fstream>

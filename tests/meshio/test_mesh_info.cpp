@@ -1,6 +1,6 @@
 // Statistics with known answers, their JSON form, and the info command.
 #include "MeshFiles.h"
-#include "mesh/Primitives.h"
+#include "TestShapes.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshInfoJson.h"
 #include "meshio/MeshLoader.h"
@@ -16,7 +16,7 @@ qv::LoadedMesh loadText(const qvtest::TempDir& dir, const std::string& name, con
 } // namespace
 
 TEST(MeshInfo, CubeFromPrimitives) {
-  const qv::MeshInfo info = qv::computeMeshInfo(qv::makeCube());
+  const qv::MeshInfo info = qv::computeMeshInfo(qvtest::makeCube());
   EXPECT_EQ(info.vertices, 8u);
   EXPECT_EQ(info.faces, 6u);
   EXPECT_EQ(info.edges, 12u);
@@ -34,7 +34,7 @@ TEST(MeshInfo, CubeFromPrimitives) {
 }
 
 TEST(MeshInfo, OpenCylinderHasTwoBoundaryLoopsAndNoVolume) {
-  const qv::MeshInfo info = qv::computeMeshInfo(qv::makeOpenCylinder(16, 3, 1.0, 2.0));
+  const qv::MeshInfo info = qv::computeMeshInfo(qvtest::makeOpenCylinder(16, 3, 1.0, 2.0));
   EXPECT_EQ(info.boundaryLoops, 2u);
   EXPECT_EQ(info.boundaryEdges, 32u);
   EXPECT_EQ(info.eulerCharacteristic, 0);
@@ -44,7 +44,7 @@ TEST(MeshInfo, OpenCylinderHasTwoBoundaryLoopsAndNoVolume) {
 
 TEST(MeshInfo, TorusIsClosedWithEulerCharacteristicZero) {
   const double R = 2.0, r = 0.5;
-  const qv::MeshInfo info = qv::computeMeshInfo(qv::makeTorus(64, 32, R, r));
+  const qv::MeshInfo info = qv::computeMeshInfo(qvtest::makeTorus(64, 32, R, r));
   EXPECT_TRUE(info.closed);
   EXPECT_EQ(info.eulerCharacteristic, 0);
   EXPECT_EQ(info.nonManifoldVertices, 0u);
@@ -117,7 +117,7 @@ TEST(MeshInfo, JsonHasEveryKey) {
 }
 
 TEST(MeshInfo, JsonVolumeIsNullForAnOpenMesh) {
-  const auto j = qv::meshInfoToJson(qv::computeMeshInfo(qv::makeOpenCylinder(8, 1, 1.0, 1.0)));
+  const auto j = qv::meshInfoToJson(qv::computeMeshInfo(qvtest::makeOpenCylinder(8, 1, 1.0, 1.0)));
   EXPECT_TRUE(j["volume"].is_null());
   EXPECT_EQ(j["boundary_loops"].get<int>(), 2);
 }

@@ -1,9 +1,9 @@
 // Each format loads from small hand-written files; counts, bounds and area
 // agree with VTK's own readers on the same bytes.
 #include "MeshFiles.h"
+#include "TestShapes.h"
 #include "VtkReference.h"
 #include "mesh/OpenMeshQuiet.h"
-#include "mesh/Primitives.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
@@ -213,7 +213,7 @@ TEST(MeshLoading, AsciiAndBinaryStlMatchVtk) {
 
 TEST(MeshLoading, OmWrittenByOpenMeshRoundTrips) {
   TempDir dir;
-  const qv::PolyMesh torus = qv::makeTorus(12, 8, 2.0, 0.5);
+  const qv::PolyMesh torus = qvtest::makeTorus(12, 8, 2.0, 0.5);
   const std::string path = dir.file("torus.om");
   {
     qv::OpenMeshQuiet quiet;
@@ -287,7 +287,7 @@ TEST(MeshLoading, ConcurrentLoadsAndSavesGiveTheRightMeshes) {
           if (qv::loadMesh(path).mesh->n_faces() != faces) {
             ++wrong;
           }
-          qv::saveMesh(qv::makeCube(), dir.file("out" + std::to_string(t) + ".ply"));
+          qv::saveMesh(qvtest::makeCube(), dir.file("out" + std::to_string(t) + ".ply"));
         } catch (const std::exception&) {
           ++wrong;
         }

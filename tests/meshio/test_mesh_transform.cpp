@@ -1,6 +1,7 @@
 // Baking a 4x4 matrix into a mesh: points by the matrix, normals by the
 // inverse transpose.
 #include "MeshFiles.h"
+#include "TestShapes.h"
 #include "math/Transforms.h"
 #include "mesh/MeshTransform.h"
 #include "mesh/Primitives.h"
@@ -16,7 +17,7 @@ qv::Vec3 toVec(const OpenMesh::Vec3f& v) {
   return {v[0], v[1], v[2]};
 }
 
-// The face of makeCube() whose normal is closest to `n`.
+// The face of qvtest::makeCube() whose normal is closest to `n`.
 qv::PolyMesh::FaceHandle faceFacing(const qv::PolyMesh& mesh, const qv::Vec3& n) {
   qv::PolyMesh::FaceHandle best;
   double bestDot = -2.0;
@@ -49,7 +50,7 @@ TEST(MeshTransform, ShearThenInverseRestoresVertices) {
 
 TEST(MeshTransform, ShearTiltsTheNormalsByTheInverseTranspose) {
   // z' = z + k x tilts the top face z = 1 into z = 1 + k x: normal (-k, 0, 1).
-  qv::PolyMesh cube = qv::makeCube();
+  qv::PolyMesh cube = qvtest::makeCube();
   const double k = 0.5;
   const auto top = faceFacing(cube, {0, 0, 1});
   qv::applyTransform(cube, qv::shearing(qv::ShearPair::ZX, k));
@@ -60,7 +61,7 @@ TEST(MeshTransform, ShearTiltsTheNormalsByTheInverseTranspose) {
 }
 
 TEST(MeshTransform, ScaleMovesPointsAndKeepsUnitNormals) {
-  qv::PolyMesh sphere = qv::makeSphere(16, 8, 1.0);
+  qv::PolyMesh sphere = qvtest::makeSphere(16, 8, 1.0);
   qv::applyTransform(sphere, qv::scaling({2.0, 3.0, 4.0}));
   for (const auto vh : sphere.vertices()) {
     const qv::Vec3 p = toVec(sphere.point(vh));
@@ -74,7 +75,7 @@ TEST(MeshTransform, ScaleMovesPointsAndKeepsUnitNormals) {
 }
 
 TEST(MeshTransform, MirrorReversesFacesSoWindingAgreesWithNormals) {
-  qv::PolyMesh cube = qv::makeCube();
+  qv::PolyMesh cube = qvtest::makeCube();
   qv::applyTransform(cube, qv::scaling({-1.0, 1.0, 1.0}));
   std::vector<qv::Vec3> stored;
   for (const auto fh : cube.faces()) {
@@ -90,7 +91,7 @@ TEST(MeshTransform, MirrorReversesFacesSoWindingAgreesWithNormals) {
 
 TEST(MeshTransform, SavedAndReloadedEqualsTransformed) {
   qvtest::TempDir dir;
-  qv::PolyMesh torus = qv::makeTorus(12, 6, 2.0, 0.5);
+  qv::PolyMesh torus = qvtest::makeTorus(12, 6, 2.0, 0.5);
   const qv::Mat4 x =
       qv::compose(qv::translation({1, -2, 3}),
                   qv::compose(qv::rotationZ(0.3), qv::shearing(qv::ShearPair::YX, 0.2)));
@@ -106,7 +107,7 @@ TEST(MeshTransform, SavedAndReloadedEqualsTransformed) {
 }
 
 TEST(MeshTransform, RejectsSingularAndNonAffineMatricesWithoutChangingTheMesh) {
-  qv::PolyMesh cube = qv::makeCube();
+  qv::PolyMesh cube = qvtest::makeCube();
   const qv::PolyMesh before = cube;
   EXPECT_THROW(qv::applyTransform(cube, qv::scaling({1.0, 0.0, 1.0})), std::invalid_argument);
   qv::Mat4 projective(1.0);

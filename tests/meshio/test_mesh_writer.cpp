@@ -1,7 +1,7 @@
 // saveMesh in every format, and its atomicity: the old file survives any
 // failure, and no temporary file is left behind.
 #include "MeshFiles.h"
-#include "mesh/Primitives.h"
+#include "TestShapes.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshSaveError.h"
@@ -55,7 +55,7 @@ void expectSameGeometry(const qv::PolyMesh& a, const qv::PolyMesh& b, const std:
 
 TEST(MeshWriter, EveryFormatRoundTrips) {
   qvtest::TempDir dir;
-  const qv::PolyMesh torus = qv::makeTorus(10, 6, 2.0, 0.7);
+  const qv::PolyMesh torus = qvtest::makeTorus(10, 6, 2.0, 0.7);
   for (const char* ext : {"obj", "off", "ply", "om", "stl"}) {
     SCOPED_TRACE(ext);
     const std::string path = dir.file(std::string("torus.") + ext);
@@ -77,7 +77,7 @@ TEST(MeshWriter, EveryFormatRoundTrips) {
 
 TEST(MeshWriter, BinaryAndAsciiPlyAndColours) {
   qvtest::TempDir dir;
-  qv::PolyMesh cube = qv::makeCube();
+  qv::PolyMesh cube = qvtest::makeCube();
   cube.request_vertex_colors();
   for (const auto vh : cube.vertices()) {
     cube.set_color(vh, qv::PolyMesh::Color(static_cast<unsigned char>(30 * vh.idx()), 7, 200));
@@ -102,7 +102,7 @@ TEST(MeshWriter, ReplacesAnExistingFileAtomically) {
   qvtest::TempDir dir;
   const std::string path = dir.write("mesh.off", "old content\n");
   fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-  qv::saveMesh(qv::makeCube(), path);
+  qv::saveMesh(qvtest::makeCube(), path);
   EXPECT_EQ(qv::loadMesh(path).mesh->n_faces(), 6u);
   EXPECT_EQ(fs::status(path).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
@@ -112,7 +112,7 @@ TEST(MeshWriter, ReplacesAnExistingFileAtomically) {
 TEST(MeshWriter, FailureLeavesTheOldFileAndNoTemporaryFile) {
   qvtest::TempDir dir;
   const std::string path = dir.write("keep.ply", "precious\n");
-  qv::PolyMesh broken = qv::makeCube();
+  qv::PolyMesh broken = qvtest::makeCube();
   broken.set_point(qv::PolyMesh::VertexHandle(3),
                    qv::PolyMesh::Point(std::numeric_limits<float>::quiet_NaN(), 0, 0));
   try {
@@ -133,7 +133,7 @@ TEST(MeshWriter, RenameFailureRemovesTheTemporaryFile) {
   // rename cannot, and the directory must stay as it was.
   fs::create_directories(dir.path() / "target.obj" / "inside");
   try {
-    qv::saveMesh(qv::makeCube(), dir.file("target.obj"));
+    qv::saveMesh(qvtest::makeCube(), dir.file("target.obj"));
     ADD_FAILURE() << "replaced a directory";
   } catch (const qv::MeshSaveError& e) {
     EXPECT_NE(e.problem().find("is a directory"), std::string::npos) << e.what();
@@ -144,7 +144,7 @@ TEST(MeshWriter, RenameFailureRemovesTheTemporaryFile) {
 
 TEST(MeshWriter, ClearErrorsForBadTargets) {
   qvtest::TempDir dir;
-  const qv::PolyMesh cube = qv::makeCube();
+  const qv::PolyMesh cube = qvtest::makeCube();
   auto problemOf = [&](const std::string& path) {
     try {
       qv::saveMesh(cube, path);
@@ -163,7 +163,7 @@ TEST(MeshWriter, ClearErrorsForBadTargets) {
 
 TEST(MeshWriter, StlTriangulatesACopyOnly) {
   qvtest::TempDir dir;
-  const qv::PolyMesh cube = qv::makeCube();
+  const qv::PolyMesh cube = qvtest::makeCube();
   qv::saveMesh(cube, dir.file("cube.stl"));
   EXPECT_EQ(cube.n_faces(), 6u);
   EXPECT_EQ(contentOf(dir.file("cube.stl")).size(), 84u + 50u * 12u); // binary by default

@@ -5,6 +5,7 @@
 // Then the loader: a binary PLY (the direct build) and an OBJ (OpenMesh's
 // reader) of the same mesh load to the same mesh.
 #include "MeshFiles.h"
+#include "TestShapes.h"
 #include "mesh/MeshBridge.h"
 #include "mesh/Primitives.h"
 #include "mesh/TriangleMeshBuilder.h"
@@ -99,9 +100,9 @@ void expectSameMesh(const PolyMesh& want, const PolyMesh& got) {
 }
 
 TEST(TriangleBuilder, ClosedOpenAndPoledMeshesEqualAddFace) {
-  const PolyMesh inputs[] = {qv::makeTorus(40, 20, 1.0, 0.3), qv::makeOpenCylinder(30, 8, 1.0, 2.0),
-                             qv::makeSphere(24, 12, 1.0), qv::makeTrefoilKnot(60, 8),
-                             qv::makeCube()};
+  const PolyMesh inputs[] = {
+      qvtest::makeTorus(40, 20, 1.0, 0.3), qvtest::makeOpenCylinder(30, 8, 1.0, 2.0),
+      qvtest::makeSphere(24, 12, 1.0), qv::makeTrefoilKnot(60, 8), qvtest::makeCube()};
   for (const PolyMesh& input : inputs) {
     const Arrays a = arraysOf(input);
     PolyMesh got;
@@ -141,7 +142,7 @@ TEST(TriangleBuilder, RefusesWhatItDoesNotHandle) {
 
 TEST(TriangleBuilder, LoaderGivesTheSameMeshFromPlyAndFromObj) {
   qvtest::TempDir dir;
-  PolyMesh torus = qv::makeTorus(64, 24, 1.0, 0.35);
+  PolyMesh torus = qvtest::makeTorus(64, 24, 1.0, 0.35);
   torus.triangulate();
   for (const char* ext : {"ply", "stl"}) {
     SCOPED_TRACE(ext);

@@ -4,7 +4,7 @@
 # QUATVIEW_REQUIRE_PARAVIEW=1 makes that a failure.
 quatview_add_gtest(test_paraview_export
   SOURCES test_paraview_export.cpp test_paraview_render.cpp
-  LIBS quatview_data VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
+  LIBS quatview_data quatview_test_shapes VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
        nlohmann_json::nlohmann_json
   LABELS paraview
   DISPLAY)

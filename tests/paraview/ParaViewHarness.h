@@ -2,6 +2,7 @@
 // The ParaView hand-off tests' harness: the scene, quatview's expected
 // cameras and silhouettes, and running pvbatch (test_paraview_*.cpp).
 #include "BatchHarness.h"
+#include "TestShapes.h"
 #include "math/CameraState.h"
 #include "math/Quaternion.h"
 #include "math/TrackballMath.h"
@@ -76,8 +77,8 @@ struct Scene {
 inline Scene makeScene(const TempDir& dir) {
   fs::create_directories(dir.path() / "meshes");
   fs::create_directories(dir.path() / "session");
-  const qv::PolyMesh torus = qv::makeTorus(48, 24, 1.0, 0.35);
-  const qv::PolyMesh ball = qv::makeSphere(32, 16, 0.5);
+  const qv::PolyMesh torus = qvtest::makeTorus(48, 24, 1.0, 0.35);
+  const qv::PolyMesh ball = qvtest::makeSphere(32, 16, 0.5);
   qv::saveMesh(torus, dir.file("meshes/torus.ply"));
   qv::saveMesh(ball, dir.file("meshes/ball.ply"));
 

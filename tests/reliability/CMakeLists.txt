@@ -4,7 +4,7 @@
 # The mounts need root; without it those tests skip with a message.
 quatview_add_gtest(test_failed_writes
   SOURCES test_failed_writes.cpp
-  LIBS quatview_data
+  LIBS quatview_data quatview_test_shapes
   LABELS reliability)
 
 # The real executable's screenshot and state dump (needs an X display).
@@ -18,7 +18,7 @@ add_dependencies(test_failed_batch_writes quatview)
 # Soak (label soak): memory stays flat and the math does not drift.
 quatview_add_gtest(test_soak
   SOURCES test_soak.cpp
-  LIBS quatview_data
+  LIBS quatview_data quatview_test_shapes
   LABELS soak)
 
 # The real camera style under 10^6 random events (draws once, so RENDERS).

@@ -5,8 +5,8 @@
 // real executable, in test_failed_batch_writes.cpp.
 #include "BatchHarness.h"
 #include "FailingFolder.h"
+#include "TestShapes.h"
 #include "math/Quaternion.h"
-#include "mesh/Primitives.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshSaveError.h"
 #include "meshio/MeshWriter.h"
@@ -27,7 +27,7 @@ const std::vector<std::string> kFormats = {"obj", "off", "ply", "stl", "om"};
 // Large enough that no format fits in the space a test leaves (> 200 KiB).
 const qv::PolyMesh& bigMesh() {
   static const qv::PolyMesh mesh = [] {
-    qv::PolyMesh m = qv::makeTorus(120, 60, 1.0, 0.3);
+    qv::PolyMesh m = qvtest::makeTorus(120, 60, 1.0, 0.3);
     qv::computeNormals(m);
     return m;
   }();
@@ -86,7 +86,7 @@ TEST(FailedWrites, MeshOnFullDisk) {
       SmallTmpfs disk(tmp.path() / ("disk-" + ext + "-" + std::to_string(leaveKib)), 256);
       QV_REQUIRE_MOUNT(disk);
       const std::string path = disk.file("model." + ext);
-      qv::saveMesh(qv::makeCube(), path);
+      qv::saveMesh(qvtest::makeCube(), path);
       const std::string old = fileBytes(path);
       ASSERT_FALSE(old.empty());
       ASSERT_TRUE(disk.fill(leaveKib));
@@ -114,7 +114,7 @@ TEST(FailedWrites, MeshInReadOnlyFolder) {
   QV_REQUIRE_MOUNT(disk);
   std::map<std::string, std::string> old;
   for (const std::string& ext : kFormats) {
-    qv::saveMesh(qv::makeCube(), disk.file("model." + ext));
+    qv::saveMesh(qvtest::makeCube(), disk.file("model." + ext));
     old[ext] = fileBytes(disk.file("model." + ext));
   }
   ASSERT_TRUE(disk.remountReadOnly());
@@ -136,7 +136,7 @@ TEST(FailedWrites, MeshBeyondFileSizeLimit) {
   for (const std::string& ext : kFormats) {
     SCOPED_TRACE("." + ext);
     const std::string path = tmp.file("model." + ext);
-    qv::saveMesh(qv::makeCube(), path);
+    qv::saveMesh(qvtest::makeCube(), path);
     const std::string old = fileBytes(path);
     ASSERT_LT(old.size(), 4096u);
     const qvtest::ChildResult r = qvtest::runWithFileSizeLimit(4096, [&](std::string& message) {
@@ -230,7 +230,7 @@ TEST(FailedWrites, SavesSucceedWithRoom) {
   QV_REQUIRE_MOUNT(disk);
   for (const std::string& ext : kFormats) {
     const std::string path = disk.file("model." + ext);
-    qv::saveMesh(qv::makeCube(), path);
+    qv::saveMesh(qvtest::makeCube(), path);
     EXPECT_NO_THROW(qv::saveMesh(bigMesh(), path)) << ext;
     EXPECT_EQ(qv::loadMesh(path).mesh->n_faces(), bigMesh().n_faces() * (ext == "stl" ? 2 : 1));
     fs::remove(path);

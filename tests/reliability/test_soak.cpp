@@ -8,10 +8,10 @@
 // not count; a leak does. Under AddressSanitizer (whose quarantine holds
 // freed memory on purpose) the bounds are not checked; LeakSanitizer is.
 #include "BatchHarness.h"
+#include "TestShapes.h"
 #include "math/Quaternion.h"
 #include "math/TrackballMath.h"
 #include "mesh/MeshBridge.h"
-#include "mesh/Primitives.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
 #include "session/Session.h"
@@ -70,9 +70,9 @@ TEST(Soak, TwentyMeshesKeepMemoryFlat) {
   // 20k vertices and faces: a loaded mesh and its polydata take a few MiB
   // (measured below), so a leak of them per load would pass the bound.
 #ifdef QV_ASAN
-  qv::PolyMesh torus = qv::makeTorus(100, 60, 1.0, 0.3); // the bound is not checked: stay fast
+  qv::PolyMesh torus = qvtest::makeTorus(100, 60, 1.0, 0.3); // the bound is not checked: stay fast
 #else
-  qv::PolyMesh torus = qv::makeTorus(200, 100, 1.0, 0.3);
+  qv::PolyMesh torus = qvtest::makeTorus(200, 100, 1.0, 0.3);
 #endif
   const std::size_t faces = torus.n_faces();
   std::vector<std::string> files;

@@ -91,21 +91,18 @@ long long resolve(long long index, std::size_t seenSoFar, std::size_t total, con
   return index;
 }
 
-} // namespace
-
-MeshFileScan validateObj(std::string_view bytes) {
-  const std::string_view text = checkedText(bytes, "OBJ");
-  MeshFileScan scan;
-  scan.canonicalExtension = "obj";
-  scan.detail = "OBJ";
-
-  std::vector<float> positions, colors, normals, values;
+// Pass 1: vertex data. OpenMesh also reads all of it before any face.
+struct ObjVertexData {
+  std::vector<float> positions, colors, normals;
   std::size_t coloredVertices = 0, texcoords = 0;
   std::size_t ignoredElements = 0, unknownLines = 0;
   std::string firstUnknown;
-  std::vector<std::string_view> tokens;
+};
 
-  // Pass 1: vertex data. OpenMesh also reads all of it before any face.
+ObjVertexData readVertexData(std::string_view text) {
+  ObjVertexData d;
+  std::vector<float> values;
+  std::vector<std::string_view> tokens;
   TextLines lines(text);
   std::string_view line;
   while (lines.next(line)) {
@@ -120,59 +117,65 @@ MeshFileScan validateObj(std::string_view bytes) {
     const std::string_view k = tokens[0];
     const std::string at = " (line " + std::to_string(lines.lineNumber()) + ")";
     if (k == "v") {
-      const std::string record = "vertex " + std::to_string(positions.size() / 3 + 1) + at;
+      const std::string record = "vertex " + std::to_string(d.positions.size() / 3 + 1) + at;
       parseReals(tokens, 7, values, record, "coordinate");
       if (values.size() < 3) {
         throw MeshFormatError(record + " has " +
                               counted(values.size(), "coordinate", "coordinates") +
                               "; a vertex needs 3");
       }
-      positions.insert(positions.end(), values.begin(), values.begin() + 3);
+      d.positions.insert(d.positions.end(), values.begin(), values.begin() + 3);
       if (values.size() == 6) { // x y z r g b
-        ++coloredVertices;
+        ++d.coloredVertices;
         for (int c = 3; c < 6; ++c) {
-          colors.push_back(std::clamp(values[static_cast<std::size_t>(c)], 0.0f, 1.0f));
+          d.colors.push_back(std::clamp(values[static_cast<std::size_t>(c)], 0.0f, 1.0f));
         }
       } else {
-        colors.insert(colors.end(), 3, 0.0f);
+        d.colors.insert(d.colors.end(), 3, 0.0f);
       }
     } else if (k == "vn") {
-      const std::string record = "normal " + std::to_string(normals.size() / 3 + 1) + at;
+      const std::string record = "normal " + std::to_string(d.normals.size() / 3 + 1) + at;
       parseReals(tokens, 3, values, record, "component");
       if (values.size() < 3) {
         throw MeshFormatError(record + " has " + counted(values.size(), "component", "components") +
                               "; a normal needs 3");
       }
-      normals.insert(normals.end(), values.begin(), values.end());
+      d.normals.insert(d.normals.end(), values.begin(), values.end());
     } else if (k == "vt") {
-      parseReals(tokens, 3, values, "texture coordinate " + std::to_string(texcoords + 1) + at,
+      parseReals(tokens, 3, values, "texture coordinate " + std::to_string(d.texcoords + 1) + at,
                  "value");
-      ++texcoords;
+      ++d.texcoords;
     } else if (k == "f" || k == "fo") {
       // pass 2
     } else if (isUnsupportedElement(k)) {
-      ++ignoredElements;
+      ++d.ignoredElements;
     } else if (!isIgnorableKeyword(k)) {
-      if (unknownLines++ == 0) {
-        firstUnknown = "line " + std::to_string(lines.lineNumber()) + " " + quoted(k);
+      if (d.unknownLines++ == 0) {
+        d.firstUnknown = "line " + std::to_string(lines.lineNumber()) + " " + quoted(k);
       }
     }
   }
-  const std::size_t nv = positions.size() / 3;
-  const std::size_t nn = normals.size() / 3;
-  if (nv == 0) {
-    throw MeshFormatError("contains no vertices ('v' lines)");
-  }
+  return d;
+}
 
-  // Pass 2: faces, with indices resolved against what precedes them.
+// Pass 2: faces, with indices resolved against what precedes them.
+struct ObjFaces {
   FaceList faceList;
-  std::string faceText;
-  std::vector<std::uint32_t> face;
-  std::size_t seenV = 0, seenT = 0, seenN = 0, faceNumber = 0;
+  std::string faceText; // the canonical copy's 'f' lines
   bool anyNormalRef = false;
-  std::vector<bool> normalRef(nv, false), cornerRef(nv, false);
-  TextLines again(text);
-  while (again.next(line)) {
+  std::vector<bool> normalRef, cornerRef; // per vertex
+};
+
+ObjFaces readFaces(std::string_view text, std::size_t nv, std::size_t nt, std::size_t nn) {
+  ObjFaces f;
+  f.normalRef.assign(nv, false);
+  f.cornerRef.assign(nv, false);
+  std::vector<std::uint32_t> face;
+  std::vector<std::string_view> tokens;
+  std::size_t seenV = 0, seenT = 0, seenN = 0, faceNumber = 0;
+  TextLines lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
     splitTokens(line, tokens);
     if (tokens.empty()) {
       continue;
@@ -187,9 +190,9 @@ MeshFileScan validateObj(std::string_view bytes) {
     } else if (k == "f" || k == "fo") {
       ++faceNumber;
       const std::string record = "face " + std::to_string(faceNumber) + " (line " +
-                                 std::to_string(again.lineNumber()) + ")";
+                                 std::to_string(lines.lineNumber()) + ")";
       face.clear();
-      faceText += 'f';
+      f.faceText += 'f';
       for (std::size_t i = 1; i < tokens.size(); ++i) {
         Reference ref;
         if (!parseReference(tokens[i], ref)) {
@@ -197,79 +200,105 @@ MeshFileScan validateObj(std::string_view bytes) {
         }
         const long long v = resolve(ref.v, seenV, nv, "vertex", "vertices", record);
         if (ref.t != 0) {
-          resolve(ref.t, seenT, texcoords, "texture coordinate", "texture coordinates", record);
+          resolve(ref.t, seenT, nt, "texture coordinate", "texture coordinates", record);
         }
-        faceText += ' ';
-        appendNumber(faceText, v);
+        f.faceText += ' ';
+        appendNumber(f.faceText, v);
         if (ref.n != 0) {
           const long long n = resolve(ref.n, seenN, nn, "normal", "normals", record);
-          faceText += "//";
-          appendNumber(faceText, n);
-          anyNormalRef = true;
-          normalRef[static_cast<std::size_t>(v - 1)] = true;
+          f.faceText += "//";
+          appendNumber(f.faceText, n);
+          f.anyNormalRef = true;
+          f.normalRef[static_cast<std::size_t>(v - 1)] = true;
         }
-        cornerRef[static_cast<std::size_t>(v - 1)] = true;
+        f.cornerRef[static_cast<std::size_t>(v - 1)] = true;
         face.push_back(static_cast<std::uint32_t>(v - 1));
       }
-      faceText += '\n';
-      faceList.add(face, FaceList::Repeats::Remove);
+      f.faceText += '\n';
+      f.faceList.add(face, FaceList::Repeats::Remove);
     }
   }
+  return f;
+}
 
-  scan.vertices = nv;
-  scan.faces = faceList.faces();
-  scan.degenerateFaces = faceList.degenerate();
-  scan.nonManifoldEdges = faceList.nonManifoldEdges();
-  scan.unreferencedVertices = faceList.unreferenced(nv);
-  scan.normals = anyNormalRef;
-  scan.colors = coloredVertices == nv;
-  scan.normalFilled = std::move(normalRef);
-  if (faceList.faces() > 0) { // without faces OpenMesh colours every vertex
-    scan.colorFilled = std::move(cornerRef);
+void addObjWarnings(const ObjVertexData& d, std::size_t nv, std::vector<std::string>& warnings) {
+  if (d.coloredVertices > 0 && d.coloredVertices < nv) {
+    warnings.push_back("vertex colours ignored: only " + std::to_string(d.coloredVertices) +
+                       " of " + std::to_string(nv) + " vertices have them");
   }
-  if (coloredVertices > 0 && coloredVertices < nv) {
-    scan.warnings.push_back("vertex colours ignored: only " + std::to_string(coloredVertices) +
-                            " of " + std::to_string(nv) + " vertices have them");
+  if (d.ignoredElements > 0) {
+    warnings.push_back(counted(d.ignoredElements, "line, point or curve element was",
+                               "line, point or curve elements were") +
+                       " ignored");
   }
-  if (ignoredElements > 0) {
-    scan.warnings.push_back(counted(ignoredElements, "line, point or curve element was",
-                                    "line, point or curve elements were") +
-                            " ignored");
+  if (d.unknownLines > 0) {
+    warnings.push_back(counted(d.unknownLines, "line with an unknown statement was",
+                               "lines with unknown statements were") +
+                       " ignored (first: " + d.firstUnknown + ")");
   }
-  if (unknownLines > 0) {
-    scan.warnings.push_back(counted(unknownLines, "line with an unknown statement was",
-                                    "lines with unknown statements were") +
-                            " ignored (first: " + firstUnknown + ")");
-  }
+}
 
-  // The canonical copy: only what OpenMesh needs, in the order it reads it.
-  std::string& out = scan.canonical;
-  out.reserve(faceText.size() + positions.size() * 12 + normals.size() * 12);
+// The canonical copy: only what OpenMesh needs, in the order it reads it.
+std::string canonicalObj(const ObjVertexData& d, const ObjFaces& f, bool colors) {
+  const std::size_t nv = d.positions.size() / 3;
+  const std::size_t nn = d.normals.size() / 3;
+  std::string out;
+  out.reserve(f.faceText.size() + d.positions.size() * 12 + d.normals.size() * 12);
   for (std::size_t i = 0; i < nv; ++i) {
     out += 'v';
     for (int c = 0; c < 3; ++c) {
       out += ' ';
-      appendNumber(out, positions[3 * i + static_cast<std::size_t>(c)]);
+      appendNumber(out, d.positions[3 * i + static_cast<std::size_t>(c)]);
     }
-    if (scan.colors) {
+    if (colors) {
       for (int c = 0; c < 3; ++c) {
         out += ' ';
-        appendNumber(out, colors[3 * i + static_cast<std::size_t>(c)]);
+        appendNumber(out, d.colors[3 * i + static_cast<std::size_t>(c)]);
       }
     }
     out += '\n';
   }
-  if (anyNormalRef) {
+  if (f.anyNormalRef) {
     for (std::size_t i = 0; i < nn; ++i) {
       out += "vn";
       for (int c = 0; c < 3; ++c) {
         out += ' ';
-        appendNumber(out, normals[3 * i + static_cast<std::size_t>(c)]);
+        appendNumber(out, d.normals[3 * i + static_cast<std::size_t>(c)]);
       }
       out += '\n';
     }
   }
-  out += faceText;
+  out += f.faceText;
+  return out;
+}
+
+} // namespace
+
+MeshFileScan validateObj(std::string_view bytes) {
+  const std::string_view text = checkedText(bytes, "OBJ");
+  MeshFileScan scan;
+  scan.canonicalExtension = "obj";
+  scan.detail = "OBJ";
+  const ObjVertexData d = readVertexData(text);
+  const std::size_t nv = d.positions.size() / 3;
+  if (nv == 0) {
+    throw MeshFormatError("contains no vertices ('v' lines)");
+  }
+  ObjFaces f = readFaces(text, nv, d.texcoords, d.normals.size() / 3);
+
+  scan.vertices = nv;
+  scan.faces = f.faceList.faces();
+  scan.degenerateFaces = f.faceList.degenerate();
+  scan.nonManifoldEdges = f.faceList.nonManifoldEdges();
+  scan.unreferencedVertices = f.faceList.unreferenced(nv);
+  scan.normals = f.anyNormalRef;
+  scan.colors = d.coloredVertices == nv;
+  scan.canonical = canonicalObj(d, f, scan.colors);
+  scan.normalFilled = std::move(f.normalRef);
+  if (f.faceList.faces() > 0) { // without faces OpenMesh colours every vertex
+    scan.colorFilled = std::move(f.cornerRef);
+  }
+  addObjWarnings(d, nv, scan.warnings);
   return scan;
 }
 

@@ -64,39 +64,40 @@ unsigned char colorByte(float value, bool isFloat) {
   return static_cast<unsigned char>(std::clamp(scaled, 0.0f, 255.0f));
 }
 
-} // namespace
-
-MeshFileScan validateOff(std::string_view bytes) {
-  const std::string_view text = checkedText(bytes, "OFF");
-  MeshFileScan scan;
-  scan.canonicalExtension = "off";
-  scan.detail = "ASCII OFF";
-
-  // Comments and blank lines carry nothing; OpenMesh stumbles over them.
+// Comments and blank lines carry nothing; OpenMesh stumbles over them.
+std::vector<Line> contentLines(std::string_view text) {
   std::vector<Line> lines;
-  std::vector<std::string_view> tokens;
-  {
-    TextLines reader(text);
-    std::string_view raw;
-    while (reader.next(raw)) {
-      const std::size_t hash = raw.find('#');
-      const std::string_view body = raw.substr(0, hash);
-      if (body.find_first_not_of(" \t\r\f\v") != std::string_view::npos) {
-        lines.push_back({reader.lineNumber(), body});
-      }
+  TextLines reader(text);
+  std::string_view raw;
+  while (reader.next(raw)) {
+    const std::size_t hash = raw.find('#');
+    const std::string_view body = raw.substr(0, hash);
+    if (body.find_first_not_of(" \t\r\f\v") != std::string_view::npos) {
+      lines.push_back({reader.lineNumber(), body});
     }
   }
   if (lines.empty()) {
     throw MeshFormatError("has no OFF header (the file holds only comments or blanks)");
   }
+  return lines;
+}
 
-  // Header keyword, then V F [E], possibly on the same line.
+struct OffCounts {
   OffHeader header;
+  std::size_t nv = 0, nf = 0;
+  std::size_t next = 1; // the first vertex line
+};
+
+// Header keyword, then V F [E], possibly on the same line; the counts are
+// checked against the lines there are before anything is read.
+OffCounts readHeader(const std::vector<Line>& lines) {
+  OffCounts h;
+  std::vector<std::string_view> tokens;
   splitTokens(lines[0].text, tokens);
   if (tokens[0] == "OFF" && tokens.size() > 1 && tokens[1] == "BINARY") {
     throw MeshFormatError("is a binary OFF file; quatview reads ASCII OFF only");
   }
-  if (!parseKeyword(tokens[0], header)) {
+  if (!parseKeyword(tokens[0], h.header)) {
     throw MeshFormatError(
         "does not start with an OFF header (first line: " + quoted(lines[0].text) + ")");
   }
@@ -104,47 +105,54 @@ MeshFileScan validateOff(std::string_view bytes) {
     throw MeshFormatError("is a binary OFF file; quatview reads ASCII OFF only");
   }
   std::vector<std::string_view> counts(tokens.begin() + 1, tokens.end());
-  std::size_t next = 1;
   if (counts.empty()) {
     if (lines.size() < 2) {
       throw MeshFormatError("OFF header has no vertex and face counts");
     }
     splitTokens(lines[1].text, counts);
-    next = 2;
+    h.next = 2;
   }
   if (counts.size() < 2) {
     throw MeshFormatError(
-        "OFF header has no face count (counts line: " + quoted(lines[next - 1].text) + ")");
+        "OFF header has no face count (counts line: " + quoted(lines[h.next - 1].text) + ")");
   }
-  const std::size_t nv = parseCount(counts[0], "vertex");
-  const std::size_t nf = parseCount(counts[1], "face");
+  h.nv = parseCount(counts[0], "vertex");
+  h.nf = parseCount(counts[1], "face");
   if (counts.size() > 2) {
     parseCount(counts[2], "edge");
   }
-
-  // Every vertex and every face takes a line: check before reading any.
-  const std::size_t room = lines.size() - next;
-  if (nv > room) {
-    throw MeshFormatError("header declares " + std::to_string(nv) +
+  // Every vertex and every face takes a line.
+  const std::size_t room = lines.size() - h.next;
+  if (h.nv > room) {
+    throw MeshFormatError("header declares " + std::to_string(h.nv) +
                           " vertices but the file has room for at most " + std::to_string(room));
   }
-  if (nf > room - nv) {
-    throw MeshFormatError("header declares " + std::to_string(nf) +
-                          " faces but the file has room for at most " + std::to_string(room - nv));
+  if (h.nf > room - h.nv) {
+    throw MeshFormatError("header declares " + std::to_string(h.nf) +
+                          " faces but the file has room for at most " +
+                          std::to_string(room - h.nv));
   }
-  if (nv == 0) {
+  if (h.nv == 0) {
     throw MeshFormatError("contains no vertices (the header declares 0)");
   }
+  return h;
+}
 
-  // Vertices: x y z [nx ny nz] [colour] [s t].
-  const std::size_t base = header.normals ? 6 : 3;
-  const std::size_t tex = header.texcoords ? 2 : 0;
-  std::vector<float> values;
+struct OffVertices {
+  std::string text; // x y z [nx ny nz] per line, as the canonical copy has them
   std::vector<unsigned char> colors;
   std::size_t colored = 0;
-  std::string vertexText;
-  for (std::size_t i = 0; i < nv; ++i) {
-    const Line& l = lines[next + i];
+};
+
+// Vertices: x y z [nx ny nz] [colour] [s t].
+OffVertices readVertices(const std::vector<Line>& lines, const OffCounts& h) {
+  OffVertices out;
+  const std::size_t base = h.header.normals ? 6 : 3;
+  const std::size_t tex = h.header.texcoords ? 2 : 0;
+  std::vector<float> values;
+  std::vector<std::string_view> tokens;
+  for (std::size_t i = 0; i < h.nv; ++i) {
+    const Line& l = lines[h.next + i];
     const std::string record =
         "vertex " + std::to_string(i) + " (line " + std::to_string(l.number) + ")";
     splitTokens(l.text, tokens);
@@ -165,29 +173,32 @@ MeshFileScan validateOff(std::string_view bytes) {
                             "; this OFF variant needs at least " + std::to_string(base));
     }
     for (std::size_t c = 0; c < base; ++c) {
-      appendNumber(vertexText, values[c]);
-      vertexText += ' ';
+      appendNumber(out.text, values[c]);
+      out.text += ' ';
     }
-    vertexText.back() = '\n';
+    out.text.back() = '\n';
     const std::size_t extra = values.size() - base;
-    if (header.colors && extra >= tex + 3 && extra <= tex + 4) {
+    if (h.header.colors && extra >= tex + 3 && extra <= tex + 4) {
       const std::string_view first = tokens[base];
       const bool isFloat = first.find_first_of(".eE") != std::string_view::npos;
       for (std::size_t c = 0; c < 3; ++c) {
-        colors.push_back(colorByte(values[base + c], isFloat));
+        out.colors.push_back(colorByte(values[base + c], isFloat));
       }
-      ++colored;
+      ++out.colored;
     } else {
-      colors.insert(colors.end(), 3, 0);
+      out.colors.insert(out.colors.end(), 3, 0);
     }
   }
+  return out;
+}
 
-  // Faces: n i0 .. i(n-1) [colour], which is dropped.
+// Faces: n i0 .. i(n-1) [colour], which is dropped.
+FaceList readFaces(const std::vector<Line>& lines, const OffCounts& h, std::string& faceText) {
   FaceList faceList;
   std::vector<std::uint32_t> face;
-  std::string faceText;
-  for (std::size_t i = 0; i < nf; ++i) {
-    const Line& l = lines[next + nv + i];
+  std::vector<std::string_view> tokens;
+  for (std::size_t i = 0; i < h.nf; ++i) {
+    const Line& l = lines[h.next + h.nv + i];
     const std::string record =
         "face " + std::to_string(i) + " (line " + std::to_string(l.number) + ")";
     splitTokens(l.text, tokens);
@@ -206,9 +217,9 @@ MeshFileScan validateOff(std::string_view bytes) {
       if (!parseInteger(tokens[j], v)) {
         throw MeshFormatError(record + " has an invalid vertex index " + quoted(tokens[j]));
       }
-      if (v < 0 || static_cast<unsigned long long>(v) >= nv) {
+      if (v < 0 || static_cast<unsigned long long>(v) >= h.nv) {
         throw MeshFormatError(record + " refers to vertex " + std::to_string(v) +
-                              " but there are " + counted(nv, "vertex", "vertices"));
+                              " but there are " + counted(h.nv, "vertex", "vertices"));
       }
       face.push_back(static_cast<std::uint32_t>(v));
       faceText += ' ';
@@ -217,40 +228,60 @@ MeshFileScan validateOff(std::string_view bytes) {
     faceText += '\n';
     faceList.add(face, FaceList::Repeats::Drop);
   }
+  return faceList;
+}
 
-  scan.vertices = nv;
-  scan.faces = faceList.faces();
-  scan.degenerateFaces = faceList.degenerate();
-  scan.nonManifoldEdges = faceList.nonManifoldEdges();
-  scan.unreferencedVertices = faceList.unreferenced(nv);
-  scan.normals = header.normals;
-  scan.colors = header.colors && colored == nv;
-  if (header.colors && colored < nv) {
-    scan.warnings.push_back("vertex colours ignored: only " + std::to_string(colored) + " of " +
-                            std::to_string(nv) + " vertices have RGB values");
-  }
-
-  std::string& out = scan.canonical;
-  out = std::string(scan.colors ? "C" : "") + (scan.normals ? "N" : "") + "OFF\n";
-  out += std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
-  if (scan.colors) {
-    // Colours go after the coordinates (and normals) of each vertex line.
-    TextLines vlines(vertexText);
+// The canonical copy: [C][N]OFF, counts, vertex lines (colours after the
+// coordinates and normals), face lines.
+std::string canonicalOff(const OffCounts& h, const OffVertices& v, const std::string& faceText,
+                         bool normals, bool colors) {
+  std::string out = std::string(colors ? "C" : "") + (normals ? "N" : "") + "OFF\n";
+  out += std::to_string(h.nv) + " " + std::to_string(h.nf) + " 0\n";
+  if (colors) {
+    TextLines vlines(v.text);
     std::string_view vl;
     std::size_t i = 0;
     while (vlines.next(vl)) {
       out += vl;
       for (int c = 0; c < 3; ++c) {
         out += ' ';
-        appendNumber(out, static_cast<long long>(colors[3 * i + static_cast<std::size_t>(c)]));
+        appendNumber(out, static_cast<long long>(v.colors[3 * i + static_cast<std::size_t>(c)]));
       }
       out += '\n';
       ++i;
     }
   } else {
-    out += vertexText;
+    out += v.text;
   }
   out += faceText;
+  return out;
+}
+
+} // namespace
+
+MeshFileScan validateOff(std::string_view bytes) {
+  const std::string_view text = checkedText(bytes, "OFF");
+  MeshFileScan scan;
+  scan.canonicalExtension = "off";
+  scan.detail = "ASCII OFF";
+  const std::vector<Line> lines = contentLines(text);
+  const OffCounts h = readHeader(lines);
+  const OffVertices vertices = readVertices(lines, h);
+  std::string faceText;
+  const FaceList faceList = readFaces(lines, h, faceText);
+
+  scan.vertices = h.nv;
+  scan.faces = faceList.faces();
+  scan.degenerateFaces = faceList.degenerate();
+  scan.nonManifoldEdges = faceList.nonManifoldEdges();
+  scan.unreferencedVertices = faceList.unreferenced(h.nv);
+  scan.normals = h.header.normals;
+  scan.colors = h.header.colors && vertices.colored == h.nv;
+  if (h.header.colors && vertices.colored < h.nv) {
+    scan.warnings.push_back("vertex colours ignored: only " + std::to_string(vertices.colored) +
+                            " of " + std::to_string(h.nv) + " vertices have RGB values");
+  }
+  scan.canonical = canonicalOff(h, vertices, faceText, scan.normals, scan.colors);
   return scan;
 }
 

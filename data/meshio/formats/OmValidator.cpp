@@ -98,9 +98,15 @@ private:
   std::size_t pos_;
 };
 
-} // namespace
+// Step 1: the 16-byte header, its counts checked against the file's size.
+struct OmHeader {
+  char meshType = 'T';
+  std::uint8_t version = 0;
+  bool halfedgeFormat = false; // 2.0 and later
+  std::uint64_t nv = 0, nf = 0, ne = 0, nh = 0;
+};
 
-MeshFileScan validateOm(std::string_view bytes) {
+OmHeader readOmHeader(std::string_view bytes, Cursor& in) {
   if (bytes.size() < 16) {
     throw MeshFormatError("is too short for an OpenMesh .om file (" + std::to_string(bytes.size()) +
                           " bytes; the header alone is 16)");
@@ -108,257 +114,310 @@ MeshFileScan validateOm(std::string_view bytes) {
   if (bytes[0] != 'O' || bytes[1] != 'M') {
     throw MeshFormatError("does not start with the OpenMesh 'OM' signature");
   }
-  const char meshType = bytes[2];
-  if (meshType != 'T' && meshType != 'Q' && meshType != 'P') {
-    throw MeshFormatError("has an unknown OM mesh type " + std::to_string(int(meshType)));
+  OmHeader h;
+  h.meshType = bytes[2];
+  if (h.meshType != 'T' && h.meshType != 'Q' && h.meshType != 'P') {
+    throw MeshFormatError("has an unknown OM mesh type " + std::to_string(int(h.meshType)));
   }
-  const auto version = static_cast<std::uint8_t>(bytes[3]);
-  if (version > kMaxVersion) {
-    throw MeshFormatError("uses .om version " + std::to_string(version >> 5) + "." +
-                          std::to_string(version & 0x1f) + "; this OpenMesh reads up to 2.2");
+  h.version = static_cast<std::uint8_t>(bytes[3]);
+  if (h.version > kMaxVersion) {
+    throw MeshFormatError("uses .om version " + std::to_string(h.version >> 5) + "." +
+                          std::to_string(h.version & 0x1f) + "; this OpenMesh reads up to 2.2");
   }
-  const bool halfedgeFormat = (version >> 5) >= 2;
-  Cursor in(bytes, 4);
-  const std::uint64_t nv = in.unsignedLE(4), nf = in.unsignedLE(4), ne = in.unsignedLE(4);
+  h.halfedgeFormat = (h.version >> 5) >= 2;
+  h.nv = in.unsignedLE(4);
+  h.nf = in.unsignedLE(4);
+  h.ne = in.unsignedLE(4);
   const std::uint64_t room = bytes.size() - 16;
   // Least bytes per element: 3 floats per vertex, one index per face, six per edge.
-  if (nv > room / 12) {
-    throw MeshFormatError("header declares " + std::to_string(nv) +
+  if (h.nv > room / 12) {
+    throw MeshFormatError("header declares " + std::to_string(h.nv) +
                           " vertices but the file has room for at most " +
                           std::to_string(room / 12));
   }
-  if (nf > room) {
-    throw MeshFormatError("header declares " + std::to_string(nf) +
+  if (h.nf > room) {
+    throw MeshFormatError("header declares " + std::to_string(h.nf) +
                           " faces but the file has room for at most " + std::to_string(room));
   }
-  if (halfedgeFormat && ne > room / 6) {
-    throw MeshFormatError("header declares " + std::to_string(ne) +
+  if (h.halfedgeFormat && h.ne > room / 6) {
+    throw MeshFormatError("header declares " + std::to_string(h.ne) +
                           " edges but the file has room for at most " + std::to_string(room / 6));
   }
-  if (nv == 0) {
+  if (h.nv == 0) {
     throw MeshFormatError("contains no vertices (the header declares 0)");
   }
-  const std::uint64_t nh = 2 * ne;
+  h.nh = 2 * h.ne;
+  return h;
+}
 
-  MeshFileScan scan;
-  scan.canonicalExtension = "om";
-  scan.detail =
-      "OpenMesh OM " + std::to_string(version >> 5) + "." + std::to_string(version & 0x1f);
-  scan.canonical.assign(bytes.data(), bytes.size());
-  scan.vertices = nv;
-  scan.faces = nf;
+// Step 2: the chunks, one method per kind, each checking what OpenMesh
+// would otherwise trust (indices in range, dimensions it asserts on, order).
+class ChunkReader {
+public:
+  ChunkReader(const OmHeader& header, Cursor& in, MeshFileScan& scan)
+      : h_(header), in_(in), scan_(scan) {}
 
-  bool havePos = false, haveFaceTopo = false, haveHalfedgeTopo = false, haveVertexTopo = false;
-  for (std::size_t chunk = 0; in.left() >= 2; ++chunk) {
-    const std::uint64_t raw = in.unsignedLE(2);
-    const ChunkHeader h{((raw >> 1) & 1) != 0, unsigned((raw >> 2) & 7), unsigned((raw >> 5) & 15),
-                        unsigned((raw >> 11) & 7), unsigned((raw >> 14) & 3)};
-    if (h.entity == kSentinel) {
-      break;
+  void readAll() {
+    for (std::size_t chunk = 0; in_.left() >= 2; ++chunk) {
+      const std::uint64_t raw = in_.unsignedLE(2);
+      c_ = ChunkHeader{((raw >> 1) & 1) != 0, unsigned((raw >> 2) & 7), unsigned((raw >> 5) & 15),
+                       unsigned((raw >> 11) & 7), unsigned((raw >> 14) & 3)};
+      if (c_.entity == kSentinel) {
+        break;
+      }
+      what_ = "OM chunk " + std::to_string(chunk) + " (" + entityName(c_.entity) + " " +
+              typeName(c_.type) + ")";
+      readChunk();
     }
-    const std::string what = "OM chunk " + std::to_string(chunk) + " (" + entityName(h.entity) +
-                             " " + typeName(h.type) + ")";
-    auto need = [&](std::uint64_t n) {
-      if (n > in.left()) {
-        throw MeshFormatError(what + " runs past the end of the file (needs " + std::to_string(n) +
-                              " bytes, " + std::to_string(in.left()) + " left)");
-      }
-    };
-    auto needPositions = [&] {
-      if (!havePos) {
-        throw MeshFormatError(what + " comes before the vertex positions");
-      }
-    };
-    auto needFaces = [&] {
-      if (!haveFaceTopo && nf > 0) {
-        throw MeshFormatError(what + " comes before the face topology");
-      }
-    };
-    if (h.named) {
-      need(1);
-      const std::size_t len = in.unsignedLE(1);
-      need(len);
-      in.skip(len);
+    if (!havePos_) {
+      throw MeshFormatError("has no vertex position chunk");
     }
-    const std::uint64_t count = h.entity == kVertex ? nv
-                                : h.entity == kFace ? nf
-                                : h.entity == kEdge ? ne
-                                : h.entity == kMesh ? 1
-                                                    : nh;
-    if (h.type == kCustom) {
-      if (h.entity != kVertex && h.entity != kFace && h.entity != kEdge && h.entity != kHalfedge &&
-          h.entity != kMesh) {
-        throw MeshFormatError(what + " has an unknown entity " + std::to_string(h.entity));
-      }
-      if (h.entity == kVertex) {
-        needPositions();
-      } else if (h.entity == kFace) {
-        needFaces();
-      }
-      if (version > ((2 << 5) | 1)) { // 2.2 stores the property's type name
-        need(1);
-        const std::size_t len = in.unsignedLE(1);
-        need(len);
-        in.skip(len);
-      }
-      need(4);
-      const std::size_t block = in.unsignedLE(4);
-      need(block);
-      in.skip(block);
-      continue;
+    if (h_.halfedgeFormat && h_.nf > 0 && (!haveFaceTopo_ || !haveHalfedgeTopo_)) {
+      throw MeshFormatError("declares faces but has no face or halfedge topology chunk");
     }
-    const std::size_t intSize = std::size_t(1) << h.bits;
-    const std::size_t realSize = h.bits == 0 ? 4 : h.bits == 1 ? 8 : 0;
-    // OpenMesh asserts each standard property's dimension (a failed assert
-    // aborts the process): refuse any other here.
-    auto requireDimensions = [&](unsigned dims, const char* kind) {
-      if (h.dim + 1 != dims) {
-        throw MeshFormatError(what + " stores " + kind + " with " + std::to_string(h.dim + 1) +
-                              " components; OpenMesh reads only " + std::to_string(dims));
-      }
-    };
-    auto vectors = [&](std::size_t elementBytes) {
-      if (count > 0 && elementBytes > in.left() / count) {
-        need(count * elementBytes); // throws with the sizes
-      }
-      in.skip(count * elementBytes);
-    };
-    if (h.entity == kVertex && h.type == kPos) {
-      if (havePos) {
-        throw MeshFormatError(what + " repeats the vertex positions");
-      }
-      if (realSize == 0 || h.dim != 2) {
-        throw MeshFormatError(what + " stores positions in an unsupported layout");
-      }
-      need(count * 3 * realSize);
-      for (std::uint64_t v = 0; v < count; ++v) {
-        for (int c = 0; c < 3; ++c) {
-          const std::uint64_t bits = in.unsignedLE(realSize);
-          double d = 0.0;
-          if (realSize == 4) {
-            float f = 0.0f;
-            const auto b32 = static_cast<std::uint32_t>(bits);
-            std::memcpy(&f, &b32, 4);
-            d = f;
-          } else {
-            std::memcpy(&d, &bits, 8);
-          }
-          if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<float>::max()) {
-            throw MeshFormatError("vertex " + std::to_string(v) + " has a non-finite coordinate (" +
-                                  (std::isnan(d) ? "nan" : "inf") + ")");
-          }
-        }
-      }
-      havePos = true;
-    } else if ((h.entity == kVertex || h.entity == kFace) && h.type == kNormal) {
-      h.entity == kVertex ? needPositions() : needFaces();
-      if (realSize == 0) {
-        throw MeshFormatError(what + " stores normals in an unsupported layout");
+  }
+
+private:
+  void readChunk() {
+    if (c_.named) {
+      skipString();
+    }
+    count_ = c_.entity == kVertex ? h_.nv
+             : c_.entity == kFace ? h_.nf
+             : c_.entity == kEdge ? h_.ne
+             : c_.entity == kMesh ? 1
+                                  : h_.nh;
+    intSize_ = std::size_t(1) << c_.bits;
+    realSize_ = c_.bits == 0 ? 4 : c_.bits == 1 ? 8 : 0;
+    const bool vertexOrFace = c_.entity == kVertex || c_.entity == kFace;
+    if (c_.type == kCustom) {
+      customProperty();
+    } else if (c_.entity == kVertex && c_.type == kPos) {
+      positions();
+    } else if (vertexOrFace && c_.type == kNormal) {
+      c_.entity == kVertex ? needPositions() : needFaces();
+      if (realSize_ == 0) {
+        throw MeshFormatError(what_ + " stores normals in an unsupported layout");
       }
       requireDimensions(3, "normals");
-      scan.normals = scan.normals || h.entity == kVertex;
-      vectors(3 * realSize);
-    } else if ((h.entity == kVertex || h.entity == kFace) && h.type == kColor) {
-      h.entity == kVertex ? needPositions() : needFaces();
+      scan_.normals = scan_.normals || c_.entity == kVertex;
+      vectors(3 * realSize_);
+    } else if (vertexOrFace && c_.type == kColor) {
+      c_.entity == kVertex ? needPositions() : needFaces();
       requireDimensions(3, "colours");
-      scan.colors = scan.colors || h.entity == kVertex;
+      scan_.colors = scan_.colors || c_.entity == kVertex;
       vectors(3);
-    } else if (h.type == kStatus && h.entity != kMesh) {
-      if (h.entity == kVertex) {
-        needPositions();
-      } else if (h.entity == kFace) {
-        needFaces();
-      }
+    } else if (c_.type == kStatus && c_.entity != kMesh) {
+      needOwner();
       requireDimensions(1, "status flags");
       vectors(4);
-    } else if (h.type == kTexcoord && (h.entity == kVertex || h.entity == kHalfedge)) {
-      if (h.entity == kVertex) {
+    } else if (c_.type == kTexcoord && (c_.entity == kVertex || c_.entity == kHalfedge)) {
+      if (c_.entity == kVertex) {
         needPositions();
       }
       requireDimensions(2, "texture coordinates");
       vectors(8);
-    } else if (h.type == kTopology && h.entity == kVertex) {
-      needPositions();
-      if (haveVertexTopo) {
-        throw MeshFormatError(what + " repeats the vertex topology");
-      }
-      need(count * intSize);
-      for (std::uint64_t v = 0; v < count; ++v) {
-        const long long he = in.signedLE(intSize);
-        if (he < -1 || (he >= 0 && static_cast<std::uint64_t>(he) >= nh)) {
-          throw MeshFormatError("vertex " + std::to_string(v) + " refers to halfedge " +
-                                std::to_string(he) + " but there are " + std::to_string(nh) +
-                                " halfedges");
-        }
-      }
-      haveVertexTopo = true;
-    } else if (h.type == kTopology && h.entity == kHalfedge) {
-      if (haveHalfedgeTopo) {
-        throw MeshFormatError(what + " repeats the halfedge topology");
-      }
-      need(ne * 6 * intSize);
-      for (std::uint64_t i = 0; i < nh; ++i) {
-        const long long next = in.signedLE(intSize);
-        const long long to = in.signedLE(intSize);
-        const long long face = in.signedLE(intSize);
-        const std::string he = "halfedge " + std::to_string(i);
-        if (next < 0 || static_cast<std::uint64_t>(next) >= nh) {
-          throw MeshFormatError(he + " has next halfedge " + std::to_string(next) +
-                                " but there are " + std::to_string(nh) + " halfedges");
-        }
-        if (to < 0 || static_cast<std::uint64_t>(to) >= nv) {
-          throw MeshFormatError(he + " points to vertex " + std::to_string(to) + " but there are " +
-                                std::to_string(nv) + " vertices");
-        }
-        if (face < -1 || (face >= 0 && static_cast<std::uint64_t>(face) >= nf)) {
-          throw MeshFormatError(he + " belongs to face " + std::to_string(face) +
-                                " but there are " + std::to_string(nf) + " faces");
-        }
-      }
-      haveHalfedgeTopo = true;
-    } else if (h.type == kTopology && h.entity == kFace) {
-      needPositions();
-      if (haveFaceTopo) {
-        throw MeshFormatError(what + " repeats the face topology");
-      }
-      for (std::uint64_t f = 0; f < nf; ++f) {
-        if (!halfedgeFormat) {
-          // Before 2.0: vertex index lists ('P' meshes store each length).
-          std::uint64_t n = meshType == 'T' ? 3 : 4;
-          if (meshType == 'P') {
-            need(2);
-            n = in.unsignedLE(2);
-          }
-          need(n * intSize);
-          for (std::uint64_t j = 0; j < n; ++j) {
-            const std::uint64_t v = in.unsignedLE(intSize);
-            if (v >= nv) {
-              throw MeshFormatError("face " + std::to_string(f) + " refers to vertex " +
-                                    std::to_string(v) + " but there are " + std::to_string(nv) +
-                                    " vertices");
-            }
-          }
-          continue;
-        }
-        need(intSize);
-        const long long he = in.signedLE(intSize);
-        if (he < 0 || static_cast<std::uint64_t>(he) >= nh) {
-          throw MeshFormatError("face " + std::to_string(f) + " refers to halfedge " +
-                                std::to_string(he) + " but there are " + std::to_string(nh) +
-                                " halfedges");
-        }
-      }
-      haveFaceTopo = true;
+    } else if (c_.type == kTopology && c_.entity == kVertex) {
+      vertexTopology();
+    } else if (c_.type == kTopology && c_.entity == kHalfedge) {
+      halfedgeTopology();
+    } else if (c_.type == kTopology && c_.entity == kFace) {
+      faceTopology();
     } else {
-      throw MeshFormatError(what + " is a chunk this reader cannot skip safely");
+      throw MeshFormatError(what_ + " is a chunk this reader cannot skip safely");
     }
   }
-  if (!havePos) {
-    throw MeshFormatError("has no vertex position chunk");
+
+  void need(std::uint64_t n) const {
+    if (n > in_.left()) {
+      throw MeshFormatError(what_ + " runs past the end of the file (needs " + std::to_string(n) +
+                            " bytes, " + std::to_string(in_.left()) + " left)");
+    }
   }
-  if (halfedgeFormat && nf > 0 && (!haveFaceTopo || !haveHalfedgeTopo)) {
-    throw MeshFormatError("declares faces but has no face or halfedge topology chunk");
+  void needPositions() const {
+    if (!havePos_) {
+      throw MeshFormatError(what_ + " comes before the vertex positions");
+    }
   }
+  void needFaces() const {
+    if (!haveFaceTopo_ && h_.nf > 0) {
+      throw MeshFormatError(what_ + " comes before the face topology");
+    }
+  }
+  // Vertex and face properties come after what they belong to.
+  void needOwner() const {
+    if (c_.entity == kVertex) {
+      needPositions();
+    } else if (c_.entity == kFace) {
+      needFaces();
+    }
+  }
+  void skipString() {
+    need(1);
+    const std::size_t len = in_.unsignedLE(1);
+    need(len);
+    in_.skip(len);
+  }
+  // OpenMesh asserts each standard property's dimension (a failed assert
+  // aborts the process): refuse any other here.
+  void requireDimensions(unsigned dims, const char* kind) const {
+    if (c_.dim + 1 != dims) {
+      throw MeshFormatError(what_ + " stores " + kind + " with " + std::to_string(c_.dim + 1) +
+                            " components; OpenMesh reads only " + std::to_string(dims));
+    }
+  }
+  void vectors(std::size_t elementBytes) {
+    if (count_ > 0 && elementBytes > in_.left() / count_) {
+      need(count_ * elementBytes); // throws with the sizes
+    }
+    in_.skip(count_ * elementBytes);
+  }
+
+  void customProperty() {
+    if (c_.entity != kVertex && c_.entity != kFace && c_.entity != kEdge &&
+        c_.entity != kHalfedge && c_.entity != kMesh) {
+      throw MeshFormatError(what_ + " has an unknown entity " + std::to_string(c_.entity));
+    }
+    needOwner();
+    if (h_.version > ((2 << 5) | 1)) { // 2.2 stores the property's type name
+      skipString();
+    }
+    need(4);
+    const std::size_t block = in_.unsignedLE(4);
+    need(block);
+    in_.skip(block);
+  }
+
+  void positions() {
+    if (havePos_) {
+      throw MeshFormatError(what_ + " repeats the vertex positions");
+    }
+    if (realSize_ == 0 || c_.dim != 2) {
+      throw MeshFormatError(what_ + " stores positions in an unsupported layout");
+    }
+    need(count_ * 3 * realSize_);
+    for (std::uint64_t v = 0; v < count_; ++v) {
+      for (int c = 0; c < 3; ++c) {
+        const std::uint64_t bits = in_.unsignedLE(realSize_);
+        double d = 0.0;
+        if (realSize_ == 4) {
+          float f = 0.0f;
+          const auto b32 = static_cast<std::uint32_t>(bits);
+          std::memcpy(&f, &b32, 4);
+          d = f;
+        } else {
+          std::memcpy(&d, &bits, 8);
+        }
+        if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<float>::max()) {
+          throw MeshFormatError("vertex " + std::to_string(v) + " has a non-finite coordinate (" +
+                                (std::isnan(d) ? "nan" : "inf") + ")");
+        }
+      }
+    }
+    havePos_ = true;
+  }
+
+  void vertexTopology() {
+    needPositions();
+    if (haveVertexTopo_) {
+      throw MeshFormatError(what_ + " repeats the vertex topology");
+    }
+    need(count_ * intSize_);
+    for (std::uint64_t v = 0; v < count_; ++v) {
+      const long long he = in_.signedLE(intSize_);
+      if (he < -1 || (he >= 0 && static_cast<std::uint64_t>(he) >= h_.nh)) {
+        throw MeshFormatError("vertex " + std::to_string(v) + " refers to halfedge " +
+                              std::to_string(he) + " but there are " + std::to_string(h_.nh) +
+                              " halfedges");
+      }
+    }
+    haveVertexTopo_ = true;
+  }
+
+  void halfedgeTopology() {
+    if (haveHalfedgeTopo_) {
+      throw MeshFormatError(what_ + " repeats the halfedge topology");
+    }
+    need(h_.ne * 6 * intSize_);
+    for (std::uint64_t i = 0; i < h_.nh; ++i) {
+      const long long next = in_.signedLE(intSize_);
+      const long long to = in_.signedLE(intSize_);
+      const long long face = in_.signedLE(intSize_);
+      const std::string he = "halfedge " + std::to_string(i);
+      if (next < 0 || static_cast<std::uint64_t>(next) >= h_.nh) {
+        throw MeshFormatError(he + " has next halfedge " + std::to_string(next) +
+                              " but there are " + std::to_string(h_.nh) + " halfedges");
+      }
+      if (to < 0 || static_cast<std::uint64_t>(to) >= h_.nv) {
+        throw MeshFormatError(he + " points to vertex " + std::to_string(to) + " but there are " +
+                              std::to_string(h_.nv) + " vertices");
+      }
+      if (face < -1 || (face >= 0 && static_cast<std::uint64_t>(face) >= h_.nf)) {
+        throw MeshFormatError(he + " belongs to face " + std::to_string(face) + " but there are " +
+                              std::to_string(h_.nf) + " faces");
+      }
+    }
+    haveHalfedgeTopo_ = true;
+  }
+
+  void faceTopology() {
+    needPositions();
+    if (haveFaceTopo_) {
+      throw MeshFormatError(what_ + " repeats the face topology");
+    }
+    for (std::uint64_t f = 0; f < h_.nf; ++f) {
+      if (!h_.halfedgeFormat) {
+        // Before 2.0: vertex index lists ('P' meshes store each length).
+        std::uint64_t n = h_.meshType == 'T' ? 3 : 4;
+        if (h_.meshType == 'P') {
+          need(2);
+          n = in_.unsignedLE(2);
+        }
+        need(n * intSize_);
+        for (std::uint64_t j = 0; j < n; ++j) {
+          const std::uint64_t v = in_.unsignedLE(intSize_);
+          if (v >= h_.nv) {
+            throw MeshFormatError("face " + std::to_string(f) + " refers to vertex " +
+                                  std::to_string(v) + " but there are " + std::to_string(h_.nv) +
+                                  " vertices");
+          }
+        }
+        continue;
+      }
+      need(intSize_);
+      const long long he = in_.signedLE(intSize_);
+      if (he < 0 || static_cast<std::uint64_t>(he) >= h_.nh) {
+        throw MeshFormatError("face " + std::to_string(f) + " refers to halfedge " +
+                              std::to_string(he) + " but there are " + std::to_string(h_.nh) +
+                              " halfedges");
+      }
+    }
+    haveFaceTopo_ = true;
+  }
+
+  const OmHeader& h_;
+  Cursor& in_;
+  MeshFileScan& scan_;
+  ChunkHeader c_{};
+  std::string what_;
+  std::uint64_t count_ = 0;
+  std::size_t intSize_ = 1, realSize_ = 0;
+  bool havePos_ = false, haveFaceTopo_ = false, haveHalfedgeTopo_ = false, haveVertexTopo_ = false;
+};
+
+} // namespace
+
+MeshFileScan validateOm(std::string_view bytes) {
+  Cursor in(bytes, 4);
+  const OmHeader header = readOmHeader(bytes, in);
+  MeshFileScan scan;
+  scan.canonicalExtension = "om";
+  scan.detail = "OpenMesh OM " + std::to_string(header.version >> 5) + "." +
+                std::to_string(header.version & 0x1f);
+  scan.canonical.assign(bytes.data(), bytes.size());
+  scan.vertices = header.nv;
+  scan.faces = header.nf;
+  ChunkReader(header, in, scan).readAll();
   return scan;
 }
 

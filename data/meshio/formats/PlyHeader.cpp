@@ -109,34 +109,110 @@ const PlyElement* PlyHeader::find(std::string_view n) const {
   return nullptr;
 }
 
+namespace {
+
+// The magic line first: a file that is not PLY at all should be told so,
+// not that its header never ends.
+void checkMagic(std::string_view window) {
+  TextLines scan(window);
+  std::string_view first;
+  scan.next(first);
+  const std::string_view t = trimmed(first);
+  if (t != "ply" && t != "PLY") {
+    throw MeshFormatError("does not start with 'ply' (first line: " + quoted(t) + ")");
+  }
+}
+
+// end_header within the window, before any keyword is read: without it the
+// data would be read as keywords.
+void checkEndHeader(std::string_view window, std::string_view bytes) {
+  TextLines scan(window);
+  std::string_view l;
+  while (scan.next(l)) {
+    const bool complete = scan.offset() <= window.size() || window.size() == bytes.size();
+    if (complete && trimmed(l) == "end_header") {
+      return;
+    }
+  }
+  throw MeshFormatError("PLY header has no end_header within the first " +
+                        std::to_string(PlyHeader::kMaxHeaderBytes) + " bytes");
+}
+
+PlyEncoding parseFormat(const std::vector<std::string_view>& tokens, const std::string& at) {
+  if (tokens.size() < 2) {
+    throw MeshFormatError(at + ": format line names no encoding");
+  }
+  if (tokens[1] == "ascii") {
+    return PlyEncoding::Ascii;
+  }
+  if (tokens[1] == "binary_little_endian") {
+    return PlyEncoding::BinaryLittleEndian;
+  }
+  if (tokens[1] == "binary_big_endian") {
+    return PlyEncoding::BinaryBigEndian;
+  }
+  throw MeshFormatError("unknown PLY format " + quoted(tokens[1]) +
+                        " (expected ascii, binary_little_endian or binary_big_endian)");
+}
+
+PlyElement parseElement(const std::vector<std::string_view>& tokens, std::string_view line,
+                        const PlyHeader& header, const std::string& at) {
+  if (tokens.size() < 3) {
+    throw MeshFormatError(at + ": element line " + quoted(line) + " needs a name and a count");
+  }
+  PlyElement e;
+  e.name = std::string(tokens[1]);
+  const char* end = tokens[2].data() + tokens[2].size();
+  auto r = std::from_chars(tokens[2].data(), end, e.count);
+  if (r.ec != std::errc() || r.ptr != end) {
+    throw MeshFormatError(at + ": element " + quoted(e.name) + " has an invalid count " +
+                          quoted(tokens[2]));
+  }
+  if (header.find(e.name) != nullptr) {
+    throw MeshFormatError(at + ": element " + quoted(e.name) + " is declared twice");
+  }
+  return e;
+}
+
+PlyProperty parseProperty(const std::vector<std::string_view>& tokens, std::string_view line,
+                          const PlyElement& element, const std::string& at) {
+  PlyProperty p;
+  std::size_t nameAt = 2;
+  if (tokens.size() >= 2 && tokens[1] == "list") {
+    if (tokens.size() < 5) {
+      throw MeshFormatError(at + ": list property " + quoted(line) +
+                            " needs a count type, an item type and a name");
+    }
+    p.isList = true;
+    if (!parseType(tokens[2], p.countType) || !plyTypeIsInteger(p.countType)) {
+      throw MeshFormatError(at + ": list count type " + quoted(tokens[2]) +
+                            " is not an integer type");
+    }
+    if (!parseType(tokens[3], p.type)) {
+      throw MeshFormatError(at + ": unknown type " + quoted(tokens[3]));
+    }
+    nameAt = 4;
+  } else if (tokens.size() < 3) {
+    throw MeshFormatError(at + ": property " + quoted(line) + " needs a type and a name");
+  } else if (!parseType(tokens[1], p.type)) {
+    throw MeshFormatError(at + ": property " + quoted(tokens[2]) + " has unknown type " +
+                          quoted(tokens[1]));
+  }
+  p.name = std::string(tokens[nameAt]);
+  if (element.find(p.name) != nullptr) {
+    throw MeshFormatError(at + ": property " + quoted(p.name) + " of element " +
+                          quoted(element.name) + " is declared twice");
+  }
+  return p;
+}
+
+} // namespace
+
 PlyHeader parsePlyHeader(std::string_view bytes) {
-  // Look for end_header in a bounded window only.
+  // Everything is looked for in a bounded window only.
   const std::string_view window = bytes.substr(0, PlyHeader::kMaxHeaderBytes);
-  // The magic line first: a file that is not PLY at all should be told so,
-  // not that its header never ends.
-  {
-    TextLines scan(window);
-    std::string_view first;
-    scan.next(first);
-    const std::string_view t = trimmed(first);
-    if (t != "ply" && t != "PLY") {
-      throw MeshFormatError("does not start with 'ply' (first line: " + quoted(t) + ")");
-    }
-  }
-  // Find end_header next: without it the data would be read as keywords.
-  bool ended = false;
-  {
-    TextLines scan(window);
-    std::string_view l;
-    while (!ended && scan.next(l)) {
-      const bool complete = scan.offset() <= window.size() || window.size() == bytes.size();
-      ended = complete && trimmed(l) == "end_header";
-    }
-  }
-  if (!ended) {
-    throw MeshFormatError("PLY header has no end_header within the first " +
-                          std::to_string(PlyHeader::kMaxHeaderBytes) + " bytes");
-  }
+  checkMagic(window);
+  checkEndHeader(window, bytes);
   PlyHeader header;
   TextLines lines(window);
   std::string_view line;
@@ -162,69 +238,16 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
     }
     const std::string_view k = tokens[0];
     if (k == "format") {
-      if (tokens.size() < 2) {
-        throw MeshFormatError(at + ": format line names no encoding");
-      }
-      if (tokens[1] == "ascii") {
-        header.encoding = PlyEncoding::Ascii;
-      } else if (tokens[1] == "binary_little_endian") {
-        header.encoding = PlyEncoding::BinaryLittleEndian;
-      } else if (tokens[1] == "binary_big_endian") {
-        header.encoding = PlyEncoding::BinaryBigEndian;
-      } else {
-        throw MeshFormatError("unknown PLY format " + quoted(tokens[1]) +
-                              " (expected ascii, binary_little_endian or binary_big_endian)");
-      }
+      header.encoding = parseFormat(tokens, at);
       haveFormat = true;
     } else if (k == "element") {
-      if (tokens.size() < 3) {
-        throw MeshFormatError(at + ": element line " + quoted(t) + " needs a name and a count");
-      }
-      PlyElement e;
-      e.name = std::string(tokens[1]);
-      const char* end = tokens[2].data() + tokens[2].size();
-      auto r = std::from_chars(tokens[2].data(), end, e.count);
-      if (r.ec != std::errc() || r.ptr != end) {
-        throw MeshFormatError(at + ": element " + quoted(e.name) + " has an invalid count " +
-                              quoted(tokens[2]));
-      }
-      if (header.find(e.name) != nullptr) {
-        throw MeshFormatError(at + ": element " + quoted(e.name) + " is declared twice");
-      }
-      header.elements.push_back(std::move(e));
+      header.elements.push_back(parseElement(tokens, t, header, at));
     } else if (k == "property") {
       if (header.elements.empty()) {
         throw MeshFormatError(at + ": property before any element");
       }
-      PlyProperty p;
-      std::size_t nameAt = 2;
-      if (tokens.size() >= 2 && tokens[1] == "list") {
-        if (tokens.size() < 5) {
-          throw MeshFormatError(at + ": list property " + quoted(t) +
-                                " needs a count type, an item type and a name");
-        }
-        p.isList = true;
-        if (!parseType(tokens[2], p.countType) || !plyTypeIsInteger(p.countType)) {
-          throw MeshFormatError(at + ": list count type " + quoted(tokens[2]) +
-                                " is not an integer type");
-        }
-        if (!parseType(tokens[3], p.type)) {
-          throw MeshFormatError(at + ": unknown type " + quoted(tokens[3]));
-        }
-        nameAt = 4;
-      } else if (tokens.size() < 3) {
-        throw MeshFormatError(at + ": property " + quoted(t) + " needs a type and a name");
-      } else if (!parseType(tokens[1], p.type)) {
-        throw MeshFormatError(at + ": property " + quoted(tokens[2]) + " has unknown type " +
-                              quoted(tokens[1]));
-      }
-      p.name = std::string(tokens[nameAt]);
       PlyElement& e = header.elements.back();
-      if (e.find(p.name) != nullptr) {
-        throw MeshFormatError(at + ": property " + quoted(p.name) + " of element " +
-                              quoted(e.name) + " is declared twice");
-      }
-      e.properties.push_back(std::move(p));
+      e.properties.push_back(parseProperty(tokens, t, e, at));
     } else {
       throw MeshFormatError(at + " has an unknown keyword " + quoted(k));
     }

@@ -96,32 +96,33 @@ VertexLayout vertexLayout(const PlyElement& vertex) {
   return l;
 }
 
-} // namespace
+// The elements quatview reads and where the face's index list is.
+struct PlyElements {
+  const PlyElement* vertex = nullptr;
+  const PlyElement* face = nullptr; // may be absent: a point cloud
+  int indicesAt = -1;               // the face's vertex_indices property
+  VertexLayout layout;
+  std::size_t last = 0; // the last element read; later ones are never touched
+};
 
-MeshFileScan validatePly(std::string_view bytes) {
-  const PlyHeader header = parsePlyHeader(bytes);
-  MeshFileScan scan;
-  scan.canonicalExtension = "ply";
-  scan.detail = header.encoding == PlyEncoding::Ascii                ? "ASCII PLY"
-                : header.encoding == PlyEncoding::BinaryLittleEndian ? "binary little-endian PLY"
-                                                                     : "binary big-endian PLY";
-
-  const PlyElement* vertex = header.find("vertex");
-  if (vertex == nullptr) {
+// Step 1: what the header declares, checked before any data is read.
+PlyElements findElements(const PlyHeader& header, std::vector<std::string>& warnings) {
+  PlyElements el;
+  el.vertex = header.find("vertex");
+  if (el.vertex == nullptr) {
     throw MeshFormatError("PLY header declares no vertex element");
   }
-  const VertexLayout layout = vertexLayout(*vertex);
-  const PlyElement* face = header.find("face");
-  int indicesAt = -1;
-  if (face != nullptr) {
-    indicesAt = face->indexOf("vertex_indices");
-    if (indicesAt < 0) {
-      indicesAt = face->indexOf("vertex_index");
+  el.layout = vertexLayout(*el.vertex);
+  el.face = header.find("face");
+  if (el.face != nullptr) {
+    el.indicesAt = el.face->indexOf("vertex_indices");
+    if (el.indicesAt < 0) {
+      el.indicesAt = el.face->indexOf("vertex_index");
     }
-    if (indicesAt < 0 || !face->properties[static_cast<std::size_t>(indicesAt)].isList) {
+    if (el.indicesAt < 0 || !el.face->properties[static_cast<std::size_t>(el.indicesAt)].isList) {
       throw MeshFormatError("PLY face element has no 'vertex_indices' list property");
     }
-    const PlyType itemType = face->properties[static_cast<std::size_t>(indicesAt)].type;
+    const PlyType itemType = el.face->properties[static_cast<std::size_t>(el.indicesAt)].type;
     if (!plyTypeIsInteger(itemType)) {
       throw MeshFormatError(std::string("PLY face vertex_indices are stored as ") +
                             plyTypeName(itemType) + "; vertex indices must be integers");
@@ -129,31 +130,32 @@ MeshFileScan validatePly(std::string_view bytes) {
   }
   const PlyElement* strips = header.find("tristrips");
   if (strips != nullptr && strips->count > 0) {
-    if (face == nullptr || face->count == 0) {
+    if (el.face == nullptr || el.face->count == 0) {
       throw MeshFormatError("PLY element 'tristrips' holds triangle strips, which are not "
                             "supported; quatview reads PLY 'face' elements only");
     }
-    scan.warnings.push_back("element 'tristrips' ignored: triangle strips are not supported");
+    warnings.push_back("element 'tristrips' ignored: triangle strips are not supported");
   }
-  if (vertex->count == 0) {
+  if (el.vertex->count == 0) {
     throw MeshFormatError("contains no vertices (the header declares 0)");
   }
-  if (vertex->count > static_cast<std::uint64_t>(INT_MAX)) {
-    throw MeshFormatError("header declares " + std::to_string(vertex->count) +
+  if (el.vertex->count > static_cast<std::uint64_t>(INT_MAX)) {
+    throw MeshFormatError("header declares " + std::to_string(el.vertex->count) +
                           " vertices, more than OpenMesh can index");
   }
-  const std::uint64_t nv = vertex->count;
-
-  // Header counts against the size of the data, before anything is reserved.
-  PlyValueReader reader(bytes.substr(header.dataOffset), header.encoding);
-  std::size_t last = 0;
   for (std::size_t i = 0; i < header.elements.size(); ++i) {
-    if (&header.elements[i] == vertex || &header.elements[i] == face) {
-      last = i;
+    if (&header.elements[i] == el.vertex || &header.elements[i] == el.face) {
+      el.last = i;
     }
   }
+  return el;
+}
+
+// Step 2: the header's counts against the size of the data, before anything
+// is reserved (a 70-byte file cannot make us allocate for 10^9 vertices).
+void checkRoom(const PlyHeader& header, const PlyElements& el, const PlyValueReader& reader) {
   std::uint64_t room = reader.remaining();
-  for (std::size_t i = 0; i <= last; ++i) {
+  for (std::size_t i = 0; i <= el.last; ++i) {
     const PlyElement& e = header.elements[i];
     if (e.count == 0) {
       continue;
@@ -165,18 +167,82 @@ MeshFileScan validatePly(std::string_view bytes) {
     }
     room -= e.count * min;
   }
+}
 
+// What the records hold, as read once.
+struct PlyData {
   std::vector<float> points, normals;
   std::vector<unsigned char> colors;
-  points.reserve(3 * nv);
-  std::string faceBytes;
+  std::string faceBytes; // the canonical copy's face records (count + indices, LE int32)
   FaceList faceList;
+};
+
+// One face's index list: every index checked against the vertex count.
+void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t r,
+                     const PlyProperty& p, std::uint64_t count, std::uint64_t nv, PlyData& data,
+                     std::vector<std::uint32_t>& indices) {
+  PlyValue value;
+  const std::uint64_t perItem = reader.binary() ? plyTypeSize(p.type) : 1;
+  if (count > reader.remaining() / perItem) {
+    throw MeshFormatError(recordName(e, r) + " says it has " + std::to_string(count) +
+                          " vertices but the file ends first");
+  }
+  indices.clear();
+  appendLE32(data.faceBytes, static_cast<std::uint32_t>(count));
+  for (std::uint64_t j = 0; j < count; ++j) {
+    reader.read(p.type, value);
+    if (value.status != NumberStatus::Ok) {
+      throw MeshFormatError(recordName(e, r) + " has an invalid vertex index '" + value.text() +
+                            "'");
+    }
+    if (value.integer < 0 || static_cast<std::uint64_t>(value.integer) >= nv) {
+      throw MeshFormatError(recordName(e, r) + " refers to vertex " +
+                            std::to_string(value.integer) + " but there are " +
+                            counted(nv, "vertex", "vertices"));
+    }
+    indices.push_back(static_cast<std::uint32_t>(value.integer));
+    appendLE32(data.faceBytes, static_cast<std::uint32_t>(value.integer));
+  }
+  data.faceList.add(indices, FaceList::Repeats::Drop);
+}
+
+// A vertex's scalar at property `at`, into its position, normal or colour.
+void takeVertexValue(const PlyValue& value, const PlyProperty& p, int at, const VertexLayout& l,
+                     const std::string& record, float xyz[3], float n[3], unsigned char rgb[3]) {
+  for (int c = 0; c < 3; ++c) {
+    if (at == l.xyz[c]) {
+      if (value.status == NumberStatus::NonFinite) {
+        throw MeshFormatError(record + " has a non-finite coordinate (" + value.text() + ")");
+      }
+      if (value.status == NumberStatus::OutOfRange ||
+          std::fabs(value.real) > std::numeric_limits<float>::max()) {
+        throw MeshFormatError(record + " has a coordinate outside the float range (" +
+                              value.text() + ")");
+      }
+      xyz[c] = static_cast<float>(value.real);
+    } else if (l.normals && at == l.normal[c]) {
+      if (value.status != NumberStatus::Ok ||
+          std::fabs(value.real) > std::numeric_limits<float>::max()) {
+        throw MeshFormatError(record + " has a non-finite normal (" + value.text() + ")");
+      }
+      n[c] = static_cast<float>(value.real);
+    } else if (l.colors && at == l.color[c]) {
+      rgb[c] = colorByte(value, p.type);
+    }
+  }
+}
+
+// Step 3: every record up to the last element read, checked value by value.
+PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueReader& reader) {
+  const std::uint64_t nv = el.vertex->count;
+  PlyData data;
+  data.points.reserve(3 * nv);
   std::vector<std::uint32_t> indices;
   PlyValue value;
-  for (std::size_t ei = 0; ei <= last; ++ei) {
+  for (std::size_t ei = 0; ei <= el.last; ++ei) {
     const PlyElement& e = header.elements[ei];
-    const bool isVertex = &e == vertex;
-    const bool isFace = &e == face;
+    const bool isVertex = &e == el.vertex;
+    const bool isFace = &e == el.face;
     for (std::uint64_t r = 0; r < e.count; ++r) {
       float xyz[3] = {0, 0, 0};
       float n[3] = {0, 0, 0};
@@ -193,34 +259,11 @@ MeshFileScan validatePly(std::string_view bytes) {
                                   value.text() + "' for " + quoted(p.name));
           }
           const auto count = static_cast<std::uint64_t>(value.integer);
-          if (!(isFace && at == indicesAt)) {
-            if (!reader.skip(p.type, count)) {
-              endOfData(e, r);
-            }
-            continue;
+          if (isFace && at == el.indicesAt) {
+            readFaceIndices(reader, e, r, p, count, nv, data, indices);
+          } else if (!reader.skip(p.type, count)) {
+            endOfData(e, r);
           }
-          const std::uint64_t perItem = reader.binary() ? plyTypeSize(p.type) : 1;
-          if (count > reader.remaining() / perItem) {
-            throw MeshFormatError(recordName(e, r) + " says it has " + std::to_string(count) +
-                                  " vertices but the file ends first");
-          }
-          indices.clear();
-          appendLE32(faceBytes, static_cast<std::uint32_t>(count));
-          for (std::uint64_t j = 0; j < count; ++j) {
-            reader.read(p.type, value);
-            if (value.status != NumberStatus::Ok) {
-              throw MeshFormatError(recordName(e, r) + " has an invalid vertex index '" +
-                                    value.text() + "'");
-            }
-            if (value.integer < 0 || static_cast<std::uint64_t>(value.integer) >= nv) {
-              throw MeshFormatError(recordName(e, r) + " refers to vertex " +
-                                    std::to_string(value.integer) + " but there are " +
-                                    counted(nv, "vertex", "vertices"));
-            }
-            indices.push_back(static_cast<std::uint32_t>(value.integer));
-            appendLE32(faceBytes, static_cast<std::uint32_t>(value.integer));
-          }
-          faceList.add(indices, FaceList::Repeats::Drop);
           continue;
         }
         if (!reader.read(p.type, value)) {
@@ -231,86 +274,85 @@ MeshFileScan validatePly(std::string_view bytes) {
                                 "' for property " + quoted(p.name) + " (" + plyTypeName(p.type) +
                                 ")");
         }
-        if (!isVertex) {
-          continue;
-        }
-        for (int c = 0; c < 3; ++c) {
-          if (at == layout.xyz[c]) {
-            if (value.status == NumberStatus::NonFinite) {
-              throw MeshFormatError(recordName(e, r) + " has a non-finite coordinate (" +
-                                    value.text() + ")");
-            }
-            if (value.status == NumberStatus::OutOfRange ||
-                std::fabs(value.real) > std::numeric_limits<float>::max()) {
-              throw MeshFormatError(recordName(e, r) +
-                                    " has a coordinate outside the float range (" + value.text() +
-                                    ")");
-            }
-            xyz[c] = static_cast<float>(value.real);
-          } else if (layout.normals && at == layout.normal[c]) {
-            if (value.status != NumberStatus::Ok ||
-                std::fabs(value.real) > std::numeric_limits<float>::max()) {
-              throw MeshFormatError(recordName(e, r) + " has a non-finite normal (" + value.text() +
-                                    ")");
-            }
-            n[c] = static_cast<float>(value.real);
-          } else if (layout.colors && at == layout.color[c]) {
-            rgb[c] = colorByte(value, p.type);
-          }
+        if (isVertex) {
+          takeVertexValue(value, p, at, el.layout, recordName(e, r), xyz, n, rgb);
         }
       }
       if (isVertex) {
-        points.insert(points.end(), xyz, xyz + 3);
-        if (layout.normals) {
-          normals.insert(normals.end(), n, n + 3);
+        data.points.insert(data.points.end(), xyz, xyz + 3);
+        if (el.layout.normals) {
+          data.normals.insert(data.normals.end(), n, n + 3);
         }
-        if (layout.colors) {
-          colors.insert(colors.end(), rgb, rgb + 3);
+        if (el.layout.colors) {
+          data.colors.insert(data.colors.end(), rgb, rgb + 3);
         }
       }
     }
   }
+  return data;
+}
 
-  scan.vertices = nv;
-  scan.faces = faceList.faces();
-  scan.degenerateFaces = faceList.degenerate();
-  scan.unreferencedVertices = faceList.unreferenced(nv);
-  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList))] {
-    return list->nonManifoldEdges();
-  };
-  scan.normals = layout.normals;
-  scan.colors = layout.colors;
-
-  std::string& out = scan.canonical;
-  out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(nv) +
-        "\nproperty float x\nproperty float y\nproperty float z\n";
-  if (layout.normals) {
+// Step 4: the canonical copy, binary little-endian PLY in the one layout
+// OpenMesh's reader handles correctly.
+std::string canonicalPly(const PlyData& data, const VertexLayout& l, std::uint64_t nv,
+                         std::size_t faces) {
+  std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(nv) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (l.normals) {
     out += "property float nx\nproperty float ny\nproperty float nz\n";
   }
-  if (layout.colors) {
+  if (l.colors) {
     out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   }
   // OpenMesh finds the data 12 bytes after the token before end_header, so
   // the header must end in exactly "<token>\nend_header\n".
-  out += "element face " + std::to_string(scan.faces) +
+  out += "element face " + std::to_string(faces) +
          "\nproperty list int int vertex_indices\nend_header\n";
-  out.reserve(out.size() + nv * 27 + faceBytes.size());
+  out.reserve(out.size() + nv * 27 + data.faceBytes.size());
   for (std::uint64_t i = 0; i < nv; ++i) {
     for (int c = 0; c < 3; ++c) {
-      appendFloat(out, points[3 * i + static_cast<std::size_t>(c)]);
+      appendFloat(out, data.points[3 * i + static_cast<std::size_t>(c)]);
     }
-    if (layout.normals) {
+    if (l.normals) {
       for (int c = 0; c < 3; ++c) {
-        appendFloat(out, normals[3 * i + static_cast<std::size_t>(c)]);
+        appendFloat(out, data.normals[3 * i + static_cast<std::size_t>(c)]);
       }
     }
-    if (layout.colors) {
+    if (l.colors) {
       for (int c = 0; c < 3; ++c) {
-        out += static_cast<char>(colors[3 * i + static_cast<std::size_t>(c)]);
+        out += static_cast<char>(data.colors[3 * i + static_cast<std::size_t>(c)]);
       }
     }
   }
-  out += faceBytes;
+  out += data.faceBytes;
+  return out;
+}
+
+} // namespace
+
+MeshFileScan validatePly(std::string_view bytes) {
+  const PlyHeader header = parsePlyHeader(bytes);
+  MeshFileScan scan;
+  scan.canonicalExtension = "ply";
+  scan.detail = header.encoding == PlyEncoding::Ascii                ? "ASCII PLY"
+                : header.encoding == PlyEncoding::BinaryLittleEndian ? "binary little-endian PLY"
+                                                                     : "binary big-endian PLY";
+  const PlyElements el = findElements(header, scan.warnings);
+  PlyValueReader reader(bytes.substr(header.dataOffset), header.encoding);
+  checkRoom(header, el, reader);
+  PlyData data = readRecords(header, el, reader);
+
+  const std::uint64_t nv = el.vertex->count;
+  scan.vertices = nv;
+  scan.faces = data.faceList.faces();
+  scan.degenerateFaces = data.faceList.degenerate();
+  scan.unreferencedVertices = data.faceList.unreferenced(nv);
+  scan.normals = el.layout.normals;
+  scan.colors = el.layout.colors;
+  scan.canonical = canonicalPly(data, el.layout, nv, scan.faces);
+  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(data.faceList))] {
+    return list->nonManifoldEdges();
+  };
   return scan;
 }
 
