@@ -56,7 +56,7 @@ add_library(quatview_data STATIC
   meshio/MeshInfoJson.cpp
   meshio/MeshValidator.cpp
   meshio/CanonicalTriangles.cpp
-  meshio/TextScan.cpp
+  meshio/formats/TextScan.cpp
   meshio/formats/ObjValidator.cpp
   meshio/formats/OffValidator.cpp
   meshio/formats/PlyHeader.cpp

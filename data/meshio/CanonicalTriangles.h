@@ -5,7 +5,7 @@
 // buildTriangleMesh, instead of OpenMesh's reader parsing the copy again and
 // adding face by face.
 #include "mesh/Mesh.h"
-#include "meshio/MeshFileScan.h"
+#include "meshio/formats/MeshFileScan.h"
 
 namespace qv {
 

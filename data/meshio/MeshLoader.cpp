@@ -6,8 +6,8 @@
 #include "meshio/CanonicalTriangles.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshValidator.h"
-#include "meshio/TextScan.h"
 #include "meshio/formats/OmTopologyCheck.h"
+#include "meshio/formats/TextScan.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 

@@ -2,7 +2,7 @@
 // Chooses the validator for a format. Each one parses the whole file, throws
 // MeshFormatError with a specific one-line problem, and returns the counts the
 // loader compares with what OpenMesh made of the canonical copy.
-#include "meshio/MeshFileScan.h"
+#include "meshio/formats/MeshFileScan.h"
 
 #include <string>
 #include <string_view>

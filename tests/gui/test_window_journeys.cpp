@@ -32,6 +32,7 @@
 #include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -267,15 +268,29 @@ TEST(WindowJourney, OpenOrbitPickShearKeyframesPlayExportAndFourViews) {
   std::filesystem::create_directories(frames);
   // The dialogs are modal: their answers are set up before the click that
   // opens them, and given with keys as a person would.
+  // Without a window manager a new dialog does not get the X focus by
+  // itself: give it, as a click on it would. A dialog still open 8 s after
+  // its key is a failure, closed so the test ends instead of hanging.
   bool folderAsked = false, sizeAsked = false;
+  auto answerWithReturn = [](QDialog* d) {
+    XDo::focus(d);
+    XDo::key(QStringLiteral("Return"));
+    QPointer<QDialog> guard(d);
+    QTimer::singleShot(8000, [guard] {
+      if (guard && guard->isVisible()) {
+        ADD_FAILURE() << "Return did not close " << guard->windowTitle().toStdString();
+        guard->reject();
+      }
+    });
+  };
   whenDialog<QFileDialog>([&](QFileDialog* d) {
     folderAsked = true;
     d->setDirectory(QString::fromStdString(frames));
-    XDo::key(QStringLiteral("Return"));
-    whenDialog<qv::ExportDialog>([&](qv::ExportDialog*) {
+    whenDialog<qv::ExportDialog>([&](qv::ExportDialog* e) {
       sizeAsked = true;
-      XDo::key(QStringLiteral("Return")); // fps and size as offered: OK
+      answerWithReturn(e); // fps and size as offered: OK
     });
+    answerWithReturn(d);
   });
   clickMenu(w.window, QStringLiteral("File"), {QStringLiteral("Export Frames...")});
   ASSERT_TRUE(waitFor([&] { return folderAsked && sizeAsked; }, 10000));

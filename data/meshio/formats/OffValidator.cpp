@@ -1,7 +1,7 @@
 #include "meshio/formats/OffValidator.h"
 
 #include "mesh/FaceList.h"
-#include "meshio/TextScan.h"
+#include "meshio/formats/TextScan.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "meshio/formats/OmTopologyCheck.h"
 
-#include "meshio/MeshFileScan.h"
+#include "meshio/formats/MeshFileScan.h"
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-#include "meshio/MeshFileScan.h"
+#include "meshio/formats/MeshFileScan.h"
 
 #include <string_view>
 

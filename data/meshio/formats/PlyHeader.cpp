@@ -1,7 +1,7 @@
 #include "meshio/formats/PlyHeader.h"
 
-#include "meshio/MeshFileScan.h"
-#include "meshio/TextScan.h"
+#include "meshio/formats/MeshFileScan.h"
+#include "meshio/formats/TextScan.h"
 
 #include <algorithm>
 #include <charconv>

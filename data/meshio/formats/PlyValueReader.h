@@ -1,8 +1,8 @@
 #pragma once
 // Reads the values of a PLY body one at a time, ASCII or binary (either byte
 // order), never past the end of the data.
-#include "meshio/TextScan.h"
 #include "meshio/formats/PlyHeader.h"
+#include "meshio/formats/TextScan.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -3,8 +3,8 @@
 #include "fileio/FileNames.h"
 #include "mesh/FaceList.h"
 #include "mesh/PointIds.h"
-#include "meshio/TextScan.h"
 #include "meshio/formats/LittleEndian.h"
+#include "meshio/formats/TextScan.h"
 
 #include <array>
 #include <cctype>

@@ -1,6 +1,6 @@
-#include "meshio/TextScan.h"
+#include "meshio/formats/TextScan.h"
 
-#include "meshio/MeshFileScan.h"
+#include "meshio/formats/MeshFileScan.h"
 
 #include <charconv>
 #include <cmath>

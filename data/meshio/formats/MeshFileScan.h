@@ -3,7 +3,7 @@
 // OpenMesh 9.0's readers misbehave on malformed input (heap writes, hangs,
 // silent loss), so every file is parsed and checked here first and then
 // rewritten into a canonical copy in the subset each reader handles correctly.
-#include "meshio/MeshFormatError.h"
+#include "meshio/formats/MeshFormatError.h"
 
 #include <cstddef>
 #include <cstdint>
