@@ -71,9 +71,8 @@ void expectAllVisible(TestWindow& w) {
       << w.window.statusTriangles().toStdString();
 }
 
-void pressInView(qv::RenderView* view, int key, const QString& text = QString()) {
+void pressInView(qv::RenderView* view, int key) {
   QTest::keyClick(view->vtkWidget(), static_cast<Qt::Key>(key), Qt::NoModifier);
-  (void)text;
   QTest::qWait(20);
 }
 

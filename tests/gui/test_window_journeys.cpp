@@ -320,7 +320,6 @@ TEST(WindowJourney, OpenOrbitPickShearKeyframesPlayExportAndFourViews) {
     EXPECT_EQ(v->controller().sceneRenderer().triangleCount(),
               view->controller().sceneRenderer().triangleCount());
     const QImage img = viewImage(v);
-    const QImage blank = QImage(img.size(), img.format());
     const QRgb corner = img.pixel(img.width() - 2, img.height() - 2); // background
     int mesh = 0;
     for (int y = 0; y < img.height(); y += 4) {
@@ -329,7 +328,6 @@ TEST(WindowJourney, OpenOrbitPickShearKeyframesPlayExportAndFourViews) {
       }
     }
     EXPECT_GT(mesh, 50) << "view " << i << " shows no mesh";
-    (void)blank;
   }
   shot(w.window, "08-four-views");
 }
