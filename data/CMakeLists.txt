@@ -55,7 +55,8 @@ add_library(quatview_data STATIC
   meshio/MeshInfo.cpp
   meshio/MeshInfoJson.cpp
   meshio/MeshValidator.cpp
-  meshio/CanonicalTriangles.cpp
+  meshio/CanonicalCopy.cpp
+  meshio/DirectBuild.cpp
   meshio/formats/TextScan.cpp
   meshio/formats/ObjValidator.cpp
   meshio/formats/OffValidator.cpp

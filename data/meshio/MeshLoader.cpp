@@ -3,7 +3,8 @@
 #include "fileio/FileNames.h"
 #include "fileio/ScratchFile.h"
 #include "mesh/OpenMeshQuiet.h"
-#include "meshio/CanonicalTriangles.h"
+#include "meshio/CanonicalCopy.h"
+#include "meshio/DirectBuild.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshValidator.h"
 #include "meshio/formats/OmTopologyCheck.h"
@@ -265,23 +266,27 @@ LoadedMesh loadChecked(const std::string& path) {
     out.mesh->request_vertex_colors();
     opt += OpenMesh::IO::Options::VertexColor;
   }
-  // Plain triangle meshes (binary PLY, STL) skip OpenMesh's reader: the
-  // validated copy goes straight into the halfedge structure. Everything
-  // else, and anything that path refuses, is read by OpenMesh as before.
-  bool ok = buildFromCanonical(scan, *out.mesh);
+  // Plain triangle meshes (PLY, STL) skip OpenMesh's reader: the arrays the
+  // validator parsed go straight into the halfedge structure. Everything
+  // else, and anything that path refuses, is read by OpenMesh from a
+  // canonical copy, written only now.
+  bool ok = buildDirect(scan, *out.mesh);
   if (ok) {
-    std::string().swap(scan.canonical);
     scan.nonManifoldEdges = 0; // the direct build allows no edge of more than two faces
   } else {
     if (scan.countNonManifoldEdges) {
       scan.nonManifoldEdges = scan.countNonManifoldEdges();
     }
     ScratchFile copy(fs::temp_directory_path(), "quatview-load-", "." + scan.canonicalExtension);
-    copy.write(scan.canonical);
-    std::string().swap(scan.canonical); // the mesh is about to take the memory
+    {
+      std::string bytes = takeCanonicalCopy(scan);
+      scan.arrays = MeshArrays(); // the copy holds them now
+      copy.write(bytes);
+    } // and OpenMesh's mesh is about to take the memory
     OpenMeshQuiet quiet;
     ok = OpenMesh::IO::read_mesh(*out.mesh, copy.path(), opt);
   }
+  scan.arrays = MeshArrays();
   if (!ok) {
     throw MeshFormatError("OpenMesh could not read it as " + scan.detail);
   }

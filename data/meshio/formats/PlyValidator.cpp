@@ -1,14 +1,12 @@
 #include "meshio/formats/PlyValidator.h"
 
 #include "mesh/FaceList.h"
-#include "meshio/formats/LittleEndian.h"
 #include "meshio/formats/PlyHeader.h"
 #include "meshio/formats/PlyValueReader.h"
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 
@@ -39,12 +37,6 @@ std::uint64_t minimumRecord(const PlyElement& e, bool binary) {
     n += binary ? plyTypeSize(p.isList ? p.countType : p.type) : 1;
   }
   return n;
-}
-
-void appendFloat(std::string& out, float f) {
-  std::uint32_t bits = 0;
-  std::memcpy(&bits, &f, sizeof bits);
-  appendLE32(out, bits);
 }
 
 int scalarIndex(const PlyElement& e, std::string_view name) {
@@ -171,9 +163,7 @@ void checkRoom(const PlyHeader& header, const PlyElements& el, const PlyValueRea
 
 // What the records hold, as read once.
 struct PlyData {
-  std::vector<float> points, normals;
-  std::vector<unsigned char> colors;
-  std::string faceBytes; // the canonical copy's face records (count + indices, LE int32)
+  MeshArrays arrays;
   FaceList faceList;
 };
 
@@ -188,7 +178,6 @@ void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t 
                           " vertices but the file ends first");
   }
   indices.clear();
-  appendLE32(data.faceBytes, static_cast<std::uint32_t>(count));
   for (std::uint64_t j = 0; j < count; ++j) {
     reader.read(p.type, value);
     if (value.status != NumberStatus::Ok) {
@@ -201,8 +190,8 @@ void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t 
                             counted(nv, "vertex", "vertices"));
     }
     indices.push_back(static_cast<std::uint32_t>(value.integer));
-    appendLE32(data.faceBytes, static_cast<std::uint32_t>(value.integer));
   }
+  data.arrays.addFace(indices.data(), indices.size());
   data.faceList.add(indices, FaceList::Repeats::Drop);
 }
 
@@ -236,7 +225,16 @@ void takeVertexValue(const PlyValue& value, const PlyProperty& p, int at, const 
 PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueReader& reader) {
   const std::uint64_t nv = el.vertex->count;
   PlyData data;
-  data.points.reserve(3 * nv);
+  data.arrays.points.reserve(3 * nv);
+  if (el.layout.normals) {
+    data.arrays.normals.reserve(3 * nv);
+  }
+  if (el.layout.colors) {
+    data.arrays.colors.reserve(3 * nv);
+  }
+  if (el.face != nullptr) {
+    data.arrays.faceIndices.reserve(3 * el.face->count); // exact for triangles; grows otherwise
+  }
   std::vector<std::uint32_t> indices;
   PlyValue value;
   for (std::size_t ei = 0; ei <= el.last; ++ei) {
@@ -279,53 +277,18 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
         }
       }
       if (isVertex) {
-        data.points.insert(data.points.end(), xyz, xyz + 3);
+        MeshArrays& a = data.arrays;
+        a.points.insert(a.points.end(), xyz, xyz + 3);
         if (el.layout.normals) {
-          data.normals.insert(data.normals.end(), n, n + 3);
+          a.normals.insert(a.normals.end(), n, n + 3);
         }
         if (el.layout.colors) {
-          data.colors.insert(data.colors.end(), rgb, rgb + 3);
+          a.colors.insert(a.colors.end(), rgb, rgb + 3);
         }
       }
     }
   }
   return data;
-}
-
-// Step 4: the canonical copy, binary little-endian PLY in the one layout
-// OpenMesh's reader handles correctly.
-std::string canonicalPly(const PlyData& data, const VertexLayout& l, std::uint64_t nv,
-                         std::size_t faces) {
-  std::string out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(nv) +
-                    "\nproperty float x\nproperty float y\nproperty float z\n";
-  if (l.normals) {
-    out += "property float nx\nproperty float ny\nproperty float nz\n";
-  }
-  if (l.colors) {
-    out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  }
-  // OpenMesh finds the data 12 bytes after the token before end_header, so
-  // the header must end in exactly "<token>\nend_header\n".
-  out += "element face " + std::to_string(faces) +
-         "\nproperty list int int vertex_indices\nend_header\n";
-  out.reserve(out.size() + nv * 27 + data.faceBytes.size());
-  for (std::uint64_t i = 0; i < nv; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      appendFloat(out, data.points[3 * i + static_cast<std::size_t>(c)]);
-    }
-    if (l.normals) {
-      for (int c = 0; c < 3; ++c) {
-        appendFloat(out, data.normals[3 * i + static_cast<std::size_t>(c)]);
-      }
-    }
-    if (l.colors) {
-      for (int c = 0; c < 3; ++c) {
-        out += static_cast<char>(data.colors[3 * i + static_cast<std::size_t>(c)]);
-      }
-    }
-  }
-  out += data.faceBytes;
-  return out;
 }
 
 } // namespace
@@ -349,7 +312,7 @@ MeshFileScan validatePly(std::string_view bytes) {
   scan.unreferencedVertices = data.faceList.unreferenced(nv);
   scan.normals = el.layout.normals;
   scan.colors = el.layout.colors;
-  scan.canonical = canonicalPly(data, el.layout, nv, scan.faces);
+  scan.arrays = std::move(data.arrays);
   scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(data.faceList))] {
     return list->nonManifoldEdges();
   };

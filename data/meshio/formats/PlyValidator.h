@@ -5,8 +5,9 @@
 
 namespace qv {
 
-// Checks a PLY file (ASCII or binary, either byte order) and rewrites its
-// vertices and faces as a canonical binary little-endian PLY: OpenMesh 9.0
+// Checks a PLY file (ASCII or binary, either byte order) and reads its
+// vertices and faces into scan.arrays, once. OpenMesh's reader, when the
+// loader needs it, sees only a canonical copy written from them: OpenMesh 9.0
 // trusts header counts (bad_alloc), writes out of bounds for out-of-range face
 // indices with face colours, mis-skips list properties of other elements,
 // returns partial meshes for truncated files and reads tristrips as 0 faces.

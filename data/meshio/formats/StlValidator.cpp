@@ -27,63 +27,64 @@ std::string floatText(float f) {
   return f > 0 ? "inf" : "-inf";
 }
 
-// Merges corners by exact position (-0 == +0), builds the face list and the
-// canonical binary copy from 9 floats per triangle.
-MeshFileScan finish(const std::vector<float>& corners, std::string detail) {
-  MeshFileScan scan;
-  scan.canonicalExtension = "stl";
-  scan.detail = std::move(detail);
-  const std::size_t triangles = corners.size() / 9;
-  if (triangles == 0) {
-    throw MeshFormatError("contains no triangles");
+// Merges corners by exact position (-0 == +0) as triangles arrive, so no
+// list of every corner is held, and counts what the face list needs.
+class StlMerger {
+public:
+  explicit StlMerger(std::size_t expectedTriangles) : ids_(expectedTriangles) {
+    scan_.arrays.faceIndices.reserve(3 * expectedTriangles);
   }
-  PointIds ids(triangles); // a closed triangle mesh has about half as many vertices
-  FaceList faceList;
-  std::vector<std::uint32_t> face;
-  std::string& out = scan.canonical;
-  out.assign(80, ' ');
-  out.replace(0, 18, "quatview canonical");
-  appendLE32(out, static_cast<std::uint32_t>(triangles));
-  out.reserve(kHeader + triangles * kTriangle);
-  scan.stlTriangles.reserve(3 * triangles);
-  for (std::size_t t = 0; t < triangles; ++t) {
-    face.clear();
-    out.append(12, '\0'); // OpenMesh ignores the facet normal; normals are computed
+
+  void addTriangle(const float corners[9]) {
+    face_.clear();
     for (int c = 0; c < 3; ++c) {
       std::uint32_t key[3];
       for (int a = 0; a < 3; ++a) {
-        float f = corners[9 * t + static_cast<std::size_t>(3 * c + a)];
+        float f = corners[3 * c + a];
         if (f == 0.0f) {
           f = 0.0f; // one zero, as OpenMesh's comparison has
         }
         std::memcpy(&key[a], &f, 4);
-        appendLE32(out, key[a]);
       }
-      const std::uint32_t id = ids.id(key);
-      if (id == scan.stlPoints.size() / 3) { // first seen
+      const std::uint32_t id = ids_.id(key);
+      std::vector<float>& points = scan_.arrays.points;
+      if (id == points.size() / 3) { // first seen
         float p[3];
         std::memcpy(p, key, 12);
-        scan.stlPoints.insert(scan.stlPoints.end(), p, p + 3);
+        points.insert(points.end(), p, p + 3);
       }
-      face.push_back(id);
+      face_.push_back(id);
     }
-    scan.stlTriangles.insert(scan.stlTriangles.end(), face.begin(), face.end());
-    out.append(2, '\0');
-    faceList.add(face, FaceList::Repeats::Drop);
+    scan_.arrays.addFace(face_.data(), 3);
+    faceList_.add(face_, FaceList::Repeats::Drop);
   }
-  scan.vertices = ids.size();
-  scan.faces = faceList.faces();
-  scan.degenerateFaces = faceList.degenerate();
-  scan.unreferencedVertices = faceList.unreferenced(ids.size());
-  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList))] {
-    return list->nonManifoldEdges();
-  };
-  return scan;
-}
+
+  MeshFileScan finish(std::string detail) {
+    if (faceList_.faces() == 0) {
+      throw MeshFormatError("contains no triangles");
+    }
+    scan_.canonicalExtension = "stl";
+    scan_.detail = std::move(detail);
+    scan_.vertices = ids_.size();
+    scan_.faces = faceList_.faces();
+    scan_.degenerateFaces = faceList_.degenerate();
+    scan_.unreferencedVertices = faceList_.unreferenced(ids_.size());
+    scan_.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList_))] {
+      return list->nonManifoldEdges();
+    };
+    return std::move(scan_);
+  }
+
+private:
+  MeshFileScan scan_;
+  PointIds ids_; // a closed triangle mesh has about half as many vertices as corners
+  FaceList faceList_;
+  std::vector<std::uint32_t> face_;
+};
 
 MeshFileScan binaryStl(std::string_view bytes, std::size_t triangles) {
-  std::vector<float> corners;
-  corners.reserve(9 * triangles);
+  StlMerger merger(triangles);
+  float corners[9];
   for (std::size_t t = 0; t < triangles; ++t) {
     const char* rec = bytes.data() + kHeader + kTriangle * t;
     for (int i = 0; i < 9; ++i) {
@@ -94,10 +95,11 @@ MeshFileScan binaryStl(std::string_view bytes, std::size_t triangles) {
         throw MeshFormatError("triangle " + std::to_string(t) + " has a non-finite coordinate (" +
                               floatText(f) + ")");
       }
-      corners.push_back(f);
+      corners[i] = f;
     }
+    merger.addTriangle(corners);
   }
-  return finish(corners, "binary STL");
+  return merger.finish("binary STL");
 }
 
 // Reads ASCII STL tokens line by line, keeping line numbers for messages.
@@ -124,7 +126,8 @@ struct TokenStream {
 
 MeshFileScan asciiStl(std::string_view text) {
   TokenStream in(text);
-  std::vector<float> corners;
+  StlMerger merger(text.size() / 256); // an ASCII facet takes about 250 bytes
+  float corners[9];
   std::vector<std::string> warnings;
   std::string_view tok;
   auto where = [&] {
@@ -192,7 +195,7 @@ MeshFileScan asciiStl(std::string_view text) {
           throw MeshFormatError(context + " has " + numberProblem(st, tok, "coordinate"));
         }
         if (corner < 3) {
-          corners.push_back(f);
+          corners[3 * corner + static_cast<std::size_t>(a)] = f;
         }
       }
       ++corner;
@@ -202,9 +205,10 @@ MeshFileScan asciiStl(std::string_view text) {
                             "; STL facets are triangles");
     }
     expect("endfacet", context);
+    merger.addTriangle(corners);
     ++facet;
   }
-  MeshFileScan scan = finish(corners, "ASCII STL");
+  MeshFileScan scan = merger.finish("ASCII STL");
   if (inSolid) {
     scan.warnings.push_back("ASCII STL has no closing 'endsolid'");
   }
