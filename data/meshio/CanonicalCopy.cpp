@@ -27,8 +27,8 @@ std::string canonicalPly(const MeshArrays& a) {
   }
   // OpenMesh finds the data 12 bytes after the token before end_header, so
   // the header must end in exactly "<token>\nend_header\n".
-  out += "element face " + std::to_string(nf) +
-         "\nproperty list int int vertex_indices\nend_header\n";
+  out +=
+      "element face " + std::to_string(nf) + "\nproperty list int int vertex_indices\nend_header\n";
   out.reserve(out.size() + nv * 27 + 4 * (nf + a.faceIndices.size()));
   for (std::size_t i = 0; i < nv; ++i) {
     for (std::size_t c = 0; c < 3; ++c) {

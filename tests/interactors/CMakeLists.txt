@@ -4,3 +4,11 @@ quatview_add_gtest(test_key_bindings
   LIBS quatview_interactors
   LABELS unit interactors
   RENDERS)
+
+# The level-of-detail proxy while dragging.
+quatview_add_gtest(test_level_of_detail
+  SOURCES test_level_of_detail.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS interactors lod
+  RENDERS)
+vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)

@@ -1,3 +1,5 @@
+# The quatview binary run as a user runs it in batch: trackball, images,
+# object mode, sessions.
 quatview_add_gtest(test_e2e_trackball
   SOURCES test_batch_trackball.cpp
   LIBS glm::glm nlohmann_json::nlohmann_json
@@ -26,9 +28,3 @@ quatview_add_gtest(test_e2e_session
   RENDERS)
 add_dependencies(test_e2e_session quatview)
 
-quatview_add_gtest(test_level_of_detail
-  SOURCES test_level_of_detail.cpp
-  LIBS quatview_interactors quatview_test_shapes
-  LABELS e2e lod
-  RENDERS)
-vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)
