@@ -33,6 +33,7 @@ add_subdirectory(data)
 add_subdirectory(interactors)
 add_subdirectory(widgets)
 add_subdirectory(app)
+include(cmake/QuatviewInstall.cmake)
 
 if(QUATVIEW_BUILD_TESTS)
   enable_testing()

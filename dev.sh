@@ -14,7 +14,8 @@ PACKAGES=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libglm-dev libopenmesh-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth xdotool x11-apps libgl1-mesa-dri mesa-utils imagemagick clang-format
-  clang libclang-rt-14-dev time
+  clang libclang-rt-14-dev time python3
+  help2man librsvg2-bin desktop-file-utils shared-mime-info man-db dpkg-dev file binutils
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

@@ -1,5 +1,7 @@
 #include "AppOptions.h"
 
+#include "session/SessionJson.h"
+
 #include <QCommandLineParser>
 #include <QRegularExpression>
 
@@ -88,9 +90,11 @@ AppOptions parseCommandLine(const QStringList& arguments) {
                           &session, &frames, &video, &fps, &time, &saveSession, &paraview, &pvcc}) {
     parser.addOption(*opt);
   }
-  parser.addPositionalArgument(QStringLiteral("files"),
-                               QStringLiteral("Mesh files to open (OBJ, OFF, PLY, STL, OM)."),
-                               QStringLiteral("[FILE...]"));
+  parser.addPositionalArgument(
+      QStringLiteral("files"),
+      QStringLiteral("Mesh files to open (OBJ, OFF, PLY, STL, OM); a session\n"
+                     "file (.json, .qvsession) opens as --session."),
+      QStringLiteral("[FILE...]"));
   o.helpText = parser.helpText();
   if (!parser.parse(arguments)) {
     o.error = parser.errorText();
@@ -111,10 +115,20 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   o.saveSession = parser.value(saveSession);
   o.exportParaView = parser.value(paraview);
   o.exportPvcc = parser.value(pvcc);
-  // `--export-paraview DIR SESSION.json`: the session may come positionally.
-  if (!o.exportParaView.isEmpty() && o.session.isEmpty() && o.files.size() == 1 &&
-      o.files.front().endsWith(QStringLiteral(".json"), Qt::CaseInsensitive)) {
-    o.session = o.files.takeFirst();
+  // A session may come positionally (`quatview SESSION.json`, or the
+  // desktop's %F): it takes the place of --session. One session at a time.
+  if (!o.info) {
+    QStringList meshes;
+    for (const QString& f : o.files) {
+      if (!isSessionPath(f.toStdString())) {
+        meshes << f;
+      } else if (o.session.isEmpty()) {
+        o.session = f;
+      } else {
+        o.error = QStringLiteral("one session at a time: got '%1' and '%2'").arg(o.session, f);
+      }
+    }
+    o.files = meshes;
   }
   auto number = [&](const QCommandLineOption& opt, const char* name, double min, double& out) {
     if (!parser.isSet(opt) || !o.error.isEmpty()) {

@@ -8,6 +8,7 @@
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "Screenshot.h"
+#include "SessionActions.h"
 #include "ViewController.h"
 #include "batch/StateDump.h"
 #include "fileio/AtomicFile.h"
@@ -88,9 +89,12 @@ int runQuatview(int argc, char** argv) {
   }
   // After the event loop starts, so an error dialog has a window to sit on.
   QTimer::singleShot(0, &window, [&] {
-    if (options.files.isEmpty()) {
+    if (!options.session.isEmpty()) {
+      window.sessionActions()->openSession(options.session); // says what went wrong itself
+    }
+    if (options.files.isEmpty() && options.session.isEmpty()) {
       document.addSample();
-    } else {
+    } else if (!options.files.isEmpty()) {
       const QStringList errors = window.openFilesNow(options.files);
       if (!errors.isEmpty()) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),

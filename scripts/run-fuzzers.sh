@@ -62,7 +62,7 @@ configure() {
     -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS="$SAN_FLAGS" -DCMAKE_C_FLAGS="$SAN_FLAGS" \
-    -DQUATVIEW_FUZZ=ON -DQUATVIEW_BUILD_BENCH=OFF >/dev/null
+    -DQUATVIEW_FUZZ=ON -DQUATVIEW_BUILD_BENCH=OFF -DQUATVIEW_DESKTOP_FILES=OFF >/dev/null
 }
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   retry configure

@@ -21,6 +21,7 @@
 #include "batch/EventLog.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
+#include "session/SessionJson.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkRenderWindow.h>
@@ -462,7 +463,7 @@ void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   if (event->mimeData()->hasUrls()) {
     for (const QUrl& url : event->mimeData()->urls()) {
       if (url.isLocalFile() &&
-          (isMeshPath(url.toLocalFile()) || url.toLocalFile().endsWith(QLatin1String(".json")))) {
+          (isMeshPath(url.toLocalFile()) || isSessionPath(url.toLocalFile().toStdString()))) {
         event->acceptProposedAction();
         return;
       }
@@ -476,7 +477,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (!url.isLocalFile()) {
       continue;
     }
-    if (url.toLocalFile().endsWith(QLatin1String(".json"))) {
+    if (isSessionPath(url.toLocalFile().toStdString())) {
       sessionActions_->openSession(url.toLocalFile());
     } else {
       files << url.toLocalFile();

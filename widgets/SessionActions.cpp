@@ -42,7 +42,7 @@ void SessionActions::error(const QString& title, const QString& message) {
 void SessionActions::populateFile(QMenu* file) {
   QAction* open = file->addAction(tr("Open &Session..."), this, [this] {
     const QString p = QFileDialog::getOpenFileName(window_, tr("Open Session"), QString(),
-                                                   tr("Sessions (*.json)"));
+                                                   tr("Sessions (*.json *.qvsession)"));
     if (!p.isEmpty()) {
       openSession(p);
     }
@@ -50,8 +50,8 @@ void SessionActions::populateFile(QMenu* file) {
   open->setObjectName(QStringLiteral("actionOpenSession"));
   open->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   QAction* save = file->addAction(tr("Save Sessio&n..."), this, [this] {
-    const QString p =
-        QFileDialog::getSaveFileName(window_, tr("Save Session"), path_, tr("Sessions (*.json)"));
+    const QString p = QFileDialog::getSaveFileName(window_, tr("Save Session"), path_,
+                                                   tr("Sessions (*.json *.qvsession)"));
     if (!p.isEmpty()) {
       saveSession(p);
     }

@@ -1,6 +1,7 @@
 #include "session/SessionJson.h"
 
 #include "fileio/AtomicFile.h"
+#include "fileio/FileNames.h"
 #include "math/Transforms.h"
 #include "session/CameraJson.h"
 
@@ -403,6 +404,11 @@ Session withRelativeMeshPaths(const Session& s, const std::string& sessionFilePa
     }
   }
   return out;
+}
+
+bool isSessionPath(const std::string& path) {
+  const std::string ext = lowerExtension(path);
+  return ext == ".json" || ext == ".qvsession";
 }
 
 } // namespace qv

@@ -40,6 +40,11 @@ void saveSession(const Session& s, const std::string& path);
 // Reads `path` (at most kMaxSessionFileBytes). Throws SessionError naming it.
 Session loadSession(const std::string& path);
 
+// Whether a file name is a session's: ".json" or ".qvsession", any case (the
+// names a file manager and the command line hand over; the MIME type in
+// app/desktop also knows a session by its "format" field).
+bool isSessionPath(const std::string& path);
+
 // The meshes with paths made absolute against the session file's folder;
 // absolute paths stay as they are. Results are lexically normal.
 std::vector<MeshEntry> resolveMeshPaths(const Session& s, const std::string& sessionFilePath);

@@ -28,3 +28,9 @@ quatview_add_gtest(test_e2e_session
   RENDERS)
 add_dependencies(test_e2e_session quatview)
 
+quatview_add_gtest(test_e2e_desktop_launch
+  SOURCES test_desktop_launch.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS e2e install
+  DISPLAY)
+add_dependencies(test_e2e_desktop_launch quatview)

@@ -1,0 +1,76 @@
+# What `cmake --install` lays out and `cpack -G DEB` packages: the
+# executable, the desktop entry, the MIME types, the icon, a man page made
+# from --help at build time (so it never drifts), and the docs.
+include(GNUInstallDirs)
+
+option(QUATVIEW_DESKTOP_FILES
+       "Build the man page and icon sizes for install (needs help2man and rsvg-convert)" ON)
+
+set(desktop_dir ${PROJECT_SOURCE_DIR}/app/desktop)
+install(TARGETS quatview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${desktop_dir}/quatview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${desktop_dir}/quatview-mime.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME quatview.xml)
+install(FILES ${desktop_dir}/quatview.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+        FILES_MATCHING PATTERN "*.md")
+
+if(QUATVIEW_DESKTOP_FILES)
+  find_program(QUATVIEW_HELP2MAN help2man)
+  find_program(QUATVIEW_RSVG_CONVERT rsvg-convert)
+  if(NOT QUATVIEW_HELP2MAN OR NOT QUATVIEW_RSVG_CONVERT)
+    message(FATAL_ERROR "The man page and icons need help2man and rsvg-convert "
+                        "(apt-get install help2man librsvg2-bin), or configure with "
+                        "-DQUATVIEW_DESKTOP_FILES=OFF")
+  endif()
+  set(generated ${PROJECT_BINARY_DIR}/desktop)
+  set(outputs "")
+  foreach(px 16 24 32 48 64 128 256)
+    set(png ${generated}/icons/${px}x${px}/quatview.png)
+    add_custom_command(OUTPUT ${png}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${generated}/icons/${px}x${px}
+      COMMAND ${QUATVIEW_RSVG_CONVERT} -w ${px} -h ${px} -o ${png} ${desktop_dir}/quatview.svg
+      DEPENDS ${desktop_dir}/quatview.svg
+      COMMENT "Icon ${px}x${px}")
+    install(FILES ${png} DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${px}x${px}/apps)
+    list(APPEND outputs ${png})
+  endforeach()
+  # help2man runs `quatview --help` and `--version`, which need no display;
+  # a sanitizer build's leak report must not fail it.
+  set(man ${generated}/quatview.1)
+  add_custom_command(OUTPUT ${man}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+            ${QUATVIEW_HELP2MAN} --no-info --section=1
+            "--name=mesh inspector with a quaternion virtual trackball"
+            --include=${desktop_dir}/quatview.h2m --output=${man} $<TARGET_FILE:quatview>
+    DEPENDS quatview ${desktop_dir}/quatview.h2m
+    COMMENT "Man page quatview.1 from --help")
+  install(FILES ${man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  list(APPEND outputs ${man})
+  add_custom_target(quatview_desktop_files ALL DEPENDS ${outputs})
+endif()
+
+# cpack -G DEB: quatview_<version>_amd64.deb, Depends from the libraries the
+# executable links (dpkg-shlibdeps).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME quatview)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "mesh inspector with a quaternion virtual trackball")
+set(CPACK_PACKAGE_DESCRIPTION
+    "quatview opens OBJ, OFF, PLY, STL and OpenMesh files in a Qt window with VTK\n"
+    "render views, navigated by a quaternion virtual trackball. Objects can be\n"
+    "picked and moved in view space, sheared and scaled; camera sessions are\n"
+    "recorded, replayed and exported to images, video or a ParaView script.")
+set(QUATVIEW_PACKAGE_MAINTAINER "quatview developers <maintainers@quatview.invalid>"
+    CACHE STRING "The Maintainer field of the Debian package")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${QUATVIEW_PACKAGE_MAINTAINER}")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Offscreen rendering of batch mode on a machine without a display.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "xvfb, xauth, paraview")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

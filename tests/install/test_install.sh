@@ -1,0 +1,207 @@
+#!/usr/bin/env bash
+# The installed quatview, as a user or a package would have it (issue: a real
+# install). Each check is its own CTest entry:
+#   test_install.sh CHECK BUILD_DIR SOURCE_DIR
+# CHECK: layout | runs-anywhere | desktop-entry | mime | man-page | deb
+# Exit 77 (CTest's skip code) when a display is needed and none is there.
+set -euo pipefail
+check=$1
+build=$(cd "$2" && pwd)
+source=$(cd "$3" && pwd)
+work=$(mktemp -d "${TMPDIR:-/tmp}/quatview-install.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+need_display() {
+  if [ -z "${DISPLAY:-}" ]; then
+    [ "${QUATVIEW_REQUIRE_DISPLAY:-0}" = 1 ] && fail "no X display (run under xvfb-run)"
+    echo "SKIP: no X display for the batch screenshot" >&2
+    exit 77
+  fi
+}
+install_to() {
+  cmake --install "$build" --prefix "$1" >"$work/install.log" || {
+    cat "$work/install.log" >&2
+    fail "cmake --install failed"
+  }
+}
+# A tiny mesh of our own, outside both trees.
+sample() {
+  cat >"$1" <<'OBJ'
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0.5 0.5 1
+f 1 2 5
+f 2 3 5
+f 3 4 5
+f 4 1 5
+f 1 4 3 2
+OBJ
+}
+# Runs an installed binary from an empty folder with only PATH, HOME and the
+# display: nothing of the build or the source tree is near it.
+run_clean() {
+  local bin=$1
+  shift
+  mkdir -p "$work/elsewhere" "$work/home"
+  (cd "$work/elsewhere" && env -i PATH=/usr/bin:/bin HOME="$work/home" DISPLAY="${DISPLAY:-}" \
+    XAUTHORITY="${XAUTHORITY:-}" ASAN_OPTIONS="${ASAN_OPTIONS:-}" "$bin" "$@")
+}
+# What the binary must not mention: the trees it was built in.
+no_tree_paths() {
+  local bin=$1
+  if readelf -d "$bin" | grep -E 'R(UN)?PATH' | grep -qF -e "$build" -e "$source"; then
+    fail "$bin has a run path into the build or source tree: $(readelf -d "$bin" | grep PATH)"
+  fi
+}
+# The installed program works: version, --info, a batch screenshot.
+works() {
+  local bin=$1
+  local version
+  version=$(run_clean "$bin" --version) || fail "$bin --version failed"
+  [[ $version =~ ^quatview\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "--version printed '$version'"
+  sample "$work/elsewhere/pyramid.obj"
+  run_clean "$bin" --info pyramid.obj >"$work/info.json" || fail "--info failed"
+  python3 - "$work/info.json" <<'PY' || fail "--info gave the wrong statistics: $(cat "$work/info.json")"
+import json, sys
+info = json.load(open(sys.argv[1]))[0]
+assert info["vertices"] == 5 and info["faces"] == 5, info
+assert info["face_sizes"] == {"3": 4, "4": 1}, info["face_sizes"]
+assert info["closed"] is True, info
+PY
+  need_display
+  run_clean "$bin" --batch --size 200x150 pyramid.obj --screenshot shot.png ||
+    fail "the batch screenshot failed"
+  # The same picture as the build tree's binary draws (a blank or failed
+  # render would differ).
+  run_clean "$build/bin/quatview" --batch --size 200x150 pyramid.obj --screenshot reference.png ||
+    fail "the build tree's binary failed on the same screenshot"
+  cmp -s "$work/elsewhere/shot.png" "$work/elsewhere/reference.png" ||
+    fail "the installed binary's screenshot differs from the build tree's"
+  python3 - "$work/elsewhere/shot.png" <<'PY' || fail "the screenshot is not a 200x150 PNG of a mesh"
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n"
+w, h = struct.unpack(">II", data[16:24])
+assert (w, h) == (200, 150), (w, h)
+# Not one flat colour: the mesh is in it.
+pos, raw = 8, b""
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    if kind == b"IDAT":
+        raw += data[pos + 8:pos + 8 + n]
+    pos += 12 + n
+assert len(set(zlib.decompress(raw))) > 16, "a flat image"
+PY
+  echo "$bin: $version, --info and a batch screenshot work from $work/elsewhere"
+}
+
+case "$check" in
+  layout)
+    p=$work/prefix
+    install_to "$p"
+    for f in bin/quatview share/applications/quatview.desktop share/mime/packages/quatview.xml \
+      share/icons/hicolor/scalable/apps/quatview.svg share/man/man1/quatview.1 \
+      share/doc/quatview/README.md share/doc/quatview/docs/architecture.md; do
+      [ -f "$p/$f" ] || fail "cmake --install did not lay out $f"
+    done
+    for px in 16 24 32 48 64 128 256; do
+      png=$p/share/icons/hicolor/${px}x${px}/apps/quatview.png
+      [ -f "$png" ] || fail "no ${px}x${px} icon"
+      python3 - "$png" "$px" <<'PY' || fail "$png is not a ${px}x${px} PNG"
+import struct, sys
+d = open(sys.argv[1], "rb").read()
+assert d[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", d[16:24]) == (int(sys.argv[2]),) * 2
+PY
+    done
+    [ -x "$p/bin/quatview" ] || fail "bin/quatview is not executable"
+    no_tree_paths "$p/bin/quatview"
+    echo "layout: $(cd "$p" && find . -type f | sort | tr '\n' ' ')"
+    ;;
+  runs-anywhere)
+    install_to "$work/prefix"
+    works "$work/prefix/bin/quatview"
+    ;;
+  desktop-entry)
+    install_to "$work/prefix"
+    entry=$work/prefix/share/applications/quatview.desktop
+    out=$(desktop-file-validate "$entry" 2>&1) || fail "desktop-file-validate: $out"
+    # Hints are allowed (two main categories, as the issue asks); no warnings or errors.
+    if grep -vE ': hint: ' <<<"$out" | grep -q .; then fail "desktop-file-validate: $out"; fi
+    grep -qx 'Exec=quatview %F' "$entry" || fail "Exec is not 'quatview %F'"
+    grep -qx 'Categories=Graphics;3DGraphics;Science;Viewer;' "$entry" || fail "Categories"
+    # Every MIME type the entry claims is one shared-mime-info or our package defines.
+    for t in $(sed -n 's/^MimeType=//p' "$entry" | tr ';' ' '); do
+      grep -q "type=\"$t\"" "$work/prefix/share/mime/packages/quatview.xml" \
+        /usr/share/mime/packages/freedesktop.org.xml || fail "MIME type $t is defined nowhere"
+    done
+    echo "desktop entry valid${out:+ ($out)}"
+    ;;
+  mime)
+    install_to "$work/prefix"
+    mime=$work/prefix/share/mime
+    # update-mime-database refuses a malformed package; then the database it
+    # builds from ours alone must know the types and their globs.
+    cp /usr/share/mime/packages/freedesktop.org.xml "$mime/packages/" 2>/dev/null || true
+    XDG_DATA_DIRS=$work/prefix/share update-mime-database "$mime" 2>&1 | (grep -v '^$' || true) >"$work/mime.log"
+    [ -s "$work/mime.log" ] && fail "update-mime-database: $(cat "$work/mime.log")"
+    for t in application/x-quatview-session model/x-ply model/x-off model/x-openmesh; do
+      [ -f "$mime/$t.xml" ] || fail "the MIME database has no $t"
+    done
+    grep -q 'quatview-session' "$mime/magic" || fail "no magic for a session's \"format\" field"
+    for g in '*.qvsession' '*.ply' '*.off' '*.om'; do
+      grep -qF ":$g" "$mime/globs2" || fail "no glob $g"
+    done
+    echo "MIME types: session, PLY, OFF, OM known to update-mime-database"
+    ;;
+  man-page)
+    install_to "$work/prefix"
+    page=$work/prefix/share/man/man1/quatview.1
+    text=$(MANWIDTH=200 man -l "$page" 2>/dev/null) || fail "man cannot read $page"
+    options=$(run_clean "$work/prefix/bin/quatview" --help | grep -oE -- '--[a-z][a-z-]*' | sort -u)
+    [ -n "$options" ] || fail "--help lists no options"
+    for o in $options; do
+      grep -qF -- "$o" <<<"$text" || fail "the man page does not mention $o"
+    done
+    echo "man page mentions all $(wc -w <<<"$options") options of --help"
+    ;;
+  deb)
+    out=$work/deb
+    mkdir -p "$out"
+    (cd "$build" && cpack -G DEB -B "$out" >"$work/cpack.log" 2>&1) || {
+      cat "$work/cpack.log" >&2
+      fail "cpack -G DEB failed"
+    }
+    version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")
+    deb=$out/quatview_${version}_$(dpkg --print-architecture).deb
+    [ -f "$deb" ] || fail "no $deb (cpack made: $(ls "$out"))"
+    depends=$(dpkg-deb -f "$deb" Depends)
+    for lib in libvtk9 libqt5widgets5 libopenmesh1 libc6; do
+      grep -q "$lib" <<<"$depends" || fail "Depends does not name $lib: $depends"
+    done
+    for field in Package Version Architecture Maintainer Section Description; do
+      [ -n "$(dpkg-deb -f "$deb" "$field")" ] || fail "the package has no $field"
+    done
+    dpkg-deb -c "$deb" >"$work/contents"
+    for f in ./usr/bin/quatview ./usr/share/applications/quatview.desktop \
+      ./usr/share/man/man1/quatview.1 ./usr/share/mime/packages/quatview.xml; do
+      grep -qF " $f" "$work/contents" || fail "the package lacks $f"
+    done
+    dpkg-deb -x "$deb" "$work/root"
+    bin=$work/root/usr/bin/quatview
+    no_tree_paths "$bin"
+    if strings "$bin" | grep -qF -e "$source/" -e "$build/"; then
+      fail "the packaged binary names a path in the source or build tree"
+    fi
+    echo "$(basename "$deb"): $(du -h "$deb" | cut -f1), Depends: $depends"
+    works "$bin"
+    ;;
+  *)
+    fail "unknown check '$check'"
+    ;;
+esac
