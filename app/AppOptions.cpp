@@ -1,5 +1,7 @@
 #include "AppOptions.h"
 
+#include "math/NavigationMath.h"
+#include "session/OrbitSession.h"
 #include "session/SessionJson.h"
 
 #include <QCommandLineParser>
@@ -86,8 +88,33 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("export-pvcc"),
       QStringLiteral("Save the final camera as a ParaView camera file (Load Camera)."),
       QStringLiteral("FILE.pvcc"));
-  for (const auto* opt : {&help, &version, &info, &batch, &size, &record, &play, &shot, &dump,
-                          &session, &frames, &video, &fps, &time, &saveSession, &paraview, &pvcc}) {
+  const QCommandLineOption rotation(
+      QStringLiteral("rotation"),
+      QStringLiteral("How a left drag rotates: incremental (the reference's trackball, the\n"
+                     "default), anchored (path independent: a closed drag returns exactly) or\n"
+                     "turntable (azimuth and elevation, up stays up)."),
+      QStringLiteral("MODE"));
+  const QCommandLineOption rotationStep(QStringLiteral("rotation-step"),
+                                        QStringLiteral("Degrees an arrow key turns (default 15)."),
+                                        QStringLiteral("DEG"));
+  const QCommandLineOption orbit(
+      QStringLiteral("orbit"),
+      QStringLiteral("Make a closed session that turns the camera 360 degrees about the\n"
+                     "view's up through L in SECONDS, from the current view; with\n"
+                     "--export-video/--export-frames it renders at once, with --save-session\n"
+                     "it is written."),
+      QStringLiteral("SECONDS"));
+  const QCommandLineOption orbitAxis(
+      QStringLiteral("orbit-axis"),
+      QStringLiteral("The orbit's axis: up (the view's, default), x, y or z."),
+      QStringLiteral("AXIS"));
+  const QCommandLineOption orbitTurns(QStringLiteral("orbit-turns"),
+                                      QStringLiteral("Turns of the orbit (default 1)."),
+                                      QStringLiteral("N"));
+  for (const auto* opt :
+       {&help, &version,  &info,         &batch, &size,      &record,    &play,        &shot,
+        &dump, &session,  &frames,       &video, &fps,       &time,      &saveSession, &paraview,
+        &pvcc, &rotation, &rotationStep, &orbit, &orbitAxis, &orbitTurns}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(
@@ -147,14 +174,45 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   };
   number(fps, "fps", 0.001, o.fps);
   number(time, "time", 0.0, o.time);
+  number(rotationStep, "rotation-step", 0.01, o.rotationStep);
+  number(orbit, "orbit", 0.01, o.orbit);
+  if (o.rotationStep > 180.0 && o.error.isEmpty()) {
+    o.error = QStringLiteral("--rotation-step must be at most 180");
+  }
+  if (parser.isSet(rotation)) {
+    o.rotation = parser.value(rotation);
+    if (!rotationModeFromName(o.rotation.toStdString()) && o.error.isEmpty()) {
+      o.error = QStringLiteral("--rotation wants incremental, anchored or turntable, got '%1'")
+                    .arg(o.rotation);
+    }
+  }
+  if (parser.isSet(orbitAxis)) {
+    o.orbitAxis = parser.value(orbitAxis);
+    if (!orbitAxisFromName(o.orbitAxis.toStdString()) && o.error.isEmpty()) {
+      o.error = QStringLiteral("--orbit-axis wants up, x, y or z, got '%1'").arg(o.orbitAxis);
+    }
+  }
+  if (parser.isSet(orbitTurns)) {
+    bool ok = false;
+    o.orbitTurns = parser.value(orbitTurns).toInt(&ok);
+    if ((!ok || o.orbitTurns < 1 || o.orbitTurns > 100) && o.error.isEmpty()) {
+      o.error = QStringLiteral("--orbit-turns wants a whole number from 1 to 100, got '%1'")
+                    .arg(parser.value(orbitTurns));
+    }
+  }
+  if (o.orbit > 0.0 && !o.session.isEmpty() && o.error.isEmpty()) {
+    o.error = QStringLiteral("--orbit makes its own session; it cannot be used with --session");
+  }
   if (o.fps > 1000.0) {
     o.error = QStringLiteral("--fps must be at most 1000");
   }
-  if ((!o.exportFrames.isEmpty() || !o.exportVideo.isEmpty() || o.time >= 0.0 ||
-       !o.exportParaView.isEmpty()) &&
-      o.session.isEmpty() && o.error.isEmpty()) {
-    o.error = QStringLiteral(
-        "--export-frames, --export-video, --export-paraview and --time need --session");
+  if ((!o.exportFrames.isEmpty() || !o.exportVideo.isEmpty() || o.time >= 0.0) &&
+      o.session.isEmpty() && o.orbit == 0.0 && o.error.isEmpty()) {
+    o.error =
+        QStringLiteral("--export-frames, --export-video and --time need --session or --orbit");
+  }
+  if (!o.exportParaView.isEmpty() && o.session.isEmpty() && o.error.isEmpty()) {
+    o.error = QStringLiteral("--export-paraview needs --session");
   }
   if (parser.isSet(size)) {
     o.size = parseSize(parser.value(size));

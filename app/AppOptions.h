@@ -15,18 +15,23 @@ struct AppOptions {
   bool batch = false;   // --batch: no window; render offscreen
   QSize size{800, 600}; // --size WxH
   bool sizeGiven = false;
-  QString recordEvents;   // --record-events LOG
-  QString playEvents;     // --play-events LOG
-  QString screenshot;     // --screenshot PNG
-  QString dumpState;      // --dump-state JSON
-  QString session;        // --session S.json: open a camera session (and its meshes)
-  QString exportFrames;   // --export-frames DIR
-  QString exportVideo;    // --export-video FILE.ogv
-  QString saveSession;    // --save-session S.json (K in a played log adds key frames)
-  QString exportParaView; // --export-paraview DIR (with --session)
-  QString exportPvcc;     // --export-pvcc FILE.pvcc: the final camera for ParaView
-  double fps = 0.0;       // --fps N (0: the session's own)
-  double time = -1.0;     // --time T (negative: not given)
+  QString recordEvents;      // --record-events LOG
+  QString playEvents;        // --play-events LOG
+  QString screenshot;        // --screenshot PNG
+  QString dumpState;         // --dump-state JSON
+  QString session;           // --session S.json: open a camera session (and its meshes)
+  QString exportFrames;      // --export-frames DIR
+  QString exportVideo;       // --export-video FILE.ogv
+  QString saveSession;       // --save-session S.json (K in a played log adds key frames)
+  QString exportParaView;    // --export-paraview DIR (with --session)
+  QString exportPvcc;        // --export-pvcc FILE.pvcc: the final camera for ParaView
+  QString rotation;          // --rotation incremental|anchored|turntable (empty: as saved)
+  double rotationStep = 0.0; // --rotation-step DEG (0: as saved, 15 by default)
+  double orbit = 0.0;        // --orbit SECONDS: a closed orbit session (0: none)
+  QString orbitAxis = QStringLiteral("up"); // --orbit-axis up|x|y|z
+  int orbitTurns = 1;                       // --orbit-turns N
+  double fps = 0.0;                         // --fps N (0: the session's own)
+  double time = -1.0;                       // --time T (negative: not given)
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

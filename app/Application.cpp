@@ -9,6 +9,7 @@
 #include "SceneDocument.h"
 #include "Screenshot.h"
 #include "SessionActions.h"
+#include "ViewActions.h"
 #include "ViewController.h"
 #include "batch/StateDump.h"
 #include "fileio/AtomicFile.h"
@@ -81,6 +82,13 @@ int runQuatview(int argc, char** argv) {
   if (options.sizeGiven) {
     window.resize(options.size);
   }
+  // The command line wins over the saved settings, for this run and after.
+  if (const auto mode = rotationModeFromName(options.rotation.toStdString())) {
+    window.viewActions()->setRotationMode(*mode);
+  }
+  if (options.rotationStep > 0.0) {
+    window.viewActions()->setRotationStep(options.rotationStep);
+  }
   window.show();
   std::unique_ptr<EventRecorder> recorder;
   if (!options.recordEvents.isEmpty()) {
@@ -100,6 +108,11 @@ int runQuatview(int argc, char** argv) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),
                              errors.join(QLatin1Char('\n')));
       }
+    }
+    if (options.orbit > 0.0) {
+      window.sessionActions()->newOrbit(
+          options.orbit, orbitAxisFromName(options.orbitAxis.toStdString()).value_or(OrbitAxis::Up),
+          options.orbitTurns, false);
     }
     if (!options.playEvents.isEmpty()) {
       QString error;

@@ -15,6 +15,7 @@
 #include "meshio/MeshLoader.h"
 #include "paraview/ParaViewExport.h"
 #include "scene/Scene.h"
+#include "session/OrbitSession.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
 #include "vtkQuatviewTrackballStyle.h"
@@ -109,6 +110,12 @@ int runBatch(const AppOptions& options) {
   OffscreenView view(size.width(), size.height());
   ViewController& controller = view.controller();
   controller.style()->SetPlaybackMode(true);
+  if (const auto mode = rotationModeFromName(options.rotation.toStdString())) {
+    controller.style()->SetRotationMode(*mode);
+  }
+  if (options.rotationStep > 0.0) {
+    controller.style()->SetRotationStep(options.rotationStep);
+  }
   controller.syncScene(scene);
   if (!session.keyframes.empty()) {
     applySessionSample(sample(session, 0.0), controller, scene);
@@ -126,6 +133,13 @@ int runBatch(const AppOptions& options) {
         std::make_unique<EventRecorder>(view.interactor(), options.recordEvents.toStdString());
   }
   playEvents(view.interactor(), events);
+  if (options.orbit > 0.0) {
+    // From the view the events left: the whole orbit session.
+    session =
+        makeOrbitSession(controller.style()->GetCameraState(), options.orbit,
+                         orbitAxisFromName(options.orbitAxis.toStdString()).value_or(OrbitAxis::Up),
+                         options.orbitTurns);
+  }
 
   try {
     if (recorder) {

@@ -16,6 +16,7 @@ add_library(quatview_math STATIC
   math/ObjectMath.cpp
   math/ShearScale.cpp
   math/QuatInterp.cpp
+  math/NavigationMath.cpp
 )
 target_include_directories(quatview_math PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_math PUBLIC glm::glm)
@@ -37,6 +38,7 @@ add_library(quatview_session STATIC
   session/SessionJson.cpp
   session/SessionFrames.cpp
   session/CameraJson.cpp
+  session/OrbitSession.cpp
 )
 target_link_libraries(quatview_session PUBLIC quatview_math quatview_fileio
   nlohmann_json::nlohmann_json)

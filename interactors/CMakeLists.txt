@@ -3,6 +3,7 @@ add_library(quatview_interactors STATIC
   SceneRenderer.cpp
   LevelOfDetail.cpp
   vtkQuatviewTrackballStyle.cpp
+  RotationGesture.cpp
   KeyBindings.cpp
   EventRecorder.cpp
   EventPlayer.cpp

@@ -23,14 +23,31 @@ const std::vector<KeyBinding>& keyBindings() {
   return table;
 }
 
+const std::vector<KeySymBinding>& keySymBindings() {
+  static const std::vector<KeySymBinding> table = {
+      {"Left", false, KeyAction::TurnLeft, "camera", "Left / Right",
+       "turn by the rotation step (15 degrees unless set), as a drag that way", true},
+      {"Right", false, KeyAction::TurnRight, "camera", "", "", true},
+      {"Up", false, KeyAction::TurnUp, "camera", "Up / Down",
+       "turn by the rotation step, as a drag that way", true},
+      {"Down", false, KeyAction::TurnDown, "camera", "", "", true},
+      {"Left", true, KeyAction::RollLeft, "camera", "Shift+Left / Right",
+       "roll counter-clockwise / clockwise (not in turntable mode)", true},
+      {"Right", true, KeyAction::RollRight, "camera", "", "", true},
+  };
+  return table;
+}
+
 const std::vector<GestureBinding>& gestureBindings() {
   static const std::vector<GestureBinding> table = {
-      {"Left drag", "rotate (release while moving: spin)"},
+      {"Left drag", "rotate (release while moving: spin); View > Rotation Mode"},
+      {"Alt+Left drag", "roll about the view axis (not in turntable mode)"},
       {"Right drag", "pan"},
       {"Shift+Left drag", "pan"},
       {"Middle drag", "zoom"},
       {"Ctrl+Left drag", "zoom"},
       {"Wheel", "zoom"},
+      {"Ctrl+Wheel", "zoom towards the point under the cursor"},
       {"Double click", "orbit about that point"},
       {"Esc", "release the picked object"},
       {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo"},
@@ -46,12 +63,63 @@ const KeyBinding* findKeyBinding(char key) {
   return it == table.end() ? nullptr : &*it;
 }
 
+const KeySymBinding* findKeySymBinding(const std::string& keysym, bool shift) {
+  const auto& table = keySymBindings();
+  const auto it = std::find_if(table.begin(), table.end(), [&](const KeySymBinding& b) {
+    return b.keysym == keysym && b.shift == shift;
+  });
+  return it == table.end() ? nullptr : &*it;
+}
+
+std::optional<ViewPreset> presetForAction(KeyAction action) {
+  switch (action) {
+  case KeyAction::ViewPlusX:
+    return ViewPreset::PlusX;
+  case KeyAction::ViewMinusX:
+    return ViewPreset::MinusX;
+  case KeyAction::ViewPlusY:
+    return ViewPreset::PlusY;
+  case KeyAction::ViewMinusY:
+    return ViewPreset::MinusY;
+  case KeyAction::ViewPlusZ:
+    return ViewPreset::PlusZ;
+  case KeyAction::ViewMinusZ:
+    return ViewPreset::MinusZ;
+  case KeyAction::Isometric:
+    return ViewPreset::Isometric;
+  default:
+    return std::nullopt;
+  }
+}
+
+std::optional<TurnStep> turnForAction(KeyAction action) {
+  switch (action) {
+  case KeyAction::TurnLeft:
+    return TurnStep{-1, 0, false, 1};
+  case KeyAction::TurnRight:
+    return TurnStep{1, 0, false, 1};
+  case KeyAction::TurnUp:
+    return TurnStep{0, 1, false, 1};
+  case KeyAction::TurnDown:
+    return TurnStep{0, -1, false, 1};
+  case KeyAction::RollLeft:
+    return TurnStep{0, 0, true, 1};
+  case KeyAction::RollRight:
+    return TurnStep{0, 0, true, -1};
+  default:
+    return std::nullopt;
+  }
+}
+
 std::string shortcutsText() {
   std::size_t width = 0;
   for (const auto& g : gestureBindings()) {
     width = std::max(width, g.gesture.size());
   }
   for (const auto& k : keyBindings()) {
+    width = std::max(width, k.label.size());
+  }
+  for (const auto& k : keySymBindings()) {
     width = std::max(width, k.label.size());
   }
   std::string text;
@@ -66,6 +134,11 @@ std::string shortcutsText() {
   }
   for (const auto& k : keyBindings()) {
     row(k.label, k.help);
+  }
+  for (const auto& k : keySymBindings()) {
+    if (!k.label.empty()) { // one row for a pair ("Left / Right")
+      row(k.label, k.help);
+    }
   }
   return text;
 }

@@ -3,6 +3,9 @@
 // keeps its bindings: the trackball style dispatches keys through it, and the
 // in-view help, Help > Keyboard and Mouse and the README's tables are made
 // from it or checked against it (tests/interactors).
+#include "math/ViewPreset.h"
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,12 @@ enum class KeyAction {
   ToggleProjection,
   AddKeyframe,
   ToggleHelp,
+  TurnLeft, // arrow keys: turn by the rotation step as a drag that way would
+  TurnRight,
+  TurnUp,
+  TurnDown,
+  RollLeft, // Shift+arrows: roll the scene counter-clockwise / clockwise
+  RollRight,
 };
 
 struct KeyBinding {
@@ -32,6 +41,17 @@ struct KeyBinding {
   bool inObjectMode; // also while an object is picked (the camera is frozen)
 };
 
+// Keys without a character (arrows), by VTK's key symbol.
+struct KeySymBinding {
+  std::string keysym; // "Left", "Right", "Up", "Down"
+  bool shift;
+  KeyAction action;
+  std::string group;
+  std::string label;
+  std::string help;
+  bool inObjectMode;
+};
+
 // What the mouse does; the style implements these in its button handlers.
 struct GestureBinding {
   std::string gesture;
@@ -39,11 +59,25 @@ struct GestureBinding {
 };
 
 const std::vector<KeyBinding>& keyBindings();
+const std::vector<KeySymBinding>& keySymBindings();
 const std::vector<GestureBinding>& gestureBindings();
 
 // The binding a typed character triggers, or nullptr (then the key does
 // nothing: none of VTK's default keys is inherited).
 const KeyBinding* findKeyBinding(char key);
+const KeySymBinding* findKeySymBinding(const std::string& keysym, bool shift);
+
+// The preset view an action shows (x, X, ..., i), if it is one.
+std::optional<ViewPreset> presetForAction(KeyAction action);
+
+// The turn an arrow key makes: a screen direction (dx, dy) turned by the
+// rotation step, or a roll (sign +1 counter-clockwise).
+struct TurnStep {
+  double dx = 0, dy = 0;
+  bool roll = false;
+  double sign = 1;
+};
+std::optional<TurnStep> turnForAction(KeyAction action);
 
 // The in-view help overlay and the Help sheet: gestures, then keys.
 std::string shortcutsText();

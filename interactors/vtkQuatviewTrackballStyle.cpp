@@ -3,6 +3,7 @@
 #include "KeyBindings.h"
 #include "QuatviewEvents.h"
 #include "TrackballTarget.h"
+#include "math/NavigationMath.h"
 #include "math/Quaternion.h"
 #include "math/TrackballMath.h"
 
@@ -27,11 +28,12 @@ double nowSeconds() {
 }
 // A release counts as "while moving" if the last drag move was this recent.
 constexpr double kSpinReleaseWindow = 0.1;
+// The interval of the motion a spin continues, and the longest step of a spin
+// frame: a stalled frame catches up, but never by more than this.
+constexpr double kMinMoveInterval = 1.0 / 240.0;
+constexpr double kMaxSpinStep = 0.25;
 // Wheel steps zoom by this factor, like ParaView's and f3d's feel.
 constexpr double kWheelFactor = 0.9;
-double smoothstep(double s) {
-  return s * s * (3.0 - 2.0 * s);
-}
 } // namespace
 
 vtkQuatviewTrackballStyle::vtkQuatviewTrackballStyle() {
@@ -51,6 +53,8 @@ void vtkQuatviewTrackballStyle::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "BallRadius: " << this->BallRadius << "\n";
   os << indent << "SpinEnabled: " << this->SpinEnabled << "\n";
   os << indent << "Spinning: " << this->Spinning << "\n";
+  os << indent << "RotationMode: " << qv::rotationModeName(this->Rotation.mode()) << "\n";
+  os << indent << "RotationStep: " << this->RotationStep << "\n";
 }
 
 void vtkQuatviewTrackballStyle::SetCameraState(const qv::CameraState& state) {
@@ -60,6 +64,20 @@ void vtkQuatviewTrackballStyle::SetCameraState(const qv::CameraState& state) {
     this->State_.qRot = qv::renormalize(state.qRot);
   }
   this->Changed();
+}
+
+double vtkQuatviewTrackballStyle::Now() const {
+  return this->Clock ? this->Clock() : nowSeconds();
+}
+
+void vtkQuatviewTrackballStyle::SetRotationMode(qv::RotationMode mode) {
+  this->EndGesture();
+  this->StopAnimation();
+  this->Rotation.setMode(mode);
+  if (mode == qv::RotationMode::Turntable) {
+    this->Rotation.setUpAxis(qv::rotate(this->State_.qRot, qv::Vec3(0, 1, 0)));
+  }
+  this->Modified();
 }
 
 void vtkQuatviewTrackballStyle::SetSpinEnabled(bool on) {
@@ -145,6 +163,9 @@ void vtkQuatviewTrackballStyle::StartGesture(int vtkState) {
   if (this->Target) {
     this->Target->beginDrag(pos[0], pos[1]);
   }
+  // An object's increments start from its pose at the press (the identity).
+  this->Rotation.begin(this->Target ? qv::quatIdentity() : this->State_.qRot, this->LastBall,
+                       pos[0], pos[1], this->Target != nullptr);
   switch (vtkState) {
   case VTKIS_ROTATE:
     this->StartRotate();
@@ -154,6 +175,9 @@ void vtkQuatviewTrackballStyle::StartGesture(int vtkState) {
     break;
   case VTKIS_DOLLY:
     this->StartDolly();
+    break;
+  case VTKIS_SPIN:
+    this->StartSpin();
     break;
   default:
     break;
@@ -170,6 +194,9 @@ void vtkQuatviewTrackballStyle::EndGesture() {
     break;
   case VTKIS_DOLLY:
     this->EndDolly();
+    break;
+  case VTKIS_SPIN:
+    this->EndSpin();
     break;
   default:
     return; // no gesture
@@ -194,6 +221,9 @@ void vtkQuatviewTrackballStyle::OnMouseMove() {
   case VTKIS_DOLLY:
     this->Dolly();
     break;
+  case VTKIS_SPIN:
+    this->Spin();
+    break;
   default:
     this->LastEventWasDragMove = false;
     return;
@@ -201,36 +231,35 @@ void vtkQuatviewTrackballStyle::OnMouseMove() {
   const int* pos = this->Interactor->GetEventPosition();
   this->LastPos[0] = pos[0];
   this->LastPos[1] = pos[1];
-  this->LastMoveTime = nowSeconds();
+  this->PrevMoveTime = this->LastMoveTime;
+  this->LastMoveTime = this->Now();
   this->LastEventWasDragMove = true;
 }
 
-void vtkQuatviewTrackballStyle::Rotate() {
-  const int* pos = this->Interactor->GetEventPosition();
-  this->HandleRotate(pos[0], pos[1]);
-}
-
-void vtkQuatviewTrackballStyle::Pan() {
-  const int* pos = this->Interactor->GetEventPosition();
-  this->HandlePan(pos[0], pos[1]);
-}
-
-void vtkQuatviewTrackballStyle::Dolly() {
-  const int* pos = this->Interactor->GetEventPosition();
-  this->HandleZoomDrag(pos[0], pos[1]);
-}
-
-void vtkQuatviewTrackballStyle::HandleRotate(int x, int y) {
+void vtkQuatviewTrackballStyle::Spin() {
   int w = 0, h = 0;
   if (!this->ViewSize(w, h)) {
     return;
   }
+  // The scene turns with the cursor about the view's centre.
+  const int* pos = this->Interactor->GetEventPosition();
+  const int* origin = this->CurrentRenderer->GetOrigin();
+  const double cx = origin[0] + w / 2.0, cy = origin[1] + h / 2.0;
+  this->ApplyRotation(qv::rollIncrement(
+      qv::sweptAngle(cx, cy, this->LastPos[0], this->LastPos[1], pos[0], pos[1])));
+}
+
+void vtkQuatviewTrackballStyle::Rotate() {
+  int w = 0, h = 0;
+  if (!this->ViewSize(w, h)) {
+    return;
+  }
+  const int x = this->Interactor->GetEventPosition()[0],
+            y = this->Interactor->GetEventPosition()[1];
   const int* origin = this->CurrentRenderer->GetOrigin();
   const qv::Vec3 v2 = qv::projectToBall(x - origin[0], y - origin[1], w, h, this->BallRadius);
-  const qv::Quat qInc = qv::trackballIncrement(this->LastBall, v2);
   this->LastBall = v2;
-  this->SpinIncrement = qInc;
-  this->ApplyRotation(qInc);
+  this->ApplyRotation(this->Rotation.move(v2, x, y, h));
 }
 
 void vtkQuatviewTrackballStyle::ApplyRotation(const qv::Quat& qInc) {
@@ -242,12 +271,13 @@ void vtkQuatviewTrackballStyle::ApplyRotation(const qv::Quat& qInc) {
   this->Changed();
 }
 
-void vtkQuatviewTrackballStyle::HandlePan(int x, int y) {
+void vtkQuatviewTrackballStyle::Pan() {
   int w = 0, h = 0;
   if (!this->ViewSize(w, h)) {
     return;
   }
-  const double dx = x - this->LastPos[0], dy = y - this->LastPos[1];
+  const int* pos = this->Interactor->GetEventPosition();
+  const double dx = pos[0] - this->LastPos[0], dy = pos[1] - this->LastPos[1];
   if (this->Target) {
     this->Target->pan(dx, dy);
   } else {
@@ -256,12 +286,13 @@ void vtkQuatviewTrackballStyle::HandlePan(int x, int y) {
   this->Changed();
 }
 
-void vtkQuatviewTrackballStyle::HandleZoomDrag(int, int y) {
+void vtkQuatviewTrackballStyle::Dolly() {
   int w = 0, h = 0;
   if (!this->ViewSize(w, h)) {
     return;
   }
-  this->ApplyZoom(qv::zoomFactorForDrag(y - this->LastPos[1], h));
+  this->ApplyZoom(
+      qv::zoomFactorForDrag(this->Interactor->GetEventPosition()[1] - this->LastPos[1], h));
 }
 
 void vtkQuatviewTrackballStyle::ApplyZoom(double factor) {
@@ -285,6 +316,9 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDown() {
     this->StartGesture(VTKIS_PAN);
   } else if (this->Interactor->GetControlKey()) {
     this->StartGesture(VTKIS_DOLLY);
+  } else if (this->Interactor->GetAltKey() &&
+             this->Rotation.mode() != qv::RotationMode::Turntable) {
+    this->StartGesture(VTKIS_SPIN); // a roll would tilt the turntable's up axis
   } else {
     this->StartGesture(VTKIS_ROTATE);
   }
@@ -292,13 +326,17 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDown() {
 
 void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
   const bool wasRotating = this->State == VTKIS_ROTATE;
+  const double now = this->Now();
   const bool moving = this->PlaybackMode ? this->LastEventWasDragMove
                                          : (this->LastEventWasDragMove &&
-                                            nowSeconds() - this->LastMoveTime < kSpinReleaseWindow);
-  const qv::Quat inc = this->SpinIncrement;
+                                            now - this->LastMoveTime < kSpinReleaseWindow);
   this->EndGesture();
-  if (wasRotating && moving && this->SpinEnabled && qv::quatAngle(inc) > 1e-12) {
-    this->SpinIncrement = inc;
+  if (wasRotating && moving && this->SpinEnabled && this->Rotation.hasMotion()) {
+    // The spin keeps the release speed per second: the last move's motion
+    // over the time it took (in playback, one replayed TimerEvent per move).
+    this->MoveInterval =
+        std::clamp(this->LastMoveTime - this->PrevMoveTime, kMinMoveInterval, kSpinReleaseWindow);
+    this->LastSpinTime = now;
     this->Spinning = true;
     this->StartAnimationTimer();
   }
@@ -318,18 +356,27 @@ void vtkQuatviewTrackballStyle::OnRightButtonUp() {
 }
 
 void vtkQuatviewTrackballStyle::OnMouseWheelForward() {
-  this->StopAnimation();
-  const int* pos = this->Interactor->GetEventPosition();
-  this->FindPokedRenderer(pos[0], pos[1]);
-  this->ApplyZoom(kWheelFactor);
-  this->EndWheelStep();
+  this->WheelStep(kWheelFactor);
 }
 
 void vtkQuatviewTrackballStyle::OnMouseWheelBackward() {
+  this->WheelStep(1.0 / kWheelFactor);
+}
+
+void vtkQuatviewTrackballStyle::WheelStep(double factor) {
   this->StopAnimation();
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
-  this->ApplyZoom(1.0 / kWheelFactor);
+  int w = 0, h = 0;
+  if (this->Interactor->GetControlKey() && !this->Target && this->ViewSize(w, h)) {
+    // Towards the cursor: the point at L's depth under it stays there.
+    const int* origin = this->CurrentRenderer->GetOrigin();
+    this->State_ = qv::zoomTowards(this->State_, factor, pos[0] - origin[0] - w / 2.0,
+                                   pos[1] - origin[1] - h / 2.0, h);
+    this->Changed();
+  } else {
+    this->ApplyZoom(factor);
+  }
   this->EndWheelStep();
 }
 
@@ -366,18 +413,7 @@ bool vtkQuatviewTrackballStyle::PickSurface(int x, int y, qv::Vec3& point) {
 }
 
 void vtkQuatviewTrackballStyle::FocusOn(const qv::Vec3& point) {
-  const qv::CameraFrame f = qv::cameraFrame(this->State_);
-  const qv::Vec3 toEye = qv::rotate(this->State_.qRot, qv::Vec3(0, 0, 1));
-  // The same camera written with t = 0, so only centre and distance move.
-  this->FocusFrom = this->State_;
-  this->FocusFrom.center = f.focal;
-  this->FocusFrom.zEye = f.distance;
-  this->FocusFrom.t = qv::Vec3(0.0);
-  this->FocusTo = this->FocusFrom;
-  this->FocusTo.center = point;
-  // The eye keeps its depth: the point's distance along the view direction.
-  this->FocusTo.zEye =
-      std::max(glm::dot(f.eye - point, toEye), qv::kMinDistanceFraction * f.distance);
+  this->Focus = qv::focusTransition(this->State_, point);
   this->FocusTick = 1;
   this->StartAnimationTimer();
 }
@@ -398,7 +434,7 @@ void vtkQuatviewTrackballStyle::StopAnimation() {
   }
   this->Spinning = false;
   this->FocusTick = 0;
-  this->SpinIncrement = qv::quatIdentity(); // the reference's way to stop a spin
+  this->Rotation.stop(); // q_inc := identity, the reference's way to stop a spin
   if (this->AnimationTimerId >= 0 && this->Interactor) {
     this->Interactor->DestroyTimer(this->AnimationTimerId);
   }
@@ -419,17 +455,22 @@ void vtkQuatviewTrackballStyle::OnTimer() {
 
 void vtkQuatviewTrackballStyle::AnimationStep() {
   if (this->FocusTick > 0) {
-    const double s = smoothstep(static_cast<double>(this->FocusTick) / kFocusTicks);
-    qv::CameraState st = this->FocusFrom;
-    st.center = glm::mix(this->FocusFrom.center, this->FocusTo.center, s);
-    st.zEye = std::exp(glm::mix(std::log(this->FocusFrom.zEye), std::log(this->FocusTo.zEye), s));
-    this->State_ = st;
+    this->State_ = qv::focusAt(this->Focus, static_cast<double>(this->FocusTick) / kFocusTicks);
     this->Changed();
     if (++this->FocusTick > kFocusTicks) {
       this->StopAnimation();
     }
   } else if (this->Spinning) {
-    this->ApplyRotation(this->SpinIncrement);
+    // Replayed: each TimerEvent is the fixed 1/60 s a move took, so the same
+    // increment again. Live: the motion scaled by the time since the last
+    // frame, so a slow frame does not slow the spin.
+    double fraction = 1.0;
+    if (!this->PlaybackMode) {
+      const double now = this->Now();
+      fraction = std::clamp(now - this->LastSpinTime, 0.0, kMaxSpinStep) / this->MoveInterval;
+      this->LastSpinTime = now;
+    }
+    this->ApplyRotation(this->Rotation.spinStep(fraction));
   }
 }
 
@@ -440,13 +481,9 @@ void vtkQuatviewTrackballStyle::ResetView() {
   }
   double b[6];
   ren->ComputeVisiblePropBounds(b);
-  qv::Vec3 center(0.0);
+  qv::Vec3 center;
   double radius = 1.0;
-  if (b[0] <= b[1]) {
-    center = qv::Vec3((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2);
-    radius = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                             (b[5] - b[4]) * (b[5] - b[4]));
-  }
+  qv::boundingSphere(b, center, radius);
   int w = 1, h = 1;
   this->ViewSize(w, h);
   this->State_ =
@@ -457,6 +494,9 @@ void vtkQuatviewTrackballStyle::ResetView() {
 void vtkQuatviewTrackballStyle::ApplyPreset(qv::ViewPreset preset) {
   this->StopAnimation();
   this->State_.qRot = qv::presetOrientation(preset);
+  if (this->Rotation.mode() == qv::RotationMode::Turntable) {
+    this->Rotation.setUpAxis(qv::rotate(this->State_.qRot, qv::Vec3(0, 1, 0)));
+  }
   this->ResetView();
 }
 
@@ -469,8 +509,20 @@ void vtkQuatviewTrackballStyle::OnKeyPress() {
   // Any key stops a spin or a focus transition.
   this->StopAnimation();
   const char* sym = this->Interactor ? this->Interactor->GetKeySym() : nullptr;
-  if (sym && std::string(sym) == "Escape") {
+  if (!sym) {
+    return;
+  }
+  if (std::string(sym) == "Escape") {
     this->InvokeEvent(qv::ReleasePickRequestEvent);
+    return;
+  }
+  // Keys without a character (arrows) come from the binding table too.
+  const qv::KeySymBinding* binding =
+      qv::findKeySymBinding(sym, this->Interactor->GetShiftKey() != 0);
+  if (binding && (!this->Target || binding->inObjectMode)) {
+    const int* pos = this->Interactor->GetEventPosition();
+    this->FindPokedRenderer(pos[0], pos[1]);
+    this->RunKeyAction(binding->action);
   }
 }
 
@@ -492,33 +544,20 @@ void vtkQuatviewTrackballStyle::OnChar() {
 
 void vtkQuatviewTrackballStyle::RunKeyAction(qv::KeyAction action) {
   using qv::KeyAction;
+  if (const auto preset = qv::presetForAction(action)) {
+    this->ApplyPreset(*preset);
+    return;
+  }
+  if (const auto turn = qv::turnForAction(action)) {
+    this->TurnByStep(*turn);
+    return;
+  }
   switch (action) {
   case KeyAction::PickToggle:
     this->InvokeEvent(qv::PickToggleRequestEvent);
     break;
   case KeyAction::ResetView:
     this->ResetView();
-    break;
-  case KeyAction::ViewPlusX:
-    this->ApplyPreset(qv::ViewPreset::PlusX);
-    break;
-  case KeyAction::ViewMinusX:
-    this->ApplyPreset(qv::ViewPreset::MinusX);
-    break;
-  case KeyAction::ViewPlusY:
-    this->ApplyPreset(qv::ViewPreset::PlusY);
-    break;
-  case KeyAction::ViewMinusY:
-    this->ApplyPreset(qv::ViewPreset::MinusY);
-    break;
-  case KeyAction::ViewPlusZ:
-    this->ApplyPreset(qv::ViewPreset::PlusZ);
-    break;
-  case KeyAction::ViewMinusZ:
-    this->ApplyPreset(qv::ViewPreset::MinusZ);
-    break;
-  case KeyAction::Isometric:
-    this->ApplyPreset(qv::ViewPreset::Isometric);
     break;
   case KeyAction::ToggleProjection:
     this->SetParallelProjection(!this->State_.parallel);
@@ -529,5 +568,24 @@ void vtkQuatviewTrackballStyle::RunKeyAction(qv::KeyAction action) {
   case KeyAction::ToggleHelp:
     this->InvokeEvent(qv::HelpToggleRequestEvent);
     break;
+  default:
+    break; // presets and turns above
   }
+}
+
+void vtkQuatviewTrackballStyle::TurnByStep(const qv::TurnStep& step) {
+  const double angle = this->RotationStep * qv::kPi / 180.0;
+  qv::Quat inc;
+  if (step.roll) {
+    if (this->Rotation.mode() == qv::RotationMode::Turntable && !this->Target) {
+      return; // the turntable keeps its up axis vertical: no roll
+    }
+    inc = qv::rollIncrement(step.sign * angle);
+  } else if (this->Target) {
+    inc = qv::screenTurnIncrement(step.dx, step.dy, angle); // an object turns in view space
+  } else {
+    inc = this->Rotation.turn(this->State_.qRot, step.dx, step.dy, angle);
+  }
+  this->ApplyRotation(inc);
+  this->EndWheelStep(); // each key press is one manipulation
 }

@@ -2,14 +2,18 @@
 // quatview's camera navigation: the quaternion virtual trackball of reference
 // section 9.3. Its state is a qv::CameraState; the VTK camera is derived from
 // it after every change, never read back.
+#include "RotationGesture.h"
 #include "math/CameraState.h"
 #include "math/ViewPreset.h"
 
 #include <vtkInteractorStyle.h>
 
+#include <functional>
+
 namespace qv {
 class TrackballTarget;
 enum class KeyAction;
+struct TurnStep;
 } // namespace qv
 
 class vtkQuatviewTrackballStyle : public vtkInteractorStyle {
@@ -20,6 +24,18 @@ public:
   // statement macro, so it keeps its own line.
   vtkTypeMacro(vtkQuatviewTrackballStyle, vtkInteractorStyle)
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  // How a left drag rotates (NavigationMath.h); the reference's incremental
+  // trackball by default. Choosing the turntable takes the view's up as the
+  // axis it keeps vertical.
+  void SetRotationMode(qv::RotationMode mode);
+  qv::RotationMode GetRotationMode() const { return this->Rotation.mode(); }
+  // The turn of an arrow key, degrees (default 15).
+  vtkSetClampMacro(RotationStep, double, 0.01, 180.0);
+  vtkGetMacro(RotationStep, double);
+  // Seconds on a steady clock; tests replace it to drive timers at chosen
+  // rates (nullptr: std::chrono::steady_clock).
+  void SetClock(std::function<double()> clock) { this->Clock = std::move(clock); }
 
   // The trackball state; setting it updates the camera and renders.
   const qv::CameraState& GetCameraState() const { return this->State_; }
@@ -68,6 +84,7 @@ public:
   void Rotate() override;
   void Pan() override;
   void Dolly() override;
+  void Spin() override; // VTK's name for turning about the view axis: our roll
   // What a key of the binding table does (also for menus that mirror keys).
   void RunKeyAction(qv::KeyAction action);
 
@@ -82,16 +99,16 @@ protected:
   ~vtkQuatviewTrackballStyle() override;
 
 private:
-  void StartGesture(int vtkState); // VTKIS_ROTATE, VTKIS_PAN or VTKIS_DOLLY
+  void StartGesture(int vtkState); // VTKIS_ROTATE, VTKIS_PAN, VTKIS_DOLLY or VTKIS_SPIN
   void EndGesture();
   void StopAnimation();
   void StartAnimationTimer();
   void AnimationStep();
-  void HandleRotate(int x, int y);
-  void HandlePan(int x, int y);
-  void HandleZoomDrag(int x, int y);
   void ApplyZoom(double factor);
+  void WheelStep(double factor);
   void EndWheelStep();
+  void TurnByStep(const qv::TurnStep& step);
+  double Now() const;
   void ApplyRotation(const qv::Quat& qInc);
   void Changed(); // camera or target moved: update, render, notify
   vtkRenderer* Ren();
@@ -106,13 +123,18 @@ private:
   qv::TrackballTarget* Target = nullptr;
   int LastPos[2] = {0, 0};
   qv::Vec3 LastBall{0, 0, 1};
-  qv::Quat SpinIncrement{1, 0, 0, 0};
+  qv::RotationGesture Rotation; // the drag's increments and the spin's motion
+  double RotationStep = 15.0;
+  std::function<double()> Clock;
   double LastMoveTime = 0.0;
+  double PrevMoveTime = 0.0;
+  double MoveInterval = 1.0 / 60.0; // of the motion a spin continues
+  double LastSpinTime = 0.0;
   bool LastEventWasDragMove = false;
   int AnimationTimerId = -1;
   // Eased focus transition.
   int FocusTick = 0;
-  qv::CameraState FocusFrom, FocusTo;
+  qv::FocusTransition Focus;
 
   vtkQuatviewTrackballStyle(const vtkQuatviewTrackballStyle&) = delete;
   void operator=(const vtkQuatviewTrackballStyle&) = delete;

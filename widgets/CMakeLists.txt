@@ -13,6 +13,7 @@ add_library(quatview_widgets STATIC
   SessionDock.cpp
   SessionActions.cpp
   ExportDialog.cpp
+  OrbitDialog.cpp
   ViewKeyForwarder.cpp
   ParaViewActions.cpp
   MainWindow.cpp

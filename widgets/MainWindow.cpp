@@ -504,6 +504,11 @@ void MainWindow::readSettings() {
       settings.value(QStringLiteral("view/background"), QStringLiteral("gradient")).toString());
   viewActions_->linkAction()->setChecked(
       settings.value(QStringLiteral("view/linked"), true).toBool());
+  const auto mode = rotationModeFromName(
+      settings.value(QStringLiteral("view/rotationMode")).toString().toStdString());
+  viewActions_->setRotationMode(mode.value_or(RotationMode::Incremental));
+  viewActions_->setRotationStep(
+      settings.value(QStringLiteral("view/rotationStep"), 15.0).toDouble());
 }
 
 void MainWindow::writeSettings() {
@@ -515,6 +520,9 @@ void MainWindow::writeSettings() {
   settings.setValue(QStringLiteral("view/grid"), viewActions_->gridAction()->isChecked());
   settings.setValue(QStringLiteral("view/background"), viewActions_->background());
   settings.setValue(QStringLiteral("view/linked"), viewActions_->linkAction()->isChecked());
+  settings.setValue(QStringLiteral("view/rotationMode"),
+                    QString::fromStdString(rotationModeName(viewActions_->rotationMode())));
+  settings.setValue(QStringLiteral("view/rotationStep"), viewActions_->rotationStep());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

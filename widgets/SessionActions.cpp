@@ -3,6 +3,7 @@
 #include "ExportDialog.h"
 #include "FrameExporter.h"
 #include "OffscreenView.h"
+#include "OrbitDialog.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "SceneRenderer.h"
@@ -106,6 +107,14 @@ void SessionActions::populateSession(QMenu* menu) {
                   [this] { session_->playing() ? session_->pause() : session_->play(); })
       ->setObjectName(QStringLiteral("actionPlay"));
   menu->addAction(tr("&Stop"), session_, &SessionController::stop);
+  menu->addAction(tr("New &Orbit..."), this,
+                  [this] {
+                    OrbitDialog dialog(window_);
+                    if (dialog.exec() == QDialog::Accepted) {
+                      newOrbit(dialog.seconds(), dialog.axis(), dialog.turns());
+                    }
+                  })
+      ->setObjectName(QStringLiteral("actionNewOrbit"));
   connect(session_, &SessionController::recordingChanged, record, &QAction::setChecked);
   QMenu* cycle = menu->addMenu(tr("&Cycle"));
   cycles_ = new QActionGroup(this);
@@ -120,6 +129,28 @@ void SessionActions::populateSession(QMenu* menu) {
   }
   connect(session_, &SessionController::changed, this, &SessionActions::syncCycle);
   syncCycle();
+}
+
+bool SessionActions::newOrbit(double seconds, OrbitAxis axis, int turns, bool ask) {
+  const Session& old = session_->session();
+  if (ask && session_->modified() && !old.keyframes.empty() &&
+      QMessageBox::question(
+          window_, tr("New Orbit"),
+          tr("The session's %1 key frames are not saved. Replace them with the orbit?")
+              .arg(old.keyframes.size())) != QMessageBox::Yes) {
+    return false;
+  }
+  Session s = makeOrbitSession(area_->activeView()->controller().style()->GetCameraState(), seconds,
+                               axis, turns);
+  s.bookmarks = old.bookmarks;
+  s.fps = old.fps;
+  s.size = old.size;
+  session_->setSession(std::move(s));
+  session_->setModified(true);
+  emit message((turns == 1 ? tr("Orbit: one turn in %1 s; Play shows it")
+                           : tr("Orbit: %1 turns in %2 s; Play shows it").arg(turns))
+                   .arg(seconds));
+  return true;
 }
 
 void SessionActions::syncCycle() {

@@ -1,6 +1,7 @@
 #pragma once
 // Session commands of the window: File > Open/Save Session, Export Frames and
 // Video; the Session menu; Edit > Copy/Paste View; View > Bookmarks.
+#include "session/OrbitSession.h"
 #include "session/Session.h"
 
 #include <QObject>
@@ -37,6 +38,10 @@ public:
   // even sizes. Says what it wrote through message().
   bool exportReplay(const QString& target, bool isVideo, double fps, int width = 0, int height = 0);
   QAction* cycleAction(CycleMode mode) const;
+  // Replaces the key frames with an orbit from the active view (bookmarks,
+  // fps and the scene stay); asks first when that discards unsaved key
+  // frames, unless `ask` is false. False if the user said no.
+  bool newOrbit(double seconds, OrbitAxis axis, int turns, bool ask = true);
   void copyView();
   bool pasteView();
 

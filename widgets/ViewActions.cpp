@@ -12,7 +12,10 @@
 #include <QActionGroup>
 #include <QColor>
 #include <QColorDialog>
+#include <QInputDialog>
 #include <QMenu>
+
+#include <algorithm>
 
 namespace qv {
 
@@ -90,6 +93,33 @@ void ViewActions::populate(QMenu* menu) {
   style->addAction(tr("Show/Hide &Bounding Box"), this,
                    [this] { setDisplay([](SceneObject& o) { o.showBounds = !o.showBounds; }); });
 
+  QMenu* rotation = menu->addMenu(tr("&Rotation Mode"));
+  rotationModes_ = new QActionGroup(this);
+  const std::pair<const char*, RotationMode> modes[] = {
+      {"&Incremental Trackball", RotationMode::Incremental},
+      {"&Anchored Trackball (path independent)", RotationMode::Anchored},
+      {"&Turntable (up stays up)", RotationMode::Turntable}};
+  for (const auto& [label, mode] : modes) {
+    QAction* a = rotation->addAction(tr(label));
+    a->setCheckable(true);
+    a->setChecked(mode == rotationMode_);
+    a->setData(static_cast<int>(mode));
+    a->setObjectName(QStringLiteral("actionRotation") +
+                     QString::fromStdString(rotationModeName(mode)));
+    rotationModes_->addAction(a);
+    const RotationMode m = mode;
+    connect(a, &QAction::triggered, this, [this, m] { setRotationMode(m); });
+  }
+  rotation->addSeparator();
+  rotation->addAction(tr("Arrow Key &Step..."), this, [this] {
+    bool ok = false;
+    const double step =
+        QInputDialog::getDouble(nullptr, tr("Arrow Key Step"), tr("Degrees per arrow key press:"),
+                                rotationStep_, 0.01, 180.0, 2, &ok);
+    if (ok) {
+      setRotationStep(step);
+    }
+  });
   spin_ = menu->addAction(tr("&Spin After Release"));
   spin_->setCheckable(true);
   spin_->setChecked(true);
@@ -130,10 +160,40 @@ void ViewActions::populate(QMenu* menu) {
   menu->addSeparator();
 }
 
+void ViewActions::setRotationMode(RotationMode mode) {
+  rotationMode_ = mode;
+  if (QAction* a = rotationModeAction(mode)) {
+    a->setChecked(true);
+  }
+  applyToViews();
+}
+
+QAction* ViewActions::rotationModeAction(RotationMode mode) const {
+  if (!rotationModes_) {
+    return nullptr;
+  }
+  for (QAction* a : rotationModes_->actions()) {
+    if (a->data().toInt() == static_cast<int>(mode)) {
+      return a;
+    }
+  }
+  return nullptr;
+}
+
+void ViewActions::setRotationStep(double degrees) {
+  rotationStep_ = std::clamp(degrees, 0.01, 180.0);
+  applyToViews();
+}
+
 void ViewActions::applyToViews() {
   for (int i = 0; i < area_->viewCount(); ++i) {
     RenderView* v = area_->view(i);
-    v->controller().style()->SetSpinEnabled(spin_->isChecked());
+    vtkQuatviewTrackballStyle* style = v->controller().style();
+    style->SetSpinEnabled(spin_->isChecked());
+    if (style->GetRotationMode() != rotationMode_) {
+      style->SetRotationMode(rotationMode_); // the turntable takes the view's up as its axis now
+    }
+    style->SetRotationStep(rotationStep_);
     SceneRenderer& scene = v->controller().sceneRenderer();
     scene.setLodThreshold(lod_->isChecked() ? SceneRenderer::kDefaultLodThreshold : 0);
     scene.setGridVisible(grid_->isChecked());

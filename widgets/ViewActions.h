@@ -3,6 +3,8 @@
 // display style of the current object, spin, level of detail, grid,
 // background, orientation axes. Acts on the
 // active view (and the current object for display styles).
+#include "math/NavigationMath.h"
+
 #include <QObject>
 #include <QString>
 
@@ -41,6 +43,13 @@ public:
   void syncFromView();
   QAction* axesAction() const { return axes_; }
 
+  // View > Rotation Mode (every view) and the arrow keys' step in degrees.
+  RotationMode rotationMode() const { return rotationMode_; }
+  void setRotationMode(RotationMode mode);
+  QAction* rotationModeAction(RotationMode mode) const;
+  double rotationStep() const { return rotationStep_; }
+  void setRotationStep(double degrees);
+
   // "gradient" (quatview's), or a colour as "#rrggbb"; for QSettings.
   QString background() const { return background_; }
   void setBackground(const QString& name);
@@ -61,6 +70,9 @@ private:
   QActionGroup* backgrounds_ = nullptr;
   QString background_ = QStringLiteral("gradient");
   QActionGroup* layouts_ = nullptr;
+  QActionGroup* rotationModes_ = nullptr;
+  RotationMode rotationMode_ = RotationMode::Incremental;
+  double rotationStep_ = 15.0;
 };
 
 } // namespace qv

@@ -34,3 +34,10 @@ quatview_add_gtest(test_e2e_desktop_launch
   LABELS e2e install
   DISPLAY)
 add_dependencies(test_e2e_desktop_launch quatview)
+
+quatview_add_gtest(test_e2e_navigation
+  SOURCES test_navigation_modes.cpp
+  LIBS glm::glm nlohmann_json::nlohmann_json
+  LABELS e2e trackball
+  RENDERS)
+add_dependencies(test_e2e_navigation quatview)

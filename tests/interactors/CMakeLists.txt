@@ -12,3 +12,11 @@ quatview_add_gtest(test_level_of_detail
   LABELS interactors lod
   RENDERS)
 vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)
+
+# Spin speed per second, whatever the timer's rate.
+quatview_add_gtest(test_spin_timing
+  SOURCES test_spin_timing.cpp
+  LIBS quatview_interactors nlohmann_json::nlohmann_json
+  LABELS interactors trackball
+  RENDERS)
+vtk_module_autoinit(TARGETS test_spin_timing MODULES VTK::RenderingOpenGL2)

@@ -87,10 +87,28 @@ TEST(KeyBindings, TheReadmeKeyTableMatchesTheBindingTable) {
   }
 }
 
+TEST(KeyBindings, TheReadmeListsEveryGestureAndArrowKeyAsTheTableDoes) {
+  const std::string readme = qvtest::readText(std::string(QUATVIEW_SOURCE_DIR) + "/README.md");
+  for (const auto& g : qv::gestureBindings()) {
+    const std::string row = "| " + g.gesture + " | " + g.help + " |";
+    EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row " << row;
+  }
+  for (const auto& k : qv::keySymBindings()) {
+    if (!k.label.empty()) {
+      const std::string row = "| " + k.label + " | " + k.help + " |";
+      EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row " << row;
+    }
+  }
+}
+
 TEST(KeyBindings, TheHelpShowsEveryBindingAndGesture) {
   const std::string text = qv::shortcutsText();
   for (const auto& b : qv::keyBindings()) {
     EXPECT_NE(text.find(b.help), std::string::npos) << b.help;
+  }
+  for (const auto& b : qv::keySymBindings()) {
+    EXPECT_NE(text.find(b.label), std::string::npos) << b.keysym;
+    EXPECT_EQ(qv::findKeySymBinding(b.keysym, b.shift), &b);
   }
   for (const auto& g : qv::gestureBindings()) {
     EXPECT_NE(text.find(g.gesture), std::string::npos) << g.gesture;

@@ -150,4 +150,19 @@ private:
   std::string text_;
 };
 
+// Plays `log` in an 800x600 batch view (with `extra` options) and returns
+// the dumped state; the log and the state are kept in `dir` under `tag`.
+inline nlohmann::json playAndDump(const TempDir& dir, const EventLogBuilder& log,
+                                  const std::string& tag,
+                                  const std::vector<std::string>& extra = {}) {
+  const std::string logPath = dir.file(tag + ".log"), statePath = dir.file(tag + ".json");
+  writeText(logPath, log.text());
+  std::vector<std::string> args = {"--batch", "--size",       "800x600", "--play-events",
+                                   logPath,   "--dump-state", statePath};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const RunResult r = runQuatview(args);
+  EXPECT_EQ(r.exitCode, 0) << r.out;
+  return readJson(statePath);
+}
+
 } // namespace qvtest
