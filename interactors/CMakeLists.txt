@@ -4,6 +4,7 @@ add_library(quatview_interactors STATIC
   LevelOfDetail.cpp
   vtkQuatviewTrackballStyle.cpp
   RotationGesture.cpp
+  SurfacePick.cpp
   KeyBindings.cpp
   EventRecorder.cpp
   EventPlayer.cpp

@@ -2,13 +2,14 @@
 
 #include "KeyBindings.h"
 #include "QuatviewEvents.h"
+#include "SurfacePick.h"
 #include "TrackballTarget.h"
 #include "math/NavigationMath.h"
 #include "math/Quaternion.h"
 #include "math/TrackballMath.h"
 
 #include <vtkCamera.h>
-#include <vtkCellPicker.h>
+#include <vtkCommand.h>
 #include <vtkObjectFactory.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -148,7 +149,7 @@ void vtkQuatviewTrackballStyle::Changed() {
 // dispatches on it to Rotate(), Pan() and Dolly(), as
 // vtkInteractorStyleTrackballCamera does.
 void vtkQuatviewTrackballStyle::StartGesture(int vtkState) {
-  this->StopAnimation();
+  this->StopAnimation(false); // the gesture draws the next frame
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
   this->LastPos[0] = pos[0];
@@ -338,6 +339,12 @@ void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
         std::clamp(this->LastMoveTime - this->PrevMoveTime, kMinMoveInterval, kSpinReleaseWindow);
     this->LastSpinTime = now;
     this->Spinning = true;
+    // Live, a spin's frames are interaction frames: a big mesh spins with its
+    // proxy, so the frame a click lands in is cheap and the spin stops at
+    // once. A replayed log keeps full frames (its pictures are compared).
+    if (!this->PlaybackMode) {
+      this->InvokeEvent(vtkCommand::StartInteractionEvent);
+    }
     this->StartAnimationTimer();
   }
 }
@@ -391,25 +398,9 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDoubleClick() {
   this->StopAnimation();
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
-  qv::Vec3 p;
-  if (!this->Target && this->PickSurface(pos[0], pos[1], p)) {
-    this->FocusOn(p);
+  if (const auto hit = this->Target ? std::nullopt : qv::pickSurface(this->Ren(), pos[0], pos[1])) {
+    this->FocusOn(hit->point);
   }
-}
-
-bool vtkQuatviewTrackballStyle::PickSurface(int x, int y, qv::Vec3& point) {
-  vtkRenderer* ren = this->Ren();
-  if (!ren) {
-    return false;
-  }
-  auto picker = vtkSmartPointer<vtkCellPicker>::New();
-  picker->SetTolerance(0.0005);
-  if (!picker->Pick(x, y, 0.0, ren) || picker->GetCellId() < 0) {
-    return false;
-  }
-  const double* p = picker->GetPickPosition();
-  point = qv::Vec3(p[0], p[1], p[2]);
-  return true;
 }
 
 void vtkQuatviewTrackballStyle::FocusOn(const qv::Vec3& point) {
@@ -428,9 +419,17 @@ void vtkQuatviewTrackballStyle::StartAnimationTimer() {
   }
 }
 
-void vtkQuatviewTrackballStyle::StopAnimation() {
+void vtkQuatviewTrackballStyle::StopAnimation(bool drawStill) {
   if (this->Spinning && this->Target) {
     this->Target->endDrag(); // a spin of an object is part of its manipulation
+  }
+  if (this->Spinning && !this->PlaybackMode) {
+    // The spin drew like a drag (the level-of-detail proxy); the still frame
+    // is full resolution, unless a new gesture is about to draw anyway.
+    this->InvokeEvent(vtkCommand::EndInteractionEvent);
+    if (drawStill && this->Interactor) {
+      this->Interactor->Render();
+    }
   }
   this->Spinning = false;
   this->FocusTick = 0;

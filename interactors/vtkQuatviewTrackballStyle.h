@@ -101,7 +101,7 @@ protected:
 private:
   void StartGesture(int vtkState); // VTKIS_ROTATE, VTKIS_PAN, VTKIS_DOLLY or VTKIS_SPIN
   void EndGesture();
-  void StopAnimation();
+  void StopAnimation(bool drawStill = true);
   void StartAnimationTimer();
   void AnimationStep();
   void ApplyZoom(double factor);
@@ -113,7 +113,6 @@ private:
   void Changed(); // camera or target moved: update, render, notify
   vtkRenderer* Ren();
   bool ViewSize(int& w, int& h);
-  bool PickSurface(int x, int y, qv::Vec3& point);
 
   qv::CameraState State_;
   double BallRadius = 0.8;

@@ -3,6 +3,7 @@
 # another X client sees it (xwd grabs of a private Xvfb). A slow renderer
 # shows the problem best: a big mesh with level of detail off.
 #   scripts/measure-spin-stop.sh [BUILD_DIR] [MESH] [TRIALS]
+# LOD=true runs it with level of detail on (the spin then draws the proxy).
 # Prints one line per trial: the last time (ms after the click) at which the
 # view's pixels changed, and the grab interval.
 set -euo pipefail
@@ -19,7 +20,7 @@ export DISPLAY=$display
 sleep 1
 # Its own settings: level of detail off, so every frame draws the whole mesh.
 mkdir -p "$work/config/quatview"
-printf '[view]\nlevelOfDetail=false\nspin=true\n' >"$work/config/quatview/quatview.conf"
+printf '[view]\nlevelOfDetail=%s\nspin=true\n' "${LOD:-false}" >"$work/config/quatview/quatview.conf"
 XDG_CONFIG_HOME=$work/config "$build/bin/quatview" "$mesh" >/dev/null 2>&1 &
 app=$!
 sleep 8

@@ -10,6 +10,7 @@
 #include "mesh/MeshBridge.h"
 #include "mesh/Primitives.h"
 #include "scene/Scene.h"
+#include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -79,6 +80,9 @@ struct Fixture {
 
 TEST(LevelOfDetail, ABigMeshIsDrawnWithItsProxyWhileDraggingAndInFullAfter) {
   Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35)); // 540k triangles
+  // A drag that ends at rest: a release right after a move would spin (the
+  // spin's own frames are the next test).
+  f.view.controller().style()->SetSpinEnabled(false);
   vtkPolyData* full = f.scene.at(0).polyData;
   ASSERT_GT(qv::drawnTriangles(full), qv::SceneRenderer::kDefaultLodThreshold);
   EXPECT_EQ(f.renderer().drawn(0), full);
@@ -111,6 +115,35 @@ TEST(LevelOfDetail, ABigMeshIsDrawnWithItsProxyWhileDraggingAndInFullAfter) {
   const double a = agreement(silhouette(moving, f.empty), silhouette(still, f.empty));
   std::cout << "[          ] proxy silhouette agrees on " << 100.0 * a << "% of the pixels\n";
   EXPECT_GT(a, 0.98);
+}
+
+TEST(LevelOfDetail, ASpinDrawsTheProxyAndItsStillFrameIsFull) {
+  Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35));
+  vtkQuatviewTrackballStyle* style = f.view.controller().style();
+  double now = 10.0; // the style's clock: the release is surely "while moving"
+  style->SetClock([&now] { return now; });
+  vtkPolyData* full = f.scene.at(0).polyData;
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  now += 0.01;
+  f.send(vtkCommand::MouseMoveEvent, 230, 160);
+  now += 0.01;
+  f.send(vtkCommand::LeftButtonReleaseEvent, 230, 160);
+  ASSERT_TRUE(style->IsSpinning());
+  EXPECT_TRUE(f.renderer().interacting()) << "a spin draws like a drag";
+  int timer = style->GetAnimationTimerId();
+  now += 0.016;
+  f.view.interactor()->InvokeEvent(vtkCommand::TimerEvent, &timer);
+  EXPECT_NE(f.renderer().drawn(0), full);
+  // Any key stops it: the still frame is the full mesh.
+  f.view.interactor()->SetEventInformation(200, 150, 0, 0, 0, 0, "Shift_L");
+  f.view.interactor()->InvokeEvent(vtkCommand::KeyPressEvent, nullptr);
+  EXPECT_FALSE(style->IsSpinning());
+  EXPECT_FALSE(f.renderer().interacting());
+  EXPECT_EQ(f.renderer().drawn(0), full);
+  const auto still = grab(f.view.window());
+  f.renderer().setLodThreshold(0);
+  f.view.render();
+  EXPECT_EQ(still, grab(f.view.window())) << "the frame after the spin is not full resolution";
 }
 
 TEST(LevelOfDetail, SmallMeshesAndLevelOfDetailOffAreNeverSimplified) {
