@@ -201,9 +201,10 @@ AppOptions parseCommandLine(const QStringList& arguments) {
     }
   }
   if (o.orbit > 0.0 && !o.session.isEmpty() && o.error.isEmpty()) {
-    o.error = QStringLiteral("--orbit makes its own session; it cannot be used with --session");
+    o.error =
+        QStringLiteral("--orbit makes its own session; it cannot open '%1' too").arg(o.session);
   }
-  if (o.fps > 1000.0) {
+  if (o.fps > 1000.0 && o.error.isEmpty()) {
     o.error = QStringLiteral("--fps must be at most 1000");
   }
   if ((!o.exportFrames.isEmpty() || !o.exportVideo.isEmpty() || o.time >= 0.0) &&
@@ -211,13 +212,20 @@ AppOptions parseCommandLine(const QStringList& arguments) {
     o.error =
         QStringLiteral("--export-frames, --export-video and --time need --session or --orbit");
   }
+  // The window shows a session; rendering or writing one is batch work.
+  if ((!o.exportFrames.isEmpty() || !o.exportVideo.isEmpty() || o.time >= 0.0 ||
+       !o.saveSession.isEmpty()) &&
+      !o.batch && o.error.isEmpty()) {
+    o.error = QStringLiteral(
+        "--export-frames, --export-video, --time and --save-session work with --batch");
+  }
   if (!o.exportParaView.isEmpty() && o.session.isEmpty() && o.error.isEmpty()) {
     o.error = QStringLiteral("--export-paraview needs --session");
   }
   if (parser.isSet(size)) {
     o.size = parseSize(parser.value(size));
     o.sizeGiven = true;
-    if (o.size.isEmpty()) {
+    if (o.size.isEmpty() && o.error.isEmpty()) {
       o.error = QStringLiteral("--size wants WxH with W and H from 1 to 16384, got '%1'")
                     .arg(parser.value(size));
     }

@@ -109,16 +109,16 @@ int runQuatview(int argc, char** argv) {
                              errors.join(QLatin1Char('\n')));
       }
     }
-    if (options.orbit > 0.0) {
-      window.sessionActions()->newOrbit(
-          options.orbit, orbitAxisFromName(options.orbitAxis.toStdString()).value_or(OrbitAxis::Up),
-          options.orbitTurns, false);
-    }
     if (!options.playEvents.isEmpty()) {
       QString error;
       if (!window.playEventLog(options.playEvents, &error)) {
         QMessageBox::warning(&window, QObject::tr("Could not play events"), error);
       }
+    }
+    if (options.orbit > 0.0) { // from the view the events left, as in batch
+      window.sessionActions()->newOrbit(
+          options.orbit, orbitAxisFromName(options.orbitAxis.toStdString()).value_or(OrbitAxis::Up),
+          options.orbitTurns, false);
     }
     try {
       if (!options.screenshot.isEmpty()) {

@@ -17,6 +17,18 @@ void RotationGesture::begin(const Quat& orientation, const Vec3& ball, double x,
   stop();
 }
 
+void RotationGesture::takeUpAxisFrom(const Quat& q) {
+  if (mode_ == RotationMode::Turntable) {
+    up_ = rotate(q, Vec3(0, 1, 0));
+  }
+}
+
+void RotationGesture::followView(const Quat& q) {
+  if (std::abs(glm::dot(rotate(q, Vec3(1, 0, 0)), up_)) > 1e-6) {
+    takeUpAxisFrom(q);
+  }
+}
+
 Quat RotationGesture::advance(const Quat& target) {
   const Quat inc = renormalize(quatMul(quatConjugate(current_), target));
   current_ = applyIncrement(current_, inc);
@@ -60,8 +72,7 @@ Quat RotationGesture::turn(const Quat& orientation, double dx, double dy, double
   if (len == 0.0) {
     return quatIdentity();
   }
-  const Quat target = turntableRotation(orientation, object_ ? Vec3(0, 1, 0) : up_,
-                                        -angle * dx / len, angle * dy / len);
+  const Quat target = turntableRotation(orientation, up_, -angle * dx / len, angle * dy / len);
   return renormalize(quatMul(quatConjugate(orientation), target));
 }
 

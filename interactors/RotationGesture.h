@@ -16,6 +16,12 @@ public:
   // drag after drag turns about the same axis.
   void setUpAxis(const Vec3& up) { up_ = up; }
   const Vec3& upAxis() const { return up_; }
+  // The view's up (of camera orientation q) as the axis, in turntable mode.
+  void takeUpAxisFrom(const Quat& q);
+  // Before a camera turn: a view rolled against the axis since (a session,
+  // a bookmark, a pasted or linked view) gives its up as the new axis, so the
+  // turntable does not snap the roll back.
+  void followView(const Quat& q);
 
   // A press: the orientation the drag starts from (the camera's q_rot, or the
   // identity for an object, whose up is then the view's), the ball vector
@@ -24,8 +30,9 @@ public:
   // A move to ball vector `ball` at display point (x, y) in a view `h` tall:
   // the increment to compose. Also remembered as the spin's motion.
   Quat move(const Vec3& ball, double x, double y, int h);
-  // Turns by a fixed angle as a key does: (dx, dy) the screen direction of
-  // the turn (the turntable turns by azimuth for dx, elevation for dy).
+  // Turns the camera by a fixed angle as a key does: (dx, dy) the screen
+  // direction of the turn (the turntable turns by azimuth for dx, elevation
+  // for dy, about its up axis).
   Quat turn(const Quat& orientation, double dx, double dy, double angle) const;
 
   // Whether the last move moved at all (a spin is worth starting).

@@ -75,9 +75,7 @@ void vtkQuatviewTrackballStyle::SetRotationMode(qv::RotationMode mode) {
   this->EndGesture();
   this->StopAnimation();
   this->Rotation.setMode(mode);
-  if (mode == qv::RotationMode::Turntable) {
-    this->Rotation.setUpAxis(qv::rotate(this->State_.qRot, qv::Vec3(0, 1, 0)));
-  }
+  this->Rotation.takeUpAxisFrom(this->State_.qRot);
   this->Modified();
 }
 
@@ -163,6 +161,10 @@ void vtkQuatviewTrackballStyle::StartGesture(int vtkState) {
   }
   if (this->Target) {
     this->Target->beginDrag(pos[0], pos[1]);
+  }
+  this->LastMoveTime = this->PrevMoveTime = this->Now(); // a flick's interval is its own
+  if (!this->Target) {
+    this->Rotation.followView(this->State_.qRot);
   }
   // An object's increments start from its pose at the press (the identity).
   this->Rotation.begin(this->Target ? qv::quatIdentity() : this->State_.qRot, this->LastBall,
@@ -371,7 +373,7 @@ void vtkQuatviewTrackballStyle::OnMouseWheelBackward() {
 }
 
 void vtkQuatviewTrackballStyle::WheelStep(double factor) {
-  this->StopAnimation();
+  this->StopAnimation(false); // the step draws the next frame
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
   int w = 0, h = 0;
@@ -395,7 +397,7 @@ void vtkQuatviewTrackballStyle::EndWheelStep() {
 }
 
 void vtkQuatviewTrackballStyle::OnLeftButtonDoubleClick() {
-  this->StopAnimation();
+  this->StopAnimation(false); // the focus transition draws
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
   if (const auto hit = this->Target ? std::nullopt : qv::pickSurface(this->Ren(), pos[0], pos[1])) {
@@ -469,7 +471,12 @@ void vtkQuatviewTrackballStyle::AnimationStep() {
       fraction = std::clamp(now - this->LastSpinTime, 0.0, kMaxSpinStep) / this->MoveInterval;
       this->LastSpinTime = now;
     }
-    this->ApplyRotation(this->Rotation.spinStep(fraction));
+    const qv::Quat step = this->Rotation.spinStep(fraction);
+    if (fraction > 0.0 && qv::quatAngle(step) < 1e-12) {
+      this->StopAnimation(); // nothing left to turn: a turntable spin stopped at a pole
+      return;
+    }
+    this->ApplyRotation(step);
   }
 }
 
@@ -493,9 +500,7 @@ void vtkQuatviewTrackballStyle::ResetView() {
 void vtkQuatviewTrackballStyle::ApplyPreset(qv::ViewPreset preset) {
   this->StopAnimation();
   this->State_.qRot = qv::presetOrientation(preset);
-  if (this->Rotation.mode() == qv::RotationMode::Turntable) {
-    this->Rotation.setUpAxis(qv::rotate(this->State_.qRot, qv::Vec3(0, 1, 0)));
-  }
+  this->Rotation.takeUpAxisFrom(this->State_.qRot);
   this->ResetView();
 }
 
@@ -576,13 +581,14 @@ void vtkQuatviewTrackballStyle::TurnByStep(const qv::TurnStep& step) {
   const double angle = this->RotationStep * qv::kPi / 180.0;
   qv::Quat inc;
   if (step.roll) {
-    if (this->Rotation.mode() == qv::RotationMode::Turntable && !this->Target) {
-      return; // the turntable keeps its up axis vertical: no roll
+    if (this->Rotation.mode() == qv::RotationMode::Turntable) {
+      return; // the turntable keeps its up axis vertical: no roll (as Alt+drag)
     }
     inc = qv::rollIncrement(step.sign * angle);
   } else if (this->Target) {
     inc = qv::screenTurnIncrement(step.dx, step.dy, angle); // an object turns in view space
   } else {
+    this->Rotation.followView(this->State_.qRot);
     inc = this->Rotation.turn(this->State_.qRot, step.dx, step.dy, angle);
   }
   this->ApplyRotation(inc);

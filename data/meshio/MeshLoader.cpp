@@ -276,6 +276,7 @@ LoadedMesh loadChecked(const std::string& path) {
   } else {
     if (scan.countNonManifoldEdges) {
       scan.nonManifoldEdges = scan.countNonManifoldEdges();
+      scan.countNonManifoldEdges = nullptr; // its edge list goes before OpenMesh reads
     }
     ScratchFile copy(fs::temp_directory_path(), "quatview-load-", "." + scan.canonicalExtension);
     {

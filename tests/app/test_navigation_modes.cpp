@@ -233,3 +233,31 @@ TEST(NavigationModes, ObjectModeUsesTheSameRotationMode) {
   EXPECT_LT(matrixMoved("anchored"), 1e-9) << "a closed anchored drag moved the object";
   EXPECT_GT(matrixMoved("incremental"), 0.05) << "the incremental drag should leave a turn";
 }
+
+TEST(NavigationModes, TurntableTakesARolledViewsUpAsItsAxis) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  // A session whose view is rolled 15 degrees (Shift+Left, then K).
+  const std::string session = dir.file("rolled.json"), log = dir.file("roll.log");
+  EventLogBuilder roll;
+  roll.event("KeyPressEvent", 400, 300, 1, 0, "Left")
+      .event("KeyReleaseEvent", 400, 300, 1, 0, "Left");
+  roll.key('k', 400, 300);
+  writeText(log, roll.text());
+  ASSERT_EQ(runQuatview({"--batch", "--play-events", log, "--save-session", session}).exitCode, 0);
+  const auto start = playAndDump(dir, EventLogBuilder(), "start", {"--session", session});
+  const glm::dvec3 up0 = vec3(start["camera"]["view_up"]);
+  ASSERT_GT(std::abs(up0.x), 0.2) << "the session's view is not rolled";
+  // Turntable drags from that view keep its up vertical, not the world's y.
+  EventLogBuilder drags;
+  drags.drag("Left", 300, 300, 520, 380, 6).drag("Left", 400, 200, 380, 420, 6);
+  const auto s = playAndDump(dir, drags, "tt", {"--session", session, "--rotation", "turntable"});
+  EXPECT_LT(std::abs(glm::dot(right(qrot(s)), up0)), 1e-9);
+  EXPECT_GT(rotationAngle(qrot(start), qrot(s)), 0.2);
+}
+
+TEST(NavigationModes, RenderingASessionNeedsBatch) {
+  const RunResult r = runQuatview({"--orbit", "2", "--export-video", "x.ogv"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.out.find("work with --batch"), std::string::npos) << r.out;
+}

@@ -55,8 +55,11 @@ run_clean() {
 # What the binary must not mention: the trees it was built in.
 no_tree_paths() {
   local bin=$1
-  if readelf -d "$bin" | grep -E 'R(UN)?PATH' | grep -qF -e "$build" -e "$source"; then
-    fail "$bin has a run path into the build or source tree: $(readelf -d "$bin" | grep PATH)"
+  # Into files first: with pipefail, grep -q closing a pipe early would make
+  # a match look like a failed pipeline, so the check could never fail.
+  readelf -d "$bin" >"$work/dynamic" || fail "readelf cannot read $bin"
+  if grep -E 'R(UN)?PATH' "$work/dynamic" | grep -F -e "$build" -e "$source" >/dev/null; then
+    fail "$bin has a run path into the build or source tree: $(grep PATH "$work/dynamic")"
   fi
 }
 # The installed program works: version, --info, a batch screenshot.
@@ -132,7 +135,7 @@ PY
     entry=$work/prefix/share/applications/quatview.desktop
     out=$(desktop-file-validate "$entry" 2>&1) || fail "desktop-file-validate: $out"
     # Hints are allowed (two main categories, as the issue asks); no warnings or errors.
-    if grep -vE ': hint: ' <<<"$out" | grep -q .; then fail "desktop-file-validate: $out"; fi
+    if grep -vE ': hint: |^$' <<<"$out" >"$work/validate"; then fail "desktop-file-validate: $out"; fi
     grep -qx 'Exec=quatview %F' "$entry" || fail "Exec is not 'quatview %F'"
     grep -qx 'Categories=Graphics;3DGraphics;Science;Viewer;' "$entry" || fail "Categories"
     # Every MIME type the entry claims is one shared-mime-info or our package defines.
@@ -195,7 +198,8 @@ PY
     dpkg-deb -x "$deb" "$work/root"
     bin=$work/root/usr/bin/quatview
     no_tree_paths "$bin"
-    if strings "$bin" | grep -qF -e "$source/" -e "$build/"; then
+    strings "$bin" >"$work/strings"
+    if grep -qF -e "$source/" -e "$build/" "$work/strings"; then
       fail "the packaged binary names a path in the source or build tree"
     fi
     echo "$(basename "$deb"): $(du -h "$deb" | cut -f1), Depends: $depends"

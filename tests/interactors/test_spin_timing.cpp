@@ -4,6 +4,7 @@
 // style's clock is the test's, so the rates are exact.
 #include "BatchHarness.h"
 #include "OffscreenView.h"
+#include "SceneRenderer.h"
 #include "ViewController.h"
 #include "math/Quaternion.h"
 #include "math/TrackballMath.h"
@@ -19,7 +20,7 @@ namespace {
 
 // The angle a second of spin turns, with timer events `rate` times a second,
 // after a release that moved 10 pixels in each of the last two 10 ms moves.
-double spinAngleInOneSecond(int rate, qv::RotationMode mode) {
+double spinAngleInOneSecond(int rate, qv::RotationMode mode, int moves = 3, int dy = 3) {
   qv::OffscreenView view{400, 300};
   vtkQuatviewTrackballStyle* style = view.controller().style();
   double now = 100.0;
@@ -30,13 +31,14 @@ double spinAngleInOneSecond(int rate, qv::RotationMode mode) {
     in->SetEventInformation(x, y, 0, 0, 0, 0, nullptr);
     in->InvokeEvent(event, nullptr);
   };
+  now += 5.0; // long after anything before: a flick's interval is its own
   send(vtkCommand::LeftButtonPressEvent, 200, 150);
-  for (int i = 1; i <= 3; ++i) {
+  for (int i = 1; i <= moves; ++i) {
     now += 0.01;
-    send(vtkCommand::MouseMoveEvent, 200 + 10 * i, 150 + 3 * i);
+    send(vtkCommand::MouseMoveEvent, 200 + 10 * i, 150 + dy * i);
   }
   now += 0.005;
-  send(vtkCommand::LeftButtonReleaseEvent, 230, 159);
+  send(vtkCommand::LeftButtonReleaseEvent, 200 + 10 * moves, 150 + dy * moves);
   EXPECT_TRUE(style->IsSpinning());
   const qv::Quat atRelease = style->GetCameraState().qRot;
   int timerId = style->GetAnimationTimerId();
@@ -70,6 +72,12 @@ TEST(SpinTiming, TheSpinSpeedIsTheReleaseSpeed) {
   const double turned = std::fmod(100.0 * step, 2 * qv::kPi);
   const double expected = turned > qv::kPi ? 2 * qv::kPi - turned : turned;
   EXPECT_NEAR(spinAngleInOneSecond(60, qv::RotationMode::Incremental), expected, 1e-9);
+  // A flick of one move: its own 10 ms, not the time since an older gesture.
+  const double one = qv::quatAngle(qv::trackballIncrement(qv::projectToBall(200, 150, 400, 300),
+                                                          qv::projectToBall(210, 153, 400, 300)));
+  const double t1 = std::fmod(100.0 * one, 2 * qv::kPi);
+  EXPECT_NEAR(spinAngleInOneSecond(60, qv::RotationMode::Incremental, 1),
+              t1 > qv::kPi ? 2 * qv::kPi - t1 : t1, 1e-9);
 }
 
 TEST(SpinTiming, TurntableSpinsAboutItsUpAxisAtTheReleaseSpeed) {
@@ -78,4 +86,32 @@ TEST(SpinTiming, TurntableSpinsAboutItsUpAxisAtTheReleaseSpeed) {
   const double fast = spinAngleInOneSecond(100, qv::RotationMode::Turntable);
   EXPECT_GT(slow, 0.1);
   EXPECT_NEAR(slow, fast, 1e-6); // elevation and azimuth compose, not commute: close, not exact
+}
+
+TEST(SpinTiming, ATurntableSpinThatReachesAPoleStops) {
+  QV_REQUIRE_DISPLAY();
+  qv::OffscreenView view{400, 300};
+  vtkQuatviewTrackballStyle* style = view.controller().style();
+  double now = 100.0;
+  style->SetClock([&now] { return now; });
+  style->SetRotationMode(qv::RotationMode::Turntable);
+  vtkGenericRenderWindowInteractor* in = view.interactor();
+  auto send = [&](unsigned long event, int x, int y) {
+    in->SetEventInformation(x, y, 0, 0, 0, 0, nullptr);
+    in->InvokeEvent(event, nullptr);
+  };
+  // A vertical flick: elevation only, towards a pole.
+  send(vtkCommand::LeftButtonPressEvent, 200, 100);
+  now += 0.01;
+  send(vtkCommand::MouseMoveEvent, 200, 130);
+  now += 0.005;
+  send(vtkCommand::LeftButtonReleaseEvent, 200, 130);
+  ASSERT_TRUE(style->IsSpinning());
+  for (int i = 0; i < 120 && style->IsSpinning(); ++i) {
+    int timer = style->GetAnimationTimerId();
+    now += 1.0 / 60;
+    in->InvokeEvent(vtkCommand::TimerEvent, &timer);
+  }
+  EXPECT_FALSE(style->IsSpinning()) << "a spin with nothing left to turn kept running";
+  EXPECT_FALSE(view.controller().sceneRenderer().interacting());
 }

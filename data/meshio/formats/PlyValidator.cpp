@@ -191,7 +191,11 @@ void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t 
     }
     indices.push_back(static_cast<std::uint32_t>(value.integer));
   }
-  data.arrays.addFace(indices.data(), indices.size());
+  // A face of fewer than 3 corners is no face to any reader (the face list
+  // counts it as dropped); keeping it out bounds the arrays by the data.
+  if (indices.size() >= 3) {
+    data.arrays.addFace(indices.data(), indices.size());
+  }
   data.faceList.add(indices, FaceList::Repeats::Drop);
 }
 
@@ -232,8 +236,12 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
   if (el.layout.colors) {
     data.arrays.colors.reserve(3 * nv);
   }
-  if (el.face != nullptr) {
-    data.arrays.faceIndices.reserve(3 * el.face->count); // exact for triangles; grows otherwise
+  if (el.face != nullptr && el.indicesAt >= 0) {
+    // Exact for triangles, but never more than the data could hold: a face
+    // count is only checked at one byte per face (checkRoom).
+    const PlyType item = el.face->properties[static_cast<std::size_t>(el.indicesAt)].type;
+    const std::uint64_t fit = reader.remaining() / (reader.binary() ? plyTypeSize(item) : 2);
+    data.arrays.faceIndices.reserve(static_cast<std::size_t>(std::min(3 * el.face->count, fit)));
   }
   std::vector<std::uint32_t> indices;
   PlyValue value;
