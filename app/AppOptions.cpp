@@ -1,7 +1,5 @@
 #include "AppOptions.h"
 
-#include "math/NavigationMath.h"
-#include "session/OrbitSession.h"
 #include "session/SessionJson.h"
 
 #include <QCommandLineParser>
@@ -180,16 +178,19 @@ AppOptions parseCommandLine(const QStringList& arguments) {
     o.error = QStringLiteral("--rotation-step must be at most 180");
   }
   if (parser.isSet(rotation)) {
-    o.rotation = parser.value(rotation);
-    if (!rotationModeFromName(o.rotation.toStdString()) && o.error.isEmpty()) {
+    o.rotation = rotationModeFromName(parser.value(rotation).toStdString());
+    if (!o.rotation && o.error.isEmpty()) {
       o.error = QStringLiteral("--rotation wants incremental, anchored or turntable, got '%1'")
-                    .arg(o.rotation);
+                    .arg(parser.value(rotation));
     }
   }
   if (parser.isSet(orbitAxis)) {
-    o.orbitAxis = parser.value(orbitAxis);
-    if (!orbitAxisFromName(o.orbitAxis.toStdString()) && o.error.isEmpty()) {
-      o.error = QStringLiteral("--orbit-axis wants up, x, y or z, got '%1'").arg(o.orbitAxis);
+    const auto axis = orbitAxisFromName(parser.value(orbitAxis).toStdString());
+    if (axis) {
+      o.orbitAxis = *axis;
+    } else if (o.error.isEmpty()) {
+      o.error =
+          QStringLiteral("--orbit-axis wants up, x, y or z, got '%1'").arg(parser.value(orbitAxis));
     }
   }
   if (parser.isSet(orbitTurns)) {

@@ -1,9 +1,14 @@
 #pragma once
 // What the command line asked for. Parsed under a QCoreApplication, before
 // any display is needed, so --help, --version and --info work without one.
+#include "math/NavigationMath.h"
+#include "session/OrbitSession.h"
+
 #include <QSize>
 #include <QString>
 #include <QStringList>
+
+#include <optional>
 
 namespace qv {
 
@@ -15,23 +20,24 @@ struct AppOptions {
   bool batch = false;   // --batch: no window; render offscreen
   QSize size{800, 600}; // --size WxH
   bool sizeGiven = false;
-  QString recordEvents;      // --record-events LOG
-  QString playEvents;        // --play-events LOG
-  QString screenshot;        // --screenshot PNG
-  QString dumpState;         // --dump-state JSON
-  QString session;           // --session S.json: open a camera session (and its meshes)
-  QString exportFrames;      // --export-frames DIR
-  QString exportVideo;       // --export-video FILE.ogv
-  QString saveSession;       // --save-session S.json (K in a played log adds key frames)
-  QString exportParaView;    // --export-paraview DIR (with --session)
-  QString exportPvcc;        // --export-pvcc FILE.pvcc: the final camera for ParaView
-  QString rotation;          // --rotation incremental|anchored|turntable (empty: as saved)
+  QString recordEvents;   // --record-events LOG
+  QString playEvents;     // --play-events LOG
+  QString screenshot;     // --screenshot PNG
+  QString dumpState;      // --dump-state JSON
+  QString session;        // --session S.json: open a camera session (and its meshes)
+  QString exportFrames;   // --export-frames DIR
+  QString exportVideo;    // --export-video FILE.ogv
+  QString saveSession;    // --save-session S.json (K in a played log adds key frames)
+  QString exportParaView; // --export-paraview DIR (with --session)
+  QString exportPvcc;     // --export-pvcc FILE.pvcc: the final camera for ParaView
+  std::optional<RotationMode>
+      rotation;              // --rotation incremental|anchored|turntable (unset: as saved)
   double rotationStep = 0.0; // --rotation-step DEG (0: as saved, 15 by default)
   double orbit = 0.0;        // --orbit SECONDS: a closed orbit session (0: none)
-  QString orbitAxis = QStringLiteral("up"); // --orbit-axis up|x|y|z
-  int orbitTurns = 1;                       // --orbit-turns N
-  double fps = 0.0;                         // --fps N (0: the session's own)
-  double time = -1.0;                       // --time T (negative: not given)
+  OrbitAxis orbitAxis = OrbitAxis::Up; // --orbit-axis up|x|y|z
+  int orbitTurns = 1;                  // --orbit-turns N
+  double fps = 0.0;                    // --fps N (0: the session's own)
+  double time = -1.0;                  // --time T (negative: not given)
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

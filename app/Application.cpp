@@ -83,8 +83,8 @@ int runQuatview(int argc, char** argv) {
     window.resize(options.size);
   }
   // The command line wins over the saved settings, for this run and after.
-  if (const auto mode = rotationModeFromName(options.rotation.toStdString())) {
-    window.viewActions()->setRotationMode(*mode);
+  if (options.rotation) {
+    window.viewActions()->setRotationMode(*options.rotation);
   }
   if (options.rotationStep > 0.0) {
     window.viewActions()->setRotationStep(options.rotationStep);
@@ -116,9 +116,8 @@ int runQuatview(int argc, char** argv) {
       }
     }
     if (options.orbit > 0.0) { // from the view the events left, as in batch
-      window.sessionActions()->newOrbit(
-          options.orbit, orbitAxisFromName(options.orbitAxis.toStdString()).value_or(OrbitAxis::Up),
-          options.orbitTurns, false);
+      window.sessionActions()->newOrbit(options.orbit, options.orbitAxis, options.orbitTurns,
+                                        false);
     }
     try {
       if (!options.screenshot.isEmpty()) {

@@ -110,8 +110,8 @@ int runBatch(const AppOptions& options) {
   OffscreenView view(size.width(), size.height());
   ViewController& controller = view.controller();
   controller.style()->SetPlaybackMode(true);
-  if (const auto mode = rotationModeFromName(options.rotation.toStdString())) {
-    controller.style()->SetRotationMode(*mode);
+  if (options.rotation) {
+    controller.style()->SetRotationMode(*options.rotation);
   }
   if (options.rotationStep > 0.0) {
     controller.style()->SetRotationStep(options.rotationStep);
@@ -135,10 +135,8 @@ int runBatch(const AppOptions& options) {
   playEvents(view.interactor(), events);
   if (options.orbit > 0.0) {
     // From the view the events left: the whole orbit session.
-    session =
-        makeOrbitSession(controller.style()->GetCameraState(), options.orbit,
-                         orbitAxisFromName(options.orbitAxis.toStdString()).value_or(OrbitAxis::Up),
-                         options.orbitTurns);
+    session = makeOrbitSession(controller.style()->GetCameraState(), options.orbit,
+                               options.orbitAxis, options.orbitTurns);
   }
 
   try {

@@ -29,8 +29,20 @@ void RotationGesture::followView(const Quat& q) {
   }
 }
 
+namespace {
+// The increment that takes orientation `from` to `to` (from inc = to).
+Quat incrementBetween(const Quat& from, const Quat& to) {
+  return renormalize(quatMul(quatConjugate(from), to));
+}
+} // namespace
+
+Vec3 RotationGesture::turntableUp() const {
+  // An object's up is the view's up at the press (its identity start).
+  return object_ ? Vec3(0, 1, 0) : up_;
+}
+
 Quat RotationGesture::advance(const Quat& target) {
-  const Quat inc = renormalize(quatMul(quatConjugate(current_), target));
+  const Quat inc = incrementBetween(current_, target);
   current_ = applyIncrement(current_, inc);
   return inc;
 }
@@ -51,9 +63,7 @@ Quat RotationGesture::move(const Vec3& ball, double x, double y, int h) {
     const double k = turntableRadiansPerPixel(h);
     lastAzimuth_ = -(x - lastX_) * k;
     lastElevation_ = (y - lastY_) * k;
-    // An object's up is the view's up at the press (its identity start).
-    const Vec3 up = object_ ? Vec3(0, 1, 0) : up_;
-    inc = advance(turntableRotation(current_, up, lastAzimuth_, lastElevation_));
+    inc = advance(turntableRotation(current_, turntableUp(), lastAzimuth_, lastElevation_));
     break;
   }
   }
@@ -73,7 +83,7 @@ Quat RotationGesture::turn(const Quat& orientation, double dx, double dy, double
     return quatIdentity();
   }
   const Quat target = turntableRotation(orientation, up_, -angle * dx / len, angle * dy / len);
-  return renormalize(quatMul(quatConjugate(orientation), target));
+  return incrementBetween(orientation, target);
 }
 
 bool RotationGesture::hasMotion() const {
@@ -82,9 +92,8 @@ bool RotationGesture::hasMotion() const {
 
 Quat RotationGesture::spinStep(double fraction) {
   if (mode_ == RotationMode::Turntable) {
-    const Vec3 up = object_ ? Vec3(0, 1, 0) : up_;
-    return advance(
-        turntableRotation(current_, up, lastAzimuth_ * fraction, lastElevation_ * fraction));
+    return advance(turntableRotation(current_, turntableUp(), lastAzimuth_ * fraction,
+                                     lastElevation_ * fraction));
   }
   Quat inc = lastInc_;
   if (fraction != 1.0) {

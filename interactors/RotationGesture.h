@@ -45,6 +45,7 @@ public:
 
 private:
   Quat advance(const Quat& target); // the increment to target; tracks current_
+  Vec3 turntableUp() const;
 
   RotationMode mode_ = RotationMode::Incremental;
   Vec3 up_{0, 1, 0};

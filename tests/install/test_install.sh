@@ -43,6 +43,25 @@ f 4 1 5
 f 1 4 3 2
 OBJ
 }
+# png_is FILE W H [varied]: FILE is a W x H PNG; with "varied", not one flat
+# colour either (its pixel bytes take more than 16 values).
+png_is() {
+  python3 - "$@" <<'PY'
+import struct, sys, zlib
+path, w, h = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+data = open(path, "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+assert struct.unpack(">II", data[16:24]) == (w, h), struct.unpack(">II", data[16:24])
+if sys.argv[4:] == ["varied"]:
+    pos, raw = 8, b""
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        if kind == b"IDAT":
+            raw += data[pos + 8:pos + 8 + n]
+        pos += 12 + n
+    assert len(set(zlib.decompress(raw))) > 16, "a flat image"
+PY
+}
 # Runs an installed binary from an empty folder with only PATH, HOME and the
 # display: nothing of the build or the source tree is near it.
 run_clean() {
@@ -86,21 +105,7 @@ PY
     fail "the build tree's binary failed on the same screenshot"
   cmp -s "$work/elsewhere/shot.png" "$work/elsewhere/reference.png" ||
     fail "the installed binary's screenshot differs from the build tree's"
-  python3 - "$work/elsewhere/shot.png" <<'PY' || fail "the screenshot is not a 200x150 PNG of a mesh"
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n"
-w, h = struct.unpack(">II", data[16:24])
-assert (w, h) == (200, 150), (w, h)
-# Not one flat colour: the mesh is in it.
-pos, raw = 8, b""
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    if kind == b"IDAT":
-        raw += data[pos + 8:pos + 8 + n]
-    pos += 12 + n
-assert len(set(zlib.decompress(raw))) > 16, "a flat image"
-PY
+  png_is "$work/elsewhere/shot.png" 200 150 varied || fail "the screenshot is not a 200x150 PNG of a mesh"
   echo "$bin: $version, --info and a batch screenshot work from $work/elsewhere"
 }
 
@@ -116,11 +121,7 @@ case "$check" in
     for px in 16 24 32 48 64 128 256; do
       png=$p/share/icons/hicolor/${px}x${px}/apps/quatview.png
       [ -f "$png" ] || fail "no ${px}x${px} icon"
-      python3 - "$png" "$px" <<'PY' || fail "$png is not a ${px}x${px} PNG"
-import struct, sys
-d = open(sys.argv[1], "rb").read()
-assert d[:8] == b"\x89PNG\r\n\x1a\n" and struct.unpack(">II", d[16:24]) == (int(sys.argv[2]),) * 2
-PY
+      png_is "$png" "$px" "$px" || fail "$png is not a ${px}x${px} PNG"
     done
     [ -x "$p/bin/quatview" ] || fail "bin/quatview is not executable"
     no_tree_paths "$p/bin/quatview"

@@ -19,6 +19,7 @@
 #include <functional>
 #include <gtest/gtest.h>
 #include <string>
+#include <vector>
 
 namespace qvtest {
 
@@ -123,15 +124,24 @@ public:
   static bool clickCentre(QWidget* w) { return click(w, w->rect().center()); }
   // Press at `from`, move in `steps` steps to `to`, release (one xdotool call).
   static bool drag(QWidget* w, QPoint from, QPoint to, int steps = 8, int button = 1) {
-    const QPoint a = global(w, from), b = global(w, to);
+    std::vector<QPoint> path;
+    for (int i = 1; i <= steps; ++i) {
+      path.push_back(from + (to - from) * i / steps);
+    }
+    return dragThrough(w, from, path, 0.02, button);
+  }
+  // Press at `from`, move through `path` (widget coordinates) a pause of
+  // `pause` seconds apart, release after a rest (so no spin starts).
+  static bool dragThrough(QWidget* w, QPoint from, const std::vector<QPoint>& path, double pause,
+                          int button = 1) {
+    const QPoint a = global(w, from);
     QStringList args{QStringLiteral("mousemove"), QString::number(a.x()), QString::number(a.y()),
                      QStringLiteral("mousedown"), QString::number(button)};
-    for (int i = 1; i <= steps; ++i) {
-      const QPoint p = a + (b - a) * i / steps;
-      args << QStringLiteral("sleep") << QStringLiteral("0.02") << QStringLiteral("mousemove")
+    for (const QPoint& local : path) {
+      const QPoint p = global(w, local);
+      args << QStringLiteral("sleep") << QString::number(pause) << QStringLiteral("mousemove")
            << QString::number(p.x()) << QString::number(p.y());
     }
-    // A pause before the release: no spin starts (a release while moving).
     args << QStringLiteral("sleep") << QStringLiteral("0.3") << QStringLiteral("mouseup")
          << QString::number(button);
     return run(args, 300);

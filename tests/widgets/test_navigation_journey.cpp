@@ -62,20 +62,8 @@ TEST(WindowJourney, RotationModesArrowKeysZoomToTheCursorAndAnOrbitFromTheMenus)
       {QStringLiteral("Rotation Mode"), QStringLiteral("Anchored Trackball (path independent)")});
   ASSERT_TRUE(waitFor([&] { return style->GetRotationMode() == qv::RotationMode::Anchored; }));
   const qv::Quat beforeLoop = style->GetCameraState().qRot;
-  {
-    const QPoint a = vtk->mapToGlobal(c), b = vtk->mapToGlobal(c + QPoint(200, 0)),
-                 d = vtk->mapToGlobal(c + QPoint(200, 200)),
-                 e = vtk->mapToGlobal(c + QPoint(0, 200));
-    QStringList args{QStringLiteral("mousemove"), QString::number(a.x()), QString::number(a.y()),
-                     QStringLiteral("mousedown"), QStringLiteral("1")};
-    for (const QPoint& p : {b, d, e, a}) {
-      args << QStringLiteral("sleep") << QStringLiteral("0.05") << QStringLiteral("mousemove")
-           << QString::number(p.x()) << QString::number(p.y());
-    }
-    args << QStringLiteral("sleep") << QStringLiteral("0.3") << QStringLiteral("mouseup")
-         << QStringLiteral("1");
-    ASSERT_TRUE(XDo::run(args, 300));
-  }
+  ASSERT_TRUE(XDo::dragThrough(
+      vtk, c, {c + QPoint(200, 0), c + QPoint(200, 200), c + QPoint(0, 200), c}, 0.05));
   EXPECT_LT(degreesBetween(beforeLoop, style->GetCameraState().qRot), 1e-7)
       << "a closed anchored drag did not return";
 
