@@ -109,10 +109,15 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption orbitTurns(QStringLiteral("orbit-turns"),
                                       QStringLiteral("Turns of the orbit (default 1)."),
                                       QStringLiteral("N"));
+  const QCommandLineOption clip(
+      QStringLiteral("clip"),
+      QStringLiteral("A section plane through point X,Y,Z with normal NX,NY,NZ: the side\n"
+                     "the normal points into is kept (c in a view)."),
+      QStringLiteral("X,Y,Z,NX,NY,NZ"));
   for (const auto* opt :
-       {&help, &version,  &info,         &batch, &size,      &record,    &play,        &shot,
-        &dump, &session,  &frames,       &video, &fps,       &time,      &saveSession, &paraview,
-        &pvcc, &rotation, &rotationStep, &orbit, &orbitAxis, &orbitTurns}) {
+       {&help, &version,  &info,         &batch, &size,      &record,     &play,        &shot,
+        &dump, &session,  &frames,       &video, &fps,       &time,       &saveSession, &paraview,
+        &pvcc, &rotation, &rotationStep, &orbit, &orbitAxis, &orbitTurns, &clip}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(
@@ -172,6 +177,25 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   };
   number(fps, "fps", 0.001, o.fps);
   number(time, "time", 0.0, o.time);
+  if (parser.isSet(clip) && o.error.isEmpty()) {
+    const QStringList parts = parser.value(clip).split(QLatin1Char(','));
+    double v[6] = {};
+    bool ok = parts.size() == 6;
+    for (int i = 0; ok && i < 6; ++i) {
+      v[i] = parts[i].trimmed().toDouble(&ok);
+    }
+    const std::string problem =
+        ok ? sectionPlaneProblem(Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])) : "";
+    if (!ok) {
+      o.error = QStringLiteral("--clip wants six numbers X,Y,Z,NX,NY,NZ, got '%1'")
+                    .arg(parser.value(clip));
+    } else if (!problem.empty()) {
+      o.error =
+          QStringLiteral("--clip %1: %2").arg(parser.value(clip), QString::fromStdString(problem));
+    } else {
+      o.clip = makeSectionPlane(Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5]));
+    }
+  }
   number(rotationStep, "rotation-step", 0.01, o.rotationStep);
   number(orbit, "orbit", 0.01, o.orbit);
   if (o.rotationStep > 180.0 && o.error.isEmpty()) {

@@ -1,6 +1,7 @@
 #pragma once
 // What the command line asked for. Parsed under a QCoreApplication, before
 // any display is needed, so --help, --version and --info work without one.
+#include "inspect/SectionPlane.h"
 #include "math/NavigationMath.h"
 #include "session/OrbitSession.h"
 
@@ -38,6 +39,7 @@ struct AppOptions {
   int orbitTurns = 1;                  // --orbit-turns N
   double fps = 0.0;                    // --fps N (0: the session's own)
   double time = -1.0;                  // --time T (negative: not given)
+  std::optional<SectionPlane> clip;    // --clip X,Y,Z,NX,NY,NZ
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

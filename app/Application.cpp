@@ -3,6 +3,8 @@
 #include "AppOptions.h"
 #include "BatchRunner.h"
 #include "EventRecorder.h"
+#include "InspectionActions.h"
+#include "InspectionEdits.h"
 #include "MainWindow.h"
 #include "ParaViewCommand.h"
 #include "RenderView.h"
@@ -108,6 +110,9 @@ int runQuatview(int argc, char** argv) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),
                              errors.join(QLatin1Char('\n')));
       }
+    }
+    if (options.clip) {
+      window.inspectionActions()->edits()->setSectionPlane(*options.clip, QString(), false);
     }
     if (!options.playEvents.isEmpty()) {
       QString error;

@@ -3,8 +3,10 @@
 #include "EventPlayer.h"
 #include "EventRecorder.h"
 #include "FrameExporter.h"
+#include "InspectionTools.h"
 #include "OffscreenView.h"
 #include "QuatviewEvents.h"
+#include "SceneRenderer.h"
 #include "Screenshot.h"
 #include "SessionPlayback.h"
 #include "ViewController.h"
@@ -116,10 +118,22 @@ int runBatch(const AppOptions& options) {
   if (options.rotationStep > 0.0) {
     controller.style()->SetRotationStep(options.rotationStep);
   }
+  scene.measurements = session.measurements;
+  if (options.clip) {
+    scene.section = *options.clip;
+  }
   controller.syncScene(scene);
   if (!session.keyframes.empty()) {
     applySessionSample(sample(session, 0.0), controller, scene);
   }
+  if (!scene.sectionKeepsAnything()) {
+    std::fprintf(stderr, "quatview: warning: the section plane removes every face\n");
+  }
+  InspectionTools::Edits edits; // c, m and v in a played log: the scene at once, words to stderr
+  edits.message = [](const std::string& text) {
+    std::fprintf(stderr, "quatview: %s\n", text.c_str());
+  };
+  controller.inspection().setEdits(std::move(edits));
 
   KeyframeCollector collector{&session, &controller, &scene, nextKeyframeTime(session)};
   auto onKey = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -172,6 +186,8 @@ int runBatch(const AppOptions& options) {
     }
     if (!options.saveSession.isEmpty()) {
       session.meshes = meshEntries(scene);
+      scene.updateDistances();
+      session.measurements = scene.measurements;
       saveSession(withRelativeMeshPaths(session, options.saveSession.toStdString()),
                   options.saveSession.toStdString());
     }

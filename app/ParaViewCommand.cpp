@@ -33,6 +33,7 @@ int runParaViewExport(const AppOptions& options) {
     if (options.fps > 0.0) {
       opts.fps = options.fps;
     }
+    opts.clip = options.clip;
     exportParaViewScript(session, sessionPath, dir, opts);
     const std::string pvcc = (fs::path(dir) / "start.pvcc").string();
     exportParaViewCamera(sample(session, localTime(session, exportFrameTime(0, opts.fps))).camera,

@@ -4,7 +4,8 @@
 # The libraries make the layering a compile fact:
 #   quatview_math     math/     GLM only (reference 9.1-9.6)
 #   quatview_fileio   fileio/   the standard library only (atomic writes)
-#   quatview_session  session/  math + fileio + JSON: no OpenMesh, no VTK
+#   quatview_inspect  inspect/  math: section planes and measurements as values
+#   quatview_session  session/  math + inspect + fileio + JSON: no OpenMesh, no VTK
 #   quatview_data     mesh/ meshio/ scene/ batch/ paraview/, on top of those
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -32,15 +33,23 @@ add_library(quatview_fileio STATIC
 target_include_directories(quatview_fileio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 quatview_target_options(quatview_fileio)
 
+add_library(quatview_inspect STATIC
+  inspect/SectionPlane.cpp
+  inspect/Measurement.cpp
+)
+target_link_libraries(quatview_inspect PUBLIC quatview_math)
+quatview_target_options(quatview_inspect)
+
 add_library(quatview_session STATIC
   session/Session.cpp
   session/SessionInterpolation.cpp
   session/SessionJson.cpp
   session/SessionFrames.cpp
   session/CameraJson.cpp
+  session/InspectJson.cpp
   session/OrbitSession.cpp
 )
-target_link_libraries(quatview_session PUBLIC quatview_math quatview_fileio
+target_link_libraries(quatview_session PUBLIC quatview_math quatview_inspect quatview_fileio
   nlohmann_json::nlohmann_json)
 quatview_target_options(quatview_session)
 

@@ -5,6 +5,10 @@ add_library(quatview_interactors STATIC
   vtkQuatviewTrackballStyle.cpp
   RotationGesture.cpp
   SurfacePick.cpp
+  SectionPlaneOutline.cpp
+  MeasurementActors.cpp
+  SurfaceProbe.cpp
+  InspectionTools.cpp
   KeyBindings.cpp
   EventRecorder.cpp
   EventPlayer.cpp

@@ -1,7 +1,9 @@
 #include "FrameExporter.h"
 
 #include "OffscreenView.h"
+#include "SceneRenderer.h"
 #include "Screenshot.h"
+#include "SectionPlaneOutline.h"
 #include "SessionPlayback.h"
 #include "ViewController.h"
 #include "fileio/AtomicFile.h"
@@ -24,6 +26,13 @@ template <typename Each>
 int renderFrames(OffscreenView& view, Scene& scene, const Session& session, double fps,
                  const ExportProgress& progress, Each each) {
   const int total = exportFrameCount(session, fps);
+  // The cut is drawn; the plane's outline (a handle for the mouse) is not.
+  SectionPlaneOutline& outline = view.controller().sceneRenderer().sectionOutline();
+  outline.setHidden(true);
+  struct Restore {
+    SectionPlaneOutline& o;
+    ~Restore() { o.setHidden(false); }
+  } restore{outline};
   for (int i = 0; i < total; ++i) {
     const double t = localTime(session, exportFrameTime(i, fps));
     applySessionSample(sample(session, t), view.controller(), scene); // renders

@@ -1,5 +1,7 @@
 #include "KeyBindings.h"
 
+#include "QuatviewEvents.h"
+
 #include <algorithm>
 
 namespace qv {
@@ -18,6 +20,14 @@ const std::vector<KeyBinding>& keyBindings() {
       {"iI", KeyAction::Isometric, "camera", "i", "isometric view", false},
       {"oO", KeyAction::ToggleProjection, "camera", "o", "parallel / perspective", false},
       {"kK", KeyAction::AddKeyframe, "session", "K", "add a keyframe", true},
+      {"c", KeyAction::ToggleSection, "inspect", "c",
+       "section plane through the centre, facing you / off (P over its outline moves it)", true},
+      {"C", KeyAction::FlipSection, "inspect", "C", "flip the section plane: keep the other side",
+       true},
+      {"mM", KeyAction::Measure, "inspect", "m",
+       "measure: m over a surface point, then over a second one", true},
+      {"vV", KeyAction::ToggleProbe, "inspect", "v",
+       "probe on / off: hover to read the surface (face, vertex, arrays)", true},
       {"h?", KeyAction::ToggleHelp, "help", "h or ?", "show / hide this help", true},
   };
   return table;
@@ -69,6 +79,27 @@ const KeySymBinding* findKeySymBinding(const std::string& keysym, bool shift) {
     return b.keysym == keysym && b.shift == shift;
   });
   return it == table.end() ? nullptr : &*it;
+}
+
+std::optional<unsigned long> requestEventForAction(KeyAction action) {
+  switch (action) {
+  case KeyAction::PickToggle:
+    return PickToggleRequestEvent;
+  case KeyAction::AddKeyframe:
+    return AddKeyframeRequestEvent;
+  case KeyAction::ToggleHelp:
+    return HelpToggleRequestEvent;
+  case KeyAction::ToggleSection:
+    return SectionToggleRequestEvent;
+  case KeyAction::FlipSection:
+    return SectionFlipRequestEvent;
+  case KeyAction::Measure:
+    return MeasureRequestEvent;
+  case KeyAction::ToggleProbe:
+    return ProbeToggleRequestEvent;
+  default:
+    return std::nullopt;
+  }
 }
 
 std::optional<ViewPreset> presetForAction(KeyAction action) {

@@ -30,6 +30,10 @@ enum class KeyAction {
   TurnDown,
   RollLeft, // Shift+arrows: roll the scene counter-clockwise / clockwise
   RollRight,
+  ToggleSection, // the section plane, its flip, measurements and the probe
+  FlipSection,
+  Measure,
+  ToggleProbe,
 };
 
 struct KeyBinding {
@@ -66,6 +70,10 @@ const std::vector<GestureBinding>& gestureBindings();
 // nothing: none of VTK's default keys is inherited).
 const KeyBinding* findKeyBinding(char key);
 const KeySymBinding* findKeySymBinding(const std::string& keysym, bool shift);
+
+// The app-level event (QuatviewEvents.h) an action asks for, when it is one
+// the style does not carry out itself (P, K, h, c, C, m, v).
+std::optional<unsigned long> requestEventForAction(KeyAction action);
 
 // The preset view an action shows (x, X, ..., i), if it is one.
 std::optional<ViewPreset> presetForAction(KeyAction action);

@@ -24,13 +24,28 @@ Mat4 viewMatrixOf(vtkCamera* camera) {
 }
 } // namespace
 
-ObjectManipulator::ObjectManipulator(Scene& scene, std::size_t index, vtkRenderer* renderer)
-    : scene_(scene), index_(index), renderer_(renderer) {}
+ManipulatedPose objectPose(Scene& scene, std::size_t index) {
+  ManipulatedPose pose;
+  pose.matrix = [&scene, index] {
+    return scene.at(index).matrix;
+  };
+  pose.setMatrix = [&scene, index](const Mat4& m) {
+    scene.at(index).matrix = m;
+  };
+  pose.centre = [&scene, index] {
+    return scene.objectBounds(index).center();
+  };
+  pose.index = index;
+  return pose;
+}
+
+ObjectManipulator::ObjectManipulator(ManipulatedPose pose, vtkRenderer* renderer)
+    : pose_(std::move(pose)), renderer_(renderer) {}
 
 void ObjectManipulator::startGesture(int x, int y, bool pickDepth) {
   mView_ = viewMatrixOf(renderer_->GetActiveCamera());
-  x0_ = scene_.at(index_).matrix;
-  cWorld_ = scene_.objectBounds(index_).center();
+  x0_ = pose_.matrix();
+  cWorld_ = pose_.centre();
   q_ = quatIdentity();
   t_ = Vec3(0.0);
   // Pan speed follows the grabbed point's depth, so it stays under the cursor;
@@ -83,9 +98,9 @@ void ObjectManipulator::zoom(double factor) {
 }
 
 void ObjectManipulator::apply() {
-  scene_.at(index_).matrix = manipulatedMatrix(x0_, mView_, q_, t_, cWorld_);
+  pose_.setMatrix(manipulatedMatrix(x0_, mView_, q_, t_, cWorld_));
   if (changed_) {
-    changed_(index_);
+    changed_();
   }
 }
 
@@ -94,9 +109,9 @@ void ObjectManipulator::endDrag() {
     return;
   }
   active_ = false;
-  const Mat4 now = scene_.at(index_).matrix;
+  const Mat4 now = pose_.matrix();
   if (maxAbsDifference(now, x0_) > 0.0 && step_) {
-    step_({index_, x0_, now});
+    step_({pose_.index, x0_, now});
   }
 }
 

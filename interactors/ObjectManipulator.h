@@ -1,31 +1,46 @@
 #pragma once
 // Object mode's trackball target: the camera's gestures move one scene
-// object in view space by (9.5) and (9.6), composed with the transform the
-// object already had.
+// object, or the section plane, in view space by (9.5) and (9.6), composed
+// with the transform it already had.
 #include "TrackballTarget.h"
 #include "scene/Scene.h"
 
 #include <functional>
+#include <optional>
 
 class vtkRenderer;
 
 namespace qv {
 
-// One finished manipulation: the object's matrix before and after.
+// One finished manipulation: the matrix before and after, of object `index`
+// or (index unset) of the section plane's frame.
 struct ManipulationStep {
-  std::size_t index = 0;
+  std::optional<std::size_t> index;
   Mat4 before{1.0};
   Mat4 after{1.0};
 };
 
+// What a manipulation moves: a matrix to read and write, and the world point
+// the rotation turns about (the object's centre, the plane's origin).
+struct ManipulatedPose {
+  std::function<Mat4()> matrix;
+  std::function<void(const Mat4&)> setMatrix;
+  std::function<Vec3()> centre;
+  std::optional<std::size_t> index; // the scene object, or unset for the plane
+};
+
+// The pose of scene object `index` (its world matrix, its bounds' centre).
+ManipulatedPose objectPose(Scene& scene, std::size_t index);
+
 class ObjectManipulator : public TrackballTarget {
 public:
   using StepCallback = std::function<void(const ManipulationStep&)>;
-  using ChangedCallback = std::function<void(std::size_t index)>;
+  using ChangedCallback = std::function<void()>;
 
-  ObjectManipulator(Scene& scene, std::size_t index, vtkRenderer* renderer);
+  ObjectManipulator(ManipulatedPose pose, vtkRenderer* renderer);
 
-  std::size_t index() const { return index_; }
+  // The scene object moved, or unset for the section plane.
+  std::optional<std::size_t> index() const { return pose_.index; }
   // Called after every change of the matrix, and once per finished drag.
   void setChangedCallback(ChangedCallback cb) { changed_ = std::move(cb); }
   void setStepCallback(StepCallback cb) { step_ = std::move(cb); }
@@ -40,8 +55,7 @@ private:
   void startGesture(int x, int y, bool pickDepth);
   void apply();
 
-  Scene& scene_;
-  std::size_t index_;
+  ManipulatedPose pose_;
   vtkRenderer* renderer_;
   Mat4 mView_{1.0};    // the view at the start of the gesture (the camera is frozen)
   Mat4 x0_{1.0};       // the object's matrix at the start of the gesture

@@ -2,6 +2,7 @@
 
 #include "QuatviewEvents.h"
 #include "SceneRenderer.h"
+#include "SectionPlaneOutline.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkActor.h>
@@ -51,6 +52,11 @@ bool ObjectMode::togglePick(int x, int y) {
     release();
     return true;
   }
+  // The outline first: it lies in front of what it cuts.
+  if (scene_ && scene_->section.enabled && actors_.sectionOutline().near(renderer_, x, y)) {
+    selectSectionPlane();
+    return true;
+  }
   if (const auto index = objectAt(x, y)) {
     select(*index);
     return true;
@@ -58,20 +64,48 @@ bool ObjectMode::togglePick(int x, int y) {
   return false;
 }
 
-void ObjectMode::select(std::size_t index) {
-  if (!scene_ || index >= scene_->size()) {
-    return;
-  }
+void ObjectMode::start(ManipulatedPose pose) {
   release();
-  manipulator_ = std::make_unique<ObjectManipulator>(*scene_, index, renderer_);
-  manipulator_->setChangedCallback([this](std::size_t i) {
-    actors_.updateObject(*scene_, i);
-    refreshHighlight();
-  });
+  manipulator_ = std::make_unique<ObjectManipulator>(std::move(pose), renderer_);
   manipulator_->setStepCallback([this](const ManipulationStep& step) {
     if (onStep_) {
       onStep_(step);
     }
+  });
+}
+
+void ObjectMode::selectSectionPlane() {
+  if (!scene_ || !scene_->section.enabled) {
+    return;
+  }
+  SectionPlaneOutline& outline = actors_.sectionOutline();
+  ManipulatedPose pose;
+  pose.matrix = [&outline] {
+    return outline.frame();
+  };
+  pose.setMatrix = [this, &outline](const Mat4& m) {
+    // The frame stays rigid under (9.5)/(9.6); its rotation is the new spin.
+    outline.setSpin(glm::quat_cast(Mat3(m)));
+    scene_->section = planeFromFrame(m, true);
+  };
+  pose.centre = [this] {
+    return scene_->section.origin;
+  };
+  start(std::move(pose));
+  manipulator_->setChangedCallback([this] { actors_.updateSection(*scene_); });
+  outline.setPicked(true);
+  style_->SetTarget(manipulator_.get());
+  style_->InvokeEvent(PickModeChangedEvent);
+}
+
+void ObjectMode::select(std::size_t index) {
+  if (!scene_ || index >= scene_->size()) {
+    return;
+  }
+  start(objectPose(*scene_, index));
+  manipulator_->setChangedCallback([this, index] {
+    actors_.updateObject(*scene_, index);
+    refreshHighlight();
   });
   // The highlight: the object's bounding box, moving with it.
   auto outline = vtkSmartPointer<vtkOutlineFilter>::New();
@@ -96,6 +130,7 @@ void ObjectMode::release() {
   }
   style_->SetTarget(nullptr); // ends a running spin, which commits its step
   manipulator_.reset();
+  actors_.sectionOutline().setPicked(false);
   if (highlight_) {
     renderer_->RemoveActor(highlight_);
     highlight_ = nullptr;
@@ -110,11 +145,15 @@ std::optional<std::size_t> ObjectMode::selected() const {
   return manipulator_->index();
 }
 
+bool ObjectMode::sectionPlaneSelected() const {
+  return manipulator_ && !manipulator_->index();
+}
+
 void ObjectMode::refreshHighlight() {
-  if (!highlight_ || !manipulator_ || !scene_) {
+  if (!highlight_ || !manipulator_ || !manipulator_->index() || !scene_) {
     return;
   }
-  if (vtkActor* actor = actors_.actor(manipulator_->index())) {
+  if (vtkActor* actor = actors_.actor(*manipulator_->index())) {
     highlight_->SetUserMatrix(actor->GetUserMatrix());
     highlight_->SetVisibility(actor->GetVisibility());
   }

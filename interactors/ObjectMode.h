@@ -1,6 +1,7 @@
 #pragma once
 // Press P over an object: it is selected and highlighted, the camera freezes,
 // and the trackball's gestures move the object instead (ObjectManipulator).
+// P over the section plane's outline picks the plane the same way.
 // P again, Esc, or P over empty space gives the mouse back to the camera.
 #include "ObjectManipulator.h"
 #include "scene/Scene.h"
@@ -31,19 +32,24 @@ public:
   // The front-most object under display point (x, y), if any.
   std::optional<std::size_t> objectAt(int x, int y) const;
 
-  // P at (x, y): release if an object is selected, else select what is under
-  // the cursor. Returns true if the mode changed.
+  // P at (x, y): release if something is picked, else pick the section
+  // plane when the cursor is on its outline, else the object under it.
+  // Returns true if the mode changed.
   bool togglePick(int x, int y);
   void select(std::size_t index);
+  void selectSectionPlane(); // when the plane is on
   void release();
 
   bool active() const { return manipulator_ != nullptr; }
-  std::optional<std::size_t> selected() const;
+  std::optional<std::size_t> selected() const; // the picked object
+  bool sectionPlaneSelected() const;
 
   // Keeps the highlight on the object after its matrix changed.
   void refreshHighlight();
 
 private:
+  void start(ManipulatedPose pose);
+
   vtkRenderer* renderer_;
   SceneRenderer& actors_;
   vtkQuatviewTrackballStyle* style_;

@@ -14,6 +14,10 @@ enum QuatviewEvent : unsigned long {
   HelpToggleRequestEvent,                           // h or ?
   PickToggleRequestEvent,                           // P
   ReleasePickRequestEvent,                          // Esc
+  SectionToggleRequestEvent,                        // c
+  SectionFlipRequestEvent,                          // Shift+C
+  MeasureRequestEvent,                              // m
+  ProbeToggleRequestEvent,                          // v
 };
 
 } // namespace qv

@@ -1,6 +1,8 @@
 #include "SceneRenderer.h"
 
 #include "LevelOfDetail.h"
+#include "MeasurementActors.h"
+#include "SectionPlaneOutline.h"
 #include "math/Transforms.h"
 
 #include <vtkActor.h>
@@ -9,6 +11,8 @@
 #include <vtkMaskPoints.h>
 #include <vtkMatrix4x4.h>
 #include <vtkOutlineFilter.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
 #include <vtkPlaneSource.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -37,7 +41,17 @@ void toVtkMatrix(const Mat4& m, double out[16]) {
   std::copy(rows.begin(), rows.end(), out);
 }
 
-SceneRenderer::SceneRenderer(vtkRenderer* renderer) : renderer_(renderer) {
+SceneRenderer::SceneRenderer(vtkRenderer* renderer)
+    : renderer_(renderer), clipPlane_(vtkSmartPointer<vtkPlane>::New()),
+      clipPlanes_(vtkSmartPointer<vtkPlaneCollection>::New()),
+      inside_(vtkSmartPointer<vtkProperty>::New()),
+      outline_(std::make_unique<SectionPlaneOutline>(renderer)),
+      measurements_(std::make_unique<MeasurementActors>(renderer)) {
+  clipPlanes_->AddItem(clipPlane_);
+  inside_->SetColor(kSectionInsideColor.x, kSectionInsideColor.y, kSectionInsideColor.z);
+  inside_->SetAmbient(0.25);
+  inside_->SetDiffuse(0.75);
+  inside_->SetSpecular(0.0);
   setBackground(kDefaultBackgroundBottom, kDefaultBackgroundTop);
   renderer_->AutomaticLightCreationOn(); // VTK's default light is a headlight
 }
@@ -100,6 +114,44 @@ void SceneRenderer::sync(const Scene& scene) {
     updateObject(scene, i);
   }
   updateGrid();
+  // The outline's size follows the objects at a sync, not while the plane
+  // moves (a square that grew and shrank under the mouse would look unsteady).
+  const Bounds b = scene.visibleBounds();
+  outlineSize_ = b.valid ? std::max(2.2 * b.radius(), 1e-9) : 1.0;
+  updateSection(scene);
+  updateMeasurements(scene);
+}
+
+void SceneRenderer::updateSection(const Scene& scene) {
+  const SectionPlane& p = scene.section;
+  clipOn_ = p.enabled;
+  clipPlane_->SetOrigin(p.origin.x, p.origin.y, p.origin.z);
+  clipPlane_->SetNormal(p.normal.x, p.normal.y, p.normal.z);
+  clipPlane_->Modified();
+  for (auto& e : entries_) {
+    applyClip(e);
+  }
+  outline_->update(p, outlineSize_);
+}
+
+void SceneRenderer::applyClip(Entry& e) {
+  // The mapper keeps what the plane function is >= 0 on: the normal's side.
+  vtkPlaneCollection* planes = clipOn_ ? clipPlanes_.Get() : nullptr;
+  for (vtkActor* a : {e.surface.Get(), e.normals.Get(), e.bounds.Get()}) {
+    if (a && a->GetMapper()) {
+      a->GetMapper()->SetClippingPlanes(planes);
+    }
+  }
+  for (vtkMapper* m : {e.fullMapper.Get(), static_cast<vtkMapper*>(e.proxyMapper.Get())}) {
+    if (m) {
+      m->SetClippingPlanes(planes);
+    }
+  }
+  e.surface->SetBackfaceProperty(clipOn_ ? inside_.Get() : nullptr);
+}
+
+void SceneRenderer::updateMeasurements(const Scene& scene, const std::optional<Vec3>& pending) {
+  measurements_->sync(scene, pending);
 }
 
 void SceneRenderer::setBackground(const Vec3& bottom, const Vec3& top) {
@@ -197,6 +249,7 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
     e.bounds->SetUserMatrix(matrix);
     e.bounds->SetVisibility(o.visible && o.showBounds);
   }
+  applyClip(e);
 }
 
 vtkActor* SceneRenderer::actor(std::size_t index) const {
@@ -247,6 +300,7 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
   }
   // Two mappers, swapped on the actor: each keeps its uploaded buffers, so
   // the frame after a release does not upload the full mesh again.
+  applyClip(e);
   vtkMapper* want = on ? static_cast<vtkMapper*>(e.proxyMapper) : e.fullMapper.Get();
   if (e.surface->GetMapper() != want) {
     e.surface->SetMapper(want);

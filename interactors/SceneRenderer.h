@@ -7,17 +7,25 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 class vtkActor;
 class vtkMapper;
 class vtkPolyDataMapper;
+class vtkPlane;
+class vtkPlaneCollection;
 class vtkPolyData;
 class vtkProp;
+class vtkProperty;
 class vtkRenderer;
 
 namespace qv {
+
+class MeasurementActors;
+class SectionPlaneOutline;
 
 class SceneRenderer {
 public:
@@ -31,8 +39,17 @@ public:
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Adds, removes or refreshes actors so they match the scene.
+  // Adds, removes or refreshes actors so they match the scene (its objects,
+  // section plane and measurements).
   void sync(const Scene& scene);
+  // The section plane only: every mapper clips by it (on the GPU, so a drag
+  // of the plane costs one frame), back faces take kSectionInsideColor so
+  // the inside of a cut reads as inside, and the outline follows.
+  void updateSection(const Scene& scene);
+  SectionPlaneOutline& sectionOutline() const { return *outline_; }
+  // The measurements only, with the first end of one being placed.
+  void updateMeasurements(const Scene& scene, const std::optional<Vec3>& pending = std::nullopt);
+  MeasurementActors& measurementActors() const { return *measurements_; }
   // Refreshes one object's transform, visibility, colour and display style.
   void updateObject(const Scene& scene, std::size_t index);
 
@@ -83,6 +100,7 @@ private:
   void removeEntry(Entry& e);
 
   void showProxy(Entry& e, bool on);
+  void applyClip(Entry& e);
   void updateGrid();
 
   vtkRenderer* renderer_;
@@ -92,6 +110,13 @@ private:
   vtkSmartPointer<vtkActor> grid_;
   vtkIdType lodThreshold_ = kDefaultLodThreshold;
   vtkIdType lodBudget_ = kDefaultLodBudget;
+  vtkSmartPointer<vtkPlane> clipPlane_;
+  vtkSmartPointer<vtkPlaneCollection> clipPlanes_;
+  vtkSmartPointer<vtkProperty> inside_;
+  bool clipOn_ = false;
+  double outlineSize_ = 1.0;
+  std::unique_ptr<SectionPlaneOutline> outline_;
+  std::unique_ptr<MeasurementActors> measurements_;
 };
 
 // Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.

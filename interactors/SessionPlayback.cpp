@@ -1,5 +1,6 @@
 #include "SessionPlayback.h"
 
+#include "SceneRenderer.h"
 #include "ViewController.h"
 #include "vtkQuatviewTrackballStyle.h"
 
@@ -12,6 +13,14 @@ void applySessionSample(const SessionSample& sample, ViewController& view, Scene
       view.updateObject(*i);
     }
   }
+  if (sample.clip) {
+    scene.section = *sample.clip;
+    view.sceneRenderer().updateSection(scene);
+  }
+  if (!scene.measurements.empty()) {
+    scene.updateDistances();
+    view.sceneRenderer().updateMeasurements(scene);
+  }
   view.style()->SetCameraState(sample.camera); // updates the camera and renders
 }
 
@@ -21,6 +30,9 @@ Keyframe captureKeyframe(double time, const ViewController& view, const Scene& s
   k.camera = view.style()->GetCameraState();
   for (std::size_t i = 0; i < scene.size(); ++i) {
     k.objects[scene.at(i).name] = scene.at(i).matrix;
+  }
+  if (scene.section != SectionPlane{}) { // on, or off after it was shown
+    k.clip = scene.section;
   }
   return k;
 }

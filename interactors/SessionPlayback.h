@@ -9,11 +9,13 @@ namespace qv {
 
 class ViewController;
 
-// Sets the trackball state and the matrices of the objects the sample names
-// (by name; unknown names are ignored), and refreshes the actors.
+// Sets the trackball state, the matrices of the objects the sample names
+// (by name; unknown names are ignored) and the section plane when the sample
+// has one, and refreshes the actors (measurements follow their objects).
 void applySessionSample(const SessionSample& sample, ViewController& view, Scene& scene);
 
-// A key frame at `time` holding the camera and every object's world matrix.
+// A key frame at `time` holding the camera, every object's world matrix and
+// the section plane once one was shown (a plane never shown is not keyed).
 Keyframe captureKeyframe(double time, const ViewController& view, const Scene& scene);
 
 } // namespace qv

@@ -1,5 +1,6 @@
 #include "ViewController.h"
 
+#include "InspectionTools.h"
 #include "ObjectMode.h"
 #include "QuatviewEvents.h"
 #include "SceneRenderer.h"
@@ -15,13 +16,28 @@ namespace qv {
 ViewController::ViewController(vtkRenderer* renderer)
     : renderer_(renderer), sceneRenderer_(std::make_unique<SceneRenderer>(renderer)),
       style_(vtkSmartPointer<vtkQuatviewTrackballStyle>::New()),
-      styleObserver_(vtkSmartPointer<vtkCallbackCommand>::New()) {
+      styleObserver_(vtkSmartPointer<vtkCallbackCommand>::New()),
+      hoverObserver_(vtkSmartPointer<vtkCallbackCommand>::New()) {
   style_->SetDefaultRenderer(renderer_);
   objectMode_ = std::make_unique<ObjectMode>(renderer_, *sceneRenderer_, style_);
+  inspection_ = std::make_unique<InspectionTools>(renderer_, *sceneRenderer_, *objectMode_, style_);
   styleObserver_->SetClientData(this);
   styleObserver_->SetCallback(&ViewController::onStyleEvent);
-  style_->AddObserver(PickToggleRequestEvent, styleObserver_);
-  style_->AddObserver(ReleasePickRequestEvent, styleObserver_);
+  for (unsigned long e :
+       {PickToggleRequestEvent, ReleasePickRequestEvent, SectionToggleRequestEvent,
+        SectionFlipRequestEvent, MeasureRequestEvent, ProbeToggleRequestEvent}) {
+    style_->AddObserver(e, styleObserver_);
+  }
+  // The probe reads what is under a cursor that moves with no button down.
+  hoverObserver_->SetClientData(this);
+  hoverObserver_->SetCallback([](vtkObject*, unsigned long, void* clientData, void*) {
+    auto* self = static_cast<ViewController*>(clientData);
+    if (self->interactor_ && self->style_->GetState() == VTKIS_NONE &&
+        self->inspection_->probing()) {
+      const int* pos = self->interactor_->GetEventPosition();
+      self->inspection_->hover(pos[0], pos[1]);
+    }
+  });
   // A drag (Start*/End* of the style) draws big meshes with their proxies;
   // the style's closing render after EndInteractionEvent is full resolution.
   style_->AddObserver(vtkCommand::StartInteractionEvent, styleObserver_);
@@ -30,6 +46,10 @@ ViewController::ViewController(vtkRenderer* renderer)
 
 ViewController::~ViewController() {
   style_->RemoveObserver(styleObserver_);
+  if (interactor_) {
+    interactor_->RemoveObserver(hoverObserver_);
+  }
+  inspection_.reset();
   objectMode_.reset();
 }
 
@@ -55,15 +75,36 @@ void ViewController::onStyleEvent(vtkObject*, unsigned long eventId, void* clien
     if (self->objectMode_->togglePick(pos[0], pos[1])) {
       iren->Render();
     }
-  } else if (eventId == ReleasePickRequestEvent && self->objectMode_->active()) {
-    self->objectMode_->release();
+  } else if (eventId == ReleasePickRequestEvent) {
+    self->inspection_->cancelMeasurement();
+    if (self->objectMode_->active()) {
+      self->objectMode_->release();
+      if (iren) {
+        iren->Render();
+      }
+    }
+  } else if (eventId == SectionToggleRequestEvent) {
+    self->inspection_->toggleSection();
+  } else if (eventId == SectionFlipRequestEvent) {
+    self->inspection_->flipSection();
+  } else if (eventId == MeasureRequestEvent && iren) {
+    const int* pos = iren->GetEventPosition();
+    self->inspection_->measureAt(pos[0], pos[1]);
+  } else if (eventId == ProbeToggleRequestEvent) {
+    self->inspection_->setProbe(!self->inspection_->probing());
     if (iren) {
-      iren->Render();
+      const int* pos = iren->GetEventPosition();
+      self->inspection_->hover(pos[0], pos[1]);
     }
   }
 }
 
 void ViewController::attach(vtkRenderWindowInteractor* interactor) {
+  if (interactor_) {
+    interactor_->RemoveObserver(hoverObserver_);
+  }
+  interactor_ = interactor;
+  interactor->AddObserver(vtkCommand::MouseMoveEvent, hoverObserver_);
   interactor->SetInteractorStyle(style_);
   style_->SetDefaultRenderer(renderer_);
   style_->SetCurrentRenderer(renderer_);
@@ -72,6 +113,7 @@ void ViewController::attach(vtkRenderWindowInteractor* interactor) {
 void ViewController::syncScene(Scene& scene) {
   scene_ = &scene;
   objectMode_->setScene(&scene);
+  inspection_->setScene(&scene);
   if (const auto sel = objectMode_->selected(); sel && *sel >= scene.size()) {
     objectMode_->release();
   }
@@ -116,6 +158,7 @@ StateSnapshot ViewController::snapshot() const {
   s.viewWidth = size[0];
   s.viewHeight = size[1];
   s.objectMode = objectMode_->active();
+  s.sectionPicked = objectMode_->sectionPlaneSelected();
   if (const auto sel = objectMode_->selected(); sel && scene_) {
     s.selected = scene_->at(*sel).name;
   }

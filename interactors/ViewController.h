@@ -7,6 +7,7 @@
 #include "scene/Scene.h"
 
 #include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
 
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@ class vtkQuatviewTrackballStyle;
 
 namespace qv {
 
+class InspectionTools;
 class ObjectMode;
 class SceneRenderer;
 
@@ -40,6 +42,8 @@ public:
   void resetView();
 
   ObjectMode& objectMode() const { return *objectMode_; }
+  // c, Shift+C, m and v: the section plane, measurements and the probe.
+  InspectionTools& inspection() const { return *inspection_; }
   // Called once per finished object manipulation (an undo step).
   void setStepCallback(ObjectManipulator::StepCallback cb);
 
@@ -58,7 +62,10 @@ private:
   std::unique_ptr<SceneRenderer> sceneRenderer_;
   vtkSmartPointer<vtkQuatviewTrackballStyle> style_;
   std::unique_ptr<ObjectMode> objectMode_;
+  std::unique_ptr<InspectionTools> inspection_;
   vtkSmartPointer<vtkCallbackCommand> styleObserver_;
+  vtkSmartPointer<vtkCallbackCommand> hoverObserver_;
+  vtkWeakPointer<vtkRenderWindowInteractor> interactor_; // may go first
   Scene* scene_ = nullptr;
   std::optional<CameraState> autoFramed_; // the camera after the last automatic framing
   bool wasEmpty_ = true;

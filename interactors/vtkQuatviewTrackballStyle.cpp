@@ -556,24 +556,12 @@ void vtkQuatviewTrackballStyle::RunKeyAction(qv::KeyAction action) {
     this->TurnByStep(*turn);
     return;
   }
-  switch (action) {
-  case KeyAction::PickToggle:
-    this->InvokeEvent(qv::PickToggleRequestEvent);
-    break;
-  case KeyAction::ResetView:
+  if (const auto event = qv::requestEventForAction(action)) {
+    this->InvokeEvent(*event); // app work: observers carry it out
+  } else if (action == KeyAction::ResetView) {
     this->ResetView();
-    break;
-  case KeyAction::ToggleProjection:
+  } else if (action == KeyAction::ToggleProjection) {
     this->SetParallelProjection(!this->State_.parallel);
-    break;
-  case KeyAction::AddKeyframe:
-    this->InvokeEvent(qv::AddKeyframeRequestEvent);
-    break;
-  case KeyAction::ToggleHelp:
-    this->InvokeEvent(qv::HelpToggleRequestEvent);
-    break;
-  default:
-    break; // presets and turns above
   }
 }
 

@@ -16,6 +16,9 @@ add_library(quatview_widgets STATIC
   OrbitDialog.cpp
   ViewKeyForwarder.cpp
   ParaViewActions.cpp
+  InspectionEdits.cpp
+  InspectionActions.cpp
+  MeasurementsDock.cpp
   MainWindow.cpp
 )
 target_include_directories(quatview_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

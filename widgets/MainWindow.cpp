@@ -1,6 +1,9 @@
 #include "MainWindow.h"
 
 #include "EventPlayer.h"
+#include "InspectionActions.h"
+#include "InspectionEdits.h"
+#include "MeasurementsDock.h"
 #include "MeshInfoDock.h"
 #include "MeshLoadJob.h"
 #include "ObjectMode.h"
@@ -47,7 +50,7 @@
 namespace qv {
 namespace {
 constexpr int kMaxRecent = 10;
-constexpr int kLayoutVersion = 2; // docks as in createDocks()
+constexpr int kLayoutVersion = 3; // docks as in createDocks() (3: Measurements)
 constexpr int kDockColumnWidth = 280;
 bool isMeshPath(const QString& path) {
   return isSupportedMeshExtension(QFileInfo(path).suffix().toLower().toStdString());
@@ -64,6 +67,7 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   session_->setView(area_->activeView());
   sessionActions_ = new SessionActions(this, document_, session_, area_);
   paraViewActions_ = new ParaViewActions(this, document_, session_, area_);
+  inspection_ = new InspectionActions(this, document_, area_);
   createDocks();
   createMenus();
   createStatusBar();
@@ -93,6 +97,8 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
           [this](bool clean) { setWindowModified(!clean); });
   connect(sessionActions_, &SessionActions::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 15000); });
+  connect(inspection_, &InspectionActions::message, this,
+          [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
   // Single keys reach the view under the pointer whatever has the focus.
   keys_ = new ViewKeyForwarder(area_, this);
   qApp->installEventFilter(keys_);
@@ -126,6 +132,14 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
   tabifyDockWidget(infoDock_, transformDock_);
   infoDock_->raise();
+  // On the right, shown by Inspect > Measurements or the first measurement:
+  // the default window keeps its one column of docks.
+  addDockWidget(Qt::RightDockWidgetArea, inspection_->measurementsDock());
+  inspection_->measurementsDock()->hide();
+  connect(inspection_->edits(), &InspectionEdits::sectionChanged, sceneDock_, &SceneDock::rebuild);
+  connect(sceneDock_, &SceneDock::sectionToggled, inspection_->edits(),
+          &InspectionEdits::setSectionEnabled);
+  connect(sceneDock_, &SceneDock::sectionChosen, inspection_, &InspectionActions::pickSectionPlane);
   sessionDock_ = new SessionDock(session_, this);
   addDockWidget(Qt::BottomDockWidgetArea, sessionDock_);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
@@ -189,8 +203,8 @@ void MainWindow::createMenus() {
   named(viewActions_->gridAction(), "actionGrid");
   named(viewActions_->linkAction(), "actionLinkCameras");
   QMenu* docks = viewMenu_->addMenu(tr("Doc&ks"));
-  for (QDockWidget* d :
-       std::initializer_list<QDockWidget*>{sceneDock_, infoDock_, transformDock_, sessionDock_}) {
+  for (QDockWidget* d : std::initializer_list<QDockWidget*>{
+           sceneDock_, infoDock_, transformDock_, sessionDock_, inspection_->measurementsDock()}) {
     docks->addAction(d->toggleViewAction());
   }
 
@@ -225,6 +239,7 @@ void MainWindow::createMenus() {
         "actionResetTransform");
   object->addAction(transformDock_->toggleViewAction());
 
+  inspection_->populate(menuBar()->addMenu(tr("&Inspect")));
   sessionActions_->populateSession(menuBar()->addMenu(tr("&Session")));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -254,9 +269,14 @@ void MainWindow::connectView(RenderView* view) {
     return;
   }
   view->setProperty("qvConnected", true);
+  inspection_->connectView(view);
   view->controller().setStepCallback([this](const ManipulationStep& step) {
-    document_->setMatrix(step.index, step.before, step.after,
-                         tr("Move %1").arg(document_->objectName(step.index)));
+    if (!step.index) {
+      inspection_->recordPlaneMove(step);
+      return;
+    }
+    document_->setMatrix(*step.index, step.before, step.after,
+                         tr("Move %1").arg(document_->objectName(*step.index)));
   });
   connect(view, &RenderView::objectChanged, this, [this, view](int i) {
     // The manipulated view already shows it; the others follow.
@@ -292,13 +312,15 @@ QString MainWindow::statusTriangles() const {
 void MainWindow::updateStatus() {
   RenderView* v = activeView();
   const auto sel = v->controller().objectMode().selected();
+  const bool plane = v->controller().objectMode().sectionPlaneSelected();
   modeLabel_->setText(
-      sel && *sel < document_->scene().size()
+      plane ? tr("Object: section plane")
+      : sel && *sel < document_->scene().size()
           ? tr("Object: %1").arg(QString::fromStdString(document_->scene().at(*sel).name))
           : tr("Camera"));
   modeLabel_->setStyleSheet(
-      sel ? QStringLiteral("QLabel { background: #f0b020; color: black; padding: 0 6px; }")
-          : QString());
+      sel || plane ? QStringLiteral("QLabel { background: #f0b020; color: black; padding: 0 6px; }")
+                   : QString());
   frameLabel_->setText(
       tr("%1 ms").arg(v->renderer()->GetLastRenderTimeInSeconds() * 1000.0, 0, 'f', 1));
   trianglesLabel_->setText(

@@ -12,6 +12,7 @@ class QProgressBar;
 
 namespace qv {
 
+class InspectionActions;
 class MeshInfoDock;
 class RenderView;
 class SceneDock;
@@ -41,6 +42,7 @@ public:
   SessionController* session() const { return session_; }
   SessionActions* sessionActions() const { return sessionActions_; }
   ParaViewActions* paraViewActions() const { return paraViewActions_; }
+  InspectionActions* inspectionActions() const { return inspection_; }
   SessionDock* sessionDock() const { return sessionDock_; }
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
@@ -93,6 +95,7 @@ private:
   SessionDock* sessionDock_ = nullptr;
   SessionActions* sessionActions_ = nullptr;
   ParaViewActions* paraViewActions_ = nullptr;
+  InspectionActions* inspection_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* modeLabel_ = nullptr;

@@ -78,6 +78,9 @@ bool ParaViewActions::exportScript(const QString& dir) {
   std::tie(opts.backgroundBottom, opts.backgroundTop) =
       area_->activeView()->controller().sceneRenderer().background();
   s.meshes.clear();
+  if (document_->scene().section != SectionPlane{}) {
+    opts.clip = document_->scene().section; // as the view shows it, where the session keys none
+  }
   try {
     const Scene& scene = document_->scene();
     for (std::size_t i = 0; i < scene.size(); ++i) {

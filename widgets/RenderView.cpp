@@ -20,6 +20,8 @@
 #include <QEvent>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace qv {
 
 QString RenderView::shortcutsText() {
@@ -144,11 +146,26 @@ bool RenderView::eventFilter(QObject* watched, QEvent* event) {
       (event->type() == QEvent::FocusIn || event->type() == QEvent::FocusOut)) {
     updateFrame();
   }
+  if (watched == widget_ && event->type() == QEvent::Resize && helpVisible()) {
+    fitHelp();
+  }
   return QFrame::eventFilter(watched, event);
 }
 
 void RenderView::setHelpVisible(bool visible) {
   help_->SetVisibility(visible ? 1 : 0);
+  fitHelp();
+}
+
+void RenderView::fitHelp() {
+  // The help runs down from the top left and must stay clear of the axes in
+  // the lower-left 22%: in a small view its font shrinks (to no less than 8).
+  const int* size = renderer()->GetSize();
+  const QString text = shortcutsText();
+  const int lines = static_cast<int>(text.count(QLatin1Char('\n'))) + 1;
+  const double available = 0.74 * size[1];
+  const int font = std::clamp(static_cast<int>(available / (lines * 1.2)), 8, 14);
+  help_->GetTextProperty()->SetFontSize(font);
 }
 
 vtkTextActor* RenderView::helpActor() const {

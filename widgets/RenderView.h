@@ -56,6 +56,7 @@ protected:
 
 private:
   void updateFrame();
+  void fitHelp();
   static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData,
                            void* callData);
 

@@ -42,14 +42,29 @@ SceneDock::SceneDock(SceneDocument* document, QWidget* parent)
   connect(color, &QPushButton::clicked, this, &SceneDock::chooseColor);
   connect(remove, &QPushButton::clicked, this, &SceneDock::removeCurrent);
   connect(list_, &QListWidget::itemChanged, this, &SceneDock::onItemChanged);
-  connect(list_, &QListWidget::currentRowChanged, this, &SceneDock::currentChanged);
+  connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0 && row == sectionRow()) {
+      emit currentChanged(-1);
+      if (!updating_) {
+        emit sectionChosen();
+      }
+      return;
+    }
+    emit currentChanged(row);
+  });
   connect(document_, &SceneDocument::objectsChanged, this, &SceneDock::rebuild);
   connect(document_, &SceneDocument::objectChanged, this, &SceneDock::refreshRow);
   rebuild();
 }
 
 int SceneDock::currentIndex() const {
-  return list_->currentRow();
+  const int row = list_->currentRow();
+  return row < static_cast<int>(document_->scene().size()) ? row : -1;
+}
+
+int SceneDock::sectionRow() const {
+  const int row = static_cast<int>(document_->scene().size());
+  return row < list_->count() ? row : -1;
 }
 
 void SceneDock::setCurrentIndex(int index) {
@@ -59,8 +74,8 @@ void SceneDock::setCurrentIndex(int index) {
 void SceneDock::rebuild() {
   // A newly opened mesh becomes the current object (the docks show it), as
   // a new layer does in MeshLab; otherwise the current row stays.
-  const int before = list_->count();
-  const int keep = static_cast<int>(document_->scene().size()) > before ? -1 : list_->currentRow();
+  const int before = objectRows_;
+  int keep = static_cast<int>(document_->scene().size()) > before ? -1 : list_->currentRow();
   {
     // Rows are filled from the scene, not edited by the user: no itemChanged
     // may turn into a command. The rollback keeps the guard up even when a
@@ -76,14 +91,22 @@ void SceneDock::rebuild() {
       fillRow(item, scene.at(i));
       list_->addItem(item);
     }
+    if (scene.section != SectionPlane{}) { // on, or off after it was shown
+      auto* item = new QListWidgetItem(tr("Section plane"));
+      item->setFlags((item->flags() | Qt::ItemIsUserCheckable) & ~Qt::ItemIsEditable);
+      item->setCheckState(scene.section.enabled ? Qt::Checked : Qt::Unchecked);
+      item->setIcon(swatch(Vec3(0.35, 0.85, 0.95)));
+      item->setToolTip(tr("Cuts every object; P over its outline, or select this row, to move it"));
+      list_->addItem(item);
+    }
   }
-  const int n = list_->count();
+  const int n = objectRows_ = static_cast<int>(document_->scene().size());
   const int row = n == 0 ? -1 : std::clamp(keep < 0 ? n - 1 : keep, 0, n - 1);
   {
     const QSignalBlocker block(list_); // one currentChanged below, not two
     setCurrentIndex(row);
   }
-  emit currentChanged(list_->currentRow());
+  emit currentChanged(currentIndex());
 }
 
 void SceneDock::fillRow(QListWidgetItem* item, const SceneObject& o) {
@@ -108,6 +131,10 @@ void SceneDock::onItemChanged(QListWidgetItem* item) {
   }
   const int row = list_->row(item);
   if (row < 0) {
+    return;
+  }
+  if (row == sectionRow()) {
+    emit sectionToggled(item->checkState() == Qt::Checked);
     return;
   }
   const auto index = static_cast<std::size_t>(row);

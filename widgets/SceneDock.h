@@ -1,7 +1,9 @@
 #pragma once
 // The Scene dock: every object with its visibility, colour and name; rename
 // in place, remove, pick a colour. Selecting a row makes it the current
-// object for the other docks.
+// object for the other docks. Once a section plane was shown it has a row
+// of its own at the end: its check shows and hides it, selecting it picks it
+// in the active view.
 #include <QDockWidget>
 
 class QListWidget;
@@ -20,12 +22,16 @@ public:
   int currentIndex() const;
   void setCurrentIndex(int index);
   QListWidget* list() const { return list_; }
+  // The section plane's row, or -1.
+  int sectionRow() const;
+  void rebuild();
 
 signals:
-  void currentChanged(int index); // -1: none
+  void currentChanged(int index); // -1: none (or the plane's row)
+  void sectionToggled(bool on);
+  void sectionChosen();
 
 private:
-  void rebuild();
   void refreshRow(int index);
   static void fillRow(QListWidgetItem* item, const SceneObject& o);
   void onItemChanged(QListWidgetItem* item);
@@ -35,6 +41,7 @@ private:
   SceneDocument* document_;
   QListWidget* list_;
   bool updating_ = false;
+  int objectRows_ = 0; // rows of objects at the last rebuild (the plane's row follows)
 };
 
 } // namespace qv

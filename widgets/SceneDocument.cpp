@@ -125,6 +125,13 @@ void SceneDocument::applyColor(std::size_t index, const Vec3& color) {
 
 void SceneDocument::applyName(std::size_t index, const std::string& name) {
   if (index < scene_.size()) {
+    for (Measurement& m : scene_.measurements) { // their ends name the object
+      for (MeasureEnd* end : {&m.a, &m.b}) {
+        if (end->object == scene_.at(index).name) {
+          end->object = name;
+        }
+      }
+    }
     scene_.at(index).name = name;
     emit objectChanged(static_cast<int>(index));
   }

@@ -67,6 +67,7 @@ signals:
   void objectsChanged();           // objects added or removed
   void objectChanged(int index);   // one object's matrix, visibility, colour or name
   void geometryChanged(int index); // its vertices moved (bake, reset)
+  void inspectionChanged();        // the section plane or measurements, not by an edit
   void warnings(const QStringList& messages);
 
 private:

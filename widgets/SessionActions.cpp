@@ -203,6 +203,9 @@ bool SessionActions::openSession(const QString& path) {
       document_->clearScene();
       document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
     }
+    document_->scene().measurements = s.measurements;
+    document_->scene().updateDistances();
+    emit document_->inspectionChanged();
     session_->setSession(std::move(s));
     path_ = path;
     return true;
@@ -215,7 +218,9 @@ bool SessionActions::openSession(const QString& path) {
 bool SessionActions::saveSession(const QString& path) {
   Session s = session_->session();
   s.meshes.clear();
-  const Scene& scene = document_->scene();
+  Scene& scene = document_->scene();
+  scene.updateDistances();
+  s.measurements = scene.measurements;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (!scene.at(i).file.empty()) {
       s.meshes.push_back({scene.at(i).name, scene.at(i).file});

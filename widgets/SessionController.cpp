@@ -149,6 +149,7 @@ void SessionController::seek(double time) {
     for (std::size_t i = 0; i < document_->scene().size(); ++i) {
       emit document_->objectChanged(static_cast<int>(i));
     }
+    emit document_->inspectionChanged(); // the plane the session keys, in every view
   }
   emit timeChanged(time_);
 }

@@ -2,6 +2,7 @@
 
 #include "math/Transforms.h"
 #include "session/CameraJson.h"
+#include "session/InspectJson.h"
 
 namespace qv {
 
@@ -19,12 +20,30 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
                        {"matrix", rows},
                        {"visible", o.visible}});
   }
+  nlohmann::json clip = nlohmann::json(sectionPlaneToJson(scene.section));
+  clip["picked"] = s.sectionPicked;
+  clip["keeps_any_face"] = scene.sectionKeepsAnything();
+  nlohmann::json measurements = nlohmann::json::array();
+  for (const Measurement& m : scene.measurements) {
+    const auto a = scene.worldPoint(m.a), b = scene.worldPoint(m.b);
+    if (!a || !b) {
+      continue; // its object is gone: not shown, not listed
+    }
+    measurements.push_back({{"name", m.name},
+                            {"a", vec3ToJson(*a)},
+                            {"b", vec3ToJson(*b)},
+                            {"distance", glm::length(*b - *a)},
+                            {"a_object", m.a.object},
+                            {"b_object", m.b.object}});
+  }
   nlohmann::json doc = {
       {"camera", camera},
       {"view_size", {s.viewWidth, s.viewHeight}},
       {"mode", s.objectMode ? "object" : "camera"},
       {"selected", s.selected ? nlohmann::json(*s.selected) : nlohmann::json(nullptr)},
-      {"objects", objects}};
+      {"objects", objects},
+      {"clip", clip},
+      {"measurements", measurements}};
   return doc.dump(2) + "\n";
 }
 

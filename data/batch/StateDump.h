@@ -1,6 +1,7 @@
 #pragma once
-// The --dump-state document: camera, view size, mode, and each object's world
-// matrix. Documented in docs/batch.md.
+// The --dump-state document: camera, view size, mode, each object's world
+// matrix, the section plane and the measurements (in world coordinates).
+// Documented in docs/batch.md.
 #include "math/CameraState.h"
 #include "scene/Scene.h"
 
@@ -16,6 +17,7 @@ struct StateSnapshot {
   int viewHeight = 0;
   bool objectMode = false;
   std::optional<std::string> selected;
+  bool sectionPicked = false; // object mode moves the section plane
 };
 
 // Pretty-printed JSON with full double precision.

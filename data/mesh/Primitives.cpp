@@ -15,7 +15,7 @@ PolyMesh::Point toPoint(const Vec3& p) {
 } // namespace
 
 // u wraps around; v wraps if `wrapV` (see the header).
-PolyMesh quadGridMesh(int nu, int nv, bool wrapV, const std::vector<Vec3>& points) {
+PolyMesh quadGridMesh(int nu, int nv, bool wrapV, const std::vector<Vec3>& points, bool reversed) {
   PolyMesh mesh;
   const int rows = wrapV ? nv : nv + 1;
   std::vector<PolyMesh::VertexHandle> vh;
@@ -28,7 +28,11 @@ PolyMesh quadGridMesh(int nu, int nv, bool wrapV, const std::vector<Vec3>& point
   };
   for (int j = 0; j < nv; ++j) {
     for (int i = 0; i < nu; ++i) {
-      mesh.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      if (reversed) {
+        mesh.add_face({at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j)});
+      } else {
+        mesh.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
     }
   }
   computeNormals(mesh);
@@ -54,11 +58,12 @@ PolyMesh makeTrefoilKnot(int segments, int sides, double tubeRadius) {
     const Vec3 binormal = glm::cross(tangent, normal);
     for (int i = 0; i < sides; ++i) {
       const double a = 2.0 * kPi * i / sides;
-      // Ordered so that quads face outwards.
       points.push_back(c + tubeRadius * (std::cos(a) * normal - std::sin(a) * binormal));
     }
   }
-  return quadGridMesh(sides, segments, true, points);
+  // Reversed, so the quads face outwards: a section plane shows the inside
+  // of a cut by its back faces, and the forward order's point inwards.
+  return quadGridMesh(sides, segments, true, points, true);
 }
 
 } // namespace qv

@@ -14,7 +14,9 @@ PolyMesh makeTrefoilKnot(int segments = 240, int sides = 24, double tubeRadius =
 
 // A grid of nu x nv quads from its points (nu x nv, or nu x (nv + 1) when
 // v does not wrap); u always wraps around. The sample's and the test shapes'
-// common construction.
-PolyMesh quadGridMesh(int nu, int nv, bool wrapV, const std::vector<Vec3>& points);
+// common construction. Quads run (i, j), (i+1, j), (i+1, j+1), (i, j+1), or
+// the other way round when `reversed` (the same diagonals, the other side out).
+PolyMesh quadGridMesh(int nu, int nv, bool wrapV, const std::vector<Vec3>& points,
+                      bool reversed = false);
 
 } // namespace qv

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -80,6 +81,10 @@ void checkOptions(const ParaViewExportOptions& o) {
   }
   if (!(o.fps > 0.0) || !std::isfinite(o.fps)) {
     throw std::invalid_argument("ParaView export: fps must be a positive number");
+  }
+  if (o.clip && o.clip->enabled && !sectionPlaneProblem(o.clip->origin, o.clip->normal).empty()) {
+    throw std::invalid_argument("ParaView export: the section plane: " +
+                                sectionPlaneProblem(o.clip->origin, o.clip->normal));
   }
   for (const Vec3& c : {o.backgroundBottom, o.backgroundTop}) {
     for (int i = 0; i < 3; ++i) {
@@ -197,6 +202,9 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   }
   std::vector<Mat4> current = geometry;
   std::vector<std::vector<std::pair<int, Mat4>>> changes(meshes.size());
+  // The section plane per mesh in its own coordinates (the Clip filter cuts
+  // the data before UserTransform moves it): "None" when off.
+  std::vector<std::vector<std::pair<int, std::string>>> clips(meshes.size());
   s += "# Per frame: playback time, session time, eye, focal point, view up,\n";
   s += "# view angle (degrees), parallel projection (0 or 1), parallel scale.\n";
   s += "FRAMES = [\n";
@@ -215,6 +223,15 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
       if (changes[m].empty() || changes[m].back().second != current[m]) {
         changes[m].emplace_back(i, current[m]);
       }
+      const std::optional<SectionPlane> plane = sm.clip ? sm.clip : opts.clip;
+      std::string clip = "None";
+      if (plane && plane->enabled) {
+        const SectionPlane local = planeInObjectSpace(*plane, current[m]);
+        clip = "(" + vec(local.origin) + ", " + vec(local.normal) + ")";
+      }
+      if (clips[m].empty() || clips[m].back().second != clip) {
+        clips[m].emplace_back(i, clip);
+      }
     }
   }
   s += "]\n";
@@ -230,6 +247,18 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     s += "    ],\n";
   }
   s += "}\n";
+  s += "# Per mesh: [(first frame, None or (origin, normal) of the section plane in the\n";
+  s += "# mesh's own coordinates; the side the normal points into is kept)].\n";
+  s += "CLIPS = {\n";
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    s += "    " + std::to_string(m) + ": [\n";
+    for (const auto& [frame, clip] : clips[m]) {
+      s += "        (" + std::to_string(frame) + ", " + clip + "),\n";
+    }
+    s += "    ],\n";
+  }
+  s += "}\n";
+  s += "INSIDE_COLOR = " + vec(kSectionInsideColor) + "\n";
   s += script.substr(split);
   return s;
 }

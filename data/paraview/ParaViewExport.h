@@ -10,6 +10,7 @@
 #include "session/SessionFrames.h" // exportFrameCount(), exportFrameTime(): the frames both exporters write
 
 #include <map>
+#include <optional>
 #include <string>
 
 namespace qv {
@@ -28,6 +29,9 @@ struct ParaViewExportOptions {
   // world matrix, for geometry the mesh file does not hold: the window's
   // baked and previewed shear/scale (preview * baked). Missing: identity.
   std::map<std::string, Mat4> geometry;
+  // The section plane where the session keys none (the view's, or --clip);
+  // a session's own planes win (SessionSample::clip).
+  std::optional<SectionPlane> clip;
 };
 
 // Whether ParaView has a reader for the file, by its extension (.ply, .stl,

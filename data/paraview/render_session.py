@@ -138,7 +138,7 @@ def setup_view(pv, args):
     return view
 
 
-def show_mesh(pv, view, path, args, parallel):
+def show_mesh(pv, view, path, args, parallel, needs_clip):
     source = pv.OpenDataFile(path)
     if source is None:
         fail("%s: ParaView has no reader for this file" % path)
@@ -159,6 +159,29 @@ def show_mesh(pv, view, path, args, parallel):
         else:
             source = pv.D3(Input=source)
     display = pv.Show(source, view)
+    style(pv, display, source, args)
+    if not needs_clip:
+        return display, None, None
+    # The section plane: a Clip of the same data, shown in the frames that
+    # have a plane instead of the whole mesh (set_clip).
+    clip = pv.Clip(Input=source)
+    clip.ClipType = "Plane"
+    if has(clip, "Invert"):
+        clip.Invert = 0  # keep the side the normal points into, as quatview does
+    if has(clip, "Crinkleclip"):
+        clip.Crinkleclip = 0
+    clipped = pv.Show(clip, view)
+    style(pv, clipped, source, args)
+    if not args.mask_background and has(clipped, "BackfaceRepresentation"):
+        # quatview draws the inside of a cut in its own colour: the back faces.
+        clipped.BackfaceRepresentation = "Surface"
+        clipped.BackfaceAmbientColor = INSIDE_COLOR
+        clipped.BackfaceDiffuseColor = INSIDE_COLOR
+    clipped.Visibility = 0
+    return display, clip, clipped
+
+
+def style(pv, display, source, args):
     display.Representation = "Surface"
     if args.mask_background:
         display.ColorArrayName = ["POINTS", ""]  # solid colour
@@ -167,7 +190,7 @@ def show_mesh(pv, view, path, args, parallel):
         display.Ambient = 1.0
         display.Diffuse = 0.0
         display.Specular = 0.0
-        return display
+        return
     display.AmbientColor = SURFACE_COLOR
     display.DiffuseColor = SURFACE_COLOR
     display.Ambient = 0.08
@@ -181,7 +204,17 @@ def show_mesh(pv, view, path, args, parallel):
         display.MapScalars = 0
     else:
         display.ColorArrayName = ["POINTS", ""]
-    return display
+
+
+def set_clip(shown, plane):
+    display, clip, clipped = shown
+    if clip is None:
+        return
+    if plane is not None:
+        clip.ClipType.Origin = plane[0]
+        clip.ClipType.Normal = plane[1]
+    display.Visibility = 0 if plane is not None else 1
+    clipped.Visibility = 1 if plane is not None else 0
 
 
 def camera_record(camera):
@@ -231,18 +264,24 @@ def main():
         paths.append(path)
 
     view = setup_view(pv, args)
-    displays = [show_mesh(pv, view, p, args, mpi_ranks > 1) for p in paths]
+    displays = [show_mesh(pv, view, p, args, mpi_ranks > 1,
+                          any(c[1] is not None for c in CLIPS[m])) for m, p in enumerate(paths)]
     # ParaView resets the camera on the first render: the frames' cameras come after it.
     pv.Render(view)
 
     frames = [i for i in range(len(FRAMES)) if i % parts == part]
     starts = [[c[0] for c in MATRICES[m]] for m in range(len(displays))]
+    clip_starts = [[c[0] for c in CLIPS[m]] for m in range(len(displays))]
     records = []
     for i in frames:
         time, session_time, eye, focal, up, angle, parallel, scale = FRAMES[i]
-        for m, display in enumerate(displays):
+        for m, shown in enumerate(displays):
             # like quatview's actor user matrix: the data stay, the drawing moves
-            display.UserTransform = matrix_at(MATRICES[m], starts[m], i)
+            matrix = matrix_at(MATRICES[m], starts[m], i)
+            for display in shown[0], shown[2]:
+                if display is not None:
+                    display.UserTransform = matrix
+            set_clip(shown, matrix_at(CLIPS[m], clip_starts[m], i))
         view.CameraPosition = eye
         view.CameraFocalPoint = focal
         view.CameraViewUp = up

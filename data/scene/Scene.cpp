@@ -60,6 +60,8 @@ void Scene::remove(std::size_t index) {
 
 void Scene::clear() {
   objects_.clear();
+  section = SectionPlane{};
+  measurements.clear();
 }
 
 std::unique_ptr<SceneObject> Scene::take(std::size_t index) {
@@ -123,6 +125,48 @@ Bounds Scene::visibleBounds() const {
     }
   }
   return b;
+}
+
+std::optional<Vec3> Scene::worldPoint(const MeasureEnd& end) const {
+  const auto i = find(end.object);
+  if (!i) {
+    return std::nullopt;
+  }
+  const SceneObject& o = at(*i);
+  return transformPoint(o.matrix * o.preview, end.point);
+}
+
+MeasureEnd Scene::endAt(std::size_t i, const Vec3& world) const {
+  const SceneObject& o = at(i);
+  return {o.name, transformPoint(inverseAffine(o.matrix * o.preview), world)};
+}
+
+void Scene::updateDistances() {
+  for (Measurement& m : measurements) {
+    const auto a = worldPoint(m.a), b = worldPoint(m.b);
+    if (a && b) {
+      m.distance = glm::length(*b - *a);
+    }
+  }
+}
+
+bool Scene::sectionKeepsAnything() const {
+  if (!section.enabled) {
+    return true;
+  }
+  for (const auto& o : objects_) {
+    if (!o->visible) {
+      continue;
+    }
+    const Mat4 m = o->matrix * o->preview;
+    for (const auto vh : o->mesh->vertices()) {
+      const auto& p = o->mesh->point(vh);
+      if (signedDistance(section, transformPoint(m, Vec3(p[0], p[1], p[2]))) >= 0.0) {
+        return true; // the first kept vertex ends the search
+      }
+    }
+  }
+  return false;
 }
 
 } // namespace qv

@@ -1,5 +1,7 @@
 #pragma once
 // The objects on screen, in the order they were opened. No rendering here.
+#include "inspect/Measurement.h"
+#include "inspect/SectionPlane.h"
 #include "scene/SceneObject.h"
 
 #include <array>
@@ -44,6 +46,22 @@ public:
   // corners) and of all visible ones.
   Bounds objectBounds(std::size_t i) const;
   Bounds visibleBounds() const;
+
+  // Looking inside (issue 18). The plane cuts every object; measurements
+  // hold their ends in their objects' coordinates.
+  SectionPlane section;
+  std::vector<Measurement> measurements;
+  // A measurement end in the world (its object drawn as matrix * preview),
+  // unset when no object of that name is in the scene.
+  std::optional<Vec3> worldPoint(const MeasureEnd& end) const;
+  // The end for a world point on object i.
+  MeasureEnd endAt(std::size_t i, const Vec3& world) const;
+  // Recomputes each measurement's distance from its ends' world points
+  // (after an object moved); ends whose object is gone keep theirs.
+  void updateDistances();
+  // False when the plane is on and no vertex of a visible object lies on
+  // its kept side: the view would show nothing.
+  bool sectionKeepsAnything() const;
 
 private:
   std::vector<std::unique_ptr<SceneObject>> objects_;

@@ -115,6 +115,34 @@ void validateSession(const Session& s) {
                                     " has a number that is not finite");
       }
     }
+    if (k.clip) {
+      std::string problem = sectionPlaneProblem(k.clip->origin, k.clip->normal);
+      if (problem.empty() && std::abs(glm::length(k.clip->normal) - 1.0) > 1e-9) {
+        problem = "the normal is not unit length";
+      }
+      if (!problem.empty()) {
+        throw std::invalid_argument(where + ": section plane: " + problem);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < s.measurements.size(); ++i) {
+    const Measurement& m = s.measurements[i];
+    const std::string where = "session: measurements[" + std::to_string(i) + "]";
+    const auto finite = [](const Vec3& v) {
+      return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    if (m.name.empty() || m.a.object.empty() || m.b.object.empty()) {
+      throw std::invalid_argument(where + ": the name and both objects must be given");
+    }
+    if (!finite(m.a.point) || !finite(m.b.point) || !(m.distance >= 0.0) ||
+        !std::isfinite(m.distance)) {
+      throw std::invalid_argument(where + ": a point or the distance is not finite");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (s.measurements[j].name == m.name) {
+        throw std::invalid_argument(where + ": the name " + m.name + " is used twice");
+      }
+    }
   }
   for (const auto& [name, camera] : s.bookmarks) {
     if (const char* problem = cameraProblem(camera)) {

@@ -2,6 +2,8 @@
 // A camera session (reference section 9.2): key frames of the trackball camera
 // and of object transforms, replayed by interpolation. Plain values; the
 // curves are in SessionInterpolation.h, the file format in SessionJson.h.
+#include "inspect/Measurement.h"
+#include "inspect/SectionPlane.h"
 #include "math/CameraState.h"
 #include "math/MathTypes.h"
 
@@ -34,10 +36,12 @@ struct Keyframe {
   Interpolation interpolation = Interpolation::Smooth; // of the segment starting here
   Ease ease = Ease::None;                              // of the segment starting here
   std::map<std::string, Mat4> objects;                 // object name -> world matrix
+  // The section plane; unset: not keyed (see SessionInterpolation.h).
+  std::optional<SectionPlane> clip;
 
   bool operator==(const Keyframe& o) const {
     return time == o.time && camera == o.camera && interpolation == o.interpolation &&
-           ease == o.ease && objects == o.objects;
+           ease == o.ease && objects == o.objects && clip == o.clip;
   }
   bool operator!=(const Keyframe& o) const { return !(*this == o); }
 };
@@ -74,11 +78,13 @@ struct Session {
   std::map<std::string, CameraState> bookmarks; // named views
   double fps = 30.0;                            // playback hint
   std::optional<SizeHint> size;                 // view size hint, pixels
+  std::vector<Measurement> measurements;        // not keyed: they hold for the whole session
 
   bool operator==(const Session& o) const {
     return keyframes == o.keyframes && cycle == o.cycle && closed == o.closed &&
            closingDuration == o.closingDuration && keyframeSpacing == o.keyframeSpacing &&
-           meshes == o.meshes && bookmarks == o.bookmarks && fps == o.fps && size == o.size;
+           meshes == o.meshes && bookmarks == o.bookmarks && fps == o.fps && size == o.size &&
+           measurements == o.measurements;
   }
   bool operator!=(const Session& o) const { return !(*this == o); }
 };

@@ -160,8 +160,31 @@ Track<N> smoothTrack(const std::optional<Track<N>>& before, double hBefore, cons
   return out;
 }
 
-SessionSample keySample(const Keyframe& k) {
-  return {k.camera, k.objects};
+bool keysClip(const Session& s) {
+  return std::any_of(s.keyframes.begin(), s.keyframes.end(),
+                     [](const Keyframe& k) { return k.clip.has_value(); });
+}
+
+// A key frame's plane in a session that keys planes: its own, or off.
+std::optional<SectionPlane> clipAt(const Session& s, const Keyframe& k) {
+  if (k.clip) {
+    return k.clip;
+  }
+  return keysClip(s) ? std::optional(SectionPlane{}) : std::nullopt;
+}
+
+SessionSample keySample(const Session& s, const Keyframe& k) {
+  return {k.camera, k.objects, clipAt(s, k)};
+}
+
+// The plane over a segment: interpolated between two keyed planes; a plane
+// keyed on one side only is held (it does not slide towards a default).
+std::optional<SectionPlane> clipOver(const Session& s, const Keyframe& a, const Keyframe& b,
+                                     double e) {
+  if (a.clip && b.clip) {
+    return interpolatePlane(*a.clip, *b.clip, e);
+  }
+  return clipAt(s, a);
 }
 
 Mat4 entrywiseLerp(const Mat4& a, const Mat4& b, double u) {
@@ -187,7 +210,7 @@ SessionSample sampleSpan(const Session& s, const Span& span, double u) {
   const Keyframe& a = s.keyframes[span.from];
   const Keyframe& b = s.keyframes[span.to];
   if (a.interpolation == Interpolation::Constant) {
-    return keySample(a);
+    return keySample(s, a);
   }
   const double e = easeParameter(a.ease, u);
   const bool smooth = a.interpolation == Interpolation::Smooth;
@@ -197,6 +220,7 @@ SessionSample sampleSpan(const Session& s, const Span& span, double u) {
   const double hAfter = after ? after->duration : 0.0;
 
   SessionSample out;
+  out.clip = clipOver(s, a, b, e);
   const CameraTrack ca = cameraTrack(a.camera), cb = cameraTrack(b.camera);
   if (smooth) {
     const auto pre = flows(s, before) ? std::optional(cameraTrack(s.keyframes[before->from].camera))
@@ -310,18 +334,18 @@ SessionSample sample(const Session& s, double time) {
     }
   }
   if (time < t0) {
-    return keySample(ks.front());
+    return keySample(s, ks.front());
   }
   // The last key frame at or before `time`: of equal times the later one.
   const auto it = std::upper_bound(ks.begin(), ks.end(), time,
                                    [](double t, const Keyframe& k) { return t < k.time; });
   const auto i = static_cast<std::size_t>(it - ks.begin()) - 1;
   if (ks[i].time == time) {
-    return keySample(ks[i]); // exact, not recomputed through the curve
+    return keySample(s, ks[i]); // exact, not recomputed through the curve
   }
   const auto span = spanFrom(s, i);
   if (!span || !(span->duration > 0.0)) {
-    return keySample(ks[i]); // after the end of an open session
+    return keySample(s, ks[i]); // after the end of an open session
   }
   const double u = std::clamp((time - span->start) / span->duration, 0.0, 1.0);
   return sampleSpan(s, *span, u);

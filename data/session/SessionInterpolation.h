@@ -5,6 +5,7 @@
 #include "session/Session.h"
 
 #include <map>
+#include <optional>
 #include <string>
 
 namespace qv {
@@ -12,6 +13,11 @@ namespace qv {
 struct SessionSample {
   CameraState camera;
   std::map<std::string, Mat4> objects;
+  // The section plane, when the session keys one (any key frame has a clip):
+  // interpolatePlane() between key frames that both have one; a key frame
+  // without one is a disabled plane there. Unset when no key frame has one,
+  // so replaying such a session leaves the plane a user set alone.
+  std::optional<SectionPlane> clip;
 };
 
 // Session time covered: last - first key time, plus the closing segment when

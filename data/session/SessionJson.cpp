@@ -4,6 +4,7 @@
 #include "fileio/FileNames.h"
 #include "math/Transforms.h"
 #include "session/CameraJson.h"
+#include "session/InspectJson.h"
 
 #include <algorithm>
 #include <array>
@@ -66,7 +67,16 @@ ordered_json toJson(const Session& s) {
       const auto rows = toRowMajor(m);
       kj["objects"][name] = ordered_json(std::vector<double>(rows.begin(), rows.end()));
     }
+    if (k.clip) {
+      kj["clip"] = sectionPlaneToJson(*k.clip);
+    }
     j["keyframes"].push_back(kj);
+  }
+  if (!s.measurements.empty()) {
+    j["measurements"] = ordered_json::array();
+    for (const Measurement& m : s.measurements) {
+      j["measurements"].push_back(measurementToJson(m));
+    }
   }
   return j;
 }
@@ -192,7 +202,7 @@ Mat4 readMatrix(const json& j, const std::string& path) {
 }
 
 Keyframe readKeyframe(const json& j, const std::string& path) {
-  requireObject(j, path, {"time", "interpolation", "ease", "camera", "objects"});
+  requireObject(j, path, {"time", "interpolation", "ease", "camera", "objects", "clip"});
   Keyframe k;
   k.time = requireNumber(member(j, "time", path), sub(path, "time"));
   k.interpolation =
@@ -209,6 +219,9 @@ Keyframe readKeyframe(const json& j, const std::string& path) {
     for (auto it = objects->begin(); it != objects->end(); ++it) {
       k.objects[it.key()] = readMatrix(it.value(), sub(sub(path, "objects"), it.key()));
     }
+  }
+  if (const json* clip = optionalMember(j, "clip")) {
+    k.clip = sectionPlaneFromJson(*clip, sub(path, "clip"));
   }
   return k;
 }
@@ -227,7 +240,7 @@ Session fromJson(const json& j) {
   checkVersion(j);
   requireObject(j, "",
                 {"format", "version", "cycle", "closed", "closing_duration", "keyframe_spacing",
-                 "metadata", "meshes", "bookmarks", "keyframes"});
+                 "metadata", "meshes", "bookmarks", "keyframes", "measurements"});
   Session s;
   s.cycle = requireEnum<CycleMode>(member(j, "cycle", ""), "cycle", cycleModeFromName,
                                    "once, repeat or pingpong");
@@ -295,6 +308,21 @@ Session fromJson(const json& j) {
                            " (key frames must be in time order)");
     }
     s.keyframes.push_back(std::move(k));
+  }
+  if (const json* measurements = optionalMember(j, "measurements")) {
+    requireArray(*measurements, "measurements");
+    if (measurements->size() > kMaxSessionKeyframes) {
+      throw JsonFieldError("measurements: more than " + std::to_string(kMaxSessionKeyframes) +
+                           " allowed");
+    }
+    for (std::size_t i = 0; i < measurements->size(); ++i) {
+      s.measurements.push_back(measurementFromJson((*measurements)[i], index("measurements", i)));
+    }
+  }
+  try {
+    validateSession(s); // what only the whole session shows: a measurement name used twice
+  } catch (const std::invalid_argument& e) {
+    throw JsonFieldError(std::string(e.what()).substr(std::string("session: ").size()));
   }
   return s;
 }

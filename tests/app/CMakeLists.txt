@@ -41,3 +41,10 @@ quatview_add_gtest(test_e2e_navigation
   LABELS e2e trackball
   RENDERS)
 add_dependencies(test_e2e_navigation quatview)
+
+quatview_add_gtest(test_e2e_inspect
+  SOURCES test_batch_inspect.cpp
+  LIBS glm::glm nlohmann_json::nlohmann_json VTK::IOImage VTK::ImagingCore
+  LABELS e2e inspect
+  RENDERS)
+add_dependencies(test_e2e_inspect quatview)

@@ -60,7 +60,9 @@ TEST(KeyBindings, NoCharacterIsBoundTwice) {
       EXPECT_EQ(qv::findKeyBinding(c), &b);
     }
   }
-  for (char c : std::string("eqw3sfujtca")) { // VTK's defaults stay unbound
+  // VTK's defaults stay unbound; c is ours (the section plane), not VTK's
+  // camera/actor switch.
+  for (char c : std::string("eqw3sfujta")) {
     EXPECT_EQ(qv::findKeyBinding(c), nullptr) << c;
   }
 }

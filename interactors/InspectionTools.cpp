@@ -1,0 +1,183 @@
+#include "InspectionTools.h"
+
+#include "ObjectMode.h"
+#include "SceneRenderer.h"
+#include "vtkQuatviewTrackballStyle.h"
+
+#include <vtkCamera.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+namespace qv {
+
+InspectionTools::InspectionTools(vtkRenderer* renderer, SceneRenderer& actors,
+                                 ObjectMode& objectMode, vtkQuatviewTrackballStyle* style)
+    : renderer_(renderer), actors_(actors), objectMode_(objectMode), style_(style),
+      label_(vtkSmartPointer<vtkTextActor>::New()) {
+  vtkTextProperty* tp = label_->GetTextProperty();
+  tp->SetFontSize(13);
+  tp->SetColor(1, 1, 1);
+  tp->SetBackgroundColor(0.05, 0.05, 0.08);
+  tp->SetBackgroundOpacity(0.75);
+  tp->SetVerticalJustificationToBottom();
+  label_->SetVisibility(0);
+  label_->PickableOff();
+  renderer_->AddActor2D(label_);
+  setEdits({});
+}
+
+InspectionTools::~InspectionTools() {
+  renderer_->RemoveActor2D(label_);
+}
+
+vtkTextActor* InspectionTools::probeLabel() const {
+  return label_;
+}
+
+void InspectionTools::setScene(Scene* scene) {
+  if (scene != scene_) {
+    pending_.reset();
+  }
+  scene_ = scene;
+}
+
+void InspectionTools::setEdits(Edits edits) {
+  if (!edits.setSection) {
+    edits.setSection = [this](const SectionPlane& p) {
+      if (scene_) {
+        scene_->section = p;
+        actors_.updateSection(*scene_);
+      }
+    };
+  }
+  if (!edits.addMeasurement) {
+    edits.addMeasurement = [this](const Measurement& m) {
+      if (scene_) {
+        scene_->measurements.push_back(m);
+        actors_.updateMeasurements(*scene_);
+      }
+    };
+  }
+  if (!edits.message) {
+    edits.message = [](const std::string&) {
+    };
+  }
+  if (!edits.probed) {
+    edits.probed = [](const std::optional<ProbeReading>&) {
+    };
+  }
+  edits_ = std::move(edits);
+}
+
+void InspectionTools::applySection(const SectionPlane& p) {
+  if (objectMode_.sectionPlaneSelected()) {
+    objectMode_.release(); // the picked plane is replaced: the pick ends
+  }
+  edits_.setSection(p);
+  if (scene_ && !scene_->sectionKeepsAnything()) {
+    edits_.message("The section plane removes every face: Shift+C keeps the other side");
+  }
+  if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
+    iren->Render();
+  }
+}
+
+void InspectionTools::toggleSection() {
+  if (!scene_) {
+    return;
+  }
+  if (scene_->section.enabled) {
+    SectionPlane off = scene_->section;
+    off.enabled = false;
+    applySection(off);
+    edits_.message("Section plane off");
+    return;
+  }
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const double* dop = cam->GetDirectionOfProjection();
+  applySection(planeFacingView(style_->GetCameraState().center, Vec3(dop[0], dop[1], dop[2])));
+  edits_.message("Section plane on: P over its outline moves it, Shift+C flips it, c hides it");
+}
+
+void InspectionTools::flipSection() {
+  if (scene_ && scene_->section.enabled) {
+    applySection(flipped(scene_->section));
+  }
+}
+
+void InspectionTools::measureAt(int x, int y) {
+  if (!scene_) {
+    return;
+  }
+  const auto hit = pickSurface(renderer_, x, y);
+  const int index = hit ? actors_.indexOf(hit->prop) : -1;
+  if (index < 0) {
+    edits_.message("m: no surface under the cursor (a measurement's ends lie on surfaces)");
+    return;
+  }
+  const MeasureEnd end = scene_->endAt(static_cast<std::size_t>(index), hit->point);
+  if (!pending_) {
+    pending_ = end;
+    redrawPending();
+    edits_.message("m: first point on " + end.object + "; m over a second point ends it");
+    return;
+  }
+  Measurement m;
+  m.name = nextMeasurementName(scene_->measurements);
+  m.a = *pending_;
+  m.b = end;
+  m.distance = glm::length(*scene_->worldPoint(m.b) - *scene_->worldPoint(m.a));
+  pending_.reset();
+  edits_.addMeasurement(m);
+  redrawPending();
+  const Vec3 a = *scene_->worldPoint(m.a), b = *scene_->worldPoint(m.b);
+  edits_.message(measurementText(m.name, a, b));
+}
+
+void InspectionTools::cancelMeasurement() {
+  if (pending_) {
+    pending_.reset();
+    redrawPending();
+  }
+}
+
+void InspectionTools::redrawPending() {
+  if (!scene_) {
+    return;
+  }
+  actors_.updateMeasurements(*scene_,
+                             pending_ ? scene_->worldPoint(*pending_) : std::optional<Vec3>());
+  if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
+    iren->Render();
+  }
+}
+
+void InspectionTools::setProbe(bool on) {
+  probe_ = on;
+  if (!on) {
+    label_->SetVisibility(0);
+    edits_.probed(std::nullopt);
+  }
+  edits_.message(on ? "Probe on: hover over a surface to read it (v again turns it off)"
+                    : "Probe off");
+}
+
+void InspectionTools::hover(int x, int y) {
+  if (!probe_ || !scene_) {
+    return;
+  }
+  const auto reading = probeAt(renderer_, actors_, *scene_, x, y);
+  if (reading) {
+    label_->SetInput(probeText(*reading, true).c_str());
+    label_->SetPosition(x + 14, y + 10);
+  }
+  label_->SetVisibility(reading ? 1 : 0);
+  edits_.probed(reading);
+  if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
+    iren->Render();
+  }
+}
+
+} // namespace qv

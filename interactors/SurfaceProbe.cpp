@@ -1,0 +1,119 @@
+#include "SurfaceProbe.h"
+
+#include "SceneRenderer.h"
+
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cstdio>
+#include <limits>
+
+namespace qv {
+namespace {
+std::string fmt(const Vec3& v) {
+  char s[96];
+  std::snprintf(s, sizeof s, "(%.5g, %.5g, %.5g)", v.x, v.y, v.z);
+  return s;
+}
+} // namespace
+
+std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& actors,
+                                    const Scene& scene, int x, int y) {
+  const auto hit = pickSurface(renderer, x, y);
+  if (!hit) {
+    return std::nullopt;
+  }
+  const int index = actors.indexOf(hit->prop);
+  if (index < 0 || static_cast<std::size_t>(index) >= scene.size()) {
+    return std::nullopt;
+  }
+  const auto i = static_cast<std::size_t>(index);
+  vtkPolyData* poly = scene.at(i).polyData;
+  if (!poly || hit->cell >= poly->GetNumberOfCells()) {
+    return std::nullopt; // the picked cell was a proxy's (a pick during a drag)
+  }
+  ProbeReading r;
+  r.object = i;
+  r.objectName = scene.at(i).name;
+  r.world = hit->point;
+  r.local = scene.endAt(i, hit->point).point;
+  r.face = hit->cell;
+
+  vtkCell* cell = poly->GetCell(hit->cell);
+  const vtkIdType n = cell->GetNumberOfPoints();
+  std::vector<double> weights(static_cast<std::size_t>(std::max<vtkIdType>(n, 1)));
+  double x3[3] = {r.local.x, r.local.y, r.local.z}, closest[3], pcoords[3], dist2 = 0;
+  int subId = 0;
+  cell->EvaluatePosition(x3, closest, subId, pcoords, dist2, weights.data());
+  double best = std::numeric_limits<double>::infinity();
+  for (vtkIdType k = 0; k < n; ++k) {
+    double p[3];
+    poly->GetPoint(cell->GetPointId(k), p);
+    const double d = glm::length(Vec3(p[0], p[1], p[2]) - r.local);
+    if (d < best) {
+      best = d;
+      r.vertex = cell->GetPointId(k);
+    }
+  }
+  vtkPointData* pd = poly->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
+    vtkDataArray* array = pd->GetArray(a);
+    if (!array || !array->GetName()) {
+      continue;
+    }
+    ProbeValue v{
+        array->GetName(), true,
+        std::vector<double>(static_cast<std::size_t>(array->GetNumberOfComponents()), 0.0)};
+    for (vtkIdType k = 0; k < n; ++k) {
+      for (std::size_t c = 0; c < v.components.size(); ++c) {
+        v.components[c] += weights[static_cast<std::size_t>(k)] *
+                           array->GetComponent(cell->GetPointId(k), static_cast<int>(c));
+      }
+    }
+    r.values.push_back(std::move(v));
+  }
+  vtkCellData* cd = poly->GetCellData();
+  for (int a = 0; a < cd->GetNumberOfArrays(); ++a) {
+    vtkDataArray* array = cd->GetArray(a);
+    if (!array || !array->GetName()) {
+      continue;
+    }
+    ProbeValue v{array->GetName(), false, {}};
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c) {
+      v.components.push_back(array->GetComponent(hit->cell, c));
+    }
+    r.values.push_back(std::move(v));
+  }
+  return r;
+}
+
+std::string probeText(const ProbeReading& r, bool multiline) {
+  const char* sep = multiline ? "\n" : "  ";
+  std::string s = r.objectName + sep + "face " + std::to_string(r.face) + ", vertex " +
+                  std::to_string(r.vertex) + sep + "at " + fmt(r.world);
+  if (r.local != r.world) {
+    s += std::string(sep) + "object " + fmt(r.local);
+  }
+  for (const ProbeValue& v : r.values) {
+    s += std::string(sep) + v.name + (v.perPoint ? "" : " (face)") + " ";
+    if (v.components.size() == 1) {
+      char one[32];
+      std::snprintf(one, sizeof one, "%.5g", v.components[0]);
+      s += one;
+      continue;
+    }
+    s += "(";
+    for (std::size_t c = 0; c < v.components.size(); ++c) {
+      char one[32];
+      std::snprintf(one, sizeof one, "%s%.4g", c ? ", " : "", v.components[c]);
+      s += one;
+    }
+    s += ")";
+  }
+  return s;
+}
+
+} // namespace qv

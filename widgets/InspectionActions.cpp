@@ -1,0 +1,121 @@
+#include "InspectionActions.h"
+
+#include "InspectionEdits.h"
+#include "InspectionTools.h"
+#include "MeasurementsDock.h"
+#include "ObjectManipulator.h"
+#include "ObjectMode.h"
+#include "RenderView.h"
+#include "SceneDocument.h"
+#include "SceneRenderer.h"
+#include "ViewArea.h"
+#include "ViewController.h"
+
+#include <QAction>
+#include <QMainWindow>
+#include <QMenu>
+
+namespace qv {
+
+InspectionActions::InspectionActions(QMainWindow* window, SceneDocument* document, ViewArea* area)
+    : QObject(window), window_(window), document_(document), area_(area),
+      edits_(new InspectionEdits(document, this)),
+      dock_(new MeasurementsDock(document, edits_, window)) {
+  connect(edits_, &InspectionEdits::sectionChanged, this, &InspectionActions::refreshViews);
+  connect(edits_, &InspectionEdits::measurementsChanged, this,
+          &InspectionActions::refreshMeasurements);
+}
+
+void InspectionActions::populate(QMenu* menu) {
+  // The menu items run what the keys run, at the active view (the keys are
+  // shown as hints, not shortcuts: single keys belong to the view under the
+  // pointer, ViewKeyForwarder).
+  section_ = menu->addAction(tr("&Section Plane\tC"), this, [this] {
+    area_->activeView()->controller().inspection().toggleSection();
+  });
+  section_->setObjectName(QStringLiteral("actionSectionPlane"));
+  section_->setCheckable(true);
+  flip_ = menu->addAction(tr("&Flip Section Plane\tShift+C"), this,
+                          [this] { area_->activeView()->controller().inspection().flipSection(); });
+  flip_->setObjectName(QStringLiteral("actionFlipSection"));
+  QAction* pick =
+      menu->addAction(tr("Pic&k Section Plane"), this, &InspectionActions::pickSectionPlane);
+  pick->setObjectName(QStringLiteral("actionPickSection"));
+  menu->addSeparator();
+  probe_ = menu->addAction(tr("&Probe\tV"), this, [this](bool on) {
+    area_->activeView()->controller().inspection().setProbe(on);
+  });
+  probe_->setObjectName(QStringLiteral("actionProbe"));
+  probe_->setCheckable(true);
+  menu->addAction(dock_->toggleViewAction());
+  syncChecks();
+}
+
+void InspectionActions::connectView(RenderView* view) {
+  InspectionTools::Edits e;
+  e.setSection = [this](const SectionPlane& p) {
+    const SectionPlane before = document_->scene().section;
+    const QString what = p.enabled && !before.enabled ? tr("Show Section Plane")
+                         : !p.enabled                 ? tr("Hide Section Plane")
+                                                      : tr("Flip Section Plane");
+    edits_->setSectionPlane(p, what);
+  };
+  e.addMeasurement = [this](const Measurement& m) {
+    edits_->addMeasurement(m);
+    dock_->show(); // the first measurement brings its list up
+    dock_->raise();
+  };
+  e.message = [this](const std::string& text) {
+    emit message(QString::fromStdString(text), 8000);
+  };
+  e.probed = [this](const std::optional<ProbeReading>& r) {
+    emit message(r ? QString::fromStdString(probeText(*r, false)) : QString(), 0);
+    syncChecks();
+  };
+  view->controller().inspection().setEdits(std::move(e));
+}
+
+void InspectionActions::recordPlaneMove(const ManipulationStep& step) {
+  // The plane moved live; the step holds its frame before and after.
+  SectionPlane before = planeFromFrame(step.before, true);
+  const SectionPlane after = document_->scene().section;
+  document_->scene().section = before; // so the push's redo moves it, as for objects
+  edits_->setSectionPlane(after, tr("Move Section Plane"));
+}
+
+void InspectionActions::pickSectionPlane() {
+  if (!document_->scene().section.enabled) {
+    emit message(tr("No section plane: press C over a view to show one"), 5000);
+    return;
+  }
+  RenderView* v = area_->activeView();
+  v->controller().objectMode().selectSectionPlane();
+  v->render();
+}
+
+void InspectionActions::refreshViews() {
+  for (int i = 0; i < area_->viewCount(); ++i) {
+    area_->view(i)->controller().sceneRenderer().updateSection(document_->scene());
+    area_->view(i)->render();
+  }
+  syncChecks();
+}
+
+void InspectionActions::refreshMeasurements() {
+  for (int i = 0; i < area_->viewCount(); ++i) {
+    area_->view(i)->controller().sceneRenderer().updateMeasurements(document_->scene());
+    area_->view(i)->render();
+  }
+}
+
+void InspectionActions::syncChecks() {
+  if (section_) {
+    section_->setChecked(document_->scene().section.enabled);
+    flip_->setEnabled(document_->scene().section.enabled);
+  }
+  if (probe_) {
+    probe_->setChecked(area_->activeView()->controller().inspection().probing());
+  }
+}
+
+} // namespace qv
