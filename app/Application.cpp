@@ -11,12 +11,14 @@
 #include "SceneDocument.h"
 #include "Screenshot.h"
 #include "SessionActions.h"
+#include "SessionController.h"
 #include "ViewActions.h"
 #include "ViewController.h"
 #include "batch/StateDump.h"
 #include "fileio/AtomicFile.h"
 #include "meshio/MeshInfoJson.h"
 #include "paraview/ParaViewExport.h"
+#include "session/SessionInterpolation.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -25,6 +27,7 @@
 
 #include <QApplication>
 #include <QMessageBox>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -111,8 +114,13 @@ int runQuatview(int argc, char** argv) {
                              errors.join(QLatin1Char('\n')));
       }
     }
-    if (options.clip) {
+    // As in batch: a session that keys the plane sets it, --clip does not.
+    if (options.clip && !keysSectionPlane(window.session()->session())) {
       window.inspectionActions()->edits()->setSectionPlane(*options.clip, QString(), false);
+      if (!document.scene().sectionKeepsAnything()) {
+        window.statusBar()->showMessage(QObject::tr("--clip: the section plane removes every face"),
+                                        15000);
+      }
     }
     if (!options.playEvents.isEmpty()) {
       QString error;

@@ -37,7 +37,7 @@ int fail(const std::string& message) {
   return 1;
 }
 
-void addMesh(Scene& scene, const std::string& name, const std::string& file) {
+void addMesh(Scene& scene, const std::string& name, const std::string& file, bool clipped = true) {
   LoadedMesh loaded = loadMesh(file);
   const std::size_t i =
       scene.add(name, QFileInfo(QString::fromStdString(file)).absoluteFilePath().toStdString(),
@@ -45,6 +45,7 @@ void addMesh(Scene& scene, const std::string& name, const std::string& file) {
   scene.at(i).normalsFromFile = loaded.normalsFromFile;
   scene.at(i).colorsFromFile = loaded.colorsFromFile;
   scene.at(i).loadWarnings = loaded.warnings;
+  scene.at(i).clipped = clipped;
   for (const auto& w : loaded.warnings) {
     std::fprintf(stderr, "quatview: warning: %s: %s\n", file.c_str(), w.c_str());
   }
@@ -55,7 +56,7 @@ std::vector<MeshEntry> meshEntries(const Scene& scene) {
   std::vector<MeshEntry> out;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (!scene.at(i).file.empty()) {
-      out.push_back({scene.at(i).name, scene.at(i).file});
+      out.push_back({scene.at(i).name, scene.at(i).file, scene.at(i).clipped});
     }
   }
   return out;
@@ -83,7 +84,7 @@ int runBatch(const AppOptions& options) {
     if (!options.session.isEmpty()) {
       session = loadSession(options.session.toStdString());
       for (const MeshEntry& m : resolveMeshPaths(session, options.session.toStdString())) {
-        addMesh(scene, m.name, m.path);
+        addMesh(scene, m.name, m.path, m.clipped);
       }
     }
     for (const QString& file : options.files) {
@@ -186,7 +187,6 @@ int runBatch(const AppOptions& options) {
     }
     if (!options.saveSession.isEmpty()) {
       session.meshes = meshEntries(scene);
-      scene.updateDistances();
       session.measurements = scene.measurements;
       saveSession(withRelativeMeshPaths(session, options.saveSession.toStdString()),
                   options.saveSession.toStdString());

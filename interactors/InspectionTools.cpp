@@ -5,6 +5,7 @@
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkCamera.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
@@ -72,8 +73,8 @@ void InspectionTools::setEdits(Edits edits) {
 }
 
 void InspectionTools::applySection(const SectionPlane& p) {
-  if (objectMode_.sectionPlaneSelected()) {
-    objectMode_.release(); // the picked plane is replaced: the pick ends
+  if (!p.enabled && objectMode_.sectionPlaneSelected()) {
+    objectMode_.release(); // a hidden plane cannot stay picked (a flip can)
   }
   edits_.setSection(p);
   if (scene_ && !scene_->sectionKeepsAnything()) {
@@ -91,14 +92,14 @@ void InspectionTools::toggleSection() {
   if (scene_->section.enabled) {
     SectionPlane off = scene_->section;
     off.enabled = false;
-    applySection(off);
     edits_.message("Section plane off");
+    applySection(off);
     return;
   }
   vtkCamera* cam = renderer_->GetActiveCamera();
   const double* dop = cam->GetDirectionOfProjection();
-  applySection(planeFacingView(style_->GetCameraState().center, Vec3(dop[0], dop[1], dop[2])));
   edits_.message("Section plane on: P over its outline moves it, Shift+C flips it, c hides it");
+  applySection(planeFacingView(style_->GetCameraState().center, Vec3(dop[0], dop[1], dop[2])));
 }
 
 void InspectionTools::flipSection() {
@@ -117,7 +118,15 @@ void InspectionTools::measureAt(int x, int y) {
     edits_.message("m: no surface under the cursor (a measurement's ends lie on surfaces)");
     return;
   }
-  const MeasureEnd end = scene_->endAt(static_cast<std::size_t>(index), hit->point);
+  const auto i = static_cast<std::size_t>(index);
+  if (i >= scene_->size() || actors_.drawn(i) != scene_->at(i).polyData.Get()) {
+    edits_.message("m: the view is still moving (a spin draws a proxy); try again when it stops");
+    return;
+  }
+  const MeasureEnd end = scene_->endAt(i, hit->point);
+  if (pending_ && !scene_->worldPoint(*pending_)) {
+    pending_.reset(); // its object was removed or renamed since: start over
+  }
   if (!pending_) {
     pending_ = end;
     redrawPending();
@@ -147,8 +156,8 @@ void InspectionTools::redrawPending() {
   if (!scene_) {
     return;
   }
-  actors_.updateMeasurements(*scene_,
-                             pending_ ? scene_->worldPoint(*pending_) : std::optional<Vec3>());
+  actors_.setPendingMeasurement(pending_);
+  actors_.updateMeasurements(*scene_);
   if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
     iren->Render();
   }

@@ -86,7 +86,7 @@ void ObjectMode::selectSectionPlane() {
   pose.setMatrix = [this, &outline](const Mat4& m) {
     // The frame stays rigid under (9.5)/(9.6); its rotation is the new spin.
     outline.setSpin(glm::quat_cast(Mat3(m)));
-    scene_->section = planeFromFrame(m, true);
+    scene_->section = planeFromFrame(m, scene_->section.enabled);
   };
   pose.centre = [this] {
     return scene_->section.origin;
@@ -105,6 +105,9 @@ void ObjectMode::select(std::size_t index) {
   start(objectPose(*scene_, index));
   manipulator_->setChangedCallback([this, index] {
     actors_.updateObject(*scene_, index);
+    if (!scene_->measurements.empty()) {
+      actors_.updateMeasurements(*scene_); // their ends move with the object
+    }
     refreshHighlight();
   });
   // The highlight: the object's bounding box, moving with it.

@@ -136,7 +136,10 @@ void SceneRenderer::updateSection(const Scene& scene) {
 
 void SceneRenderer::applyClip(Entry& e) {
   // The mapper keeps what the plane function is >= 0 on: the normal's side.
-  vtkPlaneCollection* planes = clipOn_ ? clipPlanes_.Get() : nullptr;
+  // e.clipped, not e.object: between a scene change and the next sync() the
+  // entries may still point at objects that are gone.
+  const bool on = clipOn_ && e.clipped;
+  vtkPlaneCollection* planes = on ? clipPlanes_.Get() : nullptr;
   for (vtkActor* a : {e.surface.Get(), e.normals.Get(), e.bounds.Get()}) {
     if (a && a->GetMapper()) {
       a->GetMapper()->SetClippingPlanes(planes);
@@ -147,11 +150,11 @@ void SceneRenderer::applyClip(Entry& e) {
       m->SetClippingPlanes(planes);
     }
   }
-  e.surface->SetBackfaceProperty(clipOn_ ? inside_.Get() : nullptr);
+  e.surface->SetBackfaceProperty(on ? inside_.Get() : nullptr);
 }
 
-void SceneRenderer::updateMeasurements(const Scene& scene, const std::optional<Vec3>& pending) {
-  measurements_->sync(scene, pending);
+void SceneRenderer::updateMeasurements(const Scene& scene) {
+  measurements_->sync(scene, pending_ ? scene.worldPoint(*pending_) : std::nullopt);
 }
 
 void SceneRenderer::setBackground(const Vec3& bottom, const Vec3& top) {
@@ -208,6 +211,7 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
   matrix->DeepCopy(m);
   vtkProperty* p = e.surface->GetProperty();
+  e.clipped = o.clipped;
   e.surface->SetUserMatrix(matrix);
   e.surface->SetVisibility(o.visible);
   p->SetColor(o.color.x, o.color.y, o.color.z);

@@ -47,8 +47,10 @@ public:
   // the inside of a cut reads as inside, and the outline follows.
   void updateSection(const Scene& scene);
   SectionPlaneOutline& sectionOutline() const { return *outline_; }
-  // The measurements only, with the first end of one being placed.
-  void updateMeasurements(const Scene& scene, const std::optional<Vec3>& pending = std::nullopt);
+  // The measurements only, with the first end of one being placed (m
+  // pressed once), which follows its object as the ends do.
+  void updateMeasurements(const Scene& scene);
+  void setPendingMeasurement(const std::optional<MeasureEnd>& end) { pending_ = end; }
   MeasurementActors& measurementActors() const { return *measurements_; }
   // Refreshes one object's transform, visibility, colour and display style.
   void updateObject(const Scene& scene, std::size_t index);
@@ -95,6 +97,7 @@ private:
     vtkSmartPointer<vtkMapper> fullMapper;
     vtkSmartPointer<vtkPolyDataMapper> proxyMapper;
     vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
+    bool clipped = true;      // the object's flag as of its last updateObject()
   };
   Entry makeEntry(const SceneObject& o);
   void removeEntry(Entry& e);
@@ -117,6 +120,7 @@ private:
   double outlineSize_ = 1.0;
   std::unique_ptr<SectionPlaneOutline> outline_;
   std::unique_ptr<MeasurementActors> measurements_;
+  std::optional<MeasureEnd> pending_;
 };
 
 // Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.

@@ -4,6 +4,7 @@
 #include "math/Transforms.h"
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace qv {
 namespace {
@@ -107,17 +109,29 @@ bool SectionPlaneOutline::near(vtkRenderer* renderer, int x, int y, double pixel
   if (!visible()) {
     return false;
   }
+  // A corner behind the eye would project mirrored: such edges are skipped
+  // (a plane seen nearly edge-on from inside its square, say).
+  vtkCamera* cam = renderer->GetActiveCamera();
+  const double* eye = cam->GetPosition();
+  const double* dop = cam->GetDirectionOfProjection();
   double d[6][3];
+  bool front[6];
   for (vtkIdType i = 0; i < 6; ++i) {
     double p[3];
     points_->GetPoint(i, p);
+    front[i] = cam->GetParallelProjection() ||
+               (p[0] - eye[0]) * dop[0] + (p[1] - eye[1]) * dop[1] + (p[2] - eye[2]) * dop[2] > 0.0;
     renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
     renderer->WorldToDisplay();
     renderer->GetDisplayPoint(d[i]);
   }
-  double best = segmentDistance(x, y, d[4], d[5]);
+  const auto edge = [&](int a, int b) {
+    return front[a] && front[b] ? segmentDistance(x, y, d[a], d[b])
+                                : std::numeric_limits<double>::infinity();
+  };
+  double best = edge(4, 5);
   for (int i = 0; i < 4; ++i) {
-    best = std::min(best, segmentDistance(x, y, d[i], d[(i + 1) % 4]));
+    best = std::min(best, edge(i, (i + 1) % 4));
   }
   return best <= pixels;
 }

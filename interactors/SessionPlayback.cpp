@@ -18,7 +18,6 @@ void applySessionSample(const SessionSample& sample, ViewController& view, Scene
     view.sceneRenderer().updateSection(scene);
   }
   if (!scene.measurements.empty()) {
-    scene.updateDistances();
     view.sceneRenderer().updateMeasurements(scene);
   }
   view.style()->SetCameraState(sample.camera); // updates the camera and renders

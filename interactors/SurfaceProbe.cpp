@@ -32,8 +32,8 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
   }
   const auto i = static_cast<std::size_t>(index);
   vtkPolyData* poly = scene.at(i).polyData;
-  if (!poly || hit->cell >= poly->GetNumberOfCells()) {
-    return std::nullopt; // the picked cell was a proxy's (a pick during a drag)
+  if (!poly || actors.drawn(i) != poly || hit->cell >= poly->GetNumberOfCells()) {
+    return std::nullopt; // a proxy is drawn (a spin): its cells are not the mesh's
   }
   ProbeReading r;
   r.object = i;

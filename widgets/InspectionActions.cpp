@@ -14,13 +14,16 @@
 #include <QAction>
 #include <QMainWindow>
 #include <QMenu>
+#include <QTimer>
 
 namespace qv {
 
-InspectionActions::InspectionActions(QMainWindow* window, SceneDocument* document, ViewArea* area)
+InspectionActions::InspectionActions(QMainWindow* window, SceneDocument* document, ViewArea* area,
+                                     std::function<int()> currentObject)
     : QObject(window), window_(window), document_(document), area_(area),
       edits_(new InspectionEdits(document, this)),
       dock_(new MeasurementsDock(document, edits_, window)) {
+  currentObject_ = std::move(currentObject);
   connect(edits_, &InspectionEdits::sectionChanged, this, &InspectionActions::refreshViews);
   connect(edits_, &InspectionEdits::measurementsChanged, this,
           &InspectionActions::refreshMeasurements);
@@ -41,6 +44,16 @@ void InspectionActions::populate(QMenu* menu) {
   QAction* pick =
       menu->addAction(tr("Pic&k Section Plane"), this, &InspectionActions::pickSectionPlane);
   pick->setObjectName(QStringLiteral("actionPickSection"));
+  // The plane cuts every object; one can be kept whole (as a reference).
+  cutObject_ = menu->addAction(tr("C&ut Current Object"), this, [this](bool on) {
+    const int i = currentObject_();
+    if (i >= 0) {
+      edits_->setObjectClipped(static_cast<std::size_t>(i), on);
+    }
+  });
+  cutObject_->setObjectName(QStringLiteral("actionCutObject"));
+  cutObject_->setCheckable(true);
+  connect(menu, &QMenu::aboutToShow, this, &InspectionActions::syncChecks);
   menu->addSeparator();
   probe_ = menu->addAction(tr("&Probe\tV"), this, [this](bool on) {
     area_->activeView()->controller().inspection().setProbe(on);
@@ -77,7 +90,7 @@ void InspectionActions::connectView(RenderView* view) {
 
 void InspectionActions::recordPlaneMove(const ManipulationStep& step) {
   // The plane moved live; the step holds its frame before and after.
-  SectionPlane before = planeFromFrame(step.before, true);
+  SectionPlane before = planeFromFrame(step.before, document_->scene().section.enabled);
   const SectionPlane after = document_->scene().section;
   document_->scene().section = before; // so the push's redo moves it, as for objects
   edits_->setSectionPlane(after, tr("Move Section Plane"));
@@ -85,8 +98,7 @@ void InspectionActions::recordPlaneMove(const ManipulationStep& step) {
 
 void InspectionActions::pickSectionPlane() {
   if (!document_->scene().section.enabled) {
-    emit message(tr("No section plane: press C over a view to show one"), 5000);
-    return;
+    return; // the dock's row of a hidden plane: its tick shows it
   }
   RenderView* v = area_->activeView();
   v->controller().objectMode().selectSectionPlane();
@@ -94,18 +106,36 @@ void InspectionActions::pickSectionPlane() {
 }
 
 void InspectionActions::refreshViews() {
+  const bool on = document_->scene().section.enabled;
   for (int i = 0; i < area_->viewCount(); ++i) {
-    area_->view(i)->controller().sceneRenderer().updateSection(document_->scene());
-    area_->view(i)->render();
+    ViewController& c = area_->view(i)->controller();
+    if (!on && c.objectMode().sectionPlaneSelected()) {
+      c.objectMode().release(); // hidden (undo, the dock's tick, a session): no pick
+    }
+    c.sceneRenderer().updateSection(document_->scene());
   }
+  scheduleRender();
   syncChecks();
 }
 
 void InspectionActions::refreshMeasurements() {
   for (int i = 0; i < area_->viewCount(); ++i) {
     area_->view(i)->controller().sceneRenderer().updateMeasurements(document_->scene());
-    area_->view(i)->render();
   }
+  scheduleRender();
+}
+
+void InspectionActions::scheduleRender() {
+  // Playback and several objects changing at once ask many times per frame;
+  // the views draw once, when the event loop is back.
+  if (renderPending_) {
+    return;
+  }
+  renderPending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    renderPending_ = false;
+    area_->renderAll();
+  });
 }
 
 void InspectionActions::syncChecks() {
@@ -115,6 +145,12 @@ void InspectionActions::syncChecks() {
   }
   if (probe_) {
     probe_->setChecked(area_->activeView()->controller().inspection().probing());
+  }
+  if (cutObject_) {
+    const int i = currentObject_ ? currentObject_() : -1;
+    const bool valid = i >= 0 && i < static_cast<int>(document_->scene().size());
+    cutObject_->setEnabled(valid);
+    cutObject_->setChecked(!valid || document_->scene().at(static_cast<std::size_t>(i)).clipped);
   }
 }
 

@@ -6,6 +6,8 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
+
 class QAction;
 class QMenu;
 class QMainWindow;
@@ -22,7 +24,8 @@ struct ManipulationStep;
 class InspectionActions : public QObject {
   Q_OBJECT
 public:
-  InspectionActions(QMainWindow* window, SceneDocument* document, ViewArea* area);
+  InspectionActions(QMainWindow* window, SceneDocument* document, ViewArea* area,
+                    std::function<int()> currentObject);
 
   InspectionEdits* edits() const { return edits_; }
   MeasurementsDock* measurementsDock() const { return dock_; }
@@ -37,6 +40,7 @@ public:
   QAction* sectionAction() const { return section_; }
   QAction* flipAction() const { return flip_; }
   QAction* probeAction() const { return probe_; }
+  QAction* cutObjectAction() const { return cutObject_; }
 
 signals:
   void message(const QString& text, int timeoutMs);
@@ -45,6 +49,7 @@ private:
   void refreshViews();
   void refreshMeasurements();
   void syncChecks();
+  void scheduleRender();
 
   QMainWindow* window_;
   SceneDocument* document_;
@@ -54,6 +59,9 @@ private:
   QAction* section_ = nullptr;
   QAction* flip_ = nullptr;
   QAction* probe_ = nullptr;
+  QAction* cutObject_ = nullptr;
+  bool renderPending_ = false;
+  std::function<int()> currentObject_;
 };
 
 } // namespace qv

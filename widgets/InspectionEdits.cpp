@@ -12,7 +12,6 @@ InspectionEdits::InspectionEdits(SceneDocument* document, QObject* parent)
   // Ends follow their objects: the distances after a move, rename or bake.
   const auto follow = [this] {
     if (!document_->scene().measurements.empty()) {
-      document_->scene().updateDistances();
       emit measurementsChanged();
     }
   };
@@ -54,9 +53,25 @@ void InspectionEdits::setSectionEnabled(bool on) {
   setSectionPlane(p, on ? tr("Show Section Plane") : tr("Hide Section Plane"));
 }
 
+void InspectionEdits::setObjectClipped(std::size_t index, bool clipped) {
+  Scene& scene = document_->scene();
+  if (index >= scene.size() || scene.at(index).clipped == clipped) {
+    return;
+  }
+  auto apply = [this, index](bool on) {
+    if (index < document_->scene().size()) {
+      document_->scene().at(index).clipped = on;
+      emit document_->objectChanged(static_cast<int>(index));
+    }
+  };
+  const QString name = document_->objectName(index);
+  document_->undoStack()->push(new SceneEditCommand(
+      clipped ? tr("Cut %1").arg(name) : tr("Keep %1 Whole").arg(name),
+      [apply, clipped] { apply(clipped); }, [apply, clipped] { apply(!clipped); }));
+}
+
 void InspectionEdits::applyMeasurements(const std::vector<Measurement>& list) {
   document_->scene().measurements = list;
-  document_->scene().updateDistances();
   emit measurementsChanged();
 }
 

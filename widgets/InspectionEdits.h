@@ -24,6 +24,8 @@ public:
   void addMeasurement(const Measurement& m);
   void removeMeasurement(std::size_t index);
   void renameMeasurement(std::size_t index, const QString& name);
+  // Whether the plane cuts object `index` (Inspect > Cut Current Object).
+  void setObjectClipped(std::size_t index, bool clipped);
 
 signals:
   void sectionChanged();

@@ -67,7 +67,7 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   session_->setView(area_->activeView());
   sessionActions_ = new SessionActions(this, document_, session_, area_);
   paraViewActions_ = new ParaViewActions(this, document_, session_, area_);
-  inspection_ = new InspectionActions(this, document_, area_);
+  inspection_ = new InspectionActions(this, document_, area_, [this] { return currentObject(); });
   createDocks();
   createMenus();
   createStatusBar();
@@ -136,7 +136,8 @@ void MainWindow::createDocks() {
   // the default window keeps its one column of docks.
   addDockWidget(Qt::RightDockWidgetArea, inspection_->measurementsDock());
   inspection_->measurementsDock()->hide();
-  connect(inspection_->edits(), &InspectionEdits::sectionChanged, sceneDock_, &SceneDock::rebuild);
+  connect(inspection_->edits(), &InspectionEdits::sectionChanged, sceneDock_,
+          &SceneDock::refreshSectionRow);
   connect(sceneDock_, &SceneDock::sectionToggled, inspection_->edits(),
           &InspectionEdits::setSectionEnabled);
   connect(sceneDock_, &SceneDock::sectionChosen, inspection_, &InspectionActions::pickSectionPlane);

@@ -58,7 +58,10 @@ MeasurementsDock::MeasurementsDock(SceneDocument* document, InspectionEdits* edi
   connect(copy, &QPushButton::clicked, this, &MeasurementsDock::copySelection);
   connect(remove, &QPushButton::clicked, this, &MeasurementsDock::deleteSelection);
   connect(table_, &QTableWidget::cellChanged, this, &MeasurementsDock::onCellChanged);
-  connect(edits_, &InspectionEdits::measurementsChanged, this, &MeasurementsDock::rebuild);
+  // Queued: a rename arrives from the table's own cellChanged, whose item a
+  // rebuild would delete under it.
+  connect(edits_, &InspectionEdits::measurementsChanged, this, &MeasurementsDock::rebuild,
+          Qt::QueuedConnection);
   rebuild();
 }
 

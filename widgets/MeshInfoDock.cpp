@@ -58,7 +58,9 @@ void MeshInfoDock::showObject(int index) {
   }
   s += tr("Area        %1\n").arg(info.area, 0, 'g', 8);
   s += tr("Volume      %1\n")
-           .arg(info.volume ? QString::number(*info.volume, 'g', 8) : tr("(not closed)"));
+           .arg(info.volume ? QString::number(*info.volume, 'g', 8) +
+                                  (info.facesInward ? tr(" (faces point inward)") : QString())
+                            : tr("(not closed)"));
   s += tr("Closed      %1\n").arg(info.closed ? tr("yes") : tr("no"));
   s += tr("Boundary    %1 edges in %2 loops\n").arg(info.boundaryEdges).arg(info.boundaryLoops);
   s += tr("Non-manifold vertices %1\nIsolated vertices     %2\n")

@@ -98,6 +98,9 @@ bool ParaViewActions::exportScript(const QString& dir) {
         s.meshes.push_back({o.name, copy.string()});
         opts.geometry[o.name] = o.preview;
       }
+      if (!o.clipped) {
+        opts.unclipped.insert(o.name); // Inspect > Cut Current Object, unticked
+      }
     }
     // The mesh paths are absolute; the script gets them relative to `out`.
     exportParaViewScript(s, (fs::path(out) / "session.json").string(), out, opts);

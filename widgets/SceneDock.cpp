@@ -92,12 +92,7 @@ void SceneDock::rebuild() {
       list_->addItem(item);
     }
     if (scene.section != SectionPlane{}) { // on, or off after it was shown
-      auto* item = new QListWidgetItem(tr("Section plane"));
-      item->setFlags((item->flags() | Qt::ItemIsUserCheckable) & ~Qt::ItemIsEditable);
-      item->setCheckState(scene.section.enabled ? Qt::Checked : Qt::Unchecked);
-      item->setIcon(swatch(Vec3(0.35, 0.85, 0.95)));
-      item->setToolTip(tr("Cuts every object; P over its outline, or select this row, to move it"));
-      list_->addItem(item);
+      list_->addItem(makeSectionItem());
     }
   }
   const int n = objectRows_ = static_cast<int>(document_->scene().size());
@@ -107,6 +102,38 @@ void SceneDock::rebuild() {
     setCurrentIndex(row);
   }
   emit currentChanged(currentIndex());
+}
+
+QListWidgetItem* SceneDock::makeSectionItem() const {
+  auto* item = new QListWidgetItem(tr("Section plane"));
+  item->setFlags((item->flags() | Qt::ItemIsUserCheckable) & ~Qt::ItemIsEditable);
+  item->setCheckState(document_->scene().section.enabled ? Qt::Checked : Qt::Unchecked);
+  item->setIcon(swatch(Vec3(0.35, 0.85, 0.95)));
+  item->setToolTip(tr("Cuts every object; P over its outline, or select this row, to move it"));
+  return item;
+}
+
+void SceneDock::refreshSectionRow() {
+  const Scene& scene = document_->scene();
+  if (objectRows_ != static_cast<int>(scene.size())) {
+    rebuild(); // the objects changed too (a new scene): all rows
+    return;
+  }
+  const QScopedValueRollback<bool> guard(updating_, true);
+  const QSignalBlocker block(list_);
+  const bool wanted = scene.section != SectionPlane{};
+  const int row = sectionRow();
+  if (wanted && row < 0) {
+    list_->addItem(makeSectionItem());
+  } else if (!wanted && row >= 0) {
+    const bool wasCurrent = list_->currentRow() == row;
+    delete list_->takeItem(row);
+    if (wasCurrent && objectRows_ > 0) {
+      list_->setCurrentRow(objectRows_ - 1);
+    }
+  } else if (row >= 0) {
+    list_->item(row)->setCheckState(scene.section.enabled ? Qt::Checked : Qt::Unchecked);
+  }
 }
 
 void SceneDock::fillRow(QListWidgetItem* item, const SceneObject& o) {

@@ -25,6 +25,9 @@ public:
   // The section plane's row, or -1.
   int sectionRow() const;
   void rebuild();
+  // The plane's row only (added, ticked, removed): the current object and
+  // the other docks stay as they are.
+  void refreshSectionRow();
 
 signals:
   void currentChanged(int index); // -1: none (or the plane's row)
@@ -34,6 +37,7 @@ signals:
 private:
   void refreshRow(int index);
   static void fillRow(QListWidgetItem* item, const SceneObject& o);
+  QListWidgetItem* makeSectionItem() const;
   void onItemChanged(QListWidgetItem* item);
   void chooseColor();
   void removeCurrent();

@@ -224,6 +224,13 @@ void SceneDocument::applyGeometry(std::size_t index, const Mat4& x) {
   SceneObject& o = scene_.at(index);
   applyTransform(*o.mesh, x); // points by x, normals by its inverse transpose
   o.baked = x * o.baked;
+  for (Measurement& m : scene_.measurements) { // ends lie on the vertices: they move too
+    for (MeasureEnd* end : {&m.a, &m.b}) {
+      if (end->object == o.name) {
+        end->point = transformPoint(x, end->point);
+      }
+    }
+  }
   updatePolyDataGeometry(*o.mesh, o.polyData);
   emit geometryChanged(static_cast<int>(index));
   emit objectChanged(static_cast<int>(index));

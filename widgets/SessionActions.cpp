@@ -202,10 +202,16 @@ bool SessionActions::openSession(const QString& path) {
     if (!s.meshes.empty()) {
       document_->clearScene();
       document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
+      // The session's scene: which objects the plane cuts, the measurements.
+      Scene& scene = document_->scene();
+      for (const MeshEntry& m : s.meshes) {
+        if (const auto i = scene.find(m.name)) {
+          scene.at(*i).clipped = m.clipped;
+        }
+      }
+      scene.measurements = s.measurements;
+      emit document_->inspectionChanged();
     }
-    document_->scene().measurements = s.measurements;
-    document_->scene().updateDistances();
-    emit document_->inspectionChanged();
     session_->setSession(std::move(s));
     path_ = path;
     return true;
@@ -219,11 +225,10 @@ bool SessionActions::saveSession(const QString& path) {
   Session s = session_->session();
   s.meshes.clear();
   Scene& scene = document_->scene();
-  scene.updateDistances();
   s.measurements = scene.measurements;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (!scene.at(i).file.empty()) {
-      s.meshes.push_back({scene.at(i).name, scene.at(i).file});
+      s.meshes.push_back({scene.at(i).name, scene.at(i).file, scene.at(i).clipped});
     }
   }
   try {
@@ -249,6 +254,7 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
   const int size[2] = {ExportDialog::evenSize(width > 0 ? width : viewSize[0]),
                        ExportDialog::evenSize(height > 0 ? height : viewSize[1])};
   Scene& scene = document_->scene();
+  const SectionPlane section = scene.section; // the export plays the plane as well
   std::vector<Mat4> matrices;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     matrices.push_back(scene.at(i).matrix);
@@ -284,6 +290,7 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
   for (std::size_t i = 0; i < scene.size() && i < matrices.size(); ++i) {
     scene.at(i).matrix = matrices[i]; // the export played the objects too
   }
+  scene.section = section;
   emit document_->objectsChanged();
   if (!failure.isEmpty()) {
     error(tr("Export failed"), failure);

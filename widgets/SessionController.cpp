@@ -142,14 +142,16 @@ void SessionController::seek(double time) {
   cursorParked_ = false;
   if (view_ && !session_.keyframes.empty()) {
     applying_ = true; // our own camera changes are not recorded
-    applySessionSample(sample(session_, localTime(session_, time_)), view_->controller(),
-                       document_->scene());
+    const SessionSample now = sample(session_, localTime(session_, time_));
+    applySessionSample(now, view_->controller(), document_->scene());
     applying_ = false;
     // The other views and docks follow the objects the session moved.
     for (std::size_t i = 0; i < document_->scene().size(); ++i) {
       emit document_->objectChanged(static_cast<int>(i));
     }
-    emit document_->inspectionChanged(); // the plane the session keys, in every view
+    if (now.clip || !document_->scene().measurements.empty()) {
+      emit document_->inspectionChanged(); // the plane it keys, the ends it moved: every view
+    }
   }
   emit timeChanged(time_);
 }

@@ -18,7 +18,8 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
     objects.push_back({{"name", o.name},
                        {"file", o.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.file)},
                        {"matrix", rows},
-                       {"visible", o.visible}});
+                       {"visible", o.visible},
+                       {"clipped", o.clipped}});
   }
   nlohmann::json clip = nlohmann::json(sectionPlaneToJson(scene.section));
   clip["picked"] = s.sectionPicked;

@@ -21,7 +21,10 @@ struct Measurement {
   std::string name;
   MeasureEnd a;
   MeasureEnd b;
-  double distance = 0.0; // model units, between the world positions when last placed
+  // Model units between the ends' world positions when it was placed, kept
+  // as it was (so a session file reads and writes back the same); what a
+  // view, the dock and --dump-state show is measured from the ends now.
+  double distance = 0.0;
 
   bool operator==(const Measurement& o) const {
     return name == o.name && a == o.a && b == o.b && distance == o.distance;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace qv {
 namespace {
@@ -88,8 +89,23 @@ MeshInfo computeMeshInfo(const PolyMesh& mesh) {
   info.closed = info.faces > 0 && info.boundaryEdges == 0 && info.nonManifoldVertices == 0;
   if (info.closed) {
     info.volume = std::fabs(signedVolume);
+    info.signedVolume = signedVolume;
+    info.facesInward = signedVolume < 0.0;
   }
+  addOrientationWarning(info);
   return info;
+}
+
+void addOrientationWarning(MeshInfo& info) {
+  if (!info.facesInward || !info.signedVolume) {
+    return;
+  }
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "the faces point inward (signed volume %.6g): normals, lighting and the inside "
+                "of a section are reversed",
+                *info.signedVolume);
+  info.warnings.emplace_back(text);
 }
 
 MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
@@ -107,7 +123,10 @@ MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
   if (info.nonManifoldEdges > 0 || info.nonManifoldFaces > 0) {
     info.closed = false;
     info.volume.reset();
+    info.signedVolume.reset();
+    info.facesInward = false;
   }
+  addOrientationWarning(info);
   return info;
 }
 

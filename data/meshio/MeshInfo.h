@@ -25,7 +25,11 @@ struct MeshInfo {
   std::optional<std::array<double, 3>> center;  // of the bounds
   double area = 0.0;
   std::optional<double> volume; // only for closed meshes: |signed volume| (divergence theorem)
-  bool closed = false;          // no boundary edges, nothing non-manifold, at least one face
+  // Closed meshes: the divergence theorem's sum, negative when the faces are
+  // wound clockwise seen from outside (they point inward).
+  std::optional<double> signedVolume;
+  bool facesInward = false;
+  bool closed = false; // no boundary edges, nothing non-manifold, at least one face
   std::size_t boundaryEdges = 0;
   std::size_t boundaryLoops = 0;
   std::size_t nonManifoldEdges = 0;    // edges of more than two faces, counted in the file
@@ -45,5 +49,8 @@ MeshInfo computeMeshInfo(const PolyMesh& mesh);
 // The same for a loaded file, plus what its validation found (non-manifold
 // edges exist only in the file: OpenMesh cannot represent them).
 MeshInfo computeMeshInfo(const LoadedMesh& loaded);
+// Adds the warning a closed mesh with inward faces gets (both of the above
+// call it).
+void addOrientationWarning(MeshInfo& info);
 
 } // namespace qv

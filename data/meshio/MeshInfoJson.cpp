@@ -24,6 +24,8 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
   j["center"] = info.center ? json(*info.center) : json(nullptr);
   j["area"] = info.area;
   j["volume"] = info.volume ? json(*info.volume) : json(nullptr);
+  j["signed_volume"] = info.signedVolume ? json(*info.signedVolume) : json(nullptr);
+  j["faces_inward"] = info.facesInward;
   j["closed"] = info.closed;
   j["boundary_edges"] = info.boundaryEdges;
   j["boundary_loops"] = info.boundaryLoops;

@@ -225,7 +225,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
       }
       const std::optional<SectionPlane> plane = sm.clip ? sm.clip : opts.clip;
       std::string clip = "None";
-      if (plane && plane->enabled) {
+      if (plane && plane->enabled && meshes[m].clipped && opts.unclipped.count(names[m]) == 0) {
         const SectionPlane local = planeInObjectSpace(*plane, current[m]);
         clip = "(" + vec(local.origin) + ", " + vec(local.normal) + ")";
       }
@@ -258,7 +258,6 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     s += "    ],\n";
   }
   s += "}\n";
-  s += "INSIDE_COLOR = " + vec(kSectionInsideColor) + "\n";
   s += script.substr(split);
   return s;
 }

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace qv {
@@ -32,6 +33,8 @@ struct ParaViewExportOptions {
   // The section plane where the session keys none (the view's, or --clip);
   // a session's own planes win (SessionSample::clip).
   std::optional<SectionPlane> clip;
+  // Objects (scene names) the plane does not cut.
+  std::set<std::string> unclipped;
 };
 
 // Whether ParaView has a reader for the file, by its extension (.ply, .stl,

@@ -172,11 +172,9 @@ def show_mesh(pv, view, path, args, parallel, needs_clip):
         clip.Crinkleclip = 0
     clipped = pv.Show(clip, view)
     style(pv, clipped, source, args)
-    if not args.mask_background and has(clipped, "BackfaceRepresentation"):
-        # quatview draws the inside of a cut in its own colour: the back faces.
-        clipped.BackfaceRepresentation = "Surface"
-        clipped.BackfaceAmbientColor = INSIDE_COLOR
-        clipped.BackfaceDiffuseColor = INSIDE_COLOR
+    # quatview draws the inside of a cut (the back faces) in its own colour;
+    # ParaView's back-face representation is not moved by UserTransform
+    # (5.11), so the inside keeps the surface colour here.
     clipped.Visibility = 0
     return display, clip, clipped
 

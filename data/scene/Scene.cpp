@@ -141,15 +141,6 @@ MeasureEnd Scene::endAt(std::size_t i, const Vec3& world) const {
   return {o.name, transformPoint(inverseAffine(o.matrix * o.preview), world)};
 }
 
-void Scene::updateDistances() {
-  for (Measurement& m : measurements) {
-    const auto a = worldPoint(m.a), b = worldPoint(m.b);
-    if (a && b) {
-      m.distance = glm::length(*b - *a);
-    }
-  }
-}
-
 bool Scene::sectionKeepsAnything() const {
   if (!section.enabled) {
     return true;
@@ -157,6 +148,9 @@ bool Scene::sectionKeepsAnything() const {
   for (const auto& o : objects_) {
     if (!o->visible) {
       continue;
+    }
+    if (!o->clipped && o->mesh->n_vertices() > 0) {
+      return true; // drawn whole
     }
     const Mat4 m = o->matrix * o->preview;
     for (const auto vh : o->mesh->vertices()) {

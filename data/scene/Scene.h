@@ -56,11 +56,9 @@ public:
   std::optional<Vec3> worldPoint(const MeasureEnd& end) const;
   // The end for a world point on object i.
   MeasureEnd endAt(std::size_t i, const Vec3& world) const;
-  // Recomputes each measurement's distance from its ends' world points
-  // (after an object moved); ends whose object is gone keep theirs.
-  void updateDistances();
-  // False when the plane is on and no vertex of a visible object lies on
-  // its kept side: the view would show nothing.
+  // False when the plane is on and no vertex of a visible object it cuts
+  // lies on its kept side, and no visible object is exempt: the view would
+  // show nothing.
   bool sectionKeepsAnything() const;
 
 private:

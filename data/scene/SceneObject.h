@@ -33,6 +33,7 @@ struct SceneObject {
   bool flatShading = false;
   bool showNormals = false;
   bool showBounds = false;
+  bool clipped = true; // the section plane cuts it (Inspect > Cut Current Object)
   // Geometry previewed on the actor before it is baked into the vertices
   // (the transform dock's shear and scale): drawn as matrix * preview.
   Mat4 preview{1.0};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -125,6 +126,7 @@ void validateSession(const Session& s) {
       }
     }
   }
+  std::set<std::string> names;
   for (std::size_t i = 0; i < s.measurements.size(); ++i) {
     const Measurement& m = s.measurements[i];
     const std::string where = "session: measurements[" + std::to_string(i) + "]";
@@ -138,10 +140,8 @@ void validateSession(const Session& s) {
         !std::isfinite(m.distance)) {
       throw std::invalid_argument(where + ": a point or the distance is not finite");
     }
-    for (std::size_t j = 0; j < i; ++j) {
-      if (s.measurements[j].name == m.name) {
-        throw std::invalid_argument(where + ": the name " + m.name + " is used twice");
-      }
+    if (!names.insert(m.name).second) {
+      throw std::invalid_argument(where + ": the name " + m.name + " is used twice");
     }
   }
   for (const auto& [name, camera] : s.bookmarks) {

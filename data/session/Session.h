@@ -51,8 +51,11 @@ struct Keyframe {
 struct MeshEntry {
   std::string name;
   std::string path;
+  bool clipped = true; // the section plane cuts it (false: kept whole)
 
-  bool operator==(const MeshEntry& o) const { return name == o.name && path == o.path; }
+  bool operator==(const MeshEntry& o) const {
+    return name == o.name && path == o.path && clipped == o.clipped;
+  }
   bool operator!=(const MeshEntry& o) const { return !(*this == o); }
 };
 

@@ -161,8 +161,7 @@ Track<N> smoothTrack(const std::optional<Track<N>>& before, double hBefore, cons
 }
 
 bool keysClip(const Session& s) {
-  return std::any_of(s.keyframes.begin(), s.keyframes.end(),
-                     [](const Keyframe& k) { return k.clip.has_value(); });
+  return keysSectionPlane(s);
 }
 
 // A key frame's plane in a session that keys planes: its own, or off.
@@ -265,6 +264,11 @@ double wrap(double x, double p) {
 }
 
 } // namespace
+
+bool keysSectionPlane(const Session& s) {
+  return std::any_of(s.keyframes.begin(), s.keyframes.end(),
+                     [](const Keyframe& k) { return k.clip.has_value(); });
+}
 
 double sessionDuration(const Session& s) {
   if (s.keyframes.empty()) {

@@ -38,6 +38,9 @@ SessionSample sample(const Session& s, double time);
 CameraState sampleCamera(const Session& s, double time);
 std::map<std::string, Mat4> sampleObjects(const Session& s, double time);
 
+// Whether any key frame has a section plane (then the session sets it).
+bool keysSectionPlane(const Session& s);
+
 // The eased local parameter of a segment, u in [0, 1] -> [0, 1]; In and Out
 // keep the velocity at the other end (see the .cpp).
 double easeParameter(Ease ease, double u);

@@ -49,7 +49,11 @@ ordered_json toJson(const Session& s) {
   j["metadata"] = meta;
   j["meshes"] = ordered_json::array();
   for (const MeshEntry& m : s.meshes) {
-    j["meshes"].push_back({{"name", m.name}, {"path", m.path}});
+    ordered_json mj = {{"name", m.name}, {"path", m.path}};
+    if (!m.clipped) {
+      mj["clipped"] = false; // written only when it is not the default
+    }
+    j["meshes"].push_back(mj);
   }
   j["bookmarks"] = ordered_json::object();
   for (const auto& [name, camera] : s.bookmarks) {
@@ -275,9 +279,12 @@ Session fromJson(const json& j) {
     requireArray(*meshes, "meshes");
     for (std::size_t i = 0; i < meshes->size(); ++i) {
       const std::string path = index("meshes", i);
-      requireObject((*meshes)[i], path, {"name", "path"});
+      requireObject((*meshes)[i], path, {"name", "path", "clipped"});
       MeshEntry m{requireString(member((*meshes)[i], "name", path), sub(path, "name")),
                   requireString(member((*meshes)[i], "path", path), sub(path, "path"))};
+      if (const json* clipped = optionalMember((*meshes)[i], "clipped")) {
+        m.clipped = requireBool(*clipped, sub(path, "clipped"));
+      }
       if (m.path.empty()) {
         throw JsonFieldError(sub(path, "path") + ": must not be empty");
       }
@@ -311,8 +318,9 @@ Session fromJson(const json& j) {
   }
   if (const json* measurements = optionalMember(j, "measurements")) {
     requireArray(*measurements, "measurements");
-    if (measurements->size() > kMaxSessionKeyframes) {
-      throw JsonFieldError("measurements: more than " + std::to_string(kMaxSessionKeyframes) +
+    if (measurements->size() > kMaxSessionMeasurements) {
+      throw JsonFieldError("measurements: " + std::to_string(measurements->size()) +
+                           ", more than the " + std::to_string(kMaxSessionMeasurements) +
                            " allowed");
     }
     for (std::size_t i = 0; i < measurements->size(); ++i) {
@@ -414,7 +422,8 @@ std::vector<MeshEntry> resolveMeshPaths(const Session& s, const std::string& ses
   std::vector<MeshEntry> out;
   for (const MeshEntry& m : s.meshes) {
     const fs::path p(m.path);
-    out.push_back({m.name, (p.is_absolute() ? p : folder / p).lexically_normal().string()});
+    out.push_back(
+        {m.name, (p.is_absolute() ? p : folder / p).lexically_normal().string(), m.clipped});
   }
   return out;
 }

@@ -22,6 +22,8 @@ public:
 constexpr int kSessionFormatVersion = 1;
 constexpr std::uintmax_t kMaxSessionFileBytes = 64u * 1024u * 1024u;
 constexpr std::size_t kMaxSessionKeyframes = 100000;
+// Each measurement is drawn with a label of its own: thousands, not millions.
+constexpr std::size_t kMaxSessionMeasurements = 10000;
 
 // The text of a session, mesh paths written as they are. Deterministic, so
 // sessionToJson(sessionFromJson(sessionToJson(s))) == sessionToJson(s), and

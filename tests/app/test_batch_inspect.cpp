@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 using namespace qvtest;
 
@@ -243,6 +244,22 @@ TEST(BatchInspect, AKeyframedSweepRendersTheCutMoving) {
   EXPECT_LT(firstColumn[0] + 40, firstColumn[1]) << frames;
   EXPECT_LT(firstColumn[1] + 40, firstColumn[2]) << frames;
   EXPECT_NEAR(firstColumn[1], W / 2, 3) << frames; // x = 0 at t = 0.5
+
+  // A mesh the session keeps whole ("clipped": false) is not cut at all.
+  s["meshes"][0]["clipped"] = false;
+  writeText(session, s.dump(1));
+  const std::string whole = f.dir.file("whole.png");
+  const auto w = runQuatview({"--batch", "--session", session, "--size", "800x600", "--time", "0.5",
+                              "--screenshot", whole});
+  ASSERT_EQ(w.exitCode, 0) << w.out;
+  const Png img = readPng(whole);
+  int left = 0;
+  for (int y = 0; y < img.h; ++y) {
+    for (int x = 1; x < W / 2 - 5; ++x) {
+      left += isMesh(img, x, y) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(left, 20000) << whole; // the left half is there
 }
 
 TEST(BatchInspect, MeasuringTwoPointsOfABoxFaceGivesTheirDistance) {
@@ -259,6 +276,8 @@ TEST(BatchInspect, MeasuringTwoPointsOfABoxFaceGivesTheirDistance) {
   ASSERT_EQ(st["measurements"].size(), 1u);
   const auto& m = st["measurements"][0];
   EXPECT_NEAR(m["distance"].get<double>(), 1.0, 0.01);
+  std::cout << "[inspect] two points 1 apart on a box face measure " << m["distance"].get<double>()
+            << std::endl;
   EXPECT_NEAR(worldOf(m["a"]).z, 1.0, 1e-6); // on the surface, not the background
   EXPECT_NEAR(worldOf(m["b"]).z, 1.0, 1e-6);
   EXPECT_EQ(m["name"], "m1");

@@ -307,6 +307,17 @@ void orbitBare(benchmark::State& state, const qvbench::GridSize& g, vtkPolyData*
   report(state, frames, v);
 }
 
+// Our style with a section plane through the middle (issue 18): what the
+// GPU clipping and the inside colour add to a frame.
+void orbitClipped(benchmark::State& state, const qvbench::GridSize& g, bool lod) {
+  View& v = view(g);
+  v.scene.section = qv::makeSectionPlane(v.scene.visibleBounds().center(), qv::Vec3(0.3, 0.2, -1));
+  v.sceneRenderer->updateSection(v.scene);
+  orbitStyle(state, g, true, lod);
+  v.scene.section = qv::SectionPlane{};
+  v.sceneRenderer->updateSection(v.scene);
+}
+
 void orbitProxy(benchmark::State& state, const qvbench::GridSize& g) {
   View& v = view(g);
   if (!v.proxy) {
@@ -337,6 +348,8 @@ int main(int argc, char** argv) {
     const std::string base = std::string("orbit/") + g.name + "/";
     setup(benchmark::RegisterBenchmark((base + "ours").c_str(), orbitStyle, g, true, false));
     setup(benchmark::RegisterBenchmark((base + "vtk").c_str(), orbitStyle, g, false, false));
+    setup(benchmark::RegisterBenchmark((base + "clipped").c_str(), orbitClipped, g, false));
+    setup(benchmark::RegisterBenchmark((base + "clipped-lod").c_str(), orbitClipped, g, true));
     setup(benchmark::RegisterBenchmark((base + "lod").c_str(), orbitStyle, g, true, true));
     setup(benchmark::RegisterBenchmark((base + "bare").c_str(), orbitBare, g, nullptr));
     if (extra) {

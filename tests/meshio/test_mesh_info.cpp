@@ -1,6 +1,7 @@
 // Statistics with known answers, their JSON form, and the info command.
 #include "MeshFiles.h"
 #include "TestShapes.h"
+#include "mesh/Primitives.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshInfoJson.h"
 #include "meshio/MeshLoader.h"
@@ -152,4 +153,32 @@ TEST(MeshInfo, InfoCommandWithoutFilesPrintsAnEmptyArray) {
   std::ostringstream out, err;
   EXPECT_EQ(qv::runInfoCommand({}, out, err), 0);
   EXPECT_EQ(out.str(), "[]\n");
+}
+
+// Orientation (issue 15): a closed mesh whose faces point inward says so,
+// with its signed volume; one that points outward does not.
+TEST(MeshInfo, InwardFacesGiveANegativeSignedVolumeAndAWarning) {
+  qvtest::TempDir dir;
+  // The cube of kCubeOff with every face's corners in the other order.
+  const char* inward = "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+                       "4 1 3 2 0\n4 6 7 5 4\n4 4 5 1 0\n4 3 7 6 2\n4 2 6 4 0\n4 5 7 3 1\n";
+  const auto in = qv::meshInfoToJson(qv::computeMeshInfo(loadText(dir, "in.off", inward)));
+  EXPECT_NEAR(in["signed_volume"].get<double>(), -1.0, 1e-12);
+  EXPECT_NEAR(in["volume"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(in["faces_inward"], true);
+  ASSERT_EQ(in["warnings"].size(), 1u);
+  EXPECT_NE(in["warnings"][0].get<std::string>().find("the faces point inward"), std::string::npos);
+  const auto out =
+      qv::meshInfoToJson(qv::computeMeshInfo(loadText(dir, "out.off", qvtest::kCubeOff)));
+  EXPECT_NEAR(out["signed_volume"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(out["faces_inward"], false);
+  EXPECT_TRUE(out["warnings"].empty());
+  // The sample the window opens with faces outwards (a section shows its inside).
+  const qv::MeshInfo trefoil = qv::computeMeshInfo(qv::makeTrefoilKnot());
+  ASSERT_TRUE(trefoil.signedVolume.has_value());
+  EXPECT_GT(*trefoil.signedVolume, 0.0);
+  // An open mesh has no signed volume either.
+  EXPECT_TRUE(qv::meshInfoToJson(
+                  qv::computeMeshInfo(qvtest::makeOpenCylinder(8, 1, 1.0, 1.0)))["signed_volume"]
+                  .is_null());
 }

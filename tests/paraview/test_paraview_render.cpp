@@ -173,3 +173,45 @@ with open(sys.argv[2], "w") as f:
   EXPECT_LE(glm::length(vec3(got.at("center_of_rotation")) - c.center), 1e-15);
   std::cout << "[paraview] pvcc round trip: max camera error " << err << std::endl;
 }
+
+// A session that sweeps a section plane (issue 18): pvbatch clips with the
+// same plane (a Clip filter in each mesh's own coordinates), so its frames
+// have quatview's silhouettes.
+TEST(ParaViewExport, AClippedSessionHasQuatviewsSilhouettes) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  Scene scene = makeScene(dir);
+  Session s = scene.session;
+  s.keyframes[0].clip = qv::makeSectionPlane(Vec3(-0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.2));
+  s.keyframes[1].clip = qv::makeSectionPlane(Vec3(0.4, 0.1, 0.0), Vec3(0.2, 1.0, 0.0));
+  s.keyframes[2].clip = qv::makeSectionPlane(Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.3, -1.0));
+  s.meshes = qv::resolveMeshPaths(scene.session, scene.sessionPath);
+  const std::string sessionPath = dir.file("session/clipped.json");
+  qv::saveSession(s, sessionPath);
+  const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
+  const std::string out = dir.file("clipped-export");
+  const auto w = qvtest::runQuatview(
+      {"--export-paraview", out, sessionPath, "--size", size, "--fps", std::to_string(kFps)});
+  ASSERT_EQ(w.exitCode, 0) << w.out;
+  const std::string mine = dir.file("clipped-frames");
+  const auto q = qvtest::runQuatview({"--batch", "--session", sessionPath, "--size", size, "--fps",
+                                      std::to_string(kFps), "--export-frames", mine});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  const auto r = runPvbatch("", {}, (fs::path(out) / qv::kParaViewScriptName).string(), {});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+  std::vector<Mask> reference;
+  const std::size_t count = expectedFrames(scene).size();
+  for (std::size_t i = 0; i < count; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+    reference.push_back(maskOnGradient(readPng((fs::path(mine) / name).string()), options()));
+  }
+  // The plane cuts: the clipped frames cover less than the whole meshes do.
+  const std::vector<Mask> whole = quatviewMasks(scene, expectedFrames(scene));
+  for (std::size_t i = 0; i < count; ++i) {
+    EXPECT_LT(coverage(reference[i]), 0.95 * coverage(whole[i])) << "frame " << i;
+  }
+  double mean = 0.0;
+  const double minAgree = checkFrames((fs::path(out) / "frames").string(), reference, false, mean);
+  report("clipped session: quatview --export-frames vs pvbatch", 0.0, minAgree, mean);
+}

@@ -78,7 +78,11 @@ inline void clickMenu(QMainWindow& window, const QString& menuTitle, const QStri
         found = a;
       }
     }
-    ASSERT_NE(found, nullptr) << item.toStdString();
+    QStringList seen;
+    for (QAction* a : menu->actions()) {
+      seen << a->text();
+    }
+    ASSERT_NE(found, nullptr) << item.toStdString() << " not in " << seen.join(", ").toStdString();
     ASSERT_TRUE(XDo::click(menu, menu->actionGeometry(found).center()));
     menu = found->menu(); // a submenu opens on the click
   }

@@ -67,6 +67,14 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   w.document.undoStack()->undo();
   EXPECT_EQ(scene.section.normal, n0);
 
+  // Inspect > Cut Current Object, unticked: the trefoil is whole again (only
+  // the outline differs from the picture before the plane).
+  clickMenu(w.window, QStringLiteral("Inspect"), {QStringLiteral("Cut Current Object")});
+  ASSERT_TRUE(waitFor([&] { return !scene.at(0).clipped; }, 3000));
+  EXPECT_LT(differingPixels(before, viewImage(view)), differingPixels(before, cut) / 4);
+  clickMenu(w.window, QStringLiteral("Inspect"), {QStringLiteral("Cut Current Object")});
+  ASSERT_TRUE(waitFor([&] { return scene.at(0).clipped; }, 3000));
+
   // 3. Shift+C flips; unticking the dock row hides the plane.
   const qv::Vec3 n1 = scene.section.normal;
   ASSERT_TRUE(XDo::moveTo(vtk, c));

@@ -2,16 +2,23 @@
 // save and reopen, copy/paste of views, export with progress.
 #include "BatchHarness.h"
 #include "GuiTestUtil.h"
+#include "InspectionActions.h"
+#include "InspectionEdits.h"
 #include "MainWindow.h"
+#include "MeasurementActors.h"
+#include "ObjectMode.h"
 #include "ParaViewActions.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
+#include "SceneRenderer.h"
+#include "SectionPlaneOutline.h"
 #include "SessionActions.h"
 #include "SessionController.h"
 #include "SessionDock.h"
 #include "ViewArea.h"
 #include "ViewController.h"
 #include "math/Quaternion.h"
+#include "math/Transforms.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkCommand.h>
@@ -31,6 +38,11 @@
 using namespace qvtest;
 
 namespace {
+// [0, 1]^3, faces outwards.
+constexpr const char* kUnitBoxOff =
+    "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+    "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+
 struct SessionWindow : TestWindow {
   SessionWindow() : TestWindow(900, 700) { document.addSample(); }
   void press(char c) {
@@ -87,8 +99,7 @@ TEST(SessionWindow, PlaybackIsDrivenByTheClockAndLoops) {
 TEST(SessionWindow, SaveAndReopenRestoresTheSessionAndItsScene) {
   TempDir dir;
   const std::string mesh = dir.file("box.off");
-  writeText(mesh, "OFF\n8 6 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
-                  "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n");
+  writeText(mesh, kUnitBoxOff);
   const QString path = QString::fromStdString(dir.file("s.json"));
   qv::Session saved;
   {
@@ -190,4 +201,94 @@ TEST(SessionWindow, ExportsAParaViewScriptWithTheSampleAndItsPreviewedShear) {
   const QString pvcc = QString::fromStdString(dir.file("view.pvcc"));
   ASSERT_TRUE(w.window.paraViewActions()->exportCamera(pvcc));
   EXPECT_NE(readText(pvcc.toStdString()).find("<PVCameraConfiguration"), std::string::npos);
+}
+
+// Issue 18 in the window: a keyed section plane and a measurement go into
+// the session file, come back with it, and playback sets the plane in every
+// view of a four-view layout.
+TEST(SessionWindow, SectionPlanesAndMeasurementsSaveReopenAndPlayInEveryView) {
+  TempDir dir;
+  const std::string mesh = dir.file("box.off");
+  writeText(mesh, kUnitBoxOff);
+  const QString path = QString::fromStdString(dir.file("cut.json"));
+  qv::Measurement m;
+  m.name = "edge";
+  m.a = {"box", qv::Vec3(0, 0, 1)};
+  m.b = {"box", qv::Vec3(1, 0, 1)};
+  m.distance = 1.0;
+  {
+    SessionWindow w;
+    ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(mesh)}).isEmpty());
+    w.press('c'); // the plane through L facing the camera
+    ASSERT_TRUE(w.document.scene().section.enabled);
+    w.press('k');
+    w.turn(0.6);
+    w.press('C'); // flipped at the second key frame
+    w.press('k');
+    w.window.inspectionActions()->edits()->addMeasurement(m);
+    w.window.inspectionActions()->edits()->setObjectClipped(*w.document.scene().find("box"),
+                                                            false); // kept whole
+    ASSERT_TRUE(w.window.sessionActions()->saveSession(path));
+    w.document.undoStack()->setClean();
+  }
+  const auto file = readJson(path.toStdString());
+  ASSERT_EQ(file["keyframes"].size(), 2u);
+  EXPECT_EQ(file["keyframes"][0]["clip"]["enabled"], true);
+  EXPECT_EQ(file["measurements"][0]["name"], "edge");
+
+  SessionWindow again;
+  again.window.viewArea()->setLayoutMode(qv::ViewArea::Layout::Quad);
+  ASSERT_TRUE(again.window.sessionActions()->openSession(path));
+  ASSERT_EQ(again.document.scene().measurements.size(), 1u);
+  EXPECT_EQ(again.document.scene().measurements[0], m);
+  ASSERT_EQ(again.document.scene().size(), 1u); // the session's scene: the box
+  EXPECT_FALSE(again.document.scene().at(0).clipped);
+  EXPECT_EQ(file["meshes"][0]["clipped"], false);
+  again.window.session()->seek(1.0); // the second key frame: the flipped plane
+  const qv::SectionPlane at1 = again.document.scene().section;
+  EXPECT_TRUE(at1.enabled);
+  const qv::Vec3 n1(file["keyframes"][1]["clip"]["normal"][0].get<double>(),
+                    file["keyframes"][1]["clip"]["normal"][1].get<double>(),
+                    file["keyframes"][1]["clip"]["normal"][2].get<double>());
+  EXPECT_EQ(at1.normal, n1);
+  QTest::qWait(50); // the views redraw measurements once the event loop runs
+  for (int i = 0; i < again.window.viewArea()->viewCount(); ++i) {
+    qv::RenderView* v = again.window.viewArea()->view(i);
+    EXPECT_TRUE(v->controller().sceneRenderer().sectionOutline().visible()) << "view " << i;
+    EXPECT_EQ(v->controller().sceneRenderer().measurementActors().labelCount(), 1u) << i;
+  }
+  again.document.undoStack()->setClean();
+  again.window.session()->setModified(false);
+}
+
+// A measurement's ends lie on the vertices: baking a shear/scale moves them
+// with the surface, and undo brings them back. Hiding the plane (by undo)
+// ends a pick of it.
+TEST(SessionWindow, MeasurementEndsFollowABakeAndAHiddenPlaneIsNotPicked) {
+  SessionWindow w;
+  qv::Scene& scene = w.document.scene();
+  qv::Measurement m;
+  m.name = "m1";
+  m.a = {"trefoil", qv::Vec3(1, 0, 0)};
+  m.b = {"trefoil", qv::Vec3(0, 2, 0)};
+  w.window.inspectionActions()->edits()->addMeasurement(m);
+  const qv::Mat4 scale = qv::scaling(qv::Vec3(2.0, 1.0, 1.0));
+  w.document.setPreview(0, scale);
+  const qv::Vec3 shown = *scene.worldPoint(scene.measurements[0].a);
+  EXPECT_NEAR(glm::length(shown - qv::Vec3(2, 0, 0)), 0.0, 1e-12); // drawn through the preview
+  w.document.bakePreview(0);
+  EXPECT_NEAR(glm::length(*scene.worldPoint(scene.measurements[0].a) - shown), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(scene.measurements[0].a.point - qv::Vec3(2, 0, 0)), 0.0, 1e-12);
+  w.document.undoStack()->undo();
+  EXPECT_NEAR(glm::length(scene.measurements[0].a.point - qv::Vec3(1, 0, 0)), 0.0, 1e-12);
+
+  w.press('c');
+  ASSERT_TRUE(scene.section.enabled);
+  qv::ObjectMode& mode = w.window.activeView()->controller().objectMode();
+  mode.selectSectionPlane();
+  ASSERT_TRUE(mode.sectionPlaneSelected());
+  w.document.undoStack()->undo(); // the Show Section Plane step
+  EXPECT_FALSE(scene.section.enabled);
+  EXPECT_FALSE(mode.active());
+  w.document.undoStack()->setClean();
 }
