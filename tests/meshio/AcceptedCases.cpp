@@ -27,12 +27,23 @@ std::vector<AcceptedCase> acceptedCases() {
   }
   lists.u8(1).u8('m');
   lists.u8(3).i32(0).i32(1).i32(2).u8(2).f32(0).f32(1);
-  qvtest::Bytes stripsAndFaces;
-  stripsAndFaces.text(plyHeader("ascii", "element vertex 3\n" + kXyz + "element face 1\n" +
+  qvtest::Bytes stripsAndFaces; // a face, then a strip that continues it
+  stripsAndFaces.text(plyHeader("ascii", "element vertex 4\n" + kXyz + "element face 1\n" +
                                              kFaceList +
                                              "element tristrips 1\n"
                                              "property list int int vertex_indices\n"));
-  stripsAndFaces.text("0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 2\n");
+  stripsAndFaces.text("0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n");
+  qvtest::Bytes strips; // igea.ply's layout: one record, -1 restarts, degenerate joins
+  strips.text(plyHeader("binary_little_endian", "element vertex 6\n" + kXyz +
+                                                    "element tristrips 1\n"
+                                                    "property list int int vertex_indices\n"));
+  for (int i = 0; i < 6; ++i) { // a 3 x 2 grid of points: x = i / 2, y = i % 2
+    strips.f32(float(i / 2)).f32(float(i % 2)).f32(0);
+  }
+  // 0 1 2 3 4 5: four triangles; then -1 and a repeat that is only a join.
+  for (int v : {10, 0, 1, 2, 3, 4, 5, -1, 4, 4, 5}) {
+    strips.i32(v);
+  }
   return {
       {"off-comment-after-header.off", "OFF with comments after the header and a vertex",
        qvtest::kCubeOff, 8, 6, ""},
@@ -42,8 +53,9 @@ std::vector<AcceptedCase> acceptedCases() {
        binaryPlyTetrahedron(false), 4, 4, ""},
       {"ply-list-properties.ply", "lists on vertices, an extra element, texcoords on faces",
        lists.str(), 3, 1, ""},
-      {"ply-tristrips-and-faces.ply", "faces and triangle strips", stripsAndFaces.str(), 3, 1,
-       "element 'tristrips' ignored"},
+      {"ply-tristrips-and-faces.ply", "faces and triangle strips", stripsAndFaces.str(), 4, 2, ""},
+      {"ply-tristrips.ply", "triangle strips with a restart (like igea.ply)", strips.str(), 6, 4,
+       ""},
       {"stl-solid-header-binary.stl", "binary STL whose 80-byte header starts with `solid`",
        binaryStl(cubeTriangles(), "solid cube"), 8, 12, ""},
       {"obj-missing-mtllib.obj", "OBJ naming a material file that does not exist", kCubeObj, 8, 6,

@@ -140,7 +140,7 @@ std::vector<HostileCase> plyCases() {
                         "element vertex 3\n" + kXyz +
                             "element tristrips 1\nproperty list int int vertex_indices\n"));
   strips.f32(0).f32(0).f32(0).f32(1).f32(0).f32(0).f32(0).f32(1).f32(0);
-  strips.i32(3).i32(0).i32(1).i32(2);
+  strips.i32(5).i32(0).i32(1).i32(-1).i32(2).i32(7);
   Bytes truncated;
   truncated.text(plyHeader("binary_little_endian", "element vertex 3\n" + kXyz +
                                                        "element face 2\n" + kFaceList +
@@ -170,8 +170,8 @@ std::vector<HostileCase> plyCases() {
        "header declares 1000000000 vertices but the file has room for at most 3"},
       {"ply-huge-face-count.ply", "binary, `element face 1000000000`", hugeFaces.str(),
        "header declares 1000000000 faces but the file has room for at most 13"},
-      {"ply-tristrips.ply", "triangle strips instead of faces (like igea.ply)", strips.str(),
-       "holds triangle strips, which are not supported"},
+      {"ply-tristrips-bad-index.ply", "a triangle strip naming a vertex that does not exist",
+       strips.str(), "'tristrips' record 0 refers to vertex 7 but there are 3 vertices"},
       {"ply-truncated-ascii.ply", "ASCII, ends after 2 of 3 vertices",
        plyHeader("ascii", tri) + "0 0 0\n1 0 0\n",
        "header declares 3 vertices but the file has room for at most 2"},

@@ -10,6 +10,7 @@
 #include "meshio/MeshWriter.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <glm/glm.hpp>
 
 #include <atomic>
 #include <cmath>
@@ -298,4 +299,39 @@ TEST(MeshLoading, ConcurrentLoadsAndSavesGiveTheRightMeshes) {
     th.join();
   }
   EXPECT_EQ(wrong.load(), 0);
+}
+
+// Issue 15: a long PLY triangle strip (longer than the reader's window, so
+// its trimming is exercised) becomes triangles that all keep the strip's
+// orientation, and the surface is one sheet with one boundary.
+TEST(MeshLoading, ALongPlyTriangleStripKeepsItsOrientationThroughout) {
+  TempDir dir;
+  const int columns = 150; // a 2 x 150 ribbon: 298 triangles from one strip
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(2 * columns) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element tristrips 1\nproperty list int int vertex_indices\nend_header\n";
+  for (int i = 0; i < 2 * columns; ++i) {
+    ply += std::to_string(i / 2) + " " + std::to_string(i % 2) + " 0\n";
+  }
+  ply += std::to_string(2 * columns);
+  for (int i = 0; i < 2 * columns; ++i) {
+    ply += " " + std::to_string(i);
+  }
+  ply += "\n";
+  const std::string path = dir.write("ribbon.ply", ply);
+  const qv::LoadedMesh m = qv::loadMesh(path);
+  const qv::MeshInfo info = qv::computeMeshInfo(m);
+  EXPECT_EQ(info.faces, static_cast<std::size_t>(2 * columns - 2));
+  EXPECT_EQ(info.boundaryLoops, 1u);
+  EXPECT_EQ(info.nonManifoldVertices, 0u);
+  EXPECT_EQ(m.duplicatedVertices, 0u);
+  for (const auto fh : m.mesh->faces()) {
+    std::vector<glm::dvec3> p;
+    for (const auto vh : m.mesh->fv_range(fh)) {
+      const auto& q = m.mesh->point(vh);
+      p.emplace_back(q[0], q[1], q[2]);
+    }
+    ASSERT_EQ(p.size(), 3u);
+    EXPECT_LT(glm::cross(p[1] - p[0], p[2] - p[0]).z, 0.0) << "face " << fh.idx();
+  }
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iostream>
 #include <sstream>
 
 namespace {
@@ -97,26 +98,31 @@ TEST(MeshPublic, KnownPropertiesOfTheCollection) {
   }
 }
 
-TEST(MeshPublic, IgeaTriangleStripsGiveAClearErrorAndVtkAgreesOnVertices) {
+TEST(MeshPublic, IgeaTriangleStripsLoadAsTrianglesOnVtksVertices) {
   REQUIRE_SHARED_MESHES();
   const fs::path igea = meshDir() / "igea.ply";
   if (!fs::exists(igea)) {
     GTEST_SKIP() << "no igea.ply in " << meshDir().string();
   }
-  try {
-    qv::loadMesh(igea.string());
-    ADD_FAILURE() << "igea.ply loaded although quatview does not read triangle strips";
-  } catch (const qv::MeshLoadError& e) {
-    EXPECT_NE(e.problem().find("triangle strips, which are not supported"), std::string::npos)
-        << e.what();
-  }
-  // What is comparable: the vertices the header declares, and their bounds.
-  std::ifstream in(igea, std::ios::binary);
-  std::stringstream bytes;
-  bytes << in.rdbuf();
-  const qv::PlyHeader header = qv::parsePlyHeader(bytes.str());
+  // Issue 15: its one 'tristrips' record (-1 restarts) becomes triangles.
+  qv::LoadedMesh ours;
+  ASSERT_NO_THROW(ours = qv::loadMesh(igea.string()));
+  const qv::MeshInfo info = qv::computeMeshInfo(ours);
+  EXPECT_GT(info.faces, 100000u);
+  EXPECT_EQ(info.faceSizes.size(), 1u); // triangles only
+  EXPECT_EQ(info.nonManifoldEdges, 0u);
+  EXPECT_TRUE(info.closed); // the head is one closed surface
+  EXPECT_EQ(info.eulerCharacteristic, 2);
+  EXPECT_FALSE(info.facesInward);
+  const qvtest::MeshSummary a = qvtest::summarize(ours);
   const qvtest::MeshSummary vtk = qvtest::readWithVtk(igea.string());
-  ASSERT_NE(header.find("vertex"), nullptr);
-  EXPECT_EQ(header.find("vertex")->count, vtk.points);
-  EXPECT_GT(vtk.bounds[1], vtk.bounds[0]);
+  EXPECT_EQ(a.points, vtk.points);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(a.bounds[i], vtk.bounds[i], 1e-5 * (1.0 + std::fabs(vtk.bounds[i]))) << i;
+  }
+  if (vtk.polygons > 0) { // vtkPLYReader reads strips too: the same surface
+    EXPECT_NEAR(a.area, vtk.area, 1e-5 * vtk.area);
+  }
+  std::cout << "[public] igea.ply: " << info.faces << " triangles from strips, VTK " << vtk.polygons
+            << " cells" << std::endl;
 }

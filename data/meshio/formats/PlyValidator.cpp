@@ -88,17 +88,39 @@ VertexLayout vertexLayout(const PlyElement& vertex) {
   return l;
 }
 
-// The elements quatview reads and where the face's index list is.
+// The elements quatview reads and where their index lists are.
 struct PlyElements {
   const PlyElement* vertex = nullptr;
   const PlyElement* face = nullptr; // may be absent: a point cloud
   int indicesAt = -1;               // the face's vertex_indices property
+  // Stanford-style triangle strips (igea.ply): one index list per record,
+  // -1 restarts the strip. Read beside faces, as MeshLab and VTK do.
+  const PlyElement* strips = nullptr;
+  int stripIndicesAt = -1;
   VertexLayout layout;
   std::size_t last = 0; // the last element read; later ones are never touched
 };
 
+// Where an element's integer list of vertex indices is; throws if it has none.
+int indexList(const PlyElement& e, const char* what) {
+  int at = e.indexOf("vertex_indices");
+  if (at < 0) {
+    at = e.indexOf("vertex_index");
+  }
+  if (at < 0 || !e.properties[static_cast<std::size_t>(at)].isList) {
+    throw MeshFormatError(std::string("PLY ") + what +
+                          " element has no 'vertex_indices' list property");
+  }
+  const PlyType itemType = e.properties[static_cast<std::size_t>(at)].type;
+  if (!plyTypeIsInteger(itemType)) {
+    throw MeshFormatError(std::string("PLY ") + what + " vertex_indices are stored as " +
+                          plyTypeName(itemType) + "; vertex indices must be integers");
+  }
+  return at;
+}
+
 // Step 1: what the header declares, checked before any data is read.
-PlyElements findElements(const PlyHeader& header, std::vector<std::string>& warnings) {
+PlyElements findElements(const PlyHeader& header) {
   PlyElements el;
   el.vertex = header.find("vertex");
   if (el.vertex == nullptr) {
@@ -107,26 +129,11 @@ PlyElements findElements(const PlyHeader& header, std::vector<std::string>& warn
   el.layout = vertexLayout(*el.vertex);
   el.face = header.find("face");
   if (el.face != nullptr) {
-    el.indicesAt = el.face->indexOf("vertex_indices");
-    if (el.indicesAt < 0) {
-      el.indicesAt = el.face->indexOf("vertex_index");
-    }
-    if (el.indicesAt < 0 || !el.face->properties[static_cast<std::size_t>(el.indicesAt)].isList) {
-      throw MeshFormatError("PLY face element has no 'vertex_indices' list property");
-    }
-    const PlyType itemType = el.face->properties[static_cast<std::size_t>(el.indicesAt)].type;
-    if (!plyTypeIsInteger(itemType)) {
-      throw MeshFormatError(std::string("PLY face vertex_indices are stored as ") +
-                            plyTypeName(itemType) + "; vertex indices must be integers");
-    }
+    el.indicesAt = indexList(*el.face, "face");
   }
-  const PlyElement* strips = header.find("tristrips");
-  if (strips != nullptr && strips->count > 0) {
-    if (el.face == nullptr || el.face->count == 0) {
-      throw MeshFormatError("PLY element 'tristrips' holds triangle strips, which are not "
-                            "supported; quatview reads PLY 'face' elements only");
-    }
-    warnings.push_back("element 'tristrips' ignored: triangle strips are not supported");
+  el.strips = header.find("tristrips");
+  if (el.strips != nullptr) {
+    el.stripIndicesAt = indexList(*el.strips, "tristrips");
   }
   if (el.vertex->count == 0) {
     throw MeshFormatError("contains no vertices (the header declares 0)");
@@ -136,7 +143,8 @@ PlyElements findElements(const PlyHeader& header, std::vector<std::string>& warn
                           " vertices, more than OpenMesh can index");
   }
   for (std::size_t i = 0; i < header.elements.size(); ++i) {
-    if (&header.elements[i] == el.vertex || &header.elements[i] == el.face) {
+    if (&header.elements[i] == el.vertex || &header.elements[i] == el.face ||
+        &header.elements[i] == el.strips) {
       el.last = i;
     }
   }
@@ -199,6 +207,61 @@ void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t 
   data.faceList.add(indices, FaceList::Repeats::Drop);
 }
 
+// One strip's index list (-1 restarts it) as triangles: (s0 s1 s2), (s2 s1
+// s3), (s2 s3 s4), ... so every triangle keeps the strip's orientation. The
+// degenerate triangles strips use to turn corners are joins, not faces: they
+// are left out without a word.
+void readStripIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t r,
+                      const PlyProperty& p, std::uint64_t count, std::uint64_t nv, PlyData& data,
+                      std::vector<std::uint32_t>& run) {
+  PlyValue value;
+  const std::uint64_t perItem = reader.binary() ? plyTypeSize(p.type) : 1;
+  if (count > reader.remaining() / perItem) {
+    throw MeshFormatError(recordName(e, r) + " says it has " + std::to_string(count) +
+                          " strip indices but the file ends first");
+  }
+  run.clear();
+  std::uint32_t tri[3];
+  std::vector<std::uint32_t> one;
+  for (std::uint64_t j = 0; j < count; ++j) {
+    reader.read(p.type, value);
+    if (value.status != NumberStatus::Ok) {
+      throw MeshFormatError(recordName(e, r) + " has an invalid vertex index '" + value.text() +
+                            "'");
+    }
+    if (value.integer == -1) {
+      run.clear();
+      continue;
+    }
+    if (value.integer < 0 || static_cast<std::uint64_t>(value.integer) >= nv) {
+      throw MeshFormatError(recordName(e, r) + " refers to vertex " +
+                            std::to_string(value.integer) + " but there are " +
+                            counted(nv, "vertex", "vertices"));
+    }
+    run.push_back(static_cast<std::uint32_t>(value.integer));
+    const std::size_t k = run.size();
+    if (k < 3) {
+      continue;
+    }
+    const bool odd = (k - 3) % 2 == 1;
+    tri[0] = run[k - (odd ? 2 : 3)];
+    tri[1] = run[k - (odd ? 3 : 2)];
+    tri[2] = run[k - 1];
+    if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) {
+      data.arrays.addFace(tri, 3);
+      one.assign(tri, tri + 3);
+      data.faceList.add(one, FaceList::Repeats::Drop);
+    }
+    // Only the last two matter from here on: the run stays small.
+    if (k > 64) {
+      run.erase(run.begin(), run.end() - 2);
+      if ((k - 2) % 2 == 1) { // keep the parity of the next triangle
+        run.insert(run.begin(), run.front());
+      }
+    }
+  }
+}
+
 // A vertex's scalar at property `at`, into its position, normal or colour.
 void takeVertexValue(const PlyValue& value, const PlyProperty& p, int at, const VertexLayout& l,
                      const std::string& record, float xyz[3], float n[3], unsigned char rgb[3]) {
@@ -249,6 +312,7 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
     const PlyElement& e = header.elements[ei];
     const bool isVertex = &e == el.vertex;
     const bool isFace = &e == el.face;
+    const bool isStrips = &e == el.strips;
     for (std::uint64_t r = 0; r < e.count; ++r) {
       float xyz[3] = {0, 0, 0};
       float n[3] = {0, 0, 0};
@@ -267,6 +331,8 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
           const auto count = static_cast<std::uint64_t>(value.integer);
           if (isFace && at == el.indicesAt) {
             readFaceIndices(reader, e, r, p, count, nv, data, indices);
+          } else if (isStrips && at == el.stripIndicesAt) {
+            readStripIndices(reader, e, r, p, count, nv, data, indices);
           } else if (!reader.skip(p.type, count)) {
             endOfData(e, r);
           }
@@ -308,7 +374,7 @@ MeshFileScan validatePly(std::string_view bytes) {
   scan.detail = header.encoding == PlyEncoding::Ascii                ? "ASCII PLY"
                 : header.encoding == PlyEncoding::BinaryLittleEndian ? "binary little-endian PLY"
                                                                      : "binary big-endian PLY";
-  const PlyElements el = findElements(header, scan.warnings);
+  const PlyElements el = findElements(header);
   PlyValueReader reader(bytes.substr(header.dataOffset), header.encoding);
   checkRoom(header, el, reader);
   PlyData data = readRecords(header, el, reader);
