@@ -33,10 +33,6 @@ InspectionTools::~InspectionTools() {
   renderer_->RemoveActor2D(label_);
 }
 
-vtkTextActor* InspectionTools::probeLabel() const {
-  return label_;
-}
-
 void InspectionTools::setScene(Scene* scene) {
   if (scene != scene_) {
     pending_.reset();

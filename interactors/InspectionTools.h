@@ -55,7 +55,6 @@ public:
   bool probing() const { return probe_; }
   // A mouse move at (x, y) with no button down: reads the surface there.
   void hover(int x, int y);
-  vtkTextActor* probeLabel() const;
 
 private:
   void applySection(const SectionPlane& p);

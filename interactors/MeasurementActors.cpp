@@ -47,10 +47,6 @@ MeasurementActors::~MeasurementActors() {
   renderer_->RemoveActor(dots_);
 }
 
-vtkBillboardTextActor3D* MeasurementActors::label(std::size_t i) const {
-  return labels_.at(i);
-}
-
 void MeasurementActors::clear() {
   for (auto& l : labels_) {
     renderer_->RemoveActor(l);

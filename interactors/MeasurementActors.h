@@ -27,7 +27,6 @@ public:
   void sync(const Scene& scene, const std::optional<Vec3>& pending);
   // Labels drawn (for tests).
   std::size_t labelCount() const { return labels_.size(); }
-  vtkBillboardTextActor3D* label(std::size_t i) const;
 
 private:
   void clear();

@@ -97,10 +97,6 @@ Mat4 SectionPlaneOutline::frame() const {
   return planeFrame(plane_, spin_);
 }
 
-vtkActor* SectionPlaneOutline::actor() const {
-  return actor_;
-}
-
 bool SectionPlaneOutline::visible() const {
   return actor_->GetVisibility() != 0;
 }

@@ -35,7 +35,6 @@ public:
   // Whether display point (x, y) lies within `pixels` of the drawn square.
   bool near(vtkRenderer* renderer, int x, int y, double pixels = 8.0) const;
   bool visible() const;
-  vtkActor* actor() const;
 
 private:
   vtkRenderer* renderer_;

@@ -20,7 +20,7 @@ namespace qv {
 
 InspectionActions::InspectionActions(QMainWindow* window, SceneDocument* document, ViewArea* area,
                                      std::function<int()> currentObject)
-    : QObject(window), window_(window), document_(document), area_(area),
+    : QObject(window), document_(document), area_(area),
       edits_(new InspectionEdits(document, this)),
       dock_(new MeasurementsDock(document, edits_, window)) {
   currentObject_ = std::move(currentObject);

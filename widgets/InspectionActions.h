@@ -51,7 +51,6 @@ private:
   void syncChecks();
   void scheduleRender();
 
-  QMainWindow* window_;
   SceneDocument* document_;
   ViewArea* area_;
   InspectionEdits* edits_;

@@ -237,27 +237,29 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   s += "]\n";
   s += "# Per mesh (index in MESHES): [(first frame, 4x4 world matrix, row-major)],\n";
   s += "# a new entry whenever the matrix changes.\n";
-  s += "MATRICES = {\n";
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    s += "    " + std::to_string(m) + ": [\n";
+  // {mesh: [(first frame, value), ...]} for MATRICES and CLIPS.
+  auto perMesh = [&](const char* name, std::size_t count, auto entries) {
+    s += std::string(name) + " = {\n";
+    for (std::size_t m = 0; m < count; ++m) {
+      s += "    " + std::to_string(m) + ": [\n";
+      for (const auto& [frame, text] : entries(m)) {
+        s += "        (" + std::to_string(frame) + ", " + text + "),\n";
+      }
+      s += "    ],\n";
+    }
+    s += "}\n";
+  };
+  perMesh("MATRICES", meshes.size(), [&](std::size_t m) {
+    std::vector<std::pair<int, std::string>> out;
     for (const auto& [frame, matrix] : changes[m]) {
       const auto rows = toRowMajor(matrix);
-      s += "        (" + std::to_string(frame) + ", " + list(rows.data(), rows.size()) + "),\n";
+      out.emplace_back(frame, list(rows.data(), rows.size()));
     }
-    s += "    ],\n";
-  }
-  s += "}\n";
+    return out;
+  });
   s += "# Per mesh: [(first frame, None or (origin, normal) of the section plane in the\n";
   s += "# mesh's own coordinates; the side the normal points into is kept)].\n";
-  s += "CLIPS = {\n";
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    s += "    " + std::to_string(m) + ": [\n";
-    for (const auto& [frame, clip] : clips[m]) {
-      s += "        (" + std::to_string(frame) + ", " + clip + "),\n";
-    }
-    s += "    ],\n";
-  }
-  s += "}\n";
+  perMesh("CLIPS", meshes.size(), [&](std::size_t m) { return clips[m]; });
   s += script.substr(split);
   return s;
 }

@@ -175,29 +175,44 @@ struct PlyData {
   FaceList faceList;
 };
 
+// An index list of `count` items must fit in what is left of the data
+// (`what` names its items in the message).
+void checkListRoom(const PlyValueReader& reader, const PlyElement& e, std::uint64_t r,
+                   const PlyProperty& p, std::uint64_t count, const char* what) {
+  const std::uint64_t perItem = reader.binary() ? plyTypeSize(p.type) : 1;
+  if (count > reader.remaining() / perItem) {
+    throw MeshFormatError(recordName(e, r) + " says it has " + std::to_string(count) + " " + what +
+                          " but the file ends first");
+  }
+}
+
+// One vertex index of a list, checked against the vertex count; -1 when
+// `restart` allows it (a strip's restart), returned as is.
+std::int64_t readVertexIndex(PlyValueReader& reader, const PlyElement& e, std::uint64_t r,
+                             const PlyProperty& p, std::uint64_t nv, bool restart) {
+  PlyValue value;
+  reader.read(p.type, value);
+  if (value.status != NumberStatus::Ok) {
+    throw MeshFormatError(recordName(e, r) + " has an invalid vertex index '" + value.text() + "'");
+  }
+  if (restart && value.integer == -1) {
+    return -1;
+  }
+  if (value.integer < 0 || static_cast<std::uint64_t>(value.integer) >= nv) {
+    throw MeshFormatError(recordName(e, r) + " refers to vertex " + std::to_string(value.integer) +
+                          " but there are " + counted(nv, "vertex", "vertices"));
+  }
+  return value.integer;
+}
+
 // One face's index list: every index checked against the vertex count.
 void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t r,
                      const PlyProperty& p, std::uint64_t count, std::uint64_t nv, PlyData& data,
                      std::vector<std::uint32_t>& indices) {
-  PlyValue value;
-  const std::uint64_t perItem = reader.binary() ? plyTypeSize(p.type) : 1;
-  if (count > reader.remaining() / perItem) {
-    throw MeshFormatError(recordName(e, r) + " says it has " + std::to_string(count) +
-                          " vertices but the file ends first");
-  }
+  checkListRoom(reader, e, r, p, count, "vertices");
   indices.clear();
   for (std::uint64_t j = 0; j < count; ++j) {
-    reader.read(p.type, value);
-    if (value.status != NumberStatus::Ok) {
-      throw MeshFormatError(recordName(e, r) + " has an invalid vertex index '" + value.text() +
-                            "'");
-    }
-    if (value.integer < 0 || static_cast<std::uint64_t>(value.integer) >= nv) {
-      throw MeshFormatError(recordName(e, r) + " refers to vertex " +
-                            std::to_string(value.integer) + " but there are " +
-                            counted(nv, "vertex", "vertices"));
-    }
-    indices.push_back(static_cast<std::uint32_t>(value.integer));
+    indices.push_back(static_cast<std::uint32_t>(readVertexIndex(reader, e, r, p, nv, false)));
   }
   // A face of fewer than 3 corners is no face to any reader (the face list
   // counts it as dropped); keeping it out bounds the arrays by the data.
@@ -214,31 +229,17 @@ void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t 
 void readStripIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t r,
                       const PlyProperty& p, std::uint64_t count, std::uint64_t nv, PlyData& data,
                       std::vector<std::uint32_t>& run) {
-  PlyValue value;
-  const std::uint64_t perItem = reader.binary() ? plyTypeSize(p.type) : 1;
-  if (count > reader.remaining() / perItem) {
-    throw MeshFormatError(recordName(e, r) + " says it has " + std::to_string(count) +
-                          " strip indices but the file ends first");
-  }
+  checkListRoom(reader, e, r, p, count, "strip indices");
   run.clear();
   std::uint32_t tri[3];
   std::vector<std::uint32_t> one;
   for (std::uint64_t j = 0; j < count; ++j) {
-    reader.read(p.type, value);
-    if (value.status != NumberStatus::Ok) {
-      throw MeshFormatError(recordName(e, r) + " has an invalid vertex index '" + value.text() +
-                            "'");
-    }
-    if (value.integer == -1) {
+    const std::int64_t index = readVertexIndex(reader, e, r, p, nv, true);
+    if (index == -1) {
       run.clear();
       continue;
     }
-    if (value.integer < 0 || static_cast<std::uint64_t>(value.integer) >= nv) {
-      throw MeshFormatError(recordName(e, r) + " refers to vertex " +
-                            std::to_string(value.integer) + " but there are " +
-                            counted(nv, "vertex", "vertices"));
-    }
-    run.push_back(static_cast<std::uint32_t>(value.integer));
+    run.push_back(static_cast<std::uint32_t>(index));
     const std::size_t k = run.size();
     if (k < 3) {
       continue;
