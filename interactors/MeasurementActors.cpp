@@ -1,13 +1,14 @@
 #include "MeasurementActors.h"
 
-#include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
+#include <vtkActor2D.h>
 #include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <cstdio>
@@ -16,24 +17,24 @@ namespace qv {
 namespace {
 constexpr double kColor[3] = {1.0, 0.45, 0.25};
 
-vtkSmartPointer<vtkActor> overlayActor(vtkRenderer* renderer) {
+vtkSmartPointer<vtkActor2D> overlayActor(vtkRenderer* renderer) {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  auto world = vtkSmartPointer<vtkCoordinate>::New();
+  world->SetCoordinateSystemToWorld(); // points in the world, drawn over the scene
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
   mapper->SetInputData(poly);
-  auto a = vtkSmartPointer<vtkActor>::New();
+  mapper->SetTransformCoordinate(world);
+  auto a = vtkSmartPointer<vtkActor2D>::New();
   a->SetMapper(mapper);
   a->PickableOff(); // m and P snap to surfaces, never to a measurement's own line
-  a->UseBoundsOff();
-  a->GetProperty()->LightingOff();
   a->GetProperty()->SetColor(kColor[0], kColor[1], kColor[2]);
   a->GetProperty()->SetLineWidth(2.0);
   a->GetProperty()->SetPointSize(7.0);
-  a->GetProperty()->SetRenderPointsAsSpheres(true);
-  renderer->AddActor(a);
+  renderer->AddActor2D(a);
   return a;
 }
 
-vtkPolyData* dataOf(vtkActor* a) {
+vtkPolyData* dataOf(vtkActor2D* a) {
   return vtkPolyData::SafeDownCast(a->GetMapper()->GetInputDataObject(0, 0));
 }
 } // namespace
@@ -43,13 +44,13 @@ MeasurementActors::MeasurementActors(vtkRenderer* renderer)
 
 MeasurementActors::~MeasurementActors() {
   clear();
-  renderer_->RemoveActor(lines_);
-  renderer_->RemoveActor(dots_);
+  renderer_->RemoveActor2D(lines_);
+  renderer_->RemoveActor2D(dots_);
 }
 
 void MeasurementActors::clear() {
   for (auto& l : labels_) {
-    renderer_->RemoveActor(l);
+    renderer_->RemoveActor2D(l);
   }
   labels_.clear();
 }
@@ -77,19 +78,18 @@ void MeasurementActors::sync(const Scene& scene, const std::optional<Vec3>& pend
     dot(*b);
     char text[160];
     std::snprintf(text, sizeof text, "%s: %.4g", m.name.c_str(), glm::length(*b - *a));
-    auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+    auto label = vtkSmartPointer<vtkTextActor>::New();
     label->SetInput(text);
     const Vec3 mid = 0.5 * (*a + *b);
-    label->SetPosition(mid.x, mid.y, mid.z);
-    label->SetDisplayOffset(6, 6);
+    label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    label->GetPositionCoordinate()->SetValue(mid.x, mid.y, mid.z);
     label->PickableOff();
-    label->UseBoundsOff();
     vtkTextProperty* tp = label->GetTextProperty();
     tp->SetFontSize(15);
     tp->SetColor(1, 1, 1);
     tp->SetBackgroundColor(0.1, 0.1, 0.12);
     tp->SetBackgroundOpacity(0.7);
-    renderer_->AddActor(label);
+    renderer_->AddActor2D(label);
     labels_.push_back(label);
   }
   if (pending) {

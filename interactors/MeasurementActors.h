@@ -1,6 +1,8 @@
 #pragma once
 // How a view draws the scene's measurements: a line between the two ends,
-// a dot at each, and a label at the middle with the name and the distance.
+// a dot at each, and a label at the middle with the name and the distance,
+// all as overlays placed by world coordinates, so the surface never hides
+// them (a line between two points of a tube runs through its inside).
 // A measurement whose object is gone is not drawn. The first end of one
 // being placed (m pressed once) shows as a dot.
 #include "scene/Scene.h"
@@ -10,8 +12,8 @@
 #include <optional>
 #include <vector>
 
-class vtkActor;
-class vtkBillboardTextActor3D;
+class vtkActor2D;
+class vtkTextActor;
 class vtkRenderer;
 
 namespace qv {
@@ -32,9 +34,9 @@ private:
   void clear();
 
   vtkRenderer* renderer_;
-  vtkSmartPointer<vtkActor> lines_;
-  vtkSmartPointer<vtkActor> dots_;
-  std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels_;
+  vtkSmartPointer<vtkActor2D> lines_;
+  vtkSmartPointer<vtkActor2D> dots_;
+  std::vector<vtkSmartPointer<vtkTextActor>> labels_;
 };
 
 } // namespace qv
