@@ -22,6 +22,78 @@ QSize parseSize(const QString& text) {
   return {w, h};
 }
 
+namespace {
+
+// "a,b,c": exactly `count` numbers separated by commas (blanks allowed).
+bool parseNumbers(const QString& text, int count, double* out) {
+  const QStringList parts = text.split(QLatin1Char(','));
+  bool ok = parts.size() == count;
+  for (int i = 0; ok && i < count; ++i) {
+    out[i] = parts[i].trimmed().toDouble(&ok);
+  }
+  return ok;
+}
+
+// --color-by and the options that shape it, checked as a whole.
+void parseColoring(const QCommandLineParser& parser, const QCommandLineOption& colorBy,
+                   const QCommandLineOption& component, const QCommandLineOption& colormap,
+                   const QCommandLineOption& range, const QCommandLineOption& logScale,
+                   const QCommandLineOption& scalarBar, AppOptions& o) {
+  if (!parser.isSet(colorBy)) {
+    for (const QCommandLineOption* opt : {&component, &colormap, &range, &logScale, &scalarBar}) {
+      if (parser.isSet(*opt)) {
+        o.error = QStringLiteral("--%1 needs --color-by").arg(opt->names().first());
+        return;
+      }
+    }
+    return;
+  }
+  Coloring c;
+  c.array = parser.value(colorBy).trimmed().toStdString();
+  if (c.array.empty()) {
+    o.error = QStringLiteral("--color-by wants the name of an array");
+    return;
+  }
+  if (parser.isSet(component)) {
+    const QString v = parser.value(component).trimmed().toLower();
+    bool ok = false;
+    const int n = v.toInt(&ok);
+    if (v == QLatin1String("magnitude")) {
+      c.component = kMagnitude;
+    } else if (v == QLatin1String("x") || v == QLatin1String("y") || v == QLatin1String("z")) {
+      c.component = v.at(0).toLatin1() - 'x';
+    } else if (ok && n >= 0) {
+      c.component = n;
+    } else {
+      o.error = QStringLiteral("--component wants 0, 1, 2, ..., x, y, z or magnitude, got '%1'")
+                    .arg(parser.value(component));
+      return;
+    }
+  }
+  if (parser.isSet(colormap)) {
+    c.colormap = parser.value(colormap).trimmed().toLower().toStdString();
+  }
+  if (parser.isSet(range)) {
+    double v[2] = {};
+    if (!parseNumbers(parser.value(range), 2, v)) {
+      o.error =
+          QStringLiteral("--range wants two numbers MIN,MAX, got '%1'").arg(parser.value(range));
+      return;
+    }
+    c.range = std::array<double, 2>{v[0], v[1]};
+  }
+  c.log = parser.isSet(logScale);
+  c.scalarBar = parser.isSet(scalarBar);
+  if (const std::string problem = coloringProblem(c); !problem.empty()) {
+    o.error = QStringLiteral("--color-by %1: %2")
+                  .arg(QString::fromStdString(c.array), QString::fromStdString(problem));
+    return;
+  }
+  o.coloring = c;
+}
+
+} // namespace
+
 AppOptions parseCommandLine(const QStringList& arguments) {
   AppOptions o;
   QCommandLineParser parser;
@@ -114,15 +186,41 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("A section plane through point X,Y,Z with normal NX,NY,NZ: the side\n"
                      "the normal points into is kept (c in a view)."),
       QStringLiteral("X,Y,Z,NX,NY,NZ"));
-  for (const auto* opt :
-       {&help, &version,  &info,         &batch, &size,      &record,     &play,        &shot,
-        &dump, &session,  &frames,       &video, &fps,       &time,       &saveSession, &paraview,
-        &pvcc, &rotation, &rotationStep, &orbit, &orbitAxis, &orbitTurns, &clip}) {
+  const QCommandLineOption colorBy(
+      QStringLiteral("color-by"),
+      QStringLiteral("Colour each mesh by an array of its file (a PLY property, VTK point\n"
+                     "or cell data) or a computed field: mean-curvature,\n"
+                     "gaussian-curvature, triangle-quality, area, distance (to the other\n"
+                     "meshes). Vectors by their magnitude unless --component says."),
+      QStringLiteral("NAME"));
+  const QCommandLineOption component(
+      QStringLiteral("component"),
+      QStringLiteral("The component a vector array is coloured by: 0, 1, 2, ... (or x, y,\n"
+                     "z), or magnitude (default)."),
+      QStringLiteral("N"));
+  const QCommandLineOption colormap(
+      QStringLiteral("colormap"),
+      QStringLiteral("viridis (default), inferno, cividis, coolwarm (blue-white-red) or grey."),
+      QStringLiteral("MAP"));
+  const QCommandLineOption range(
+      QStringLiteral("range"),
+      QStringLiteral("Map MIN..MAX over the colormap (default: the values' finite range);\n"
+                     "values outside take the end colours."),
+      QStringLiteral("MIN,MAX"));
+  const QCommandLineOption logScale(
+      QStringLiteral("log"), QStringLiteral("A logarithmic colour scale (positive values)."));
+  const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
+                                     QStringLiteral("Show the colour bar of the colouring."));
+  for (const auto* opt : {&help,         &version,  &info,        &batch,      &size,     &record,
+                          &play,         &shot,     &dump,        &session,    &frames,   &video,
+                          &fps,          &time,     &saveSession, &paraview,   &pvcc,     &rotation,
+                          &rotationStep, &orbit,    &orbitAxis,   &orbitTurns, &clip,     &colorBy,
+                          &component,    &colormap, &range,       &logScale,   &scalarBar}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(
       QStringLiteral("files"),
-      QStringLiteral("Mesh files to open (OBJ, OFF, PLY, STL, OM); a session\n"
+      QStringLiteral("Mesh files to open (OBJ, OFF, PLY, STL, OM, VTP, VTK, VTU); a session\n"
                      "file (.json, .qvsession) opens as --session."),
       QStringLiteral("[FILE...]"));
   o.helpText = parser.helpText();
@@ -178,12 +276,8 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   number(fps, "fps", 0.001, o.fps);
   number(time, "time", 0.0, o.time);
   if (parser.isSet(clip) && o.error.isEmpty()) {
-    const QStringList parts = parser.value(clip).split(QLatin1Char(','));
     double v[6] = {};
-    bool ok = parts.size() == 6;
-    for (int i = 0; ok && i < 6; ++i) {
-      v[i] = parts[i].trimmed().toDouble(&ok);
-    }
+    const bool ok = parseNumbers(parser.value(clip), 6, v);
     const std::string problem =
         ok ? sectionPlaneProblem(Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])) : "";
     if (!ok) {
@@ -195,6 +289,9 @@ AppOptions parseCommandLine(const QStringList& arguments) {
     } else {
       o.clip = makeSectionPlane(Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5]));
     }
+  }
+  if (o.error.isEmpty()) {
+    parseColoring(parser, colorBy, component, colormap, range, logScale, scalarBar, o);
   }
   number(rotationStep, "rotation-step", 0.01, o.rotationStep);
   number(orbit, "orbit", 0.01, o.orbit);

@@ -1,6 +1,7 @@
 #pragma once
 // What the command line asked for. Parsed under a QCoreApplication, before
 // any display is needed, so --help, --version and --info work without one.
+#include "fields/Coloring.h"
 #include "inspect/SectionPlane.h"
 #include "math/NavigationMath.h"
 #include "session/OrbitSession.h"
@@ -40,6 +41,9 @@ struct AppOptions {
   double fps = 0.0;                    // --fps N (0: the session's own)
   double time = -1.0;                  // --time T (negative: not given)
   std::optional<SectionPlane> clip;    // --clip X,Y,Z,NX,NY,NZ
+  // --color-by NAME with --component, --colormap, --range, --log and
+  // --scalar-bar: every mesh opened from the command line is coloured so.
+  std::optional<Coloring> coloring;
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

@@ -18,6 +18,7 @@
 #include "fileio/AtomicFile.h"
 #include "meshio/MeshInfoJson.h"
 #include "paraview/ParaViewExport.h"
+#include "scene/SceneColoring.h"
 #include "session/SessionInterpolation.h"
 #include "vtkQuatviewTrackballStyle.h"
 
@@ -68,7 +69,8 @@ int runQuatview(int argc, char** argv) {
     for (const QString& f : options.files) {
       files.push_back(f.toStdString());
     }
-    return runInfoCommand(files, std::cout, std::cerr);
+    return runInfoCommand(files, std::cout, std::cerr,
+                          options.coloring ? options.coloring->array : std::string());
   }
   if (!options.exportParaView.isEmpty()) {
     return runParaViewExport(options);
@@ -112,6 +114,21 @@ int runQuatview(int argc, char** argv) {
       if (!errors.isEmpty()) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),
                              errors.join(QLatin1Char('\n')));
+      }
+    }
+    if (options.coloring) { // every object, as in batch
+      QStringList problems;
+      Scene& scene = document.scene();
+      for (std::size_t i = 0; i < scene.size(); ++i) {
+        const std::string problem = setColoring(scene, i, *options.coloring);
+        if (!problem.empty()) {
+          problems << QString::fromStdString(scene.at(i).file + ": " + problem);
+        }
+      }
+      emit document.objectsChanged();
+      if (!problems.isEmpty()) {
+        QMessageBox::warning(&window, QObject::tr("Could not colour"),
+                             problems.join(QLatin1Char('\n')));
       }
     }
     // As in batch: a session that keys the plane sets it, --clip does not.

@@ -17,6 +17,7 @@
 #include "meshio/MeshLoader.h"
 #include "paraview/ParaViewExport.h"
 #include "scene/Scene.h"
+#include "scene/SceneColoring.h"
 #include "session/OrbitSession.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
@@ -29,6 +30,8 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
 namespace qv {
 namespace {
@@ -37,7 +40,8 @@ int fail(const std::string& message) {
   return 1;
 }
 
-void addMesh(Scene& scene, const std::string& name, const std::string& file, bool clipped = true) {
+void addMesh(Scene& scene, const std::string& name, const std::string& file, bool clipped = true,
+             const Coloring& coloring = {}) {
   LoadedMesh loaded = loadMesh(file);
   const std::size_t i =
       scene.add(name, QFileInfo(QString::fromStdString(file)).absoluteFilePath().toStdString(),
@@ -45,9 +49,26 @@ void addMesh(Scene& scene, const std::string& name, const std::string& file, boo
   scene.at(i).normalsFromFile = loaded.normalsFromFile;
   scene.at(i).colorsFromFile = loaded.colorsFromFile;
   scene.at(i).loadWarnings = loaded.warnings;
+  scene.at(i).fields = std::move(loaded.fields);
   scene.at(i).clipped = clipped;
   for (const auto& w : loaded.warnings) {
     std::fprintf(stderr, "quatview: warning: %s: %s\n", file.c_str(), w.c_str());
+  }
+  // A session's colouring; "distance" needs the other meshes, so it is set
+  // again once all are in (colorScene).
+  scene.at(i).coloring = coloring;
+}
+
+// Resolves every object's colouring (--color-by overrides a session's);
+// throws naming the file of the first that cannot be coloured.
+void colorScene(Scene& scene, const std::optional<Coloring>& override) {
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const Coloring c = override ? *override : scene.at(i).coloring;
+    const std::string problem = setColoring(scene, i, c);
+    if (!problem.empty()) {
+      const std::string& file = scene.at(i).file;
+      throw std::runtime_error((file.empty() ? scene.at(i).name : file) + ": " + problem);
+    }
   }
 }
 
@@ -56,7 +77,8 @@ std::vector<MeshEntry> meshEntries(const Scene& scene) {
   std::vector<MeshEntry> out;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (!scene.at(i).file.empty()) {
-      out.push_back({scene.at(i).name, scene.at(i).file, scene.at(i).clipped});
+      out.push_back(
+          {scene.at(i).name, scene.at(i).file, scene.at(i).clipped, scene.at(i).coloring});
     }
   }
   return out;
@@ -84,7 +106,7 @@ int runBatch(const AppOptions& options) {
     if (!options.session.isEmpty()) {
       session = loadSession(options.session.toStdString());
       for (const MeshEntry& m : resolveMeshPaths(session, options.session.toStdString())) {
-        addMesh(scene, m.name, m.path, m.clipped);
+        addMesh(scene, m.name, m.path, m.clipped, m.coloring);
       }
     }
     for (const QString& file : options.files) {
@@ -93,6 +115,7 @@ int runBatch(const AppOptions& options) {
     if (scene.empty()) {
       scene.add("trefoil", "", "generated", makeTrefoilKnot());
     }
+    colorScene(scene, options.coloring);
   } catch (const std::exception& e) { // MeshLoadError, SessionError: one line naming the file
     return fail(e.what());
   }

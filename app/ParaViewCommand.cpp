@@ -1,14 +1,52 @@
 #include "ParaViewCommand.h"
 
+#include "meshio/MeshLoader.h"
 #include "paraview/ParaViewExport.h"
+#include "scene/SceneColoring.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
 namespace qv {
+namespace {
+
+// Coloured meshes (by the session, or --color-by for all) go to ParaView as
+// .vtp files beside the script holding the values quatview colours by.
+void colorForParaView(const Session& session, const std::string& sessionPath,
+                      const std::string& dir, const std::optional<Coloring>& override,
+                      ParaViewExportOptions& opts) {
+  const std::vector<MeshEntry> meshes = resolveMeshPaths(session, sessionPath);
+  const bool any = override || std::any_of(meshes.begin(), meshes.end(),
+                                           [](const MeshEntry& m) { return m.coloring.active(); });
+  if (!any) {
+    return;
+  }
+  Scene scene;
+  for (const MeshEntry& m : meshes) {
+    LoadedMesh loaded = loadMesh(m.path);
+    const std::size_t i = scene.add(m.name, m.path, loaded.format, std::move(loaded.mesh));
+    scene.at(i).fields = std::move(loaded.fields);
+  }
+  std::filesystem::create_directories(dir);
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const Coloring c = override ? *override : meshes[i].coloring;
+    if (!c.active()) {
+      continue;
+    }
+    if (const std::string problem = setColoring(scene, i, c); !problem.empty()) {
+      throw std::runtime_error(meshes[i].path + ": " + problem);
+    }
+    const std::string file =
+        (std::filesystem::path(dir) / ("colouring-" + std::to_string(i) + ".vtp")).string();
+    opts.coloring[scene.at(i).name] = writeParaViewColoring(scene, i, file);
+  }
+}
+
+} // namespace
 
 int runParaViewExport(const AppOptions& options) {
   namespace fs = std::filesystem;
@@ -34,6 +72,7 @@ int runParaViewExport(const AppOptions& options) {
       opts.fps = options.fps;
     }
     opts.clip = options.clip;
+    colorForParaView(session, sessionPath, dir, options.coloring, opts);
     exportParaViewScript(session, sessionPath, dir, opts);
     const std::string pvcc = (fs::path(dir) / "start.pvcc").string();
     exportParaViewCamera(sample(session, localTime(session, exportFrameTime(0, opts.fps))).camera,

@@ -4,9 +4,11 @@
 # The libraries make the layering a compile fact:
 #   quatview_math     math/     GLM only (reference 9.1-9.6)
 #   quatview_fileio   fileio/   the standard library only (atomic writes)
+#   quatview_fields   fields/   the standard library only: arrays on a surface, their
+#                               statistics and their colouring
 #   quatview_inspect  inspect/  math: section planes and measurements as values
-#   quatview_session  session/  math + inspect + fileio + JSON: no OpenMesh, no VTK
-#   quatview_data     mesh/ meshio/ scene/ batch/ paraview/, on top of those
+#   quatview_session  session/  math + inspect + fields + fileio + JSON: no OpenMesh, no VTK
+#   quatview_data     mesh/ meshio/ compute/ scene/ batch/ paraview/, on top of those
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(quatview_math STATIC
@@ -33,6 +35,17 @@ add_library(quatview_fileio STATIC
 target_include_directories(quatview_fileio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 quatview_target_options(quatview_fileio)
 
+add_library(quatview_fields STATIC
+  fields/FieldArray.cpp
+  fields/FieldStats.cpp
+  fields/Colormap.cpp
+  fields/ColormapData.cpp
+  fields/Coloring.cpp
+  fields/FieldHistogram.cpp
+)
+target_include_directories(quatview_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+quatview_target_options(quatview_fields)
+
 add_library(quatview_inspect STATIC
   inspect/SectionPlane.cpp
   inspect/Measurement.cpp
@@ -47,9 +60,10 @@ add_library(quatview_session STATIC
   session/SessionFrames.cpp
   session/CameraJson.cpp
   session/InspectJson.cpp
+  session/ColoringJson.cpp
   session/OrbitSession.cpp
 )
-target_link_libraries(quatview_session PUBLIC quatview_math quatview_inspect quatview_fileio
+target_link_libraries(quatview_session PUBLIC quatview_math quatview_inspect quatview_fields quatview_fileio
   nlohmann_json::nlohmann_json)
 quatview_target_options(quatview_session)
 
@@ -77,13 +91,24 @@ add_library(quatview_data STATIC
   meshio/formats/StlValidator.cpp
   meshio/formats/OmValidator.cpp
   meshio/formats/OmTopologyCheck.cpp
+  meshio/formats/VtkMessageCapture.cpp
+  meshio/formats/VtkLegacyReader.cpp
+  meshio/formats/VtkPrecheck.cpp
+  meshio/formats/VtkSurface.cpp
+  meshio/formats/VtkValidator.cpp
+  meshio/FieldTransfer.cpp
+  compute/ComputedFields.cpp
+  compute/Curvature.cpp
+  compute/DistanceField.cpp
   scene/Scene.cpp
+  scene/SceneColoring.cpp
   batch/EventLog.cpp
   batch/StateDump.cpp
   paraview/ParaViewExport.cpp
 )
-target_link_libraries(quatview_data PUBLIC quatview_session quatview_math quatview_fileio
-  OpenMeshCore VTK::CommonCore VTK::CommonDataModel nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(quatview_data PUBLIC quatview_session quatview_fields quatview_math quatview_fileio
+  OpenMeshCore VTK::CommonCore VTK::CommonDataModel nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE VTK::IOLegacy VTK::IOXML VTK::FiltersGeometry VTK::CommonMisc)
 quatview_target_options(quatview_data)
 
 # The pvbatch script is a Python file of its own (tools can read and check

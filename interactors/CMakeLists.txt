@@ -8,6 +8,7 @@ add_library(quatview_interactors STATIC
   SectionPlaneOutline.cpp
   MeasurementActors.cpp
   SurfaceProbe.cpp
+  SurfaceColoring.cpp
   InspectionTools.cpp
   KeyBindings.cpp
   EventRecorder.cpp

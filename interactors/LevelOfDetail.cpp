@@ -48,7 +48,8 @@ double surfaceArea(vtkPolyData* mesh) {
 }
 } // namespace
 
-vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleBudget) {
+vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleBudget,
+                                          bool copyCellData) {
   double b[6];
   full->GetBounds(b);
   const std::array<double, 3> extent = {b[1] - b[0], b[3] - b[2], b[5] - b[4]};
@@ -70,7 +71,7 @@ vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleB
   cluster->SetNumberOfDivisions(divisions);
   cluster->AutoAdjustNumberOfDivisionsOff();
   cluster->UseInputPointsOff(); // quadric-optimal positions: a smoother proxy
-  cluster->CopyCellDataOff();
+  cluster->SetCopyCellData(copyCellData);
   auto normals = vtkSmartPointer<vtkPolyDataNormals>::New();
   normals->SetInputConnection(cluster->GetOutputPort());
   normals->SplittingOff(); // smooth shading, like the full mesh

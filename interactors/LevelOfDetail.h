@@ -14,7 +14,10 @@ vtkIdType drawnTriangles(vtkPolyData* mesh);
 // A simplified copy of `full` with at most about `triangleBudget` triangles
 // (vtkQuadricClustering on a grid sized to the bounds, then smooth point
 // normals): the same silhouette to within a grid cell, a fraction of the
-// cost to draw. Point colours are not carried over.
-vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleBudget);
+// cost to draw. Point colours are not carried over; with `copyCellData` the
+// cell data is (each proxy triangle takes the values of an input cell it
+// came from), which is how a coloured mesh keeps its colours in a drag.
+vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleBudget,
+                                          bool copyCellData = false);
 
 } // namespace qv

@@ -3,10 +3,12 @@
 #include "LevelOfDetail.h"
 #include "MeasurementActors.h"
 #include "SectionPlaneOutline.h"
+#include "SurfaceColoring.h"
 #include "math/Transforms.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkColorTransferFunction.h>
 #include <vtkHedgeHog.h>
 #include <vtkMaskPoints.h>
 #include <vtkMatrix4x4.h>
@@ -18,6 +20,8 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
 
 #include <algorithm>
 
@@ -73,6 +77,8 @@ SceneRenderer::Entry SceneRenderer::makeEntry(const SceneObject& o) {
   mapper->SetScalarVisibility(o.colorsFromFile);
   e.surface = vtkSmartPointer<vtkActor>::New();
   e.surface->SetMapper(mapper);
+  e.fullMapper = mapper;
+  e.coloring = std::make_shared<SurfaceColoring>();
   vtkProperty* p = e.surface->GetProperty();
   p->SetAmbient(0.08);
   p->SetDiffuse(0.85);
@@ -114,6 +120,7 @@ void SceneRenderer::sync(const Scene& scene) {
     updateObject(scene, i);
   }
   updateGrid();
+  updateScalarBar(scene);
   // The outline's size follows the objects at a sync, not while the plane
   // moves (a square that grew and shrank under the mouse would look unsteady).
   const Bounds b = scene.visibleBounds();
@@ -222,6 +229,17 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   p->SetEdgeVisibility(o.representation == Representation::SurfaceWithEdges);
   p->SetEdgeColor(0.15, 0.15, 0.18);
   p->SetPointSize(3.0);
+  const bool wasColored = e.coloring->active();
+  e.coloring->apply(o, e.fullMapper);
+  // Coloured by a field, a surface facing the light shows the map's own
+  // colour (ambient + diffuse = 1, no highlight washing it out), as in
+  // ParaView; solid surfaces keep their highlight.
+  const bool field = e.coloring->active();
+  p->SetAmbient(field ? 0.15 : 0.08);
+  p->SetSpecular(field ? 0.0 : 0.25);
+  if (wasColored != e.coloring->active() || e.coloring->active()) {
+    updateScalarBar(scene);
+  }
 
   if (o.showNormals && !e.normals && o.polyData->GetPointData()) {
     // At most ~20k arrows, so a big mesh stays interactive.
@@ -254,6 +272,70 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
     e.bounds->SetVisibility(o.visible && o.showBounds);
   }
   applyClip(e);
+}
+
+vtkScalarBarActor* SceneRenderer::scalarBar() const {
+  return scalarBar_;
+}
+
+const SurfaceColoring* SceneRenderer::coloring(std::size_t index) const {
+  return index < entries_.size() ? entries_[index].coloring.get() : nullptr;
+}
+
+void SceneRenderer::updateScalarBar(const Scene& scene) {
+  const SurfaceColoring* shown = nullptr;
+  const SceneObject* object = nullptr;
+  for (std::size_t i = 0; i < entries_.size() && i < scene.size(); ++i) {
+    const SceneObject& o = scene.at(i);
+    if (o.visible && o.coloring.scalarBar && entries_[i].coloring->active()) {
+      shown = entries_[i].coloring.get();
+      object = &o;
+      break;
+    }
+  }
+  if (shown == nullptr) {
+    if (scalarBar_) {
+      scalarBar_->SetVisibility(0);
+    }
+    return;
+  }
+  if (!scalarBar_) {
+    scalarBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+    scalarBar_->SetNumberOfLabels(5);
+    scalarBar_->SetMaximumWidthInPixels(90);
+    scalarBar_->SetPosition(0.90, 0.12);
+    scalarBar_->SetWidth(0.08);
+    scalarBar_->SetHeight(0.72);
+    scalarBar_->PickableOff();
+    scalarBar_->UnconstrainedFontSizeOn();
+    for (vtkTextProperty* t :
+         {scalarBar_->GetTitleTextProperty(), scalarBar_->GetLabelTextProperty()}) {
+      t->SetFontSize(13);
+      t->SetColor(0.92, 0.93, 0.95);
+      t->ShadowOff();
+      t->BoldOff();
+      t->ItalicOff();
+    }
+    scalarBar_->SetNanAnnotation("NaN");
+    renderer_->AddActor2D(scalarBar_);
+  }
+  std::string title = object->coloring.array;
+  if (object->colorField && object->colorField->components > 1) {
+    title += object->coloring.component < 0
+                 ? " (magnitude)"
+                 : " [" + std::to_string(object->coloring.component) + "]";
+  }
+  if (object->coloring.log) {
+    title += " (log)";
+  }
+  scalarBar_->SetTitle(title.c_str());
+  // VTK 9.1 spaces a log bar's inner labels linearly (wrong values at their
+  // places): a log bar is labelled at its two ends only.
+  scalarBar_->SetNumberOfLabels(object->coloring.log ? 2 : 5);
+  // The NaN swatch only when there are such values to explain.
+  scalarBar_->SetDrawNanAnnotation(shown->hasNonFinite());
+  scalarBar_->SetLookupTable(shown->transferFunction());
+  scalarBar_->SetVisibility(1);
 }
 
 vtkActor* SceneRenderer::actor(std::size_t index) const {
@@ -291,13 +373,19 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
   on =
       on && lodThreshold_ > 0 && e.surface->GetVisibility() && drawnTriangles(full) > lodThreshold_;
   if (on && (!e.proxy || e.proxyOf != full->GetMTime())) {
-    e.proxy = makeLodProxy(full, lodBudget_); // after a bake the old one is stale
+    // After a bake, or a new colouring (its values are on `full`), the old
+    // proxy is stale; a coloured one carries the values as cell data.
+    const bool colored = e.coloring->active();
+    e.proxy =
+        makeLodProxy(colored ? e.coloring->proxySource(full).Get() : full, lodBudget_, colored);
     e.proxyOf = full->GetMTime();
     if (!e.proxyMapper) {
       e.proxyMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-      e.proxyMapper->ScalarVisibilityOff(); // the proxy has no colours
     }
     e.proxyMapper->SetInputData(e.proxy);
+  }
+  if (e.proxyMapper) {
+    e.coloring->applyToProxy(e.proxyMapper);
   }
   if (!e.fullMapper) {
     e.fullMapper = e.surface->GetMapper();

@@ -21,11 +21,13 @@ class vtkPolyData;
 class vtkProp;
 class vtkProperty;
 class vtkRenderer;
+class vtkScalarBarActor;
 
 namespace qv {
 
 class MeasurementActors;
 class SectionPlaneOutline;
+class SurfaceColoring;
 
 class SceneRenderer {
 public:
@@ -52,8 +54,14 @@ public:
   void updateMeasurements(const Scene& scene);
   void setPendingMeasurement(const std::optional<MeasureEnd>& end) { pending_ = end; }
   MeasurementActors& measurementActors() const { return *measurements_; }
-  // Refreshes one object's transform, visibility, colour and display style.
+  // Refreshes one object's transform, visibility, colour (or colouring by
+  // a field) and display style.
   void updateObject(const Scene& scene, std::size_t index);
+  // The colour bar of the first visible object whose colouring asks for one
+  // (null until one does); hidden when none does.
+  vtkScalarBarActor* scalarBar() const;
+  // The colouring drawn for object `index` (null past the end).
+  const SurfaceColoring* coloring(std::size_t index) const;
 
   vtkActor* actor(std::size_t index) const;
   // The scene index of a picked prop, or -1.
@@ -98,6 +106,7 @@ private:
     vtkSmartPointer<vtkPolyDataMapper> proxyMapper;
     vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
     bool clipped = true;      // the object's flag as of its last updateObject()
+    std::shared_ptr<SurfaceColoring> coloring;
   };
   Entry makeEntry(const SceneObject& o);
   void removeEntry(Entry& e);
@@ -105,6 +114,7 @@ private:
   void showProxy(Entry& e, bool on);
   void applyClip(Entry& e);
   void updateGrid();
+  void updateScalarBar(const Scene& scene);
 
   vtkRenderer* renderer_;
   std::vector<Entry> entries_;
@@ -121,6 +131,7 @@ private:
   std::unique_ptr<SectionPlaneOutline> outline_;
   std::unique_ptr<MeasurementActors> measurements_;
   std::optional<MeasureEnd> pending_;
+  vtkSmartPointer<vtkScalarBarActor> scalarBar_;
 };
 
 // Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.

@@ -1,6 +1,7 @@
 #include "SurfaceProbe.h"
 
 #include "SceneRenderer.h"
+#include "SurfaceColoring.h"
 
 #include <vtkCell.h>
 #include <vtkCellData.h>
@@ -9,6 +10,7 @@
 #include <vtkPolyData.h>
 
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 namespace qv {
@@ -61,8 +63,9 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
   vtkPointData* pd = poly->GetPointData();
   for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
     vtkDataArray* array = pd->GetArray(a);
-    if (!array || !array->GetName()) {
-      continue;
+    if (!array || !array->GetName() ||
+        std::strcmp(array->GetName(), SurfaceColoring::kArrayName) == 0) {
+      continue; // the colouring's copy: its field is listed below
     }
     ProbeValue v{
         array->GetName(), true,
@@ -78,12 +81,41 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
   vtkCellData* cd = poly->GetCellData();
   for (int a = 0; a < cd->GetNumberOfArrays(); ++a) {
     vtkDataArray* array = cd->GetArray(a);
-    if (!array || !array->GetName()) {
+    if (!array || !array->GetName() ||
+        std::strcmp(array->GetName(), SurfaceColoring::kArrayName) == 0) {
       continue;
     }
     ProbeValue v{array->GetName(), false, {}};
     for (int c = 0; c < array->GetNumberOfComponents(); ++c) {
       v.components.push_back(array->GetComponent(hit->cell, c));
+    }
+    r.values.push_back(std::move(v));
+  }
+  // The object's fields (the polydata's points and cells are its vertices
+  // and faces, in order), and a computed field it is coloured by.
+  const SceneObject& o = scene.at(i);
+  std::vector<const FieldArray*> fields;
+  for (const FieldArray& f : o.fields) {
+    fields.push_back(&f);
+  }
+  if (o.colorField && findField(o.fields, o.colorField->name) == nullptr) {
+    fields.push_back(o.colorField.get());
+  }
+  for (const FieldArray* f : fields) {
+    const bool point = f->association == FieldAssociation::Point;
+    const std::size_t comps = static_cast<std::size_t>(f->components);
+    ProbeValue v{f->name, point, std::vector<double>(comps, 0.0)};
+    if (point) {
+      for (vtkIdType k = 0; k < n; ++k) {
+        const auto id = static_cast<std::size_t>(cell->GetPointId(k));
+        for (std::size_t c = 0; c < comps && id < f->tuples(); ++c) {
+          v.components[c] += weights[static_cast<std::size_t>(k)] * f->at(id, static_cast<int>(c));
+        }
+      }
+    } else if (static_cast<std::size_t>(hit->cell) < f->tuples()) {
+      for (std::size_t c = 0; c < comps; ++c) {
+        v.components[c] = f->at(static_cast<std::size_t>(hit->cell), static_cast<int>(c));
+      }
     }
     r.values.push_back(std::move(v));
   }

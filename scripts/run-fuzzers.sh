@@ -69,7 +69,10 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
 fi
 retry cmake --build "$BUILD" -j "$JOBS" --target "${TARGETS[@]}" gen_corpus
 
-export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:${ASAN_OPTIONS:-}"
+# Full stacks for every allocation: VTK's libraries have no frame pointers,
+# and a leak inside VTK's XML readers (lsan.supp) is only known as such when
+# the stack reaches them.
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:fast_unwind_on_malloc=0:${ASAN_OPTIONS:-}"
 export LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizer/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$ROOT/tests/sanitizer/ubsan.supp"
 # The mesh target writes every input to a file: keep those in memory.

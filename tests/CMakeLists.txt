@@ -49,6 +49,7 @@ quatview_target_options(quatview_test_shapes)
 
 add_subdirectory(math)
 add_subdirectory(meshio)
+add_subdirectory(compute)
 add_subdirectory(interactors)
 add_subdirectory(app)
 add_subdirectory(session)

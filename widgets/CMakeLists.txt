@@ -8,6 +8,8 @@ add_library(quatview_widgets STATIC
   ViewActions.cpp
   SceneDock.cpp
   MeshInfoDock.cpp
+  ColorDock.cpp
+  FieldHistogramView.cpp
   TransformDock.cpp
   SessionController.cpp
   SessionDock.cpp

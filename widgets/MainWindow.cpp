@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "ColorDock.h"
 #include "EventPlayer.h"
 #include "InspectionActions.h"
 #include "InspectionEdits.h"
@@ -50,7 +51,7 @@
 namespace qv {
 namespace {
 constexpr int kMaxRecent = 10;
-constexpr int kLayoutVersion = 3; // docks as in createDocks() (3: Measurements)
+constexpr int kLayoutVersion = 4; // docks as in createDocks() (3: Measurements, 4: Colour)
 constexpr int kDockColumnWidth = 280;
 bool isMeshPath(const QString& path) {
   return isSupportedMeshExtension(QFileInfo(path).suffix().toLower().toStdString());
@@ -128,9 +129,11 @@ void MainWindow::createDocks() {
   sceneDock_ = new SceneDock(document_, this);
   infoDock_ = new MeshInfoDock(document_, this);
   transformDock_ = new TransformDock(document_, this);
+  colorDock_ = new ColorDock(document_, this);
   addDockWidget(Qt::LeftDockWidgetArea, sceneDock_);
   addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
   tabifyDockWidget(infoDock_, transformDock_);
+  tabifyDockWidget(transformDock_, colorDock_);
   infoDock_->raise();
   // On the right, shown by Inspect > Measurements or the first measurement:
   // the default window keeps its one column of docks.
@@ -149,6 +152,7 @@ void MainWindow::createDocks() {
   connect(sceneDock_, &SceneDock::currentChanged, this, [this](int i) {
     infoDock_->showObject(i);
     transformDock_->setObject(i);
+    colorDock_->setObject(i);
   });
   connect(document_, &SceneDocument::geometryChanged, infoDock_, [this](int i) {
     if (i == currentObject()) {
@@ -204,8 +208,9 @@ void MainWindow::createMenus() {
   named(viewActions_->gridAction(), "actionGrid");
   named(viewActions_->linkAction(), "actionLinkCameras");
   QMenu* docks = viewMenu_->addMenu(tr("Doc&ks"));
-  for (QDockWidget* d : std::initializer_list<QDockWidget*>{
-           sceneDock_, infoDock_, transformDock_, sessionDock_, inspection_->measurementsDock()}) {
+  for (QDockWidget* d :
+       std::initializer_list<QDockWidget*>{sceneDock_, infoDock_, transformDock_, colorDock_,
+                                           sessionDock_, inspection_->measurementsDock()}) {
     docks->addAction(d->toggleViewAction());
   }
 
@@ -239,6 +244,7 @@ void MainWindow::createMenus() {
                           }),
         "actionResetTransform");
   object->addAction(transformDock_->toggleViewAction());
+  object->addAction(colorDock_->toggleViewAction());
 
   inspection_->populate(menuBar()->addMenu(tr("&Inspect")));
   sessionActions_->populateSession(menuBar()->addMenu(tr("&Session")));
@@ -411,14 +417,20 @@ void MainWindow::saveMeshAs() {
     showErrors(tr("Save Mesh"), {tr("Select an object in the Scene dock first.")});
     return;
   }
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Save Mesh As"), QString(),
-                                   tr("Meshes (%1)").arg(QString::fromStdString(meshFileFilter())));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save Mesh As"), QString(),
+      tr("Meshes (%1)").arg(QString::fromStdString(writableMeshFileFilter())));
   if (path.isEmpty()) {
     return;
   }
   try {
-    saveMesh(*document_->scene().at(static_cast<std::size_t>(i)).mesh, path.toStdString());
+    // A .vtp keeps the arrays, and a computed field the object is coloured by.
+    const SceneObject& o = document_->scene().at(static_cast<std::size_t>(i));
+    FieldList fields = o.fields;
+    if (o.colorField && findField(fields, o.colorField->name) == nullptr) {
+      fields.push_back(*o.colorField);
+    }
+    saveMesh(*o.mesh, path.toStdString(), {}, fields);
     statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
   } catch (const std::exception& e) {
     showErrors(tr("Save Mesh"), {QString::fromStdString(e.what())});

@@ -13,6 +13,7 @@ class QProgressBar;
 namespace qv {
 
 class InspectionActions;
+class ColorDock;
 class MeshInfoDock;
 class RenderView;
 class SceneDock;
@@ -38,6 +39,7 @@ public:
   SceneDock* sceneDock() const { return sceneDock_; }
   MeshInfoDock* meshInfoDock() const { return infoDock_; }
   TransformDock* transformDock() const { return transformDock_; }
+  ColorDock* colorDock() const { return colorDock_; }
   ViewActions* viewActions() const { return viewActions_; }
   SessionController* session() const { return session_; }
   SessionActions* sessionActions() const { return sessionActions_; }
@@ -90,6 +92,7 @@ private:
   SceneDock* sceneDock_ = nullptr;
   MeshInfoDock* infoDock_ = nullptr;
   TransformDock* transformDock_ = nullptr;
+  ColorDock* colorDock_ = nullptr;
   ViewActions* viewActions_ = nullptr;
   SessionController* session_ = nullptr;
   SessionDock* sessionDock_ = nullptr;

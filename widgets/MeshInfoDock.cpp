@@ -70,6 +70,15 @@ void MeshInfoDock::showObject(int index) {
   s += tr("Normals     %1\nColours     %2\n")
            .arg(o.normalsFromFile ? tr("from file") : tr("computed"))
            .arg(o.colorsFromFile ? tr("from file") : tr("none"));
+  for (const FieldSummary& a : summarizeFields(o.fields)) {
+    s += tr("Array       %1 (%2%3)%4\n")
+             .arg(QString::fromStdString(a.name))
+             .arg(QString::fromLatin1(associationName(a.association)))
+             .arg(a.components > 1 ? tr(", %1 components").arg(a.components) : QString())
+             .arg(a.range.valid()
+                      ? tr(" %1 .. %2").arg(a.range.min, 0, 'g', 6).arg(a.range.max, 0, 'g', 6)
+                      : tr(" no finite values"));
+  }
   for (const auto& w : o.loadWarnings) {
     s += tr("Warning: %1\n").arg(QString::fromStdString(w));
   }

@@ -101,6 +101,14 @@ bool ParaViewActions::exportScript(const QString& dir) {
       if (!o.clipped) {
         opts.unclipped.insert(o.name); // Inspect > Cut Current Object, unticked
       }
+      if (o.coloring.active() && o.colorField) {
+        // ParaView reads this .vtp instead: the mesh as it is now (baked
+        // geometry included) with the values it is coloured by.
+        const fs::path vtp = fs::path(out) / "meshes" / (fileStem(o.name) + "-colouring.vtp");
+        fs::create_directories(vtp.parent_path());
+        opts.coloring[o.name] = writeParaViewColoring(scene, i, vtp.string());
+        opts.geometry[o.name] = o.preview;
+      }
     }
     // The mesh paths are absolute; the script gets them relative to `out`.
     exportParaViewScript(s, (fs::path(out) / "session.json").string(), out, opts);

@@ -6,6 +6,7 @@
 #include "mesh/MeshTransform.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshLoadError.h"
+#include "scene/SceneColoring.h"
 
 #include <vtkPolyData.h>
 
@@ -13,6 +14,7 @@
 #include <QUndoStack>
 
 #include <memory>
+#include <utility>
 
 namespace qv {
 
@@ -56,6 +58,7 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
     scene_.at(i).normalsFromFile = m.normalsFromFile;
     scene_.at(i).colorsFromFile = m.colorsFromFile;
     scene_.at(i).loadWarnings = m.warnings;
+    scene_.at(i).fields = std::move(m.fields);
     for (const auto& w : m.warnings) {
       warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
     }
@@ -106,6 +109,20 @@ void SceneDocument::applyMatrix(std::size_t index, const Mat4& m) {
   if (index < scene_.size()) {
     scene_.at(index).matrix = m;
     emit objectChanged(static_cast<int>(index));
+    refreshDistances(index);
+  }
+}
+
+void SceneDocument::refreshDistances(std::size_t moved) {
+  // A distance is between two placed meshes: moving either changes it.
+  for (std::size_t i = 0; i < scene_.size(); ++i) {
+    if (scene_.at(i).coloring.active() && scene_.at(i).coloring.array == "distance" &&
+        findField(scene_.at(i).fields, "distance") == nullptr) {
+      refreshColorField(scene_, i);
+      if (i != moved) {
+        emit objectChanged(static_cast<int>(i));
+      }
+    }
   }
 }
 
@@ -119,6 +136,13 @@ void SceneDocument::applyVisible(std::size_t index, bool visible) {
 void SceneDocument::applyColor(std::size_t index, const Vec3& color) {
   if (index < scene_.size()) {
     scene_.at(index).color = color;
+    emit objectChanged(static_cast<int>(index));
+  }
+}
+
+void SceneDocument::applyColoring(std::size_t index, const Coloring& coloring) {
+  if (index < scene_.size()) {
+    qv::setColoring(scene_, index, coloring); // checked when it was first set
     emit objectChanged(static_cast<int>(index));
   }
 }
@@ -184,6 +208,33 @@ void SceneDocument::setColor(std::size_t index, const Vec3& color) {
       [=] { applyColor(index, old); }));
 }
 
+QString SceneDocument::setColoring(std::size_t index, const Coloring& coloring) {
+  if (index >= scene_.size() || scene_.at(index).coloring == coloring) {
+    return {};
+  }
+  const Coloring old = scene_.at(index).coloring;
+  const std::string problem = qv::setColoring(scene_, index, coloring);
+  if (!problem.empty()) {
+    return QString::fromStdString(problem);
+  }
+  emit objectChanged(static_cast<int>(index));
+  const QString text =
+      coloring.active()
+          ? tr("Colour %1 by %2").arg(objectName(index)).arg(QString::fromStdString(coloring.array))
+          : tr("Solid Colour for %1").arg(objectName(index));
+  // Set above already: the first redo is the push's and changes nothing.
+  auto first = std::make_shared<bool>(true);
+  undo_->push(new SceneEditCommand(
+      text,
+      [=] {
+        if (!std::exchange(*first, false)) {
+          applyColoring(index, coloring);
+        }
+      },
+      [=] { applyColoring(index, old); }));
+  return {};
+}
+
 void SceneDocument::rename(std::size_t index, const QString& name) {
   if (index >= scene_.size() || name.trimmed().isEmpty()) {
     return;
@@ -232,8 +283,10 @@ void SceneDocument::applyGeometry(std::size_t index, const Mat4& x) {
     }
   }
   updatePolyDataGeometry(*o.mesh, o.polyData);
+  refreshColorField(scene_, index); // curvature, quality, area of the new geometry
   emit geometryChanged(static_cast<int>(index));
   emit objectChanged(static_cast<int>(index));
+  refreshDistances(index);
 }
 
 void SceneDocument::bakePreview(std::size_t index) {

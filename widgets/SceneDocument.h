@@ -41,6 +41,9 @@ public:
   void resetTransform(std::size_t index);
   void setVisible(std::size_t index, bool visible);
   void setColor(std::size_t index, const Vec3& color);
+  // Colours object `index` by a field (an inactive colouring: its solid
+  // colour), one undo step; returns what is wrong instead (nothing changes).
+  QString setColoring(std::size_t index, const Coloring& coloring);
   void rename(std::size_t index, const QString& name);
   void remove(std::size_t index);
   // Shear/scale preview on the actor only (no vertex touched, not undoable);
@@ -55,6 +58,10 @@ public:
   void applyMatrix(std::size_t index, const Mat4& m);
   void applyVisible(std::size_t index, bool visible);
   void applyColor(std::size_t index, const Vec3& color);
+  void applyColoring(std::size_t index, const Coloring& coloring);
+  // Fields computed from where the meshes are ("distance") after `moved`
+  // moved or changed shape: made again, their objects redrawn.
+  void refreshDistances(std::size_t moved);
   void applyName(std::size_t index, const std::string& name);
   std::size_t insertObject(std::size_t index, std::unique_ptr<SceneObject> object);
   std::unique_ptr<SceneObject> takeObject(std::size_t index);

@@ -12,6 +12,7 @@
 #include "ViewController.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
+#include "scene/SceneColoring.h"
 #include "session/CameraJson.h"
 #include "session/SessionJson.h"
 #include "vtkQuatviewTrackballStyle.h"
@@ -204,11 +205,20 @@ bool SessionActions::openSession(const QString& path) {
       document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
       // The session's scene: which objects the plane cuts, the measurements.
       Scene& scene = document_->scene();
+      QStringList problems;
       for (const MeshEntry& m : s.meshes) {
         if (const auto i = scene.find(m.name)) {
           scene.at(*i).clipped = m.clipped;
+          const std::string problem = setColoring(scene, *i, m.coloring);
+          if (!problem.empty()) {
+            problems << QString::fromStdString(m.path + ": " + problem);
+          }
         }
       }
+      if (!problems.isEmpty()) {
+        error(tr("Could not colour"), problems.join(QLatin1Char('\n')));
+      }
+      emit document_->objectsChanged();
       scene.measurements = s.measurements;
       emit document_->inspectionChanged();
     }
@@ -228,7 +238,8 @@ bool SessionActions::saveSession(const QString& path) {
   s.measurements = scene.measurements;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (!scene.at(i).file.empty()) {
-      s.meshes.push_back({scene.at(i).name, scene.at(i).file, scene.at(i).clipped});
+      s.meshes.push_back(
+          {scene.at(i).name, scene.at(i).file, scene.at(i).clipped, scene.at(i).coloring});
     }
   }
   try {

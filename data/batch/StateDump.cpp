@@ -2,6 +2,7 @@
 
 #include "math/Transforms.h"
 #include "session/CameraJson.h"
+#include "session/ColoringJson.h"
 #include "session/InspectJson.h"
 
 namespace qv {
@@ -15,11 +16,21 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const SceneObject& o = scene.at(i);
     const auto rows = toRowMajor(o.matrix);
+    nlohmann::json coloring(nullptr);
+    if (o.coloring.active() && o.colorField) {
+      // The settings, and the scale drawn: the fixed range or the values'.
+      coloring = nlohmann::json(coloringToJson(o.coloring));
+      const ColorScale scale = colorScale(o.coloring, *o.colorField);
+      coloring["association"] = associationName(o.colorField->association);
+      coloring["drawn_range"] =
+          scale.valid ? nlohmann::json::array({scale.min, scale.max}) : nlohmann::json(nullptr);
+    }
     objects.push_back({{"name", o.name},
                        {"file", o.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.file)},
                        {"matrix", rows},
                        {"visible", o.visible},
-                       {"clipped", o.clipped}});
+                       {"clipped", o.clipped},
+                       {"coloring", coloring}});
   }
   nlohmann::json clip = nlohmann::json(sectionPlaneToJson(scene.section));
   clip["picked"] = s.sectionPicked;

@@ -120,6 +120,7 @@ MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
   info.normalsFromFile = loaded.normalsFromFile;
   info.colorsFromFile = loaded.colorsFromFile;
   info.warnings = loaded.warnings;
+  info.arrays = summarizeFields(loaded.fields);
   if (info.nonManifoldEdges > 0 || info.nonManifoldFaces > 0) {
     info.closed = false;
     info.volume.reset();

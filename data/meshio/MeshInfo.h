@@ -1,6 +1,7 @@
 #pragma once
 // Statistics of a mesh: counts, face sizes, bounds, area, volume and the
 // topology checks quatview's "info" reports.
+#include "fields/FieldStats.h"
 #include "mesh/Mesh.h"
 #include "meshio/MeshLoader.h"
 
@@ -42,6 +43,7 @@ struct MeshInfo {
   bool normalsFromFile = false;
   bool colorsFromFile = false;
   std::vector<std::string> warnings;
+  std::vector<FieldSummary> arrays; // the file's arrays, then any computed field asked for
 };
 
 // Geometry and topology of a mesh in memory (a generated one, say).

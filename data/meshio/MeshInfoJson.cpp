@@ -1,6 +1,7 @@
 #include "meshio/MeshInfoJson.h"
 
 #include "meshio/MeshLoadError.h"
+#include "scene/SceneColoring.h"
 
 #include <nlohmann/json.hpp>
 
@@ -38,16 +39,41 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
   j["euler_characteristic"] = info.eulerCharacteristic;
   j["normals_from_file"] = info.normalsFromFile;
   j["colors_from_file"] = info.colorsFromFile;
+  json arrays = json::array();
+  for (const FieldSummary& a : info.arrays) {
+    json e;
+    e["name"] = a.name;
+    e["association"] = associationName(a.association);
+    e["components"] = a.components;
+    e["range"] = a.range.valid() ? json::array({a.range.min, a.range.max}) : json(nullptr);
+    e["mean"] = a.range.valid() ? json(a.range.mean) : json(nullptr);
+    if (a.range.nonFinite > 0) {
+      e["non_finite"] = a.range.nonFinite;
+    }
+    if (a.computed) {
+      e["computed"] = true;
+    }
+    arrays.push_back(std::move(e));
+  }
+  j["arrays"] = std::move(arrays);
   j["warnings"] = info.warnings;
   return j;
 }
 
-int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std::ostream& err) {
+int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std::ostream& err,
+                   const std::string& colorBy) {
   auto all = nlohmann::ordered_json::array();
   bool failed = false;
+  std::vector<MeshInfo> infos;
+  Scene scene; // the meshes, in place, when a computed field is asked for
   for (const std::string& file : files) {
     try {
-      all.push_back(meshInfoToJson(computeMeshInfo(loadMesh(file))));
+      LoadedMesh loaded = loadMesh(file);
+      infos.push_back(computeMeshInfo(loaded));
+      if (!colorBy.empty()) {
+        const std::size_t i = scene.add(file, file, loaded.format, std::move(loaded.mesh));
+        scene.at(i).fields = std::move(loaded.fields);
+      }
     } catch (const MeshLoadError& e) {
       err << "quatview: " << e.what() << '\n';
       failed = true;
@@ -58,6 +84,23 @@ int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std
   }
   if (failed) {
     return 1;
+  }
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    if (findField(scene.at(i).fields, colorBy) != nullptr) {
+      continue; // listed with the file's arrays already
+    }
+    std::string problem;
+    const auto field = resolveField(scene, i, colorBy, problem);
+    if (!field) {
+      err << "quatview: " << files[i] << ": " << problem << '\n';
+      return 1;
+    }
+    FieldSummary s = summarizeFields({*field}).front();
+    s.computed = true;
+    infos[i].arrays.push_back(std::move(s));
+  }
+  for (const MeshInfo& info : infos) {
+    all.push_back(meshInfoToJson(info));
   }
   // Replacement of invalid UTF-8 in file names keeps the output valid JSON.
   out << all.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';

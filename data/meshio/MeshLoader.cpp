@@ -1,10 +1,12 @@
 #include "meshio/MeshLoader.h"
 
+#include "fields/FieldStats.h"
 #include "fileio/FileNames.h"
 #include "fileio/ScratchFile.h"
 #include "mesh/OpenMeshQuiet.h"
 #include "meshio/CanonicalCopy.h"
 #include "meshio/DirectBuild.h"
+#include "meshio/FieldTransfer.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshValidator.h"
 #include "meshio/formats/OmTopologyCheck.h"
@@ -29,9 +31,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kExtensions[] = {"obj", "off", "ply", "stl", "om"};
+const char* const kExtensions[] = {"obj", "off", "ply", "stl", "om", "vtp", "vtk", "vtu"};
 
-// ".obj, .off, .ply, .stl and .om files", from the one list above.
+// ".obj, .off, ... and .vtu files", from the one list above.
 std::string supportedList() {
   std::string s;
   const std::size_t n = std::size(kExtensions);
@@ -108,7 +110,7 @@ bool filled(const std::vector<bool>& marks, std::size_t v) {
 // vertices without a normal reference), and the copies OpenMesh makes for
 // non-manifold faces get neither normal nor colour. Then normals from the file
 // must cover every used vertex; otherwise all are computed.
-void settleAttributes(const MeshFileScan& scan, LoadedMesh& out) {
+void settleAttributes(const MeshFileScan& scan, const std::vector<int>& origins, LoadedMesh& out) {
   PolyMesh& m = *out.mesh;
   const bool normals = out.normalsFromFile;
   const bool colors = out.colorsFromFile;
@@ -123,16 +125,9 @@ void settleAttributes(const MeshFileScan& scan, LoadedMesh& out) {
     }
   }
   if (m.n_vertices() > fileVertices && (normals || colors)) {
-    std::map<std::array<float, 3>, int> original;
-    for (std::size_t i = 0; i < fileVertices; ++i) {
-      const auto& p = m.point(PolyMesh::VertexHandle(static_cast<int>(i)));
-      original.emplace(std::array<float, 3>{p[0], p[1], p[2]}, static_cast<int>(i));
-    }
     for (std::size_t i = fileVertices; i < m.n_vertices(); ++i) {
       const PolyMesh::VertexHandle vh(static_cast<int>(i));
-      const auto& p = m.point(vh);
-      const auto it = original.find({p[0], p[1], p[2]});
-      const PolyMesh::VertexHandle from(it == original.end() ? -1 : it->second);
+      const PolyMesh::VertexHandle from(origins[i - fileVertices]);
       if (normals) {
         m.set_normal(vh, from.is_valid() ? m.normal(from) : PolyMesh::Normal(0, 0, 0));
       }
@@ -237,6 +232,21 @@ void compareCounts(const MeshFileScan& scan, LoadedMesh& out) {
   }
 }
 
+// Faces with at least 3 distinct corners: those every reader keeps.
+std::vector<bool> keptFaces(const MeshArrays& a) {
+  std::vector<bool> kept(a.faceCount());
+  for (std::size_t f = 0; f < kept.size(); ++f) {
+    const std::uint32_t* c = a.face(f);
+    const std::size_t n = a.faceSize(f);
+    std::size_t distinct = 0;
+    for (std::size_t i = 0; i < n && distinct < 3; ++i) {
+      distinct += std::find(c, c + i, c[i]) == c + i ? 1 : 0;
+    }
+    kept[f] = distinct >= 3;
+  }
+  return kept;
+}
+
 LoadedMesh loadChecked(const std::string& path) {
   checkPath(path);
   const std::string ext = meshExtension(path);
@@ -265,6 +275,15 @@ LoadedMesh loadChecked(const std::string& path) {
   if (scan.colors) {
     out.mesh->request_vertex_colors();
     opt += OpenMesh::IO::Options::VertexColor;
+  }
+  // Which of the file's faces a reader keeps, for its cell arrays: the
+  // arrays go before OpenMesh reads.
+  std::vector<bool> faceKept;
+  const bool cellFields =
+      std::any_of(scan.fields.begin(), scan.fields.end(),
+                  [](const FieldArray& f) { return f.association == FieldAssociation::Cell; });
+  if (cellFields) {
+    faceKept = keptFaces(scan.arrays);
   }
   // Plain triangle meshes (PLY, STL) skip OpenMesh's reader: the arrays the
   // validator parsed go straight into the halfedge structure. Everything
@@ -303,7 +322,13 @@ LoadedMesh loadChecked(const std::string& path) {
   if (!out.colorsFromFile && out.mesh->has_vertex_colors()) {
     out.mesh->release_vertex_colors();
   }
-  settleAttributes(scan, out);
+  const std::vector<int> origins = duplicateOrigins(*out.mesh, scan.vertices);
+  settleAttributes(scan, origins, out);
+  out.fields = transferFields(std::move(scan.fields), faceKept, scan.vertices, *out.mesh, origins,
+                              out.warnings);
+  for (std::string& w : nonFiniteWarnings(out.fields)) {
+    out.warnings.push_back(std::move(w));
+  }
   return out;
 }
 
@@ -322,6 +347,20 @@ std::string meshFileFilter() {
   std::string s;
   for (const char* e : kExtensions) {
     s += (s.empty() ? "*." : " *.") + std::string(e);
+  }
+  return s;
+}
+
+bool isWritableMeshExtension(const std::string& extension) {
+  return isSupportedMeshExtension(extension) && extension != "vtk" && extension != "vtu";
+}
+
+std::string writableMeshFileFilter() {
+  std::string s;
+  for (const char* e : kExtensions) {
+    if (isWritableMeshExtension(e)) {
+      s += (s.empty() ? "*." : " *.") + std::string(e);
+    }
   }
   return s;
 }

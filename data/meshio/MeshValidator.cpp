@@ -5,6 +5,7 @@
 #include "meshio/formats/OmValidator.h"
 #include "meshio/formats/PlyValidator.h"
 #include "meshio/formats/StlValidator.h"
+#include "meshio/formats/VtkValidator.h"
 
 namespace qv {
 
@@ -23,6 +24,9 @@ MeshFileScan validateMeshBytes(const std::string& format, std::string_view bytes
   }
   if (format == "om") {
     return validateOm(bytes);
+  }
+  if (format == "vtp" || format == "vtk" || format == "vtu") {
+    return validateVtk(bytes, format);
   }
   throw MeshFormatError("has no validator for format '" + format + "'");
 }

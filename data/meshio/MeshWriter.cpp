@@ -2,9 +2,16 @@
 
 #include "fileio/FileOutBuf.h"
 #include "fileio/ScratchFile.h"
+#include "mesh/MeshBridge.h"
 #include "mesh/OpenMeshQuiet.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshSaveError.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
@@ -54,12 +61,49 @@ bool hasPolygons(const PolyMesh& mesh) {
   return false;
 }
 
-void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOptions& options) {
+// The mesh and its fields as VTK XML polydata: binary, zlib-compressed,
+// every field a double array named as it is (ParaView reads them back).
+std::string vtpText(const PolyMesh& mesh, const SaveOptions& options, const FieldList& fields) {
+  vtkSmartPointer<vtkPolyData> pd = toPolyData(mesh);
+  if (!options.normals) {
+    pd->GetPointData()->SetNormals(nullptr);
+  }
+  if (!options.colors) {
+    pd->GetPointData()->SetScalars(nullptr);
+  }
+  for (const FieldArray& f : fields) {
+    const std::size_t expected =
+        f.association == FieldAssociation::Point ? mesh.n_vertices() : mesh.n_faces();
+    if (f.tuples() != expected) {
+      continue; // made for other geometry: not this mesh's
+    }
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(f.name.c_str());
+    a->SetNumberOfComponents(f.components);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(f.tuples()));
+    std::copy(f.values.begin(), f.values.end(), a->GetPointer(0));
+    (f.association == FieldAssociation::Point ? static_cast<vtkFieldData*>(pd->GetPointData())
+                                              : pd->GetCellData())
+        ->AddArray(a);
+  }
+  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  writer->SetInputData(pd);
+  writer->WriteToOutputStringOn();
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() == 0) {
+    return {};
+  }
+  return writer->GetOutputString();
+}
+
+void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOptions& options,
+                 const FieldList& fields) {
   const std::string ext = meshExtension(path);
-  if (!isSupportedMeshExtension(ext)) {
+  if (!isWritableMeshExtension(ext)) {
     throw MeshSaveError(path, (ext.empty() ? std::string("has no extension")
                                            : "has an unknown extension '." + ext + "'") +
-                                  "; quatview writes .obj, .off, .ply, .stl and .om files");
+                                  "; quatview writes .obj, .off, .ply, .stl, .om and .vtp files");
   }
   for (const auto vh : mesh.vertices()) {
     const auto& p = mesh.point(vh);
@@ -103,7 +147,11 @@ void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOption
     FileOutBuf out(scratch.path());
     std::ostream stream(&out);
     bool ok = false;
-    {
+    if (ext == "vtp") {
+      const std::string text = vtpText(source, options, fields);
+      stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+      ok = !text.empty() && static_cast<bool>(stream);
+    } else {
       OpenMeshQuiet quiet;
       ok = OpenMesh::IO::write_mesh(source, stream, ext, opt, 9); // 9 digits: floats round-trip
     }
@@ -139,8 +187,13 @@ void saveMesh(const PolyMesh& mesh, const std::string& path) {
 }
 
 void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options) {
+  saveMesh(mesh, path, options, {});
+}
+
+void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options,
+              const FieldList& fields) {
   try {
-    saveChecked(mesh, path, options);
+    saveChecked(mesh, path, options, fields);
   } catch (const MeshSaveError&) {
     throw;
   } catch (const std::system_error& e) {

@@ -4,6 +4,7 @@
 // extension OpenMesh picks its writer by), flushed, and renamed over the
 // target. On any failure the temporary file is removed, the old file survives
 // and MeshSaveError names the file.
+#include "fields/FieldArray.h"
 #include "mesh/Mesh.h"
 
 #include <string>
@@ -16,9 +17,12 @@ struct SaveOptions {
   bool colors = true;  // vertex colours, when the mesh has them (PLY, OFF, OM)
 };
 
-// The format follows the extension: obj, off, ply, stl or om. Polygons are
-// triangulated for STL only (a copy; the mesh is not changed).
+// The format follows the extension: obj, off, ply, stl, om or vtp. Polygons
+// are triangulated for STL only (a copy; the mesh is not changed). Fields
+// (one tuple per vertex or face of this mesh) are written to .vtp only.
 void saveMesh(const PolyMesh& mesh, const std::string& path);
 void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options);
+void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options,
+              const FieldList& fields);
 
 } // namespace qv

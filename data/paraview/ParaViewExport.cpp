@@ -1,9 +1,11 @@
 #include "paraview/ParaViewExport.h"
 
+#include "fields/Colormap.h"
 #include "fileio/AtomicFile.h"
 #include "fileio/FileNames.h"
 #include "math/TrackballMath.h"
 #include "math/Transforms.h"
+#include "meshio/MeshWriter.h"
 #include "paraview/RenderSessionScript.h" // generated from render_session.py
 #include "scene/SceneLook.h"
 #include "session/SessionInterpolation.h"
@@ -257,6 +259,35 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     }
     return out;
   });
+  s += "# Per mesh coloured by a field: (its .vtp relative to this script's folder, array,\n";
+  s += "# POINTS or CELLS, RGB points [x, r, g, b, ...] over the scale drawn, log scale,\n";
+  s += "# colour bar title or None).\n";
+  s += "COLORINGS = {\n";
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const auto it = opts.coloring.find(names[m]);
+    if (it == opts.coloring.end()) {
+      continue;
+    }
+    const ParaViewColoring& c = it->second;
+    const ColormapTable* map = findColormap(c.colormap);
+    if (map == nullptr || !(c.min < c.max) || (c.log && c.min <= 0.0)) {
+      throw std::invalid_argument("ParaView export: mesh '" + names[m] +
+                                  "': its colouring has no usable scale");
+    }
+    std::vector<double> points;
+    const double lo = c.log ? std::log10(c.min) : c.min, hi = c.log ? std::log10(c.max) : c.max;
+    for (std::size_t k = 0; k < map->count; ++k) {
+      const double x = lo + map->points[k].x * (hi - lo);
+      points.insert(points.end(), {c.log ? std::pow(10.0, x) : x, map->points[k].r,
+                                   map->points[k].g, map->points[k].b});
+    }
+    s += "    " + std::to_string(m) + ": (" + pyBytes(relativePath(c.file, outDir)) + ", " +
+         pyBytes(c.array) + ", \"" + (c.cell ? "CELLS" : "POINTS") + "\", " +
+         list(points.data(), points.size()) + ", " + (c.log ? "True" : "False") + ", " +
+         (c.scalarBar ? pyBytes(c.title) : std::string("None")) + "),\n";
+  }
+  s += "}\n";
+  s += "NAN_COLOR = " + vec(Vec3(kNanColor.r, kNanColor.g, kNanColor.b)) + "\n";
   s += "# Per mesh: [(first frame, None or (origin, normal) of the section plane in the\n";
   s += "# mesh's own coordinates; the side the normal points into is kept)].\n";
   perMesh("CLIPS", meshes.size(), [&](std::size_t m) { return clips[m]; });
@@ -311,6 +342,35 @@ std::string paraViewCameraConfiguration(const CameraState& state) {
 
 void exportParaViewCamera(const CameraState& state, const std::string& pvccPath) {
   writeFileAtomically(pvccPath, paraViewCameraConfiguration(state));
+}
+
+ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
+                                       const std::string& path) {
+  const SceneObject& o = scene.at(index);
+  if (!o.coloring.active() || !o.colorField) {
+    throw std::invalid_argument("ParaView export: '" + o.name + "' is not coloured by a field");
+  }
+  const FieldArray& f = *o.colorField;
+  FieldArray values;
+  values.name = kParaViewColorArray + std::to_string(index);
+  values.association = f.association;
+  values.values.resize(f.tuples());
+  for (std::size_t i = 0; i < values.values.size(); ++i) {
+    values.values[i] = fieldValue(f, i, o.coloring.component);
+  }
+  saveMesh(*o.mesh, path, {}, {values});
+  const ColorScale scale = colorScale(o.coloring, f);
+  ParaViewColoring c;
+  c.file = path;
+  c.array = values.name;
+  c.title = o.coloring.array;
+  c.cell = f.association == FieldAssociation::Cell;
+  c.colormap = o.coloring.colormap;
+  c.min = scale.valid ? scale.min : 0.0;
+  c.max = scale.valid ? scale.max : 1.0;
+  c.log = scale.valid && scale.log;
+  c.scalarBar = o.coloring.scalarBar;
+  return c;
 }
 
 } // namespace qv

@@ -5,6 +5,7 @@
 // configuration files (.pvcc). Pure data code: writes text, renders nothing.
 #include "math/CameraState.h"
 #include "math/MathTypes.h"
+#include "scene/Scene.h"
 #include "scene/SceneLook.h"
 #include "session/Session.h"
 #include "session/SessionFrames.h" // exportFrameCount(), exportFrameTime(): the frames both exporters write
@@ -18,6 +19,25 @@ namespace qv {
 
 // The script exportParaViewScript() writes into its folder.
 inline constexpr const char* kParaViewScriptName = "render_session.py";
+
+// The array a coloured mesh's .vtp holds for ParaView, followed by the
+// object's index (one colour map per mesh): the one number per tuple quatview
+// colours by (a vector's magnitude or component already taken).
+inline constexpr const char* kParaViewColorArray = "quatview colouring ";
+
+// A mesh coloured by a field, as ParaView is handed it: a .vtp holding the
+// mesh and kParaViewColorArray (writeParaViewColoring), read in place of the
+// mesh file, and the colour scale quatview draws it with.
+struct ParaViewColoring {
+  std::string file;  // the .vtp
+  std::string array; // its array: kParaViewColorArray + index
+  std::string title; // the colour bar's title: the field's name
+  bool cell = false; // cell data (flat) rather than point data
+  std::string colormap = "viridis";
+  double min = 0.0, max = 1.0; // the scale drawn (ColorScale), not the values'
+  bool log = false;
+  bool scalarBar = false;
+};
 
 struct ParaViewExportOptions {
   int width = 800; // frame size, pixels (1..16384)
@@ -35,6 +55,8 @@ struct ParaViewExportOptions {
   std::optional<SectionPlane> clip;
   // Objects (scene names) the plane does not cut.
   std::set<std::string> unclipped;
+  // Objects (scene names) coloured by a field.
+  std::map<std::string, ParaViewColoring> coloring;
 };
 
 // Whether ParaView has a reader for the file, by its extension (.ply, .stl,
@@ -81,5 +103,11 @@ std::string paraViewCameraConfiguration(const CameraState& state);
 // Camera" in ParaView, or vtkSMCameraConfigurationReader in Python). Throws
 // std::runtime_error naming the file when the write fails.
 void exportParaViewCamera(const CameraState& state, const std::string& pvccPath);
+
+// Writes `path` (a .vtp, atomically) for object `index` of the scene, coloured
+// by its colouring (which must be resolved: setColoring), and returns what the
+// options need to colour it the same in ParaView. Throws MeshSaveError.
+ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
+                                       const std::string& path);
 
 } // namespace qv

@@ -138,7 +138,7 @@ def setup_view(pv, args):
     return view
 
 
-def show_mesh(pv, view, path, args, parallel, needs_clip):
+def show_mesh(pv, view, path, args, parallel, needs_clip, coloring):
     source = pv.OpenDataFile(path)
     if source is None:
         fail("%s: ParaView has no reader for this file" % path)
@@ -159,7 +159,7 @@ def show_mesh(pv, view, path, args, parallel, needs_clip):
         else:
             source = pv.D3(Input=source)
     display = pv.Show(source, view)
-    style(pv, display, source, args)
+    style(pv, display, source, args, coloring, view)
     if not needs_clip:
         return display, None, None
     # The section plane: a Clip of the same data, shown in the frames that
@@ -171,7 +171,7 @@ def show_mesh(pv, view, path, args, parallel, needs_clip):
     if has(clip, "Crinkleclip"):
         clip.Crinkleclip = 0
     clipped = pv.Show(clip, view)
-    style(pv, clipped, source, args)
+    style(pv, clipped, source, args, coloring, None)
     # quatview draws the inside of a cut (the back faces) in its own colour;
     # ParaView's back-face representation is not moved by UserTransform
     # (5.11), so the inside keeps the surface colour here.
@@ -179,7 +179,37 @@ def show_mesh(pv, view, path, args, parallel, needs_clip):
     return display, clip, clipped
 
 
-def style(pv, display, source, args):
+def color_by_field(pv, display, coloring, view):
+    # quatview's colouring: the same control points over the same scale, in
+    # RGB, NaN in its colour; lit so a face toward the light shows the map's
+    # colour (ambient + diffuse = 1, no highlight), as quatview draws it.
+    _, array, association, points, log, title = coloring
+    array = array.decode("utf-8")
+    display.Ambient = 0.15
+    display.Diffuse = 0.85
+    display.Specular = 0.0
+    pv.ColorBy(display, (association, array))
+    display.MapScalars = 1
+    display.InterpolateScalarsBeforeMapping = 1
+    lut = pv.GetColorTransferFunction(array)  # one per mesh: the array names differ
+    lut.ColorSpace = "RGB"
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.UseLogScale = 1 if log else 0
+    lut.RGBPoints = points
+    lut.NanColor = NAN_COLOR
+    lut.ScalarRangeInitialized = 1
+    if view is not None and title is not None:
+        bar = pv.GetScalarBar(lut, view)
+        bar.Title = title.decode("utf-8")
+        bar.ComponentTitle = ""
+        bar.DrawTickLabels = 0  # the range at the ends, as quatview's log bar
+        bar.WindowLocation = "Any Location"
+        bar.Position = [0.89, 0.12]
+        bar.ScalarBarLength = 0.72
+        bar.Visibility = 1
+
+
+def style(pv, display, source, args, coloring=None, view=None):
     display.Representation = "Surface"
     if args.mask_background:
         display.ColorArrayName = ["POINTS", ""]  # solid colour
@@ -196,6 +226,9 @@ def style(pv, display, source, args):
     display.Specular = 0.25
     display.SpecularPower = 30.0
     display.Interpolation = "Gouraud"
+    if coloring is not None:
+        color_by_field(pv, display, coloring, view)
+        return
     colours = [n for n in ("RGB", "RGBA") if n in source.PointData.keys()]
     if colours:  # vertex colours from the file, shown as they are (as quatview does)
         pv.ColorBy(display, ("POINTS", colours[0]))
@@ -255,7 +288,9 @@ def main():
         print("render_session.py: --redistribute has no effect without MPI ranks", flush=True)
 
     paths = []
-    for name, rel in MESHES:
+    for m, (name, rel) in enumerate(MESHES):
+        if m in COLORINGS:  # the mesh as quatview wrote it, with the array it colours by
+            rel = COLORINGS[m][0]
         path = os.path.realpath(os.path.join(here, os.fsdecode(rel)))
         if not os.path.isfile(path):
             fail("mesh %s: no such file %s" % (name.decode("utf-8", "replace"), path))
@@ -263,7 +298,8 @@ def main():
 
     view = setup_view(pv, args)
     displays = [show_mesh(pv, view, p, args, mpi_ranks > 1,
-                          any(c[1] is not None for c in CLIPS[m])) for m, p in enumerate(paths)]
+                          any(c[1] is not None for c in CLIPS[m]), COLORINGS.get(m))
+                for m, p in enumerate(paths)]
     # ParaView resets the camera on the first render: the frames' cameras come after it.
     pv.Render(view)
 

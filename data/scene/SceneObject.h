@@ -1,6 +1,7 @@
 #pragma once
 // One mesh in the scene: its geometry (OpenMesh), the polydata VTK draws, and
 // its modelling transform.
+#include "fields/Coloring.h"
 #include "math/MathTypes.h"
 #include "mesh/Mesh.h"
 #include "scene/SceneLook.h"
@@ -41,6 +42,12 @@ struct SceneObject {
   Mat4 baked{1.0};
   // What loading reported (shown in the mesh-info dock, never hidden).
   std::vector<std::string> loadWarnings;
+  // The file's arrays, one tuple per vertex or face of `mesh`.
+  FieldList fields;
+  // Colouring by a field (inactive: `color`); colorField is the field it
+  // names, resolved by setColoring() (scene/SceneColoring.h).
+  Coloring coloring;
+  std::shared_ptr<const FieldArray> colorField;
 };
 
 } // namespace qv

@@ -2,6 +2,7 @@
 // A camera session (reference section 9.2): key frames of the trackball camera
 // and of object transforms, replayed by interpolation. Plain values; the
 // curves are in SessionInterpolation.h, the file format in SessionJson.h.
+#include "fields/Coloring.h"
 #include "inspect/Measurement.h"
 #include "inspect/SectionPlane.h"
 #include "math/CameraState.h"
@@ -12,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace qv {
@@ -49,12 +51,16 @@ struct Keyframe {
 // A mesh the session shows. In a file the path is relative to the session
 // file; resolveMeshPaths() (SessionJson.h) makes it absolute.
 struct MeshEntry {
+  MeshEntry() = default;
+  MeshEntry(std::string n, std::string p, bool c = true, Coloring col = {})
+      : name(std::move(n)), path(std::move(p)), clipped(c), coloring(std::move(col)) {}
   std::string name;
   std::string path;
   bool clipped = true; // the section plane cuts it (false: kept whole)
+  Coloring coloring;   // by a field, when active
 
   bool operator==(const MeshEntry& o) const {
-    return name == o.name && path == o.path && clipped == o.clipped;
+    return name == o.name && path == o.path && clipped == o.clipped && coloring == o.coloring;
   }
   bool operator!=(const MeshEntry& o) const { return !(*this == o); }
 };

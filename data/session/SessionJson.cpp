@@ -4,6 +4,7 @@
 #include "fileio/FileNames.h"
 #include "math/Transforms.h"
 #include "session/CameraJson.h"
+#include "session/ColoringJson.h"
 #include "session/InspectJson.h"
 
 #include <algorithm>
@@ -52,6 +53,9 @@ ordered_json toJson(const Session& s) {
     ordered_json mj = {{"name", m.name}, {"path", m.path}};
     if (!m.clipped) {
       mj["clipped"] = false; // written only when it is not the default
+    }
+    if (m.coloring.active()) {
+      mj["coloring"] = coloringToJson(m.coloring);
     }
     j["meshes"].push_back(mj);
   }
@@ -279,11 +283,14 @@ Session fromJson(const json& j) {
     requireArray(*meshes, "meshes");
     for (std::size_t i = 0; i < meshes->size(); ++i) {
       const std::string path = index("meshes", i);
-      requireObject((*meshes)[i], path, {"name", "path", "clipped"});
+      requireObject((*meshes)[i], path, {"name", "path", "clipped", "coloring"});
       MeshEntry m{requireString(member((*meshes)[i], "name", path), sub(path, "name")),
                   requireString(member((*meshes)[i], "path", path), sub(path, "path"))};
       if (const json* clipped = optionalMember((*meshes)[i], "clipped")) {
         m.clipped = requireBool(*clipped, sub(path, "clipped"));
+      }
+      if (const json* coloring = optionalMember((*meshes)[i], "coloring")) {
+        m.coloring = coloringFromJson(*coloring, sub(path, "coloring"));
       }
       if (m.path.empty()) {
         throw JsonFieldError(sub(path, "path") + ": must not be empty");
@@ -422,8 +429,8 @@ std::vector<MeshEntry> resolveMeshPaths(const Session& s, const std::string& ses
   std::vector<MeshEntry> out;
   for (const MeshEntry& m : s.meshes) {
     const fs::path p(m.path);
-    out.push_back(
-        {m.name, (p.is_absolute() ? p : folder / p).lexically_normal().string(), m.clipped});
+    out.push_back({m.name, (p.is_absolute() ? p : folder / p).lexically_normal().string(),
+                   m.clipped, m.coloring});
   }
   return out;
 }

@@ -48,3 +48,10 @@ quatview_add_gtest(test_e2e_inspect
   LABELS e2e inspect
   RENDERS)
 add_dependencies(test_e2e_inspect quatview)
+
+quatview_add_gtest(test_e2e_fields
+  SOURCES test_batch_fields.cpp
+  LIBS nlohmann_json::nlohmann_json VTK::IOImage VTK::ImagingCore
+  LABELS e2e fields
+  RENDERS)
+add_dependencies(test_e2e_fields quatview)

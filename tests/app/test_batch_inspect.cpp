@@ -3,10 +3,7 @@
 // measurements (m), through recorded logs and batch runs.
 #include "BatchHarness.h"
 #include "CameraCheck.h"
-
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGReader.h>
+#include "PngImage.h"
 
 #include <cmath>
 #include <filesystem>
@@ -61,40 +58,6 @@ std::string boxOff() {
          std::to_string(i & 4 ? 1 : -1) + "\n";
   }
   return s + "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
-}
-
-struct Png {
-  int w = 0, h = 0;
-  std::vector<unsigned char> rgb; // row 0 at the bottom, as VTK reads it
-  const unsigned char* at(int x, int y) const { return &rgb[3 * (std::size_t(y) * w + x)]; }
-};
-
-Png readPng(const std::string& path) {
-  vtkNew<vtkPNGReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* img = reader->GetOutput();
-  Png p;
-  int dims[3];
-  img->GetDimensions(dims);
-  p.w = dims[0];
-  p.h = dims[1];
-  const int comps = img->GetNumberOfScalarComponents();
-  const auto* data = static_cast<const unsigned char*>(img->GetScalarPointer());
-  for (int i = 0; i < p.w * p.h; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      p.rgb.push_back(data[i * comps + c]);
-    }
-  }
-  return p;
-}
-
-// A pixel that is not the background gradient: it differs from the first
-// column of its row (the background there) by more than a rounding step.
-bool isMesh(const Png& p, int x, int y) {
-  const unsigned char* a = p.at(x, y);
-  const unsigned char* b = p.at(0, y);
-  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 6;
 }
 
 glm::dvec3 worldOf(const nlohmann::json& j) {

@@ -37,3 +37,10 @@ quatview_add_bench(bench_peak SOURCES bench_peak.cpp LIBS quatview_data)
 
 quatview_add_bench(bench_report SOURCES bench_report.cpp LIBS nlohmann_json::nlohmann_json)
 
+quatview_add_bench(bench_fields SOURCES bench_fields.cpp
+  LIBS quatview_data VTK::FiltersGeneral VTK::FiltersCore benchmark::benchmark)
+
+quatview_add_bench(bench_recolor SOURCES bench_recolor.cpp
+  LIBS quatview_interactors benchmark::benchmark)
+vtk_module_autoinit(TARGETS bench_recolor MODULES
+  VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

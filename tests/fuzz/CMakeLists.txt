@@ -20,7 +20,8 @@ quatview_target_options(quatview_fuzz_entry)
 
 # The seed inputs, made from tests/meshio's cases, the writers and docs/sessions.md.
 add_library(quatview_fuzz_seeds STATIC CorpusSeeds.cpp)
-target_link_libraries(quatview_fuzz_seeds PUBLIC quatview_fuzz_entry quatview_mesh_testsupport)
+target_link_libraries(quatview_fuzz_seeds PUBLIC quatview_fuzz_entry quatview_mesh_testsupport
+  PRIVATE VTK::IOLegacy VTK::IOXML VTK::FiltersCore)
 quatview_target_options(quatview_fuzz_seeds)
 
 add_executable(gen_corpus gen_corpus.cpp)

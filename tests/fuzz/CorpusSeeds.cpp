@@ -6,10 +6,22 @@
 #include "TestShapes.h"
 #include "batch/EventLog.h"
 #include "math/Quaternion.h"
+#include "mesh/MeshBridge.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
 #include "session/Session.h"
 #include "session/SessionJson.h"
+
+#include <vtkAppendFilter.h>
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <fstream>
 #include <functional>
@@ -93,6 +105,60 @@ void addWrittenMeshes(SeedList& list) {
         addMesh(list, "written-" + name + (binary ? "-binary." : "-ascii.") + ext, path,
                 readFile(path));
       }
+    }
+  }
+}
+
+// VTK's own writers: legacy ASCII and binary, XML ASCII, binary and
+// appended (zlib), a polydata with point and cell arrays and a strip, and the
+// same cells as an unstructured grid.
+void addVtkMeshes(SeedList& list) {
+  qvtest::TempDir dir;
+  vtkSmartPointer<vtkPolyData> pd = qv::toPolyData(qvtest::makeTorus(6, 4, 1.0, 0.3));
+  auto t = vtkSmartPointer<vtkFloatArray>::New();
+  t->SetName("temperature");
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i) {
+    t->InsertNextValue(static_cast<float>(i) * 0.5f);
+  }
+  pd->GetPointData()->AddArray(t);
+  auto region = vtkSmartPointer<vtkIntArray>::New();
+  region->SetName("region");
+  for (vtkIdType i = 0; i < pd->GetNumberOfPolys(); ++i) {
+    region->InsertNextValue(static_cast<int>(i % 3));
+  }
+  pd->GetCellData()->AddArray(region);
+  for (const bool binary : {false, true}) {
+    const std::string path = dir.file("torus.vtk");
+    auto w = vtkSmartPointer<vtkPolyDataWriter>::New();
+    w->SetInputData(pd);
+    w->SetFileName(path.c_str());
+    binary ? w->SetFileTypeToBinary() : w->SetFileTypeToASCII();
+    if (w->Write() == 1) {
+      addMesh(list, std::string("vtk-torus-") + (binary ? "binary" : "ascii") + ".vtk", path,
+              readFile(path));
+    }
+  }
+  auto grid = vtkSmartPointer<vtkAppendFilter>::New();
+  grid->AddInputData(pd);
+  grid->Update();
+  for (const int mode : {vtkXMLWriter::Ascii, vtkXMLWriter::Binary, vtkXMLWriter::Appended}) {
+    const std::string suffix = mode == vtkXMLWriter::Ascii    ? "ascii"
+                               : mode == vtkXMLWriter::Binary ? "binary"
+                                                              : "appended";
+    const std::string vtp = dir.file("torus.vtp"), vtu = dir.file("torus.vtu");
+    auto p = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    p->SetInputData(pd);
+    p->SetFileName(vtp.c_str());
+    p->SetDataMode(mode);
+    auto u = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    u->SetInputData(grid->GetOutput());
+    u->SetFileName(vtu.c_str());
+    u->SetDataMode(mode);
+    if (p->Write() == 1) {
+      addMesh(list, "vtp-torus-" + suffix + ".vtp", vtp, readFile(vtp));
+    }
+    if (u->Write() == 1) {
+      addMesh(list, "vtu-torus-" + suffix + ".vtu", vtu, readFile(vtu));
     }
   }
 }
@@ -296,6 +362,7 @@ std::vector<Seed> meshSeeds() {
   addMesh(list, "tetrahedron-be.ply", "t.ply", qvtest::binaryPlyTetrahedron(true));
   addMesh(list, "quad.om", "quad.om", qvtest::omFile(qvtest::omQuad()));
   addWrittenMeshes(list);
+  addVtkMeshes(list);
   return list.take();
 }
 

@@ -20,7 +20,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::array<const char*, 5> kMeshExtensions = {"obj", "off", "ply", "stl", "om"};
+// Bytes 0-4 keep the formats the kept inputs were found with (all start
+// with one of them); the VTK formats came later.
+const std::array<const char*, 8> kMeshExtensions = {"obj", "off", "ply", "stl",
+                                                    "om",  "vtp", "vtk", "vtu"};
 
 // A folder of this process's own for the mesh inputs, removed at exit.
 class ScratchFolder {

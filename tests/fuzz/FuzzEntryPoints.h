@@ -24,8 +24,8 @@ public:
   using std::logic_error::logic_error;
 };
 
-// The first byte picks the extension (byte % 5: obj, off, ply, stl, om); the
-// rest is written to a scratch file of that extension and given to
+// The first byte picks the extension (byte % 8: obj, off, ply, stl, om, vtp,
+// vtk, vtu); the rest is written to a scratch file of that extension and given to
 // qv::loadMesh, which may throw qv::MeshLoadError only.
 Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size);
 

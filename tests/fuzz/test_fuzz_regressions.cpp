@@ -121,12 +121,15 @@ TEST(FuzzSeeds, SessionDocExampleIsASeed) {
 
 // The first byte picks the extension, as the seeds assume.
 TEST(FuzzSeeds, MeshExtensionByte) {
-  for (const std::string ext : {"obj", "off", "ply", "stl", "om"}) {
+  for (const std::string ext : {"obj", "off", "ply", "stl", "om", "vtp", "vtk", "vtu"}) {
     EXPECT_EQ(qvfuzz::meshExtensionForByte(qvfuzz::byteForMeshExtension(ext)), ext);
     EXPECT_EQ(qvfuzz::meshExtensionForByte(
-                  static_cast<std::uint8_t>(qvfuzz::byteForMeshExtension(ext) + 5)),
+                  static_cast<std::uint8_t>(qvfuzz::byteForMeshExtension(ext) + 8)),
               ext);
   }
+  // The kept inputs' first bytes (0-4) still pick the formats they were found with.
+  EXPECT_EQ(qvfuzz::meshExtensionForByte(2), "ply");
+  EXPECT_EQ(qvfuzz::meshExtensionForByte(4), "om");
   EXPECT_THROW(qvfuzz::byteForMeshExtension("xyz"), std::invalid_argument);
 }
 

@@ -5,13 +5,16 @@
 #include "LevelOfDetail.h"
 #include "OffscreenView.h"
 #include "SceneRenderer.h"
+#include "SurfaceColoring.h"
 #include "TestShapes.h"
 #include "ViewController.h"
 #include "mesh/MeshBridge.h"
 #include "mesh/Primitives.h"
 #include "scene/Scene.h"
+#include "scene/SceneColoring.h"
 #include "vtkQuatviewTrackballStyle.h"
 
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkImageData.h>
@@ -183,3 +186,44 @@ TEST(LevelOfDetail, ChangedGeometryGetsANewProxy) {
 }
 
 } // namespace
+
+// A big mesh coloured by a field keeps its colours in a drag: the proxy
+// carries the values as cell data and its mapper maps them through the same
+// transfer function, so the moving frame is as colourful as the still one.
+TEST(LevelOfDetail, AColouredMeshKeepsItsColoursOnTheProxy) {
+  qv::PolyMesh torus = qvtest::makeTorus(900, 300, 1.0, 0.35);
+  qv::FieldArray height{"height", qv::FieldAssociation::Point, 1, {}};
+  for (const auto vh : torus.vertices()) {
+    height.values.push_back(torus.point(vh)[0]);
+  }
+  Fixture f(std::move(torus));
+  f.scene.at(0).fields = {height};
+  qv::Coloring c;
+  c.array = "height";
+  c.colormap = "coolwarm";
+  ASSERT_EQ(qv::setColoring(f.scene, 0, c), "");
+  f.view.controller().updateObject(0);
+  f.view.controller().style()->SetSpinEnabled(false);
+  f.view.render();
+  // Blue on one side, red on the other: count the strongly coloured pixels.
+  auto colourful = [](const std::vector<unsigned char>& rgb) {
+    int blue = 0, red = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+      blue += rgb[i + 2] > rgb[i] + 60 ? 1 : 0;
+      red += rgb[i] > rgb[i + 2] + 60 ? 1 : 0;
+    }
+    return std::make_pair(blue, red);
+  };
+  const auto still = colourful(grab(f.view.window()));
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  vtkPolyData* proxy = f.renderer().drawn(0);
+  ASSERT_NE(proxy, f.scene.at(0).polyData);
+  EXPECT_NE(proxy->GetCellData()->GetArray(qv::SurfaceColoring::kArrayName), nullptr);
+  f.send(vtkCommand::MouseMoveEvent, 201, 150);
+  const auto moving = colourful(grab(f.view.window()));
+  f.send(vtkCommand::LeftButtonReleaseEvent, 201, 150);
+  EXPECT_GT(still.first, 1000);
+  EXPECT_GT(still.second, 1000);
+  EXPECT_GT(moving.first, still.first / 2) << "the proxy lost the blue end";
+  EXPECT_GT(moving.second, still.second / 2) << "the proxy lost the red end";
+}

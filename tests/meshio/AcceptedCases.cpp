@@ -77,6 +77,16 @@ std::vector<AcceptedCase> acceptedCases() {
       {"point-cloud.ply", "vertices without faces",
        plyHeader("ascii", "element vertex 2\n" + kXyz) + "0 0 0\n1 2 3\n", 2, 0,
        "the file has no faces (a point cloud of 2 vertices)"},
+      {"vtk-lines-and-faces.vtk", "legacy polydata: a triangle, a line, point and cell data",
+       "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+       "0 0 0 1 0 0 0 1 0\nLINES 1 3\n2 0 1\nPOLYGONS 1 4\n3 0 1 2\nPOINT_DATA 3\n"
+       "SCALARS t float 1\nLOOKUP_TABLE default\n1 2 3\nCELL_DATA 2\nSCALARS c int 1\n"
+       "LOOKUP_TABLE default\n7 8\n",
+       3, 1, "1 line was left out: quatview shows surfaces"},
+      {"vtk-strip.vtk", "legacy polydata: one triangle strip of 4 points",
+       "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
+       "0 0 0 1 0 0 0 1 0 1 1 0\nTRIANGLE_STRIPS 1 5\n4 0 1 2 3\n",
+       4, 2, ""},
   };
 }
 

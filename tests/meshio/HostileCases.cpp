@@ -38,7 +38,8 @@ std::vector<HostileCase> pathCases() {
       {"folder.ply", "a directory named like a mesh", "", "is a directory", K::Directory},
       {"empty.off", "an empty file", "", "is empty"},
       {"mesh.xyz", "an unknown extension", "v 0 0 0\n",
-       "has an unknown extension '.xyz'; quatview reads .obj, .off, .ply, .stl and .om files"},
+       "has an unknown extension '.xyz'; quatview reads .obj, .off, .ply, .stl, .om, .vtp, .vtk "
+       "and .vtu files"},
       {"noextension", "no extension at all", "v 0 0 0\n", "has no extension"},
   };
 }
@@ -315,9 +316,69 @@ std::vector<HostileCase> omCases() {
 
 } // namespace
 
+// VTK files: bounded before VTK's readers allocate, checked before anything
+// walks their cells (formats/VtkPrecheck.h, VtkValidator.h).
+std::vector<HostileCase> vtkCases() {
+  const std::string head = "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET POLYDATA\n";
+  const std::string tri = "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::string grid = "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                           "POINTS 4 float\n0 0 0 1 0 0 0 1 0 0 0 1\n";
+  const std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">\n";
+  return {
+      {"vtk-huge-points.vtk", "legacy, `POINTS 900000000` in a 90-byte file",
+       head + "POINTS 900000000 float\n0 0 0\n",
+       "legacy VTK POINTS declares 2700000000 values but the file can hold at most 4"},
+      {"vtk-negative-count.vtk", "legacy, `POLYGONS -1 4`", head + tri + "POLYGONS -1 4\n3 0 1 2\n",
+       "legacy VTK POLYGONS has an invalid count '-1'"},
+      {"vtk-index-out-of-range.vtk", "legacy polygon refers to point 7 of 3",
+       head + tri + "POLYGONS 1 4\n3 0 1 7\n", "refers to point 7 but there are 3 points"},
+      {"vtk-no-cells.vtk", "legacy polydata with points and no cells", head + tri,
+       "has no cells (3 points and nothing joining them)"},
+      {"vtk-lines-only.vtk", "legacy polydata with lines only", head + tri + "LINES 1 3\n2 0 1\n",
+       "has no surface, only 1 line"},
+      {"vtk-nan-point.vtk", "legacy, NaN coordinate",
+       head + "POINTS 3 float\n0 0 0 nan 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n",
+       "point 1 has a coordinate that is not a finite float"},
+      {"vtk-cut-in-polygons.vtk", "legacy, ends inside POLYGONS (VTK 9.1's reader crashes)",
+       "# vtk DataFile Version 3.0\n\nASCII\nDATASET POLYDATA\nPOLYGONS 4\n3",
+       "legacy VTK POLYGONS declares 3 values but the file can hold at most 0"},
+      {"vtk-short-scalars.vtk", "legacy, 3 points but 2 scalar values (VTK 9.1 reads garbage)",
+       head + tri +
+           "POLYGONS 1 4\n3 0 1 2\nPOINT_DATA 3\nSCALARS t float 1\nLOOKUP_TABLE default\n1 2\n",
+       "ends after 2 of its 3 values"},
+      {"vtk-binary-cut.vtk", "binary, POINTS data cut short",
+       "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n" +
+           std::string(20, '\0'),
+       "legacy VTK POINTS declares 9 values but the file can hold at most 5"},
+      {"vtk-structured-points.vtk", "legacy structured points 100000^3 (not a surface)",
+       "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET STRUCTURED_POINTS\n"
+       "DIMENSIONS 100000 100000 100000\nSPACING 1 1 1\nORIGIN 0 0 0\n",
+       "legacy VTK dataset 'STRUCTURED_POINTS': quatview reads POLYDATA and UNSTRUCTURED_GRID"},
+      {"vtk-not-vtk.vtk", "not a legacy VTK file", "solid x\nendsolid x\n",
+       "is not a legacy VTK file"},
+      {"vtk-bad-cell-type.vtk", "legacy grid with cell type 99",
+       grid + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n99\n",
+       "cell 0 has VTK cell type 99, which quatview does not read"},
+      {"vtk-short-tetra.vtk", "legacy grid, a tetrahedron of 3 points",
+       grid + "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n10\n", "cell 0 of type 10 has 3 points"},
+      {"vtp-huge-points.vtp", "XML, `NumberOfPoints=\"99999999999\"`",
+       xml + "<PolyData><Piece NumberOfPoints=\"99999999999\" NumberOfPolys=\"1\">"
+             "</Piece></PolyData></VTKFile>\n",
+       "NumberOfPoints=\"99999999999\" is more than the file can hold"},
+      {"vtp-truncated.vtp", "XML cut off after its first element", xml + "<PolyData>\n",
+       "VTK's reader refused it"},
+      {"vtp-no-cells.vtp", "XML polydata with points and no cells",
+       xml + "<PolyData><Piece NumberOfPoints=\"3\"><Points><DataArray type=\"Float32\" "
+             "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>"
+             "</Piece></PolyData></VTKFile>\n",
+       "has no cells"},
+  };
+}
+
 std::vector<HostileCase> hostileCases() {
   std::vector<HostileCase> all;
-  for (auto part : {pathCases(), objCases(), offCases(), plyCases(), stlCases(), omCases()}) {
+  for (auto part :
+       {pathCases(), objCases(), offCases(), plyCases(), stlCases(), omCases(), vtkCases()}) {
     all.insert(all.end(), part.begin(), part.end());
   }
   return all;

@@ -12,6 +12,7 @@
 //
 // This file: pvbatch renders, serially and under MPI, against quatview.
 #include "ParaViewHarness.h"
+#include "RampMesh.h"
 
 #include <gtest/gtest.h>
 
@@ -214,4 +215,52 @@ TEST(ParaViewExport, AClippedSessionHasQuatviewsSilhouettes) {
   double mean = 0.0;
   const double minAgree = checkFrames((fs::path(out) / "frames").string(), reference, false, mean);
   report("clipped session: quatview --export-frames vs pvbatch", 0.0, minAgree, mean);
+}
+
+// A session that colours a mesh by a field (issue 15): ParaView's frame
+// shows the same colours at the field's two ends and in its middle as
+// quatview's --export-frames (same control points, range and lighting).
+TEST(ParaViewExport, AColouredSessionHasQuatviewsColours) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  const std::string mesh = dir.file("ramp.ply");
+  qvtest::writeText(mesh, qvtest::rampPly());
+  const std::string session = dir.file("coloured.json");
+  auto q = qvtest::runQuatview({"--batch", mesh, "--color-by", "t", "--colormap", "coolwarm",
+                                "--range", "0,1", "--orbit", "1", "--save-session", session});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  const std::string out = dir.file("export");
+  q = qvtest::runQuatview({"--export-paraview", out, session, "--size", "400x300", "--fps", "1"});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  const std::string mine = dir.file("mine");
+  q = qvtest::runQuatview({"--batch", "--session", session, "--size", "400x300", "--fps", "1",
+                           "--export-frames", mine});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  const auto r = runPvbatch("", {}, (fs::path(out) / qv::kParaViewScriptName).string(), {});
+  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
+  const Image a = readPng((fs::path(mine) / "frame_00000.png").string());
+  const Image b = readPng((fs::path(out) / "frames" / "frame_00000.png").string());
+  ASSERT_EQ(a.width, b.width);
+  // The square's left and right edges on the middle row, from quatview's
+  // frame (the background there is grey, the ends blue and red).
+  const int y = a.height / 2;
+  int first = -1, last = -1;
+  for (int x = 0; x < a.width * 3 / 4; ++x) {
+    const unsigned char* p = a.at(x, y);
+    if (std::abs(p[0] - p[2]) > 40) {
+      first = first < 0 ? x : first;
+      last = x;
+    }
+  }
+  ASSERT_GT(last - first, 80) << "no coloured square in quatview's frame";
+  double worst = 0.0;
+  for (const int x : {first + 3, (first + last) / 2, last - 3}) {
+    for (int c = 0; c < 3; ++c) {
+      worst = std::max(worst, std::fabs(double(a.at(x, y)[c]) - double(b.at(x, y)[c])));
+    }
+  }
+  std::printf("[paraview] coloured session: largest channel difference at the ends and middle "
+              "%.0f/255\n",
+              worst);
+  EXPECT_LE(worst, 12.0) << "quatview and ParaView colour the field differently";
 }

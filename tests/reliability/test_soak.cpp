@@ -77,6 +77,9 @@ TEST(Soak, TwentyMeshesKeepMemoryFlat) {
   const std::size_t faces = torus.n_faces();
   std::vector<std::string> files;
   for (const std::string& ext : qv::supportedMeshExtensions()) {
+    if (!qv::isWritableMeshExtension(ext)) {
+      continue; // .vtk and .vtu are read only
+    }
     files.push_back(tmp.file("torus." + ext));
     qv::saveMesh(torus, files.back());
   }

@@ -4,6 +4,7 @@
 // silent loss), so every file is parsed and checked here first. PLY and STL
 // are parsed once into arrays; OBJ, OFF and OM are rewritten into a canonical
 // copy in the subset each OpenMesh reader handles correctly.
+#include "fields/FieldArray.h"
 #include "meshio/formats/MeshArrays.h"
 #include "meshio/formats/MeshFormatError.h"
 
@@ -41,6 +42,10 @@ struct MeshFileScan {
   // PLY and STL: what the file holds, parsed once (STL: the corners merged
   // into vertices by exact position, numbered in order of first use).
   MeshArrays arrays;
+  // The file's own arrays (PLY properties beyond position, normal and colour;
+  // VTK point and cell data): point fields one tuple per vertex record, cell
+  // fields one per face in `arrays`. The loader carries them onto the mesh.
+  FieldList fields;
 };
 
 } // namespace qv

@@ -63,7 +63,31 @@ struct VertexLayout {
   int color[3] = {-1, -1, -1};
   bool normals = false;
   bool colors = false;
+  // Every other scalar property (quality, intensity, confidence, ...): kept
+  // as a point field each.
+  std::vector<int> extras;
 };
+
+bool isColorPart(const std::string& name) {
+  return name == "red" || name == "green" || name == "blue" || name == "alpha" ||
+         name == "diffuse_red" || name == "diffuse_green" || name == "diffuse_blue" ||
+         name == "diffuse_alpha";
+}
+
+// The scalar properties of an element not in `used`, in header order.
+std::vector<int> otherScalars(const PlyElement& e, const std::vector<int>& used, bool colors) {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < e.properties.size(); ++i) {
+    const PlyProperty& p = e.properties[i];
+    const int at = static_cast<int>(i);
+    if (p.isList || std::find(used.begin(), used.end(), at) != used.end() ||
+        (colors && isColorPart(p.name))) {
+      continue;
+    }
+    out.push_back(at);
+  }
+  return out;
+}
 
 VertexLayout vertexLayout(const PlyElement& vertex) {
   VertexLayout l;
@@ -85,6 +109,11 @@ VertexLayout vertexLayout(const PlyElement& vertex) {
   }
   l.normals = l.normal[0] >= 0 && l.normal[1] >= 0 && l.normal[2] >= 0;
   l.colors = l.color[0] >= 0 && l.color[1] >= 0 && l.color[2] >= 0;
+  std::vector<int> used(l.xyz, l.xyz + 3);
+  if (l.normals) {
+    used.insert(used.end(), l.normal, l.normal + 3);
+  }
+  l.extras = otherScalars(vertex, used, l.colors);
   return l;
 }
 
@@ -97,6 +126,7 @@ struct PlyElements {
   // -1 restarts the strip. Read beside faces, as MeshLab and VTK do.
   const PlyElement* strips = nullptr;
   int stripIndicesAt = -1;
+  std::vector<int> faceExtras; // the face's scalar properties: a cell field each
   VertexLayout layout;
   std::size_t last = 0; // the last element read; later ones are never touched
 };
@@ -130,6 +160,7 @@ PlyElements findElements(const PlyHeader& header) {
   el.face = header.find("face");
   if (el.face != nullptr) {
     el.indicesAt = indexList(*el.face, "face");
+    el.faceExtras = otherScalars(*el.face, {}, false);
   }
   el.strips = header.find("tristrips");
   if (el.strips != nullptr) {
@@ -173,7 +204,23 @@ void checkRoom(const PlyHeader& header, const PlyElements& el, const PlyValueRea
 struct PlyData {
   MeshArrays arrays;
   FaceList faceList;
+  FieldList fields; // the vertex extras, then the face extras
 };
+
+// Fields for an element's extra properties; fieldOf[property] is the field's
+// index in `fields` (-1 for the others).
+std::vector<int> addFields(const PlyElement& e, const std::vector<int>& extras,
+                           FieldAssociation association, FieldList& fields) {
+  std::vector<int> fieldOf(e.properties.size(), -1);
+  for (const int at : extras) {
+    FieldArray f;
+    f.name = e.properties[static_cast<std::size_t>(at)].name;
+    f.association = association;
+    fieldOf[static_cast<std::size_t>(at)] = static_cast<int>(fields.size());
+    fields.push_back(std::move(f));
+  }
+  return fieldOf;
+}
 
 // An index list of `count` items must fit in what is left of the data
 // (`what` names its items in the message).
@@ -307,6 +354,18 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
     const std::uint64_t fit = reader.remaining() / (reader.binary() ? plyTypeSize(item) : 2);
     data.arrays.faceIndices.reserve(static_cast<std::size_t>(std::min(3 * el.face->count, fit)));
   }
+  const std::vector<int> vertexField =
+      addFields(*el.vertex, el.layout.extras, FieldAssociation::Point, data.fields);
+  for (FieldArray& f : data.fields) {
+    f.values.reserve(static_cast<std::size_t>(nv));
+  }
+  // Face values follow the faces kept in the arrays; with strips in the file
+  // those interleave with faces no record describes, so they are not kept.
+  std::vector<int> faceField;
+  if (el.face != nullptr && el.strips == nullptr) {
+    faceField = addFields(*el.face, el.faceExtras, FieldAssociation::Cell, data.fields);
+  }
+  std::vector<double> faceValues(el.faceExtras.size());
   std::vector<std::uint32_t> indices;
   PlyValue value;
   for (std::size_t ei = 0; ei <= el.last; ++ei) {
@@ -314,7 +373,12 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
     const bool isVertex = &e == el.vertex;
     const bool isFace = &e == el.face;
     const bool isStrips = &e == el.strips;
+    const std::vector<int>* fieldOf = isVertex ? &vertexField : isFace ? &faceField : nullptr;
+    if (fieldOf != nullptr && fieldOf->empty()) {
+      fieldOf = nullptr;
+    }
     for (std::uint64_t r = 0; r < e.count; ++r) {
+      const std::size_t facesBefore = data.arrays.faceCount();
       float xyz[3] = {0, 0, 0};
       float n[3] = {0, 0, 0};
       unsigned char rgb[3] = {0, 0, 0};
@@ -349,6 +413,20 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
         }
         if (isVertex) {
           takeVertexValue(value, p, at, el.layout, recordName(e, r), xyz, n, rgb);
+        }
+        if (fieldOf != nullptr && (*fieldOf)[pi] >= 0) {
+          // NaN and inf stay what they are: the colouring shows them apart.
+          const auto k = static_cast<std::size_t>((*fieldOf)[pi]);
+          if (isVertex) {
+            data.fields[k].values.push_back(value.real);
+          } else {
+            faceValues[k - el.layout.extras.size()] = value.real;
+          }
+        }
+      }
+      if (isFace && fieldOf != nullptr && data.arrays.faceCount() > facesBefore) {
+        for (std::size_t k = 0; k < faceValues.size(); ++k) {
+          data.fields[el.layout.extras.size() + k].values.push_back(faceValues[k]);
         }
       }
       if (isVertex) {
@@ -388,6 +466,10 @@ MeshFileScan validatePly(std::string_view bytes) {
   scan.normals = el.layout.normals;
   scan.colors = el.layout.colors;
   scan.arrays = std::move(data.arrays);
+  scan.fields = std::move(data.fields);
+  if (el.strips != nullptr && !el.faceExtras.empty()) {
+    scan.warnings.push_back("the face properties were not kept: the file also has triangle strips");
+  }
   scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(data.faceList))] {
     return list->nonManifoldEdges();
   };

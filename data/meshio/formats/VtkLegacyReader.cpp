@@ -1,0 +1,505 @@
+#include "meshio/formats/VtkLegacyReader.h"
+
+#include "meshio/formats/MeshFormatError.h"
+#include "meshio/formats/TextScan.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace qv {
+namespace {
+
+bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+std::string upper(std::string_view s) {
+  std::string u(s);
+  for (char& c : u) {
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return u;
+}
+
+// Bytes of one binary value; 0 for a type quatview does not read.
+std::size_t typeSize(const std::string& t) {
+  if (t == "unsigned_char" || t == "char") {
+    return 1;
+  }
+  if (t == "unsigned_short" || t == "short") {
+    return 2;
+  }
+  if (t == "unsigned_int" || t == "int" || t == "float") {
+    return 4;
+  }
+  if (t == "unsigned_long" || t == "long" || t == "double" || t == "vtkidtype" ||
+      t == "vtktypeint64" || t == "vtktypeuint64") {
+    return 8;
+  }
+  return 0;
+}
+
+class Cursor {
+public:
+  explicit Cursor(std::string_view s) : s_(s) {}
+  void setBinary(bool binary) { binary_ = binary; }
+
+  bool atEnd() {
+    skipSpace();
+    return pos_ >= s_.size();
+  }
+  std::string_view token() {
+    skipSpace();
+    const std::size_t start = pos_;
+    while (pos_ < s_.size() && !isSpace(s_[pos_])) {
+      ++pos_;
+    }
+    return s_.substr(start, pos_ - start);
+  }
+  std::string_view peek() {
+    const std::size_t keep = pos_;
+    const std::string_view t = token();
+    pos_ = keep;
+    return t;
+  }
+  // The rest of the current line (for names, titles, METADATA lines).
+  std::string_view line() {
+    const std::size_t start = pos_;
+    while (pos_ < s_.size() && s_[pos_] != '\n') {
+      ++pos_;
+    }
+    std::string_view l = s_.substr(start, pos_ - start);
+    if (pos_ < s_.size()) {
+      ++pos_;
+    }
+    if (!l.empty() && l.back() == '\r') {
+      l.remove_suffix(1);
+    }
+    return l;
+  }
+  long long count(const std::string& what) {
+    const std::string_view t = token();
+    long long n = 0;
+    if (!parseInteger(t, n) || n < 0) {
+      throw MeshFormatError("legacy VTK " + what + " has an invalid count " + qv::quoted(t));
+    }
+    return n;
+  }
+  // n values of `type`, each checked to fit the data left (before anything
+  // is reserved: a 100-byte file cannot ask for gigabytes).
+  void values(const std::string& typeName, long long n, const std::string& what,
+              std::vector<double>& out) {
+    std::string type(typeName);
+    for (char& ch : type) {
+      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    }
+    const std::size_t size = typeSize(type);
+    if (size == 0) {
+      throw MeshFormatError("legacy VTK " + what + " has data type " + qv::quoted(type) +
+                            ", which quatview does not read");
+    }
+    const std::uint64_t room = binary_ ? (s_.size() - std::min(s_.size(), dataStart())) / size
+                                       : (s_.size() - pos_ + 1) / 2;
+    if (static_cast<std::uint64_t>(n) > room) {
+      throw MeshFormatError("legacy VTK " + what + " declares " + std::to_string(n) +
+                            " values but the file can hold at most " + std::to_string(room));
+    }
+    out.resize(static_cast<std::size_t>(n));
+    if (binary_) {
+      readBinary(type, size, out, what);
+      return;
+    }
+    for (auto& v : out) {
+      const std::string_view t = token();
+      if (t.empty()) {
+        throw MeshFormatError("legacy VTK " + what + " ends after " +
+                              std::to_string(&v - out.data()) + " of its " + std::to_string(n) +
+                              " values");
+      }
+      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (r.ec != std::errc() || r.ptr != t.data() + t.size()) {
+        throw MeshFormatError("legacy VTK " + what + " has an invalid value " + qv::quoted(t));
+      }
+    }
+  }
+
+private:
+  void skipSpace() {
+    while (pos_ < s_.size() && isSpace(s_[pos_])) {
+      ++pos_;
+    }
+  }
+  // Binary data starts after the end of the keyword's line.
+  std::size_t dataStart() {
+    std::size_t p = pos_;
+    while (p < s_.size() && s_[p] != '\n') {
+      ++p;
+    }
+    return p + 1;
+  }
+  void readBinary(const std::string& type, std::size_t size, std::vector<double>& out,
+                  const std::string& what) {
+    pos_ = dataStart();
+    if (pos_ + out.size() * size > s_.size()) {
+      throw MeshFormatError("legacy VTK " + what + " ends inside its binary data");
+    }
+    for (auto& v : out) {
+      std::uint64_t bits = 0;
+      for (std::size_t i = 0; i < size; ++i) { // big-endian
+        bits = (bits << 8) | static_cast<unsigned char>(s_[pos_ + i]);
+      }
+      pos_ += size;
+      if (type == "float") {
+        float f;
+        const auto b32 = static_cast<std::uint32_t>(bits);
+        std::memcpy(&f, &b32, 4);
+        v = f;
+      } else if (type == "double") {
+        std::memcpy(&v, &bits, 8);
+      } else if (type == "char" || type == "short" || type == "int" || type == "long" ||
+                 type == "vtkidtype" || type == "vtktypeint64") {
+        const int shift = static_cast<int>(64 - 8 * size);
+        v = static_cast<double>(static_cast<std::int64_t>(bits << shift) >> shift);
+      } else {
+        v = static_cast<double>(bits);
+      }
+    }
+  }
+
+  std::string_view s_;
+  bool binary_ = false;
+  std::size_t pos_ = 0;
+};
+
+// A count or offset that must be a whole number in [0, limit).
+vtkIdType cellIndex(double v, long long limit, const std::string& what) {
+  if (!(v >= 0.0) || v >= static_cast<double>(limit) || v != std::floor(v)) {
+    throw MeshFormatError("legacy VTK " + what + " has an invalid count or offset " +
+                          std::to_string(v));
+  }
+  return static_cast<vtkIdType>(v);
+}
+
+// A point id as read; anything that is no whole number in range becomes -1,
+// which checkCellArray reports ("refers to point -1").
+vtkIdType pointId(double v) {
+  const bool whole = v >= 0.0 && v < 9.0e15 && v == std::floor(v);
+  return whole ? static_cast<vtkIdType>(v) : -1;
+}
+
+// METADATA (component names, information keys): text lines up to an empty one.
+void skipMetadata(Cursor& c) {
+  c.line(); // the rest of the METADATA line
+  while (!c.atEnd() && !c.line().empty()) {
+  }
+}
+
+// A cell section: "n size" then the cells as "k i1 .. ik" (before 5.0), or
+// "OFFSETS type" + n values and "CONNECTIVITY type" + size values (5.0 on,
+// where n counts offsets). Point ids are checked later against the points.
+vtkSmartPointer<vtkCellArray> readCells(Cursor& c, const std::string& what) {
+  const long long n = c.count(what), size = c.count(what);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  std::vector<double> v;
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  if (upper(c.peek()) == "OFFSETS") {
+    c.token();
+    c.values(upper(c.token()) == "VTKTYPEINT64" ? "vtktypeint64" : "int", n, what + " OFFSETS", v);
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(n));
+    for (long long i = 0; i < n; ++i) {
+      offsets->SetValue(static_cast<vtkIdType>(i),
+                        cellIndex(v[static_cast<std::size_t>(i)], size + 1, what + " OFFSETS"));
+    }
+    if (upper(c.token()) != "CONNECTIVITY") {
+      throw MeshFormatError("legacy VTK " + what + ": CONNECTIVITY must follow OFFSETS");
+    }
+    c.values(upper(c.token()) == "VTKTYPEINT64" ? "vtktypeint64" : "int", size,
+             what + " CONNECTIVITY", v);
+    connectivity->SetNumberOfValues(static_cast<vtkIdType>(size));
+    for (long long i = 0; i < size; ++i) {
+      connectivity->SetValue(static_cast<vtkIdType>(i), pointId(v[static_cast<std::size_t>(i)]));
+    }
+    if (n == 0) {
+      offsets->InsertNextValue(0);
+    }
+  } else {
+    c.values("int", size, what, v);
+    offsets->InsertNextValue(0);
+    std::size_t at = 0;
+    for (long long k = 0; k < n; ++k) {
+      if (at >= v.size()) {
+        throw MeshFormatError("legacy VTK " + what + " lists fewer than its " + std::to_string(n) +
+                              " cells");
+      }
+      const double size = v[at++];
+      const vtkIdType m = cellIndex(size, static_cast<long long>(v.size() - at) + 1, what);
+      for (vtkIdType j = 0; j < m; ++j) {
+        connectivity->InsertNextValue(pointId(v[at++]));
+      }
+      offsets->InsertNextValue(connectivity->GetNumberOfValues());
+    }
+  }
+  // Offsets must start at 0 and run forward to the end (checkCellArray checks
+  // the ids against the points).
+  if (offsets->GetNumberOfValues() == 0 || offsets->GetValue(0) != 0) {
+    throw MeshFormatError("legacy VTK " + what + " offsets do not start at 0");
+  }
+  for (vtkIdType i = 1; i < offsets->GetNumberOfValues(); ++i) {
+    if (offsets->GetValue(i) < offsets->GetValue(i - 1)) {
+      throw MeshFormatError("legacy VTK " + what + " offsets run backwards at cell " +
+                            std::to_string(i - 1));
+    }
+  }
+  if (offsets->GetValue(offsets->GetNumberOfValues() - 1) != connectivity->GetNumberOfValues()) {
+    throw MeshFormatError("legacy VTK " + what + " offsets do not end at its " +
+                          std::to_string(connectivity->GetNumberOfValues()) + " point ids");
+  }
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+vtkSmartPointer<vtkDoubleArray> makeArray(const std::string& name, int components,
+                                          const std::vector<double>& values) {
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name.c_str());
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(
+      static_cast<vtkIdType>(values.size() / static_cast<std::size_t>(components)));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
+// POINT_DATA n or CELL_DATA n: attributes until the next section.
+void readAttributes(Cursor& c, vtkDataSetAttributes* data, long long n, const std::string& where,
+                    bool binary) {
+  std::vector<double> v;
+  while (!c.atEnd()) {
+    const std::string key = upper(c.peek());
+    if (key == "POINT_DATA" || key == "CELL_DATA") {
+      return;
+    }
+    c.token();
+    if (key == "METADATA") {
+      skipMetadata(c);
+      continue;
+    }
+    const std::string what = where + " " + key;
+    if (key == "SCALARS") {
+      const std::string name(c.token());
+      const std::string type(c.token());
+      long long comps = 1;
+      if (std::isdigit(static_cast<unsigned char>(c.peek().empty() ? 'x' : c.peek()[0]))) {
+        comps = c.count(what);
+      }
+      if (comps < 1 || comps > 16) {
+        throw MeshFormatError("legacy VTK " + what + " has " + std::to_string(comps) +
+                              " components (1 to 16 are read)");
+      }
+      if (upper(c.peek()) == "LOOKUP_TABLE") {
+        c.token();
+        c.token(); // the table's name; the values follow
+      }
+      c.values(type, n * comps, what + " " + qv::quoted(name), v);
+      data->AddArray(makeArray(name, static_cast<int>(comps), v));
+    } else if (key == "COLOR_SCALARS") {
+      const std::string name(c.token());
+      const long long comps = c.count(what);
+      if (comps < 1 || comps > 4) {
+        throw MeshFormatError("legacy VTK " + what + " has " + std::to_string(comps) +
+                              " components (1 to 4 are read)");
+      }
+      c.values(binary ? "unsigned_char" : "float", n * comps, what, v);
+      auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      colors->SetName(name.c_str());
+      colors->SetNumberOfComponents(static_cast<int>(comps));
+      colors->SetNumberOfTuples(static_cast<vtkIdType>(n));
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const double x = binary ? v[i] : v[i] * 255.0;
+        colors->SetValue(static_cast<vtkIdType>(i),
+                         static_cast<unsigned char>(x >= 0 ? (x <= 255 ? x + 0.5 : 255) : 0));
+      }
+      data->SetScalars(colors);
+    } else if (key == "LOOKUP_TABLE") {
+      c.token();
+      const long long size = c.count(what);
+      c.values(binary ? "unsigned_char" : "float", size * 4, what, v); // not kept
+    } else if (key == "VECTORS" || key == "NORMALS" || key == "TENSORS" || key == "TENSORS6" ||
+               key == "GLOBAL_IDS" || key == "PEDIGREE_IDS" || key == "TEXTURE_COORDINATES") {
+      const std::string name(c.token());
+      int comps = key == "TENSORS"                                 ? 9
+                  : key == "TENSORS6"                              ? 6
+                  : (key == "GLOBAL_IDS" || key == "PEDIGREE_IDS") ? 1
+                                                                   : 3;
+      if (key == "TEXTURE_COORDINATES") {
+        const long long dim = c.count(what);
+        if (dim < 1 || dim > 3) {
+          throw MeshFormatError("legacy VTK " + what + " has dimension " + std::to_string(dim));
+        }
+        comps = static_cast<int>(dim);
+      }
+      const std::string type(c.token());
+      c.values(type, n * comps, what + " " + qv::quoted(name), v);
+      auto a = makeArray(name, comps, v);
+      data->AddArray(a);
+      if (key == "NORMALS") {
+        data->SetNormals(a);
+      }
+    } else if (key == "FIELD") {
+      c.token(); // the field's name
+      const long long arrays = c.count(what);
+      for (long long k = 0; k < arrays; ++k) {
+        const std::string name(c.token());
+        if (upper(name) == "NULL_ARRAY") {
+          continue;
+        }
+        const long long comps = c.count(what + " " + qv::quoted(name));
+        const long long tuples = c.count(what + " " + qv::quoted(name));
+        const std::string type(c.token());
+        if (comps < 1 || comps > 1024 || tuples != n) {
+          throw MeshFormatError("legacy VTK " + what + " array " + qv::quoted(name) + " has " +
+                                std::to_string(tuples) + " tuples of " + std::to_string(comps) +
+                                " for " + std::to_string(n));
+        }
+        c.values(type, tuples * comps, what + " " + qv::quoted(name), v);
+        data->AddArray(makeArray(name, static_cast<int>(comps), v));
+      }
+    } else {
+      throw MeshFormatError("legacy VTK " + where + " has an unknown section " + qv::quoted(key));
+    }
+  }
+}
+
+} // namespace
+
+vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary) {
+  Cursor c(bytes);
+  if (c.line().substr(0, 22) != "# vtk DataFile Version") {
+    throw MeshFormatError("is not a legacy VTK file: it does not start with "
+                          "'# vtk DataFile Version'");
+  }
+  c.line(); // the title
+  std::string mode = upper(c.line());
+  while (!mode.empty() && isSpace(mode.back())) {
+    mode.pop_back();
+  }
+  if (mode != "ASCII" && mode != "BINARY") {
+    throw MeshFormatError("legacy VTK: the third line must be ASCII or BINARY, not " +
+                          qv::quoted(mode));
+  }
+  binary = mode == "BINARY";
+  c.setBinary(binary); // values may be binary from here on; keywords stay text
+  if (upper(c.token()) != "DATASET") {
+    throw MeshFormatError("legacy VTK: the fourth line must be DATASET <type>");
+  }
+  const std::string type = upper(c.token());
+  vtkSmartPointer<vtkDataSet> out;
+  vtkSmartPointer<vtkPolyData> poly;
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  if (type == "POLYDATA") {
+    out = poly = vtkSmartPointer<vtkPolyData>::New();
+  } else if (type == "UNSTRUCTURED_GRID") {
+    out = grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  } else {
+    throw MeshFormatError("legacy VTK dataset " + qv::quoted(type) +
+                          ": quatview reads POLYDATA and UNSTRUCTURED_GRID");
+  }
+  std::vector<double> v;
+  vtkSmartPointer<vtkCellArray> cells;
+  while (!c.atEnd()) {
+    const std::string key = upper(c.token());
+    if (key == "POINTS") {
+      const long long n = c.count(key);
+      const std::string t(c.token());
+      c.values(t, 3 * n, "POINTS", v);
+      auto points = vtkSmartPointer<vtkPoints>::New();
+      points->SetDataTypeToDouble();
+      points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+      for (long long i = 0; i < n; ++i) {
+        points->SetPoint(static_cast<vtkIdType>(i), &v[3 * static_cast<std::size_t>(i)]);
+      }
+      if (poly) {
+        poly->SetPoints(points);
+      } else {
+        grid->SetPoints(points);
+      }
+    } else if (poly && (key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
+                        key == "TRIANGLE_STRIPS")) {
+      cells = readCells(c, key);
+      if (key == "VERTICES") {
+        poly->SetVerts(cells);
+      } else if (key == "LINES") {
+        poly->SetLines(cells);
+      } else if (key == "POLYGONS") {
+        poly->SetPolys(cells);
+      } else {
+        poly->SetStrips(cells);
+      }
+    } else if (grid && key == "CELLS") {
+      cells = readCells(c, key);
+    } else if (grid && key == "CELL_TYPES") {
+      const long long n = c.count(key);
+      c.values("int", n, key, v);
+      if (!cells || cells->GetNumberOfCells() != n) {
+        throw MeshFormatError("legacy VTK CELL_TYPES lists " + std::to_string(n) + " types for " +
+                              std::to_string(cells ? cells->GetNumberOfCells() : 0) + " cells");
+      }
+      auto types = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      types->SetNumberOfValues(static_cast<vtkIdType>(n));
+      for (long long i = 0; i < n; ++i) {
+        const double t = v[static_cast<std::size_t>(i)];
+        types->SetValue(static_cast<vtkIdType>(i),
+                        static_cast<unsigned char>(t >= 0 && t <= 255 ? t : 0));
+      }
+      grid->SetCells(types, cells);
+    } else if (key == "POINT_DATA" || key == "CELL_DATA") {
+      const long long n = c.count(key);
+      readAttributes(c,
+                     key == "POINT_DATA" ? static_cast<vtkDataSetAttributes*>(out->GetPointData())
+                                         : out->GetCellData(),
+                     n, key, binary);
+    } else if (key == "FIELD") {
+      // Field data of the dataset itself (times, cycles): read to be skipped.
+      c.token();
+      const long long arrays = c.count(key);
+      for (long long k = 0; k < arrays; ++k) {
+        const std::string name(c.token());
+        if (upper(name) == "NULL_ARRAY") {
+          continue;
+        }
+        const long long comps = c.count(key), tuples = c.count(key);
+        const std::string t(c.token());
+        if (comps > 0 && tuples > std::numeric_limits<long long>::max() / comps) {
+          throw MeshFormatError("legacy VTK FIELD array " + qv::quoted(name) + " is too large");
+        }
+        c.values(t, comps * tuples, "FIELD " + qv::quoted(name), v);
+      }
+    } else if (key == "METADATA") {
+      skipMetadata(c);
+    } else {
+      throw MeshFormatError("legacy VTK " + type + " has an unknown section " + qv::quoted(key));
+    }
+  }
+  if (grid && grid->GetNumberOfCells() == 0 && cells && cells->GetNumberOfCells() > 0) {
+    throw MeshFormatError("legacy VTK CELLS without CELL_TYPES");
+  }
+  return out;
+}
+
+} // namespace qv

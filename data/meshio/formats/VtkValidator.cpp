@@ -1,0 +1,202 @@
+#include "meshio/formats/VtkValidator.h"
+
+#include "meshio/formats/TextScan.h"
+#include "meshio/formats/VtkLegacyReader.h"
+#include "meshio/formats/VtkMessageCapture.h"
+#include "meshio/formats/VtkPrecheck.h"
+#include "meshio/formats/VtkSurface.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCellTypes.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkErrorCode.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <string>
+
+namespace qv {
+namespace {
+
+// How many points a cell of a fixed-size type has; -1 for the variable ones
+// (polygons, strips, poly-vertices, poly-lines: at least `minimum`), 0 for
+// types quatview does not take apart (polyhedra, higher-order cells).
+int pointsOfType(int type, int& minimum) {
+  minimum = 1;
+  switch (type) {
+  case VTK_VERTEX:
+    return 1;
+  case VTK_POLY_VERTEX:
+    return -1;
+  case VTK_LINE:
+    return 2;
+  case VTK_POLY_LINE:
+    minimum = 2;
+    return -1;
+  case VTK_TRIANGLE:
+    return 3;
+  case VTK_TRIANGLE_STRIP:
+    minimum = 3;
+    return -1;
+  case VTK_POLYGON:
+    minimum = 3;
+    return -1;
+  case VTK_PIXEL:
+    return 4;
+  case VTK_QUAD:
+    return 4;
+  case VTK_TETRA:
+    return 4;
+  case VTK_VOXEL:
+    return 8;
+  case VTK_HEXAHEDRON:
+    return 8;
+  case VTK_WEDGE:
+    return 6;
+  case VTK_PYRAMID:
+    return 5;
+  case VTK_PENTAGONAL_PRISM:
+    return 10;
+  case VTK_HEXAGONAL_PRISM:
+    return 12;
+  case VTK_QUADRATIC_EDGE:
+    return 3;
+  case VTK_QUADRATIC_TRIANGLE:
+    return 6;
+  case VTK_QUADRATIC_QUAD:
+    return 8;
+  case VTK_QUADRATIC_TETRA:
+    return 10;
+  case VTK_QUADRATIC_HEXAHEDRON:
+    return 20;
+  case VTK_QUADRATIC_WEDGE:
+    return 15;
+  case VTK_QUADRATIC_PYRAMID:
+    return 13;
+  default:
+    return 0;
+  }
+}
+
+// An unstructured grid's cells, checked before the surface filter walks
+// them: ids in range, one known type per cell, as many points as the type has.
+void checkGrid(vtkUnstructuredGrid* grid) {
+  const long long np = grid->GetNumberOfPoints();
+  if (np == 0) {
+    throw MeshFormatError("contains no points");
+  }
+  vtkCellArray* cells = grid->GetCells();
+  const vtkIdType nc = cells ? cells->GetNumberOfCells() : 0;
+  if (nc == 0) {
+    throw MeshFormatError("has no cells (" +
+                          counted(static_cast<std::size_t>(np), "point", "points") +
+                          " and nothing joining them)");
+  }
+  checkCellArray(cells, np, "cells");
+  vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+  if (types == nullptr || types->GetNumberOfTuples() != nc) {
+    throw MeshFormatError("has " + std::to_string(nc) + " cells but " +
+                          std::to_string(types ? types->GetNumberOfTuples() : 0) + " cell types");
+  }
+  for (vtkIdType c = 0; c < nc; ++c) {
+    const int type = types->GetValue(c);
+    int minimum = 1;
+    const int expected = pointsOfType(type, minimum);
+    const vtkIdType n = cells->GetCellSize(c);
+    if (expected == 0) {
+      throw MeshFormatError("cell " + std::to_string(c) + " has VTK cell type " +
+                            std::to_string(type) + ", which quatview does not read");
+    }
+    if ((expected > 0 && n != expected) || (expected < 0 && n < minimum)) {
+      throw MeshFormatError("cell " + std::to_string(c) + " of type " + std::to_string(type) +
+                            " has " + counted(static_cast<std::size_t>(n), "point", "points"));
+    }
+  }
+}
+
+// Runs a reader and returns what it made; throws with its first error.
+template <typename Reader> vtkSmartPointer<vtkDataObject> run(Reader* reader) {
+  VtkMessageCapture messages;
+  messages.watch(reader);
+  reader->Update();
+  if (messages.failed()) {
+    throw MeshFormatError("VTK's reader refused it: " + messages.error());
+  }
+  if (reader->GetErrorCode() != 0) {
+    throw MeshFormatError("VTK's reader could not read it (" +
+                          std::string(vtkErrorCode::GetStringFromErrorCode(
+                              static_cast<unsigned long>(reader->GetErrorCode()))) +
+                          ")");
+  }
+  vtkSmartPointer<vtkDataObject> out = reader->GetOutputDataObject(0);
+  if (out == nullptr) {
+    throw MeshFormatError("VTK's reader made nothing of it");
+  }
+  return out;
+}
+
+template <typename Reader> vtkSmartPointer<vtkDataObject> readXml(std::string_view bytes) {
+  checkXmlVtkCounts(bytes);
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->ReadFromInputStringOn();
+  reader->SetInputString(std::string(bytes));
+  return run(reader.Get());
+}
+
+// The outer surface of a grid, its point and cell data passed on (as
+// ParaView's Extract Surface). VTK 9.1 leaks one byte per call here, the
+// helper vtkGeometryFilter characterises the grid with (found by fuzzing;
+// vtkGeometryFilter itself does the same): tests/sanitizer/lsan.supp.
+vtkSmartPointer<vtkPolyData> outerSurface(vtkDataSet* data) {
+  auto filter = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
+  filter->SetInputData(data);
+  VtkMessageCapture messages;
+  filter->Update();
+  if (messages.failed()) {
+    throw MeshFormatError("VTK could not take its outer surface: " + messages.error());
+  }
+  return filter->GetOutput();
+}
+
+} // namespace
+
+MeshFileScan validateVtk(std::string_view bytes, const std::string& ext) {
+  vtkSmartPointer<vtkDataObject> data;
+  MeshFileScan scan;
+  if (ext == "vtk") {
+    bool binary = false;
+    data = readLegacyVtk(bytes, binary);
+    scan.detail = binary ? "binary legacy VTK" : "ASCII legacy VTK";
+  } else if (ext == "vtp") {
+    data = readXml<vtkXMLPolyDataReader>(bytes);
+    scan.detail = "VTK XML polydata";
+  } else {
+    data = readXml<vtkXMLUnstructuredGridReader>(bytes);
+    scan.detail = "VTK XML unstructured grid";
+  }
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(data);
+  if (surface != nullptr) {
+    if (ext == "vtk") {
+      scan.detail += " polydata";
+    }
+  } else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data)) {
+    checkGrid(grid);
+    if (ext == "vtk") {
+      scan.detail += " unstructured grid";
+    }
+    scan.detail += ", its outer surface";
+    surface = outerSurface(grid);
+  } else {
+    throw MeshFormatError(std::string("holds a ") + data->GetClassName() +
+                          ", not polydata or an unstructured grid");
+  }
+  checkPolyDataCells(surface);
+  scanPolyData(surface, scan);
+  return scan;
+}
+
+} // namespace qv

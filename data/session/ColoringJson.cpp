@@ -1,0 +1,74 @@
+#include "session/ColoringJson.h"
+
+#include "session/CameraJson.h"
+
+#include <cmath>
+
+namespace qv {
+
+nlohmann::ordered_json coloringToJson(const Coloring& c) {
+  nlohmann::ordered_json j;
+  j["array"] = c.array;
+  if (c.component < 0) {
+    j["component"] = "magnitude";
+  } else {
+    j["component"] = c.component;
+  }
+  j["colormap"] = c.colormap;
+  j["range"] = c.range ? nlohmann::ordered_json::array({(*c.range)[0], (*c.range)[1]})
+                       : nlohmann::ordered_json(nullptr);
+  j["log"] = c.log;
+  j["scalar_bar"] = c.scalarBar;
+  return j;
+}
+
+Coloring coloringFromJson(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) {
+    throw JsonFieldError(where + ": expected an object");
+  }
+  for (const auto& item : j.items()) {
+    const std::string& k = item.key();
+    if (k != "array" && k != "component" && k != "colormap" && k != "range" && k != "log" &&
+        k != "scalar_bar") {
+      throw JsonFieldError(where + ": unknown field '" + k + "'");
+    }
+  }
+  Coloring c;
+  c.array = requireString(requireField(j, "array", where), where + ".array");
+  if (c.array.empty()) {
+    throw JsonFieldError(where + ".array: must not be empty");
+  }
+  if (j.contains("component")) {
+    const auto& v = j["component"];
+    if (v.is_string() && v.get<std::string>() == "magnitude") {
+      c.component = kMagnitude;
+    } else if (v.is_number_integer() && v.get<long long>() >= 0 && v.get<long long>() < 1024) {
+      c.component = static_cast<int>(v.get<long long>());
+    } else {
+      throw JsonFieldError(where + ".component: expected \"magnitude\" or a whole number from 0");
+    }
+  }
+  if (j.contains("colormap")) {
+    c.colormap = requireString(j["colormap"], where + ".colormap");
+  }
+  if (j.contains("range") && !j["range"].is_null()) {
+    const auto& r = j["range"];
+    if (!r.is_array() || r.size() != 2) {
+      throw JsonFieldError(where + ".range: expected [min, max] or null");
+    }
+    c.range = std::array<double, 2>{requireNumber(r[0], where + ".range[0]"),
+                                    requireNumber(r[1], where + ".range[1]")};
+  }
+  if (j.contains("log")) {
+    c.log = requireBool(j["log"], where + ".log");
+  }
+  if (j.contains("scalar_bar")) {
+    c.scalarBar = requireBool(j["scalar_bar"], where + ".scalar_bar");
+  }
+  if (const std::string problem = coloringProblem(c); !problem.empty()) {
+    throw JsonFieldError(where + ": " + problem);
+  }
+  return c;
+}
+
+} // namespace qv

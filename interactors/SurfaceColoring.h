@@ -1,0 +1,62 @@
+#pragma once
+// Draws one object coloured by its field: the chosen number of each tuple as
+// a float array on the object's polydata, mapped through a colour transfer
+// function built from the colormap's control points over the colouring's
+// scale (log or linear, NaN colour, ends clamped). Point fields are
+// interpolated across faces before mapping (a texture, as ParaView does), so
+// a face between two values shows the map between them; cell fields are flat.
+#include "scene/SceneObject.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkColorTransferFunction;
+class vtkFloatArray;
+class vtkMapper;
+class vtkPolyData;
+
+namespace qv {
+
+// The transfer function of a colormap over a scale: its control points placed
+// at the values they stand for (log-spaced on a log scale).
+vtkSmartPointer<vtkColorTransferFunction> makeTransferFunction(const Coloring& coloring,
+                                                               const ColorScale& scale);
+
+class SurfaceColoring {
+public:
+  SurfaceColoring();
+  ~SurfaceColoring();
+  SurfaceColoring(const SurfaceColoring&) = delete;
+  SurfaceColoring& operator=(const SurfaceColoring&) = delete;
+
+  // Colours `mapper` (which draws o.polyData) by o.coloring, or gives it
+  // back its plain look when the colouring is off.
+  void apply(const SceneObject& o, vtkMapper* mapper);
+  bool active() const { return active_; }
+  vtkColorTransferFunction* transferFunction() const;
+  const ColorScale& scale() const { return scale_; }
+  // Whether some value drawn is NaN or infinite (the bar then explains the NaN colour).
+  bool hasNonFinite() const { return nonFinite_; }
+
+  // What a level-of-detail proxy is made from while the colouring is on:
+  // `full`'s points and faces with the values as cell data (a face's point
+  // values averaged), since clustering can carry cell data only.
+  vtkSmartPointer<vtkPolyData> proxySource(vtkPolyData* full) const;
+  // The proxy's mapper coloured the same way (cell values), or plain.
+  void applyToProxy(vtkMapper* proxyMapper) const;
+
+  static constexpr const char* kArrayName = "quatview colouring";
+
+private:
+  void removeValues();
+  vtkSmartPointer<vtkColorTransferFunction> lut_;
+  vtkSmartPointer<vtkFloatArray> values_;
+  vtkPolyData* on_ = nullptr;         // the polydata the values were added to
+  const FieldArray* field_ = nullptr; // what they were made from
+  int component_ = kMagnitude;
+  Coloring applied_; // the settings the transfer function was made for
+  ColorScale scale_;
+  bool active_ = false;
+  bool nonFinite_ = false;
+};
+
+} // namespace qv

@@ -1,0 +1,224 @@
+#include "ColorDock.h"
+
+#include "FieldHistogramView.h"
+#include "SceneDocument.h"
+#include "compute/ComputedFields.h"
+#include "fields/Colormap.h"
+#include "fields/FieldHistogram.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleValidator>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QVBoxLayout>
+
+namespace qv {
+namespace {
+constexpr int kBins = 48;
+
+QString number(double v) {
+  return QString::number(v, 'g', 6);
+}
+} // namespace
+
+ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
+    : QDockWidget(tr("Colour"), parent), document_(document), array_(new QComboBox),
+      component_(new QComboBox), colormap_(new QComboBox),
+      automatic_(new QCheckBox(tr("Automatic"))), min_(new QLineEdit), max_(new QLineEdit),
+      log_(new QCheckBox(tr("Log scale"))), scalarBar_(new QCheckBox(tr("Colour bar"))),
+      values_(new QLabel), problem_(new QLabel), histogram_(new FieldHistogramView) {
+  setObjectName(QStringLiteral("ColorDock"));
+  array_->setObjectName(QStringLiteral("colorByBox"));
+  colormap_->setObjectName(QStringLiteral("colormapBox"));
+  for (const std::string& name : colormapNames()) {
+    colormap_->addItem(QString::fromStdString(name));
+  }
+  for (QLineEdit* e : {min_, max_}) {
+    auto* v = new QDoubleValidator(e);
+    v->setLocale(QLocale::c()); // "1.5", whatever the desktop's locale
+    e->setValidator(v);
+  }
+  min_->setPlaceholderText(tr("min"));
+  max_->setPlaceholderText(tr("max"));
+  values_->setWordWrap(true);
+  problem_->setWordWrap(true);
+  problem_->setStyleSheet(QStringLiteral("color: #d9534f"));
+
+  auto* range = new QHBoxLayout;
+  range->addWidget(automatic_);
+  range->addWidget(min_, 1);
+  range->addWidget(max_, 1);
+  auto* checks = new QHBoxLayout;
+  checks->addWidget(log_);
+  checks->addWidget(scalarBar_);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Colour by"), array_);
+  form->addRow(tr("Component"), component_);
+  form->addRow(tr("Colormap"), colormap_);
+  form->addRow(tr("Range"), range);
+  form->addRow(QString(), checks);
+  auto* box = new QVBoxLayout;
+  box->addLayout(form);
+  box->addWidget(values_);
+  box->addWidget(histogram_, 1);
+  box->addWidget(problem_);
+  auto* w = new QWidget;
+  w->setLayout(box);
+  setWidget(w);
+
+  auto edited = [this] {
+    if (!updating_) {
+      applyEdits();
+    }
+  };
+  connect(array_, qOverload<int>(&QComboBox::activated), this, [this, edited] {
+    // A new array has its own values: its range starts automatic.
+    const QSignalBlocker block(automatic_);
+    automatic_->setChecked(true);
+    edited();
+  });
+  connect(component_, qOverload<int>(&QComboBox::activated), this, edited);
+  connect(colormap_, qOverload<int>(&QComboBox::activated), this, edited);
+  connect(automatic_, &QCheckBox::toggled, this, edited);
+  connect(min_, &QLineEdit::editingFinished, this, edited);
+  connect(max_, &QLineEdit::editingFinished, this, edited);
+  connect(log_, &QCheckBox::toggled, this, edited);
+  connect(scalarBar_, &QCheckBox::toggled, this, edited);
+  connect(document_, &SceneDocument::objectsChanged, this, [this] { setObject(index_); });
+  connect(document_, &SceneDocument::objectChanged, this, [this](int i) {
+    if (i == index_) {
+      refresh();
+    }
+  });
+  connect(document_, &SceneDocument::geometryChanged, this, [this](int i) {
+    if (i == index_) {
+      refresh();
+    }
+  });
+  refresh();
+}
+
+QString ColorDock::valuesText() const {
+  return values_->text();
+}
+
+QString ColorDock::problemText() const {
+  return problem_->text();
+}
+
+void ColorDock::setObject(int index) {
+  index_ = index;
+  problem_->clear();
+  refresh();
+}
+
+Coloring ColorDock::fromControls() const {
+  Coloring c;
+  c.array = array_->currentData().toString().toStdString();
+  c.component =
+      component_->currentData().isValid() ? component_->currentData().toInt() : kMagnitude;
+  c.colormap = colormap_->currentText().toStdString();
+  c.log = log_->isChecked();
+  c.scalarBar = scalarBar_->isChecked();
+  if (!automatic_->isChecked()) {
+    bool a = false, b = false;
+    const double lo = QLocale::c().toDouble(min_->text(), &a);
+    const double hi = QLocale::c().toDouble(max_->text(), &b);
+    if (a && b) {
+      c.range = std::array<double, 2>{lo, hi};
+    }
+  }
+  return c;
+}
+
+void ColorDock::applyEdits() {
+  if (index_ < 0 || index_ >= static_cast<int>(document_->scene().size())) {
+    return;
+  }
+  const QString problem = document_->setColoring(static_cast<std::size_t>(index_), fromControls());
+  problem_->setText(problem);
+  refresh(); // on a problem: back to what the object has
+}
+
+void ColorDock::refresh() {
+  const QSignalBlocker blocks[] = {QSignalBlocker(array_),    QSignalBlocker(component_),
+                                   QSignalBlocker(colormap_), QSignalBlocker(automatic_),
+                                   QSignalBlocker(log_),      QSignalBlocker(scalarBar_)};
+  updating_ = true;
+  const Scene& scene = document_->scene();
+  const bool valid = index_ >= 0 && index_ < static_cast<int>(scene.size());
+  widget()->setEnabled(valid);
+  array_->clear();
+  array_->addItem(tr("Solid colour"), QString());
+  if (!valid) {
+    values_->setText(tr("No object selected."));
+    histogram_->setHistogram({}, QString());
+    updating_ = false;
+    return;
+  }
+  const SceneObject& o = scene.at(static_cast<std::size_t>(index_));
+  for (const FieldArray& f : o.fields) {
+    const QString name = QString::fromStdString(f.name);
+    array_->addItem(QStringLiteral("%1 (%2)").arg(name, associationName(f.association)), name);
+  }
+  for (const std::string& n : computedFieldNames()) {
+    if (findField(o.fields, n) == nullptr) {
+      const QString name = QString::fromStdString(n);
+      array_->addItem(tr("%1 (computed)").arg(name), name);
+    }
+  }
+  const Coloring& c = o.coloring;
+  const int at = array_->findData(QString::fromStdString(c.array));
+  array_->setCurrentIndex(c.active() && at >= 0 ? at : 0);
+  colormap_->setCurrentText(QString::fromStdString(c.colormap));
+  log_->setChecked(c.log);
+  scalarBar_->setChecked(c.scalarBar);
+  automatic_->setChecked(!c.range);
+  const FieldArray* f = c.active() ? o.colorField.get() : nullptr;
+  component_->clear();
+  component_->addItem(tr("Magnitude"), kMagnitude);
+  for (int k = 0; f && f->components > 1 && k < f->components; ++k) {
+    component_->addItem(f->components <= 3 ? QString(QChar('X' + k)) : QString::number(k), k);
+  }
+  component_->setCurrentIndex(std::max(0, component_->findData(c.component)));
+  component_->setEnabled(f && f->components > 1);
+  for (QWidget* w : {static_cast<QWidget*>(colormap_), static_cast<QWidget*>(automatic_),
+                     static_cast<QWidget*>(log_), static_cast<QWidget*>(scalarBar_)}) {
+    w->setEnabled(f != nullptr);
+  }
+  if (f == nullptr) {
+    min_->clear();
+    max_->clear();
+    min_->setEnabled(false);
+    max_->setEnabled(false);
+    values_->setText(c.active() ? tr("'%1' cannot be shown.").arg(QString::fromStdString(c.array))
+                                : tr("Solid colour: choose an array to colour by."));
+    histogram_->setHistogram({}, QString());
+    updating_ = false;
+    return;
+  }
+  const FieldRange r = fieldRange(*f, c.component);
+  const ColorScale scale = colorScale(c, *f);
+  min_->setEnabled(c.range.has_value());
+  max_->setEnabled(c.range.has_value());
+  min_->setText(scale.valid ? number(scale.min) : QString());
+  max_->setText(scale.valid ? number(scale.max) : QString());
+  QString text =
+      r.valid() ? tr("Values %1 .. %2, mean %3; %4 values, one per %5")
+                      .arg(number(r.min), number(r.max), number(r.mean))
+                      .arg(f->tuples())
+                      .arg(f->association == FieldAssociation::Point ? tr("vertex") : tr("face"))
+                : tr("No finite values");
+  if (r.nonFinite > 0) {
+    text += tr("; %1 NaN or infinite, drawn magenta").arg(r.nonFinite);
+  }
+  values_->setText(text);
+  histogram_->setHistogram(fieldHistogram(*f, c.component, scale, kBins),
+                           QString::fromStdString(c.colormap));
+  updating_ = false;
+}
+
+} // namespace qv
