@@ -56,6 +56,25 @@ std::vector<FieldSummary> summarizeFields(const FieldList& fields) {
   return out;
 }
 
+namespace {
+// A name for a one-line message: bytes outside printable ASCII as \xNN (a hostile
+// file's property names may hold anything).
+std::string printableName(const std::string& name) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (const unsigned char c : name) {
+    if (c < 0x20 || c >= 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+} // namespace
+
 std::vector<std::string> nonFiniteWarnings(const FieldList& fields) {
   std::vector<std::string> out;
   for (const FieldArray& f : fields) {
@@ -64,8 +83,8 @@ std::vector<std::string> nonFiniteWarnings(const FieldList& fields) {
       bad += std::isfinite(v) ? 0 : 1;
     }
     if (bad > 0) {
-      out.push_back(std::string(associationName(f.association)) + " array '" + f.name + "' has " +
-                    std::to_string(bad) +
+      out.push_back(std::string(associationName(f.association)) + " array '" +
+                    printableName(f.name) + "' has " + std::to_string(bad) +
                     (bad == 1 ? " NaN or infinite value" : " NaN or infinite values") +
                     ": drawn in the NaN colour, left out of its range");
     }

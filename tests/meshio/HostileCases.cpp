@@ -366,7 +366,23 @@ std::vector<HostileCase> vtkCases() {
              "</Piece></PolyData></VTKFile>\n",
        "NumberOfPoints=\"99999999999\" is more than the file can hold"},
       {"vtp-truncated.vtp", "XML cut off after its first element", xml + "<PolyData>\n",
-       "VTK's reader refused it"},
+       "VTK XML structure: the XML does not parse"},
+      {"vtu-cells-without-names.vtu", "XML grid whose Cells arrays have no names (VTK 9.1 crashes)",
+       "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"1\" "
+       "NumberOfCells=\"1\"><Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" "
+       "format=\"ascii\">0 0 0</DataArray></Points><Cells><DataArray type=\"Int32\">"
+       "</DataArray></Cells></Piece></UnstructuredGrid></VTKFile>",
+       "<Cells> has no DataArray named 'connectivity'"},
+      {"vtp-points-one-component.vtp", "XML points without NumberOfComponents=\"3\"",
+       xml + "<PolyData><Piece NumberOfPoints=\"3\"><Points><DataArray type=\"Float32\">"
+             "</DataArray></Points></Piece></PolyData></VTKFile>\n",
+       "its <Points> must hold one DataArray with NumberOfComponents=\"3\""},
+      {"vtp-compressed-huge-header.vtp", "XML, a zlib header claiming 4 billion blocks",
+       "<VTKFile type=\"PolyData\" compressor=\"vtkZLibDataCompressor\"><PolyData>"
+       "<Piece NumberOfPoints=\"1\"><Points><DataArray type=\"Float32\" "
+       "NumberOfComponents=\"3\" format=\"binary\">/////wAAAAAAAAAA</DataArray></Points></Piece>"
+       "</PolyData></VTKFile>",
+       "a compressed DataArray's header lists 4294967295 blocks, more than the file can hold"},
       {"vtp-no-cells.vtp", "XML polydata with points and no cells",
        xml + "<PolyData><Piece NumberOfPoints=\"3\"><Points><DataArray type=\"Float32\" "
              "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>"

@@ -312,7 +312,7 @@ TEST(MeshFields, BadVtkFilesAreRefusedWithTheirProblem) {
        "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"99999999999\" "
        "NumberOfPolys=\"1\"></Piece></PolyData></VTKFile>",
        "NumberOfPoints"},
-      {"garbage.vtp", "<VTKFile type=\"PolyData\"><PolyData>", "VTK's reader"},
+      {"garbage.vtp", "<VTKFile type=\"PolyData\"><PolyData>", "the XML does not parse"},
   };
   for (const Case& c : cases) {
     const std::string path = dir.write(c.name, c.bytes);

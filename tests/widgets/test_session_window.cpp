@@ -203,6 +203,43 @@ TEST(SessionWindow, ExportsAParaViewScriptWithTheSampleAndItsPreviewedShear) {
   EXPECT_NE(readText(pvcc.toStdString()).find("<PVCameraConfiguration"), std::string::npos);
 }
 
+// Issue 15 in the window: an object coloured by a computed field goes to
+// ParaView as a .vtp of its values with the same scale, and the session
+// saved from the window keeps the colouring.
+TEST(SessionWindow, AColouredObjectGoesToParaViewAndIntoTheSession) {
+  SessionWindow w;
+  TempDir dir;
+  qv::Coloring c;
+  c.array = "area";
+  c.colormap = "inferno";
+  c.scalarBar = true;
+  ASSERT_TRUE(w.document.setColoring(0, c).isEmpty());
+  EXPECT_TRUE(w.document.scene().at(0).coloring.active());
+  w.press('k');
+  w.turn(0.8);
+  w.press('k');
+  const QString out = QString::fromStdString(dir.file("pv"));
+  ASSERT_TRUE(w.window.paraViewActions()->exportScript(out));
+  const std::string script = readText(dir.file("pv/render_session.py"));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("pv/meshes/trefoil-colouring.vtp")));
+  const std::size_t at = script.find("COLORINGS = {\n    0: (");
+  ASSERT_NE(at, std::string::npos) << script.substr(0, 3000);
+  EXPECT_NE(script.find("meshes/trefoil-colouring.vtp", at), std::string::npos);
+  EXPECT_NE(script.find("\"CELLS\"", at), std::string::npos);  // area is per face
+  EXPECT_NE(script.find("b\"area\")", at), std::string::npos); // the bar's title
+  // The window's session file keeps it (File > Save Session As).
+  const std::string session = dir.file("s.json");
+  ASSERT_TRUE(w.window.sessionActions()->saveSession(QString::fromStdString(session)));
+  // The sample is generated: not in the session's meshes; a loaded mesh is.
+  const std::string mesh = dir.file("box.off");
+  writeText(mesh, kUnitBoxOff);
+  ASSERT_TRUE(w.document.openFiles({QString::fromStdString(mesh)}).isEmpty());
+  ASSERT_TRUE(w.document.setColoring(1, c).isEmpty());
+  ASSERT_TRUE(w.window.sessionActions()->saveSession(QString::fromStdString(session)));
+  EXPECT_NE(readText(session).find("\"coloring\""), std::string::npos) << readText(session);
+  w.document.undoStack()->setClean();
+}
+
 // Issue 18 in the window: a keyed section plane and a measurement go into
 // the session file, come back with it, and playback sets the plane in every
 // view of a four-view layout.

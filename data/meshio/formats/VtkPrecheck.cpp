@@ -2,10 +2,19 @@
 
 #include "meshio/formats/MeshFormatError.h"
 #include "meshio/formats/TextScan.h"
+#include "meshio/formats/VtkMessageCapture.h"
 
+#include <vtkSmartPointer.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace qv {
 void checkXmlVtkCounts(std::string_view bytes) {
@@ -42,6 +51,318 @@ void checkXmlVtkCounts(std::string_view bytes) {
                               ")");
       }
     }
+  }
+}
+
+namespace {
+
+[[noreturn]] void broken(const std::string& what) {
+  throw MeshFormatError("VTK XML structure: " + what);
+}
+
+bool named(vtkXMLDataElement* e, const char* name) {
+  return e != nullptr && e->GetName() != nullptr && std::strcmp(e->GetName(), name) == 0;
+}
+
+void checkDataArray(vtkXMLDataElement* a, const std::string& where) {
+  static constexpr std::array<const char*, 11> kTypes = {"Int8",    "UInt8",   "Int16", "UInt16",
+                                                         "Int32",   "UInt32",  "Int64", "UInt64",
+                                                         "Float32", "Float64", "String"};
+  const char* type = a->GetAttribute("type");
+  bool known = false;
+  for (const char* t : kTypes) {
+    known = known || (type != nullptr && std::strcmp(type, t) == 0);
+  }
+  if (!known) {
+    broken(where + " has a DataArray of type " + quoted(type ? type : "(none)"));
+  }
+  const char* format = a->GetAttribute("format");
+  if (format != nullptr && std::strcmp(format, "ascii") != 0 &&
+      std::strcmp(format, "binary") != 0 && std::strcmp(format, "appended") != 0) {
+    broken(where + " has a DataArray of format " + quoted(format));
+  }
+  if (format != nullptr && std::strcmp(format, "appended") == 0 &&
+      a->GetAttribute("offset") == nullptr) {
+    broken(where + " has an appended DataArray without an offset");
+  }
+}
+
+// Every DataArray below `e` (any depth) checked; returns how many.
+int checkArrays(vtkXMLDataElement* e, const std::string& where) {
+  int n = 0;
+  for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* c = e->GetNestedElement(i);
+    if (named(c, "DataArray")) {
+      checkDataArray(c, where);
+      ++n;
+    } else if (c != nullptr) {
+      n += checkArrays(c, where);
+    }
+  }
+  return n;
+}
+
+// DataArray elements anywhere below `e`.
+int countArrays(vtkXMLDataElement* e) {
+  int n = 0;
+  for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* c = e->GetNestedElement(i);
+    n += named(c, "DataArray") ? 1 : (c != nullptr ? countArrays(c) : 0);
+  }
+  return n;
+}
+
+vtkXMLDataElement* arrayNamed(vtkXMLDataElement* section, const char* name) {
+  for (int i = 0; i < section->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* c = section->GetNestedElement(i);
+    const char* n = named(c, "DataArray") ? c->GetAttribute("Name") : nullptr;
+    if (n != nullptr && std::strcmp(n, name) == 0) {
+      return c;
+    }
+  }
+  return nullptr;
+}
+
+long long countAttribute(vtkXMLDataElement* e, const char* name) {
+  const char* v = e->GetAttribute(name);
+  long long n = 0;
+  if (v == nullptr) {
+    return 0;
+  }
+  if (!parseInteger(v, n) || n < 0) {
+    broken(std::string("Piece ") + name + "=" + quoted(v) + " is not a count");
+  }
+  return n;
+}
+
+void checkCellSection(vtkXMLDataElement* piece, const char* section, long long count, bool types) {
+  if (count == 0) {
+    return;
+  }
+  vtkXMLDataElement* s = piece->FindNestedElementWithName(section);
+  if (s == nullptr) {
+    broken(std::string("a Piece with cells has no <") + section + ">");
+  }
+  for (const char* name : {"connectivity", "offsets", types ? "types" : nullptr}) {
+    if (name != nullptr && arrayNamed(s, name) == nullptr) {
+      broken(std::string("<") + section + "> has no DataArray named " + quoted(name));
+    }
+  }
+}
+
+// Compressed data starts with a header of words: the number of blocks, the
+// block size, the last block's size, then one size per block. VTK reserves
+// the block list from the first word before reading it (libFuzzer made it
+// ask for 14 GB): that word must leave the list room in the file.
+struct HeaderReader {
+  std::string_view bytes;
+  std::size_t wordSize = 4;
+  bool bigEndian = false;
+
+  std::uint64_t word(const unsigned char* p) const {
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < wordSize; ++i) {
+      const std::size_t k = bigEndian ? i : wordSize - 1 - i;
+      v = (v << 8) | p[k];
+    }
+    return v;
+  }
+  // `count` words at `pos`, raw or base64 (after blanks); false when the
+  // data ends first or is not base64.
+  bool words(std::string_view src, std::size_t pos, bool base64, std::size_t count,
+             std::vector<std::uint64_t>& out) const {
+    while (pos < src.size() &&
+           (src[pos] == ' ' || src[pos] == '\n' || src[pos] == '\r' || src[pos] == '\t')) {
+      ++pos;
+    }
+    const std::size_t need = count * wordSize;
+    std::vector<unsigned char> raw;
+    raw.reserve(need);
+    if (!base64) {
+      if (pos + need > src.size()) {
+        return false;
+      }
+      raw.assign(src.begin() + static_cast<std::ptrdiff_t>(pos),
+                 src.begin() + static_cast<std::ptrdiff_t>(pos + need));
+    } else {
+      std::uint64_t acc = 0;
+      int bits = 0;
+      for (std::size_t k = pos; k < src.size() && raw.size() < need; ++k) {
+        const char c = src[k];
+        const int v = c >= 'A' && c <= 'Z'   ? c - 'A'
+                      : c >= 'a' && c <= 'z' ? c - 'a' + 26
+                      : c >= '0' && c <= '9' ? c - '0' + 52
+                      : c == '+'             ? 62
+                      : c == '/'             ? 63
+                                             : -1;
+        if (v < 0) {
+          return false;
+        }
+        acc = ((acc << 6) | static_cast<std::uint64_t>(v)) & 0xffffffu;
+        bits += 6;
+        if (bits >= 8) {
+          bits -= 8;
+          raw.push_back(static_cast<unsigned char>((acc >> bits) & 0xffu));
+        }
+      }
+      if (raw.size() < need) {
+        return false;
+      }
+    }
+    out.clear();
+    for (std::size_t w = 0; w < count; ++w) {
+      out.push_back(word(raw.data() + w * wordSize));
+    }
+    return true;
+  }
+};
+
+// Where each <DataArray ...> tag's content starts, in document order, in
+// the XML before any appended data (VTK's parser keeps no inline text).
+std::vector<std::size_t> inlineStarts(std::string_view xml) {
+  std::vector<std::size_t> starts;
+  for (std::size_t at = xml.find("<DataArray"); at != std::string_view::npos;
+       at = xml.find("<DataArray", at + 1)) {
+    const std::size_t end = xml.find('>', at);
+    starts.push_back(end == std::string_view::npos ? xml.size() : end + 1);
+  }
+  return starts;
+}
+
+void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::int64_t appended,
+                            bool appendedBase64, const std::vector<std::size_t>& inlineAt,
+                            std::size_t& arrayIndex) {
+  for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* c = e->GetNestedElement(i);
+    if (c == nullptr) {
+      continue;
+    }
+    if (!named(c, "DataArray")) {
+      checkCompressedHeaders(c, h, appended, appendedBase64, inlineAt, arrayIndex);
+      continue;
+    }
+    const std::size_t k = arrayIndex++;
+    const char* format = c->GetAttribute("format");
+    std::int64_t pos = -1;
+    bool base64 = true;
+    const std::string_view src = h.bytes;
+    if (format != nullptr && std::strcmp(format, "binary") == 0) {
+      pos = static_cast<std::int64_t>(inlineAt[k]);
+    } else if (format != nullptr && std::strcmp(format, "appended") == 0) {
+      long long offset = 0;
+      if (appended < 0 || !parseInteger(c->GetAttribute("offset"), offset) || offset < 0) {
+        broken("an appended DataArray has no appended data at its offset");
+      }
+      pos = appended + offset;
+      base64 = appendedBase64;
+    }
+    if (pos < 0) {
+      continue; // ascii: no header
+    }
+    // The header: blocks, block size, last block's size, then each block's
+    // compressed size. VTK allocates from every one of them before reading.
+    std::vector<std::uint64_t> head;
+    if (static_cast<std::uint64_t>(pos) > src.size() ||
+        !h.words(src, static_cast<std::size_t>(pos), base64, 3, head)) {
+      broken("a compressed DataArray's header lies past the end of the file");
+    }
+    const std::uint64_t blocks = head[0];
+    if (blocks > h.bytes.size() / h.wordSize) {
+      broken("a compressed DataArray's header lists " + std::to_string(blocks) +
+             " blocks, more than the file can hold");
+    }
+    // zlib expands at most 1032 times: a block no file of this size holds.
+    const std::uint64_t expanded = 1032 * static_cast<std::uint64_t>(h.bytes.size()) + 65536;
+    if (head[1] > expanded || head[2] > expanded) {
+      broken("a compressed DataArray's blocks of " + std::to_string(std::max(head[1], head[2])) +
+             " bytes are more than the file could expand to");
+    }
+    if (!h.words(src, static_cast<std::size_t>(pos), base64, 3 + blocks, head)) {
+      broken("a compressed DataArray's block list runs past the end of the file");
+    }
+    for (std::size_t b = 3; b < head.size(); ++b) {
+      if (head[b] > h.bytes.size()) {
+        broken("a compressed DataArray's block " + std::to_string(b - 3) + " claims " +
+               std::to_string(head[b]) + " bytes, more than the file has");
+      }
+    }
+  }
+}
+
+} // namespace
+
+void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
+  VtkMessageCapture messages; // the parser's complaints become the message
+  auto parser = vtkSmartPointer<vtkXMLDataParser>::New();
+  messages.watch(parser);
+  std::istringstream in{std::string(bytes)};
+  parser->SetStream(&in);
+  if (parser->Parse() == 0 || parser->GetRootElement() == nullptr) {
+    broken("the XML does not parse" + (messages.failed() ? ": " + messages.error() : ""));
+  }
+  vtkXMLDataElement* root = parser->GetRootElement();
+  const char* type = ext == "vtp" ? "PolyData" : "UnstructuredGrid";
+  const char* declared = root->GetAttribute("type");
+  if (!named(root, "VTKFile") || declared == nullptr || std::strcmp(declared, type) != 0) {
+    broken(std::string("the root must be <VTKFile type=\"") + type + "\"> in a ." + ext + " file");
+  }
+  vtkXMLDataElement* data = root->FindNestedElementWithName(type);
+  if (data == nullptr) {
+    broken(std::string("<VTKFile> holds no <") + type + ">");
+  }
+  int pieces = 0;
+  for (int i = 0; i < data->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* piece = data->GetNestedElement(i);
+    if (!named(piece, "Piece")) {
+      continue;
+    }
+    ++pieces;
+    const std::string where = "Piece " + std::to_string(pieces - 1);
+    checkArrays(piece, where);
+    if (countAttribute(piece, "NumberOfPoints") > 0) {
+      vtkXMLDataElement* points = piece->FindNestedElementWithName("Points");
+      vtkXMLDataElement* array =
+          points != nullptr ? points->FindNestedElementWithName("DataArray") : nullptr;
+      const char* comps = array != nullptr ? array->GetAttribute("NumberOfComponents") : nullptr;
+      if (comps == nullptr || std::strcmp(comps, "3") != 0) {
+        broken(where + ": its <Points> must hold one DataArray with NumberOfComponents=\"3\"");
+      }
+    }
+    if (ext == "vtu") {
+      checkCellSection(piece, "Cells", countAttribute(piece, "NumberOfCells"), true);
+    } else {
+      for (const char* section : {"Verts", "Lines", "Strips", "Polys"}) {
+        checkCellSection(piece, section,
+                         countAttribute(piece, (std::string("NumberOf") + section).c_str()), false);
+      }
+    }
+  }
+  if (pieces == 0) {
+    broken(std::string("<") + type + "> holds no <Piece>");
+  }
+  const char* compressor = root->GetAttribute("compressor");
+  if (compressor != nullptr && compressor[0] != '\0') {
+    HeaderReader h;
+    h.bytes = bytes;
+    const char* header = root->GetAttribute("header_type");
+    h.wordSize = header != nullptr && std::strcmp(header, "UInt64") == 0 ? 8 : 4;
+    const char* order = root->GetAttribute("byte_order");
+    h.bigEndian = order != nullptr && std::strcmp(order, "BigEndian") == 0;
+    vtkXMLDataElement* appendedData = root->FindNestedElementWithName("AppendedData");
+    const char* encoding = appendedData ? appendedData->GetAttribute("encoding") : nullptr;
+    const std::int64_t appended = appendedData ? parser->GetAppendedDataPosition() : -1;
+    // Every DataArray of the file, in order: the tags and the parsed
+    // elements must be as many (a tag inside a comment would shift them).
+    const std::string_view xml =
+        bytes.substr(0, appended >= 0 ? static_cast<std::size_t>(appended) : bytes.size());
+    const std::vector<std::size_t> inlineAt = inlineStarts(xml);
+    if (static_cast<int>(inlineAt.size()) != countArrays(root)) {
+      broken("its <DataArray> tags and elements disagree (one inside a comment?)");
+    }
+    std::size_t arrayIndex = 0;
+    checkCompressedHeaders(root, h, appended,
+                           encoding == nullptr || std::strcmp(encoding, "raw") != 0, inlineAt,
+                           arrayIndex);
   }
 }
 

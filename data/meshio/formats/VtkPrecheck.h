@@ -5,11 +5,20 @@
 // back: a byte per value uncompressed, zlib's largest ratio (1032) when a
 // compressor is named. Legacy files are read by quatview itself
 // (VtkLegacyReader.h), which bounds its counts as it goes.
+#include <string>
 #include <string_view>
 
 namespace qv {
 
 // Throws MeshFormatError naming the attribute and the bound.
 void checkXmlVtkCounts(std::string_view bytes);
+
+// The structure VTK 9.1's XML readers take for granted (they crash without
+// it, libFuzzer found): the root names the dataset type the extension says
+// (`ext`: "vtp" or "vtu"), every Piece has its Points as one 3-component
+// DataArray, and every cell section its connectivity and offsets (and a
+// grid its types); every DataArray has a known type and format. Parsed with
+// VTK's own XML parser (expat), which stops at appended data.
+void checkXmlVtkStructure(std::string_view bytes, const std::string& ext);
 
 } // namespace qv

@@ -139,8 +139,10 @@ template <typename Reader> vtkSmartPointer<vtkDataObject> run(Reader* reader) {
   return out;
 }
 
-template <typename Reader> vtkSmartPointer<vtkDataObject> readXml(std::string_view bytes) {
+template <typename Reader>
+vtkSmartPointer<vtkDataObject> readXml(std::string_view bytes, const std::string& ext) {
   checkXmlVtkCounts(bytes);
+  checkXmlVtkStructure(bytes, ext);
   auto reader = vtkSmartPointer<Reader>::New();
   reader->ReadFromInputStringOn();
   reader->SetInputString(std::string(bytes));
@@ -172,10 +174,10 @@ MeshFileScan validateVtk(std::string_view bytes, const std::string& ext) {
     data = readLegacyVtk(bytes, binary);
     scan.detail = binary ? "binary legacy VTK" : "ASCII legacy VTK";
   } else if (ext == "vtp") {
-    data = readXml<vtkXMLPolyDataReader>(bytes);
+    data = readXml<vtkXMLPolyDataReader>(bytes, ext);
     scan.detail = "VTK XML polydata";
   } else {
-    data = readXml<vtkXMLUnstructuredGridReader>(bytes);
+    data = readXml<vtkXMLUnstructuredGridReader>(bytes, ext);
     scan.detail = "VTK XML unstructured grid";
   }
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(data);
