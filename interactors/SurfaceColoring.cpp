@@ -105,6 +105,7 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
   if (!active_) {
     removeValues();
     mapper->SetScalarModeToDefault();
+    mapper->SetColorModeToDefault(); // a file's RGB colours are drawn as they are
     mapper->SetScalarVisibility(o.colorsFromFile);
     mapper->InterpolateScalarsBeforeMappingOff();
     return;

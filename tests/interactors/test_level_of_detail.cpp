@@ -227,3 +227,40 @@ TEST(LevelOfDetail, AColouredMeshKeepsItsColoursOnTheProxy) {
   EXPECT_GT(moving.first, still.first / 2) << "the proxy lost the blue end";
   EXPECT_GT(moving.second, still.second / 2) << "the proxy lost the red end";
 }
+
+// A mesh with colours from its file, coloured by a field and back to none:
+// the file's colours are drawn again as they are (not through the map).
+TEST(LevelOfDetail, FileColoursComeBackAfterAFieldColouring) {
+  qv::PolyMesh torus = qvtest::makeTorus(60, 30, 1.0, 0.35);
+  torus.request_vertex_colors();
+  qv::FieldArray x{"x", qv::FieldAssociation::Point, 1, {}};
+  for (const auto vh : torus.vertices()) {
+    torus.set_color(vh, qv::PolyMesh::Color(230, 20, 20));
+    x.values.push_back(torus.point(vh)[0]);
+  }
+  Fixture f(std::move(torus));
+  f.scene.at(0).colorsFromFile = true;
+  f.scene.at(0).fields = {x};
+  auto reddish = [](const std::vector<unsigned char>& rgb) {
+    int n = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+      n += rgb[i] > 3 * rgb[i + 1] + 20 && rgb[i] > 3 * rgb[i + 2] + 20 ? 1 : 0;
+    }
+    return n;
+  };
+  f.view.controller().updateObject(0);
+  f.view.render();
+  const int before = reddish(grab(f.view.window()));
+  ASSERT_GT(before, 1000) << "the file's red is not drawn";
+  qv::Coloring c;
+  c.array = "x";
+  c.colormap = "grey";
+  ASSERT_EQ(qv::setColoring(f.scene, 0, c), "");
+  f.view.controller().updateObject(0);
+  f.view.render();
+  EXPECT_LT(reddish(grab(f.view.window())), before / 10) << "grey map, yet red";
+  ASSERT_EQ(qv::setColoring(f.scene, 0, qv::Coloring{}), "");
+  f.view.controller().updateObject(0);
+  f.view.render();
+  EXPECT_GT(reddish(grab(f.view.window())), before * 9 / 10) << "the file's colours did not return";
+}
