@@ -110,12 +110,12 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
     mapper->InterpolateScalarsBeforeMappingOff();
     return;
   }
-  if (f == field_ && on_ == o.polyData.Get() && o.coloring == applied_ &&
+  if (f == field_.get() && on_ == o.polyData.Get() && o.coloring == applied_ &&
       mapper->GetLookupTable() == lut_.Get()) {
     return; // as drawn: a move of the object changes none of this
   }
   applied_ = o.coloring;
-  if (f != field_ || o.coloring.component != component_ || on_ != o.polyData.Get()) {
+  if (f != field_.get() || o.coloring.component != component_ || on_ != o.polyData.Get()) {
     removeValues();
     values_ = vtkSmartPointer<vtkFloatArray>::New();
     values_->SetName(kArrayName);
@@ -129,7 +129,7 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
     (point ? static_cast<vtkFieldData*>(o.polyData->GetPointData()) : o.polyData->GetCellData())
         ->AddArray(values_);
     on_ = o.polyData.Get();
-    field_ = f;
+    field_ = o.colorField;
     component_ = o.coloring.component;
   }
   scale_ = colorScale(o.coloring, *f);

@@ -9,6 +9,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <memory>
+
 class vtkColorTransferFunction;
 class vtkFloatArray;
 class vtkMapper;
@@ -50,8 +52,10 @@ private:
   void removeValues();
   vtkSmartPointer<vtkColorTransferFunction> lut_;
   vtkSmartPointer<vtkFloatArray> values_;
-  vtkPolyData* on_ = nullptr;         // the polydata the values were added to
-  const FieldArray* field_ = nullptr; // what they were made from
+  vtkPolyData* on_ = nullptr; // the polydata the values were added to
+  // What they were made from, held so its address cannot be reused by
+  // another field while this one is compared against it.
+  std::shared_ptr<const FieldArray> field_;
   int component_ = kMagnitude;
   Coloring applied_; // the settings the transfer function was made for
   ColorScale scale_;
