@@ -327,7 +327,7 @@ std::vector<HostileCase> vtkCases() {
   return {
       {"vtk-huge-points.vtk", "legacy, `POINTS 900000000` in a 90-byte file",
        head + "POINTS 900000000 float\n0 0 0\n",
-       "legacy VTK POINTS declares 2700000000 values but the file can hold at most 4"},
+       "legacy VTK POINTS declares 900000000, more than its 87 bytes can hold"},
       {"vtk-negative-count.vtk", "legacy, `POLYGONS -1 4`", head + tri + "POLYGONS -1 4\n3 0 1 2\n",
        "legacy VTK POLYGONS has an invalid count '-1'"},
       {"vtk-index-out-of-range.vtk", "legacy polygon refers to point 7 of 3",

@@ -300,7 +300,8 @@ TEST(MeshFields, BadVtkFilesAreRefusedWithTheirProblem) {
     std::string name, bytes, phrase;
   };
   const std::vector<Case> cases = {
-      {"huge.vtk", head + "POINTS 900000000 float\n0 0 0\n", "POINTS declares 2700000000 values"},
+      {"huge.vtk", head + "POINTS 900000000 float\n0 0 0\n",
+       "POINTS declares 900000000, more than its"},
       {"range.vtk", head + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 7\n",
        "refers to point 7"},
       {"nocells.vtk", head + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n", "has no cells"},

@@ -99,6 +99,12 @@ public:
     if (!parseInteger(t, n) || n < 0) {
       throw MeshFormatError("legacy VTK " + what + " has an invalid count " + qv::quoted(t));
     }
+    // Nothing counted can take less than a byte: this also keeps every
+    // product of counts (values = tuples x components) far from overflow.
+    if (static_cast<std::uint64_t>(n) > s_.size()) {
+      throw MeshFormatError("legacy VTK " + what + " declares " + std::to_string(n) +
+                            ", more than its " + std::to_string(s_.size()) + " bytes can hold");
+    }
     return n;
   }
   // n values of `type`, each checked to fit the data left (before anything
