@@ -88,6 +88,13 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   connect(log_, &QCheckBox::toggled, this, edited);
   connect(scalarBar_, &QCheckBox::toggled, this, edited);
   connect(document_, &SceneDocument::objectsChanged, this, [this] { setObject(index_); });
+  // Behind another tab the dock does no work: a range and a histogram of
+  // millions of values on every change of the object would slow its edits.
+  connect(this, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+    if (shown) {
+      refresh();
+    }
+  });
   connect(document_, &SceneDocument::objectChanged, this, [this](int i) {
     if (i == index_) {
       refresh();
@@ -144,6 +151,9 @@ void ColorDock::applyEdits() {
 }
 
 void ColorDock::refresh() {
+  if (!isVisible()) {
+    return; // made up to date when it is shown
+  }
   const QSignalBlocker blocks[] = {QSignalBlocker(array_),    QSignalBlocker(component_),
                                    QSignalBlocker(colormap_), QSignalBlocker(automatic_),
                                    QSignalBlocker(log_),      QSignalBlocker(scalarBar_)};
