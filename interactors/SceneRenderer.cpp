@@ -278,10 +278,6 @@ vtkScalarBarActor* SceneRenderer::scalarBar() const {
   return scalarBar_;
 }
 
-const SurfaceColoring* SceneRenderer::coloring(std::size_t index) const {
-  return index < entries_.size() ? entries_[index].coloring.get() : nullptr;
-}
-
 void SceneRenderer::updateScalarBar(const Scene& scene) {
   const SurfaceColoring* shown = nullptr;
   const SceneObject* object = nullptr;

@@ -60,8 +60,6 @@ public:
   // The colour bar of the first visible object whose colouring asks for one
   // (null until one does); hidden when none does.
   vtkScalarBarActor* scalarBar() const;
-  // The colouring drawn for object `index` (null past the end).
-  const SurfaceColoring* coloring(std::size_t index) const;
 
   vtkActor* actor(std::size_t index) const;
   // The scene index of a picked prop, or -1.

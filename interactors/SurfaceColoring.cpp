@@ -132,9 +132,8 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
     field_ = o.colorField;
     component_ = o.coloring.component;
   }
-  scale_ = colorScale(o.coloring, *f);
-  lut_ =
-      makeTransferFunction(o.coloring, scale_.valid ? scale_ : ColorScale{0.0, 1.0, false, true});
+  const ColorScale scale = colorScale(o.coloring, *f);
+  lut_ = makeTransferFunction(o.coloring, scale.valid ? scale : ColorScale{0.0, 1.0, false, true});
   mapper->SetLookupTable(lut_);
   mapper->UseLookupTableScalarRangeOn();
   mapper->SetColorModeToMapScalars();

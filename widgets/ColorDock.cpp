@@ -112,10 +112,6 @@ QString ColorDock::valuesText() const {
   return values_->text();
 }
 
-QString ColorDock::problemText() const {
-  return problem_->text();
-}
-
 void ColorDock::setObject(int index) {
   index_ = index;
   problem_->clear();

@@ -26,16 +26,13 @@ public:
 
   // For the tests: the controls a user touches.
   QComboBox* arrayBox() const { return array_; }
-  QComboBox* componentBox() const { return component_; }
   QComboBox* colormapBox() const { return colormap_; }
   QCheckBox* automaticBox() const { return automatic_; }
   QLineEdit* minEdit() const { return min_; }
   QLineEdit* maxEdit() const { return max_; }
-  QCheckBox* logBox() const { return log_; }
   QCheckBox* scalarBarBox() const { return scalarBar_; }
   FieldHistogramView* histogram() const { return histogram_; }
   QString valuesText() const;
-  QString problemText() const;
 
 private:
   void refresh();    // the controls from the object's colouring
