@@ -5,6 +5,7 @@
 #include "SectionPlaneOutline.h"
 #include "SurfaceColoring.h"
 #include "math/Transforms.h"
+#include "vtkQuatviewSurfaceMapper.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -72,7 +73,7 @@ SceneRenderer::~SceneRenderer() {
 SceneRenderer::Entry SceneRenderer::makeEntry(const SceneObject& o) {
   Entry e;
   e.object = &o;
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  auto mapper = vtkSmartPointer<vtkQuatviewSurfaceMapper>::New();
   mapper->SetInputData(o.polyData);
   mapper->SetScalarVisibility(o.colorsFromFile);
   e.surface = vtkSmartPointer<vtkActor>::New();
@@ -376,7 +377,7 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
         makeLodProxy(colored ? e.coloring->proxySource(full).Get() : full, lodBudget_, colored);
     e.proxyOf = full->GetMTime();
     if (!e.proxyMapper) {
-      e.proxyMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      e.proxyMapper = vtkSmartPointer<vtkQuatviewSurfaceMapper>::New();
     }
     e.proxyMapper->SetInputData(e.proxy);
   }

@@ -9,6 +9,8 @@
 //   recolor/<size>/solid      one frame of the same mesh in its solid colour
 //   recolor/<size>/{field,colormap}-cpu   the change without the frame: what
 //                             quatview computes before VTK maps and uploads
+// The change rows also report plain_frame_ms, an unchanged frame drawn
+// beside each timed one: the change costs its time minus that.
 // Sizes are vertices; QUATVIEW_BENCH_SIZES=1M or 5M picks one (default both).
 #include "BenchMesh.h"
 #include "OffscreenView.h"
@@ -18,6 +20,7 @@
 #include <vtkRenderWindow.h>
 
 #include <benchmark/benchmark.h>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -99,15 +102,33 @@ void run(benchmark::State& state, const GridSize& g, const std::string& name) {
   }
   qv::setColoring(f.scene, 0, a);
   frame(f);
+  const bool change = what != "frame" && what != "solid";
   bool flip = false;
+  // Beside each timed change, untimed, a frame with no change: the paired
+  // difference is what the change costs over drawing (llvmpipe's frame of
+  // 2M triangles alone is far above 50 ms, and this machine is noisy).
+  double plain = 0.0;
   for (auto _ : state) {
-    if (what != "frame" && what != "solid") {
+    if (change) {
       qv::setColoring(f.scene, 0, flip ? a : b);
       flip = !flip;
     }
     frame(f, render);
+    if (change && render) {
+      state.PauseTiming();
+      const auto t0 = std::chrono::steady_clock::now();
+      frame(f);
+      plain +=
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      state.ResumeTiming();
+    }
   }
   state.counters["vertices"] = static_cast<double>(g.vertices());
+  if (change && render && state.iterations() > 0) {
+    // Reported beside the time: the unchanged frame, and the change's cost
+    // over it (time per iteration minus this).
+    state.counters["plain_frame_ms"] = plain / static_cast<double>(state.iterations());
+  }
 }
 
 void registerAll() {

@@ -20,3 +20,11 @@ quatview_add_gtest(test_spin_timing
   LABELS interactors trackball
   RENDERS)
 vtk_module_autoinit(TARGETS test_spin_timing MODULES VTK::RenderingOpenGL2)
+
+# The surface mapper builds its triangle indices only when the cells change.
+quatview_add_gtest(test_surface_mapper
+  SOURCES test_surface_mapper.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS interactors fields
+  RENDERS)
+vtk_module_autoinit(TARGETS test_surface_mapper MODULES VTK::RenderingOpenGL2)

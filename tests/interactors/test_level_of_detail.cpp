@@ -8,6 +8,7 @@
 #include "SurfaceColoring.h"
 #include "TestShapes.h"
 #include "ViewController.h"
+#include "WindowPixels.h"
 #include "mesh/MeshBridge.h"
 #include "mesh/Primitives.h"
 #include "scene/Scene.h"
@@ -17,13 +18,9 @@
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <gtest/gtest.h>
 #include <vector>
@@ -33,13 +30,7 @@ namespace {
 constexpr int kW = 400, kH = 300;
 
 std::vector<unsigned char> grab(vtkRenderWindow* w) {
-  vtkNew<vtkWindowToImageFilter> f;
-  f->SetInput(w);
-  f->SetInputBufferTypeToRGB();
-  f->ReadFrontBufferOff();
-  f->Update();
-  auto* a = vtkUnsignedCharArray::SafeDownCast(f->GetOutput()->GetPointData()->GetScalars());
-  return std::vector<unsigned char>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
+  return qvtest::windowPixels(w);
 }
 
 // Pixels that are not the background's gradient, as a mask.
