@@ -16,6 +16,7 @@
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
 #include "paraview/ParaViewExport.h"
+#include "scene/MeshBuild.h"
 #include "scene/Scene.h"
 #include "scene/SceneColoring.h"
 #include "session/OrbitSession.h"
@@ -28,6 +29,7 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -40,23 +42,37 @@ int fail(const std::string& message) {
   return 1;
 }
 
-void addMesh(Scene& scene, const std::string& name, const std::string& file, bool clipped = true,
-             const Coloring& coloring = {}) {
-  LoadedMesh loaded = loadMesh(file);
-  const std::size_t i =
-      scene.add(name, QFileInfo(QString::fromStdString(file)).absoluteFilePath().toStdString(),
-                loaded.format, std::move(loaded.mesh));
-  scene.at(i).normalsFromFile = loaded.normalsFromFile;
-  scene.at(i).colorsFromFile = loaded.colorsFromFile;
-  scene.at(i).loadWarnings = loaded.warnings;
-  scene.at(i).fields = std::move(loaded.fields);
-  scene.at(i).clipped = clipped;
-  for (const auto& w : loaded.warnings) {
+void printWarnings(const std::string& file, const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) {
     std::fprintf(stderr, "quatview: warning: %s: %s\n", file.c_str(), w.c_str());
   }
+}
+
+// A validated file as an object: drawn from its arrays, its OpenMesh mesh
+// built on another thread until finishBuilds() (scene/MeshBuild.h).
+void addMesh(Scene& scene, const std::string& name, const std::string& file, bool clipped = true,
+             const Coloring& coloring = {}) {
+  const std::size_t i = addDraft(
+      scene, name, QFileInfo(QString::fromStdString(file)).absoluteFilePath().toStdString(),
+      readMeshDraft(file));
+  scene.at(i).clipped = clipped;
+  printWarnings(file, scene.at(i).loadWarnings);
   // A session's colouring; "distance" needs the other meshes, so it is set
   // again once all are in (colorScene).
   scene.at(i).coloring = coloring;
+}
+
+// Waits for every object's mesh; true when some polydata was replaced (the
+// mesh differed from the file's arrays), which the view must sync again.
+// Throws the first build's MeshLoadError.
+bool finishBuilds(Scene& scene, const std::vector<std::string>& files) {
+  bool replaced = false;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const BuildFinish f = finishMeshBuild(scene, i);
+    printWarnings(i < files.size() ? files[i] : scene.at(i).file, f.warnings);
+    replaced = replaced || f.polyDataReplaced;
+  }
+  return replaced;
 }
 
 // Resolves every object's colouring (--color-by overrides a session's);
@@ -102,21 +118,41 @@ struct KeyframeCollector {
 int runBatch(const AppOptions& options) {
   Scene scene;
   Session session;
+  std::vector<std::string> files; // as given, per object: warnings name them so
   try {
     if (!options.session.isEmpty()) {
       session = loadSession(options.session.toStdString());
       for (const MeshEntry& m : resolveMeshPaths(session, options.session.toStdString())) {
         addMesh(scene, m.name, m.path, m.clipped, m.coloring);
+        files.push_back(m.path);
       }
     }
     for (const QString& file : options.files) {
       addMesh(scene, QFileInfo(file).completeBaseName().toStdString(), file.toStdString());
+      files.push_back(file.toStdString());
     }
     if (scene.empty()) {
       scene.add("trefoil", "", "generated", makeTrefoilKnot());
     }
-    colorScene(scene, options.coloring);
   } catch (const std::exception& e) { // MeshLoadError, SessionError: one line naming the file
+    return fail(e.what());
+  }
+  const bool colored =
+      options.coloring || std::any_of(session.meshes.begin(), session.meshes.end(),
+                                      [](const MeshEntry& m) { return m.coloring.active(); });
+  // A screenshot of the files as they open (no events, keyframes, colouring
+  // or exports): its frame is drawn while the meshes are built, and kept
+  // when they turn out as drawn.
+  const bool firstFrameOnly = !options.screenshot.isEmpty() && options.playEvents.isEmpty() &&
+                              session.keyframes.empty() && options.orbit <= 0.0 && !colored &&
+                              options.exportFrames.isEmpty() && options.exportVideo.isEmpty() &&
+                              options.recordEvents.isEmpty() && !options.clip;
+  try {
+    if (colored || !firstFrameOnly) {
+      finishBuilds(scene, files); // all that follows may use the meshes
+    }
+    colorScene(scene, options.coloring);
+  } catch (const std::exception& e) {
     return fail(e.what());
   }
 
@@ -147,6 +183,18 @@ int runBatch(const AppOptions& options) {
     scene.section = *options.clip;
   }
   controller.syncScene(scene);
+  std::string firstFrame;
+  try {
+    if (firstFrameOnly) {
+      firstFrame = renderPng(view.window()); // the builds run meanwhile
+      if (finishBuilds(scene, files)) {
+        controller.syncScene(scene);
+        firstFrame.clear(); // drawn again from the meshes below
+      }
+    }
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
   if (!session.keyframes.empty()) {
     applySessionSample(sample(session, 0.0), controller, scene);
   }
@@ -198,7 +246,9 @@ int runBatch(const AppOptions& options) {
     if (options.time >= 0.0 && !session.keyframes.empty()) {
       applySessionSample(sample(session, localTime(session, options.time)), controller, scene);
     }
-    if (!options.screenshot.isEmpty()) {
+    if (!options.screenshot.isEmpty() && !firstFrame.empty()) {
+      writeScreenshot(firstFrame, options.screenshot.toStdString());
+    } else if (!options.screenshot.isEmpty()) {
       saveScreenshot(view.window(), options.screenshot.toStdString());
     }
     if (!options.dumpState.isEmpty()) {

@@ -10,6 +10,11 @@ target_link_libraries(quatview_app PUBLIC quatview_widgets)
 quatview_target_options(quatview_app)
 
 add_executable(quatview main.cpp)
+if(NOT QUATVIEW_SANITIZE)
+  # Big C++ blocks on transparent huge pages (HugePageNew.cpp); the
+  # sanitizers keep their own operator new.
+  target_sources(quatview PRIVATE HugePageNew.cpp)
+endif()
 target_link_libraries(quatview PRIVATE quatview_app)
 quatview_target_options(quatview)
 set_target_properties(quatview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

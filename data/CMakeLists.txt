@@ -69,6 +69,7 @@ quatview_target_options(quatview_session)
 
 add_library(quatview_data STATIC
   mesh/Mesh.cpp
+  mesh/FlatNormals.cpp
   mesh/MeshBridge.cpp
   mesh/MeshTransform.cpp
   mesh/Primitives.cpp
@@ -101,6 +102,7 @@ add_library(quatview_data STATIC
   compute/Curvature.cpp
   compute/DistanceField.cpp
   scene/Scene.cpp
+  scene/MeshBuild.cpp
   scene/SceneColoring.cpp
   batch/EventLog.cpp
   batch/StateDump.cpp

@@ -214,6 +214,13 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   }
   const SceneObject& o = scene.at(index);
   Entry& e = entries_[index];
+  if (e.fullMapper && e.fullMapper->GetInput() != o.polyData.Get()) {
+    // A new polydata (a mesh built behind its first frame that differed
+    // from it): new actors, since the normals and bounds pipelines and the
+    // colouring hold the old one.
+    removeEntry(e);
+    e = makeEntry(o);
+  }
   double m[16];
   toVtkMatrix(o.matrix * o.preview, m);
   auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();

@@ -12,7 +12,7 @@
 
 namespace qv {
 
-void saveScreenshot(vtkRenderWindow* window, const std::string& path) {
+std::string renderPng(vtkRenderWindow* window) {
   window->Render();
   auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
   grab->SetInput(window);
@@ -25,10 +25,21 @@ void saveScreenshot(vtkRenderWindow* window, const std::string& path) {
   png->Write();
   vtkUnsignedCharArray* bytes = png->GetResult();
   if (!bytes || bytes->GetNumberOfValues() == 0) {
+    return {};
+  }
+  return std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                     static_cast<std::size_t>(bytes->GetNumberOfValues()));
+}
+
+void writeScreenshot(const std::string& png, const std::string& path) {
+  if (png.empty()) {
     throw std::runtime_error(path + ": could not encode the screenshot as PNG");
   }
-  writeFileAtomically(path, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                                        static_cast<std::size_t>(bytes->GetNumberOfValues())));
+  writeFileAtomically(path, png);
+}
+
+void saveScreenshot(vtkRenderWindow* window, const std::string& path) {
+  writeScreenshot(renderPng(window), path);
 }
 
 } // namespace qv

@@ -15,7 +15,8 @@ struct MeshTraits : public OpenMesh::DefaultTraits {
 
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
 
-// Computes face and vertex normals (requesting the properties if needed).
+// Computes face and vertex normals (requesting the properties if needed),
+// over the mesh's arrays in face order (mesh/FlatNormals.h).
 void computeNormals(PolyMesh& mesh);
 
 } // namespace qv

@@ -57,7 +57,59 @@ template <typename IdArray> vtkSmartPointer<vtkCellArray> buildPolys(const PolyM
   return polys;
 }
 
+template <typename IdArray>
+vtkSmartPointer<vtkCellArray> flatTriangles(const std::uint32_t* tri, std::size_t nf) {
+  using Id = typename IdArray::ValueType;
+  auto offsets = vtkSmartPointer<IdArray>::New();
+  auto connectivity = vtkSmartPointer<IdArray>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(nf) + 1);
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(3 * nf));
+  Id* off = offsets->GetPointer(0);
+  for (std::size_t f = 0; f <= nf; ++f) {
+    off[f] = static_cast<Id>(3 * f);
+  }
+  Id* con = connectivity->GetPointer(0);
+  for (std::size_t i = 0; i < 3 * nf; ++i) {
+    con[i] = static_cast<Id>(tri[i]);
+  }
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
+  return polys;
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> colorTriples(const unsigned char* data, vtkIdType n) {
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(n);
+  std::memcpy(colors->GetPointer(0), data, static_cast<std::size_t>(n) * 3);
+  return colors;
+}
+
 } // namespace
+
+vtkSmartPointer<vtkPolyData> toPolyData(const float* points, std::size_t nv,
+                                        const std::uint32_t* triangles, std::size_t nf,
+                                        const float* normals, const unsigned char* colors) {
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  const auto n = static_cast<vtkIdType>(nv);
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  pts->SetData(floatTriples(points, n, nullptr));
+  polyData->SetPoints(pts);
+  // As the mesh's: 32-bit ids while its halfedges (2 per triangle side) fit.
+  if (6 * nf < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max())) {
+    polyData->SetPolys(flatTriangles<vtkTypeInt32Array>(triangles, nf));
+  } else {
+    polyData->SetPolys(flatTriangles<vtkTypeInt64Array>(triangles, nf));
+  }
+  if (normals != nullptr && n > 0) {
+    polyData->GetPointData()->SetNormals(floatTriples(normals, n, "Normals"));
+  }
+  if (colors != nullptr && n > 0) {
+    polyData->GetPointData()->SetScalars(colorTriples(colors, n));
+  }
+  return polyData;
+}
 
 vtkSmartPointer<vtkPolyData> toPolyData(const PolyMesh& mesh) {
   auto polyData = vtkSmartPointer<vtkPolyData>::New();
@@ -77,13 +129,7 @@ vtkSmartPointer<vtkPolyData> toPolyData(const PolyMesh& mesh) {
         floatTriples(mesh.vertex_normals()[0].data(), nv, "Normals"));
   }
   if (mesh.has_vertex_colors() && nv > 0) {
-    auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    colors->SetName("Colors");
-    colors->SetNumberOfComponents(3);
-    colors->SetNumberOfTuples(nv);
-    std::memcpy(colors->GetPointer(0), mesh.vertex_colors()[0].data(),
-                static_cast<std::size_t>(nv) * 3);
-    polyData->GetPointData()->SetScalars(colors);
+    polyData->GetPointData()->SetScalars(colorTriples(mesh.vertex_colors()[0].data(), nv));
   }
   return polyData;
 }

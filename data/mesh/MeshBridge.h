@@ -4,6 +4,9 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstddef>
+#include <cstdint>
+
 class vtkPolyData;
 
 namespace qv {
@@ -12,6 +15,15 @@ namespace qv {
 // polygons as offsets + connectivity (32-bit ids when they fit), and the
 // vertex normals and colours when the mesh has them.
 vtkSmartPointer<vtkPolyData> toPolyData(const PolyMesh& mesh);
+
+// The same layout from flat arrays (a file's, before OpenMesh's build: see
+// MeshDraft): nv packed float points, nf triangles as vertex-index triples,
+// and optionally nv normals and nv RGB colours. For a mesh built from these
+// arrays in their order, with these normals and colours, the result equals
+// toPolyData(mesh) value for value.
+vtkSmartPointer<vtkPolyData> toPolyData(const float* points, std::size_t nv,
+                                        const std::uint32_t* triangles, std::size_t nf,
+                                        const float* normals, const unsigned char* colors);
 
 // Copies the mesh's current points (and normals) into an existing polydata
 // made by toPolyData, after OpenMesh changed the geometry but not the topology.

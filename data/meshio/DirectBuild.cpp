@@ -6,12 +6,17 @@
 
 namespace qv {
 
-bool buildDirect(const MeshFileScan& scan, PolyMesh& mesh) {
+bool directCandidate(const MeshFileScan& scan) {
   const MeshArrays& a = scan.arrays;
   // Degenerate faces take OpenMesh's path, which drops them and says so (as
   // it re-adds non-manifold ones: buildTriangleMesh refuses those).
-  if (scan.degenerateFaces > 0 || scan.nonManifoldEdges > 0 || scan.faces == 0 ||
-      !a.allTriangles() || a.faceCount() != scan.faces || a.vertexCount() != scan.vertices) {
+  return scan.degenerateFaces == 0 && scan.nonManifoldEdges == 0 && scan.faces > 0 &&
+         a.allTriangles() && a.faceCount() == scan.faces && a.vertexCount() == scan.vertices;
+}
+
+bool buildDirect(const MeshFileScan& scan, PolyMesh& mesh) {
+  const MeshArrays& a = scan.arrays;
+  if (!directCandidate(scan)) {
     return false;
   }
   if (!buildTriangleMesh(a.points.data(), a.vertexCount(), a.faceIndices.data(), a.faceCount(),

@@ -15,4 +15,8 @@ namespace qv {
 // canonical copy (CanonicalCopy.h).
 bool buildDirect(const MeshFileScan& scan, PolyMesh& mesh);
 
+// Whether the scan is one buildDirect may take: flat triangles, none
+// degenerate, no edge of more than two faces counted, the counts agreeing.
+bool directCandidate(const MeshFileScan& scan);
+
 } // namespace qv

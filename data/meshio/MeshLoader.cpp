@@ -3,6 +3,7 @@
 #include "fields/FieldStats.h"
 #include "fileio/FileNames.h"
 #include "fileio/ScratchFile.h"
+#include "mesh/FlatNormals.h"
 #include "mesh/OpenMeshQuiet.h"
 #include "meshio/CanonicalCopy.h"
 #include "meshio/DirectBuild.h"
@@ -110,9 +111,10 @@ bool filled(const std::vector<bool>& marks, std::size_t v) {
 // vertices without a normal reference), and the copies OpenMesh makes for
 // non-manifold faces get neither normal nor colour. Then normals from the file
 // must cover every used vertex; otherwise all are computed.
-void settleAttributes(const MeshFileScan& scan, const std::vector<int>& origins, LoadedMesh& out) {
+void settleAttributes(const MeshFileScan& scan, const std::vector<int>& origins, LoadedMesh& out,
+                      bool settleNormals) {
   PolyMesh& m = *out.mesh;
-  const bool normals = out.normalsFromFile;
+  const bool normals = out.normalsFromFile && settleNormals;
   const bool colors = out.colorsFromFile;
   const std::size_t fileVertices = std::min(scan.vertices, m.n_vertices());
   for (std::size_t i = 0; i < fileVertices; ++i) {
@@ -152,6 +154,9 @@ void settleAttributes(const MeshFileScan& scan, const std::vector<int>& origins,
                              " no usable normal in the file; all normals were computed instead");
       out.normalsFromFile = false;
     }
+  }
+  if (!settleNormals) {
+    return; // the caller has them
   }
   if (out.normalsFromFile) {
     m.request_face_normals();
@@ -247,21 +252,92 @@ std::vector<bool> keptFaces(const MeshArrays& a) {
   return kept;
 }
 
-LoadedMesh loadChecked(const std::string& path) {
+// Every vertex coordinate finite: checked before anything is drawn.
+void checkFinite(const MeshArrays& a) {
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    if (!std::isfinite(a.points[i])) {
+      throw MeshFormatError("vertex " + std::to_string(i / 3) + " has a non-finite coordinate");
+    }
+  }
+}
+
+// A drawable draft's normals, settled as settleAttributes settles a mesh's:
+// the file's normalized when every used vertex has a usable one, else all
+// computed; face normals always computed (mesh/FlatNormals.h).
+void settleDraftNormals(MeshDraft& d) {
+  const MeshArrays& a = d.scan.arrays;
+  const std::size_t nv = a.vertexCount();
+  FlatNormals flat =
+      computeFlatNormals(a.points.data(), nv, {a.faceIndices.data(), nullptr, a.faceCount()}, true);
+  d.faceNormals = std::move(flat.face);
+  d.normalsFromFile = d.scan.normals && a.normals.size() == 3 * nv;
+  if (d.normalsFromFile) {
+    std::vector<bool> used(nv, false);
+    for (const std::uint32_t v : a.faceIndices) {
+      used[v] = true;
+    }
+    std::vector<float> n = a.normals;
+    std::size_t unusable = 0;
+    for (std::size_t v = 0; v < nv; ++v) {
+      float* p = n.data() + 3 * v;
+      const float len = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      if (!std::isfinite(len) || len < 1e-12f) {
+        unusable += used[v] ? 1 : 0;
+        continue;
+      }
+      p[0] /= len;
+      p[1] /= len;
+      p[2] /= len;
+    }
+    if (unusable == 0) {
+      d.vertexNormals = std::move(n);
+      return;
+    }
+    d.normalWarnings.push_back(counted(unusable, "vertex has", "vertices have") +
+                               " no usable normal in the file; all normals were computed instead");
+    d.normalsFromFile = false;
+  }
+  d.vertexNormals = std::move(flat.vertex);
+}
+
+// The draft's normals into a mesh built from it in its order.
+void takeDraftNormals(MeshDraft& d, PolyMesh& m) {
+  m.request_vertex_normals();
+  m.request_face_normals();
+  if (m.n_vertices() > 0) {
+    std::memcpy(m.property(m.vertex_normals_pph()).data_vector()[0].data(), d.vertexNormals.data(),
+                d.vertexNormals.size() * sizeof(float));
+  }
+  if (m.n_faces() > 0) {
+    std::memcpy(m.property(m.face_normals_pph()).data_vector()[0].data(), d.faceNormals.data(),
+                d.faceNormals.size() * sizeof(float));
+  }
+}
+
+MeshDraft readChecked(const std::string& path) {
   checkPath(path);
-  const std::string ext = meshExtension(path);
-  MeshFileScan scan;
+  MeshDraft d;
+  d.file = path;
+  d.format = meshExtension(path);
   {
     const std::string bytes = readAll(path);
-    scan = validateMeshBytes(ext, bytes);
+    d.scan = validateMeshBytes(d.format, bytes);
   }
-  if (scan.vertices > static_cast<std::size_t>(INT_MAX)) {
+  if (d.scan.vertices > static_cast<std::size_t>(INT_MAX)) {
     throw MeshFormatError("has more vertices than OpenMesh can index");
   }
+  checkFinite(d.scan.arrays);
+  if (d.drawable()) {
+    settleDraftNormals(d);
+  }
+  return d;
+}
 
+LoadedMesh buildChecked(MeshDraft d) {
+  MeshFileScan& scan = d.scan;
   LoadedMesh out;
-  out.file = path;
-  out.format = ext;
+  out.file = d.file;
+  out.format = d.format;
   out.formatDetail = scan.detail;
   out.warnings = scan.warnings;
   // Status bits let the importer mark the faces it had to re-add.
@@ -290,6 +366,7 @@ LoadedMesh loadChecked(const std::string& path) {
   // else, and anything that path refuses, is read by OpenMesh from a
   // canonical copy, written only now.
   bool ok = buildDirect(scan, *out.mesh);
+  out.matchesDraft = ok && d.drawable();
   if (ok) {
     scan.nonManifoldEdges = 0; // the direct build allows no edge of more than two faces
   } else {
@@ -310,7 +387,7 @@ LoadedMesh loadChecked(const std::string& path) {
   if (!ok) {
     throw MeshFormatError("OpenMesh could not read it as " + scan.detail);
   }
-  if (ext == "om") {
+  if (d.format == "om") {
     checkOmTopology(*out.mesh); // before anything circulates
   }
   compareCounts(scan, out);
@@ -323,13 +400,38 @@ LoadedMesh loadChecked(const std::string& path) {
     out.mesh->release_vertex_colors();
   }
   const std::vector<int> origins = duplicateOrigins(*out.mesh, scan.vertices);
-  settleAttributes(scan, origins, out);
+  if (out.matchesDraft) {
+    // The normals the first frame was drawn with, settled the same way.
+    out.normalsFromFile = d.normalsFromFile;
+    settleAttributes(scan, origins, out, false);
+    takeDraftNormals(d, *out.mesh);
+    out.warnings.insert(out.warnings.end(), d.normalWarnings.begin(), d.normalWarnings.end());
+  } else {
+    settleAttributes(scan, origins, out, true);
+  }
   out.fields = transferFields(std::move(scan.fields), faceKept, scan.vertices, *out.mesh, origins,
                               out.warnings);
   for (std::string& w : nonFiniteWarnings(out.fields)) {
     out.warnings.push_back(std::move(w));
   }
   return out;
+}
+
+// Runs `body` with every failure turned into a MeshLoadError naming `path`.
+template <typename Body> auto namingErrors(const std::string& path, Body&& body) {
+  try {
+    return body();
+  } catch (const MeshLoadError&) {
+    throw;
+  } catch (const MeshFormatError& e) {
+    throw MeshLoadError(path, e.what());
+  } catch (const std::bad_alloc&) {
+    throw MeshLoadError(path, "runs out of memory while loading");
+  } catch (const std::exception& e) {
+    throw MeshLoadError(path, std::string("cannot be loaded: ") + e.what());
+  } catch (...) {
+    throw MeshLoadError(path, "cannot be loaded: unknown error");
+  }
 }
 
 } // namespace
@@ -373,20 +475,21 @@ std::string meshExtension(const std::string& path) {
   return lowerAscii(ext);
 }
 
+bool MeshDraft::drawable() const {
+  return directCandidate(scan);
+}
+
+MeshDraft readMeshDraft(const std::string& path) {
+  return namingErrors(path, [&] { return readChecked(path); });
+}
+
+LoadedMesh buildLoadedMesh(MeshDraft draft) {
+  const std::string path = draft.file;
+  return namingErrors(path, [&] { return buildChecked(std::move(draft)); });
+}
+
 LoadedMesh loadMesh(const std::string& path) {
-  try {
-    return loadChecked(path);
-  } catch (const MeshLoadError&) {
-    throw;
-  } catch (const MeshFormatError& e) {
-    throw MeshLoadError(path, e.what());
-  } catch (const std::bad_alloc&) {
-    throw MeshLoadError(path, "runs out of memory while loading");
-  } catch (const std::exception& e) {
-    throw MeshLoadError(path, std::string("cannot be loaded: ") + e.what());
-  } catch (...) {
-    throw MeshLoadError(path, "cannot be loaded: unknown error");
-  }
+  return buildLoadedMesh(readMeshDraft(path));
 }
 
 } // namespace qv

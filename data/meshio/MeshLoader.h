@@ -4,6 +4,7 @@
 // copy, and what it made is compared with what the file declared.
 #include "fields/FieldArray.h"
 #include "mesh/Mesh.h"
+#include "meshio/formats/MeshFileScan.h"
 
 #include <cstddef>
 #include <memory>
@@ -33,6 +34,31 @@ struct LoadedMesh {
   std::size_t nonManifoldFaces = 0;     // faces re-added on duplicated vertices
   std::size_t duplicatedVertices = 0;   // vertices OpenMesh added for them
   std::size_t fileNonManifoldEdges = 0; // edges used by more than two faces in the file
+  // The mesh has its draft's vertices and faces in the draft's order, with
+  // its normals: what toPolyData(draft) drew is what toPolyData(*mesh) draws.
+  bool matchesDraft = false;
+};
+
+// A validated file before OpenMesh's build: everything the first frame needs
+// (readMeshDraft), then everything else (buildLoadedMesh), so a window or a
+// batch run draws while the halfedge structure is built on another thread.
+struct MeshDraft {
+  std::string file;
+  std::string format;
+  MeshFileScan scan;
+  // Drawable drafts only (drawable()): vertex and face normals settled as
+  // the build settles them (the file's, normalized, or computed), which the
+  // build then takes as they are.
+  std::vector<float> vertexNormals;
+  std::vector<float> faceNormals;
+  bool normalsFromFile = false;
+  std::vector<std::string> normalWarnings;
+
+  // Flat triangles the direct build takes in their order (PLY, STL and VTK
+  // triangle meshes with no degenerate face): toPolyData(draft) is then the
+  // mesh's picture before the mesh exists. The build may still refuse it
+  // (a non-manifold edge); LoadedMesh::matchesDraft says which.
+  bool drawable() const;
 };
 
 // Formats by file extension (lower case, without the dot).
@@ -48,7 +74,15 @@ std::string meshExtension(const std::string& path);
 
 // Loads a mesh; throws MeshLoadError naming the file and the problem, never
 // anything else. Never trusts header counts, so memory stays proportional to
-// the file's size.
+// the file's size. The same as buildLoadedMesh(readMeshDraft(path)).
 LoadedMesh loadMesh(const std::string& path);
+
+// Reads and validates the file (every check that can refuse it but
+// OpenMesh's own read of an OBJ, OFF or OM copy); a drawable draft also
+// gets its normals. Throws MeshLoadError.
+MeshDraft readMeshDraft(const std::string& path);
+// Builds the OpenMesh mesh from a draft (any thread: it touches nothing
+// shared). Throws MeshLoadError.
+LoadedMesh buildLoadedMesh(MeshDraft draft);
 
 } // namespace qv

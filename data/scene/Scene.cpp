@@ -3,6 +3,8 @@
 #include "math/Transforms.h"
 #include "mesh/MeshBridge.h"
 
+#include <vtkFloatArray.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
@@ -33,6 +35,51 @@ Bounds meshBounds(const PolyMesh& mesh) {
     b.include(Vec3(p[0], p[1], p[2]));
   }
   return b;
+}
+
+namespace {
+
+// The object's local points: its mesh's, or while that is built, the
+// polydata's (the same values, float triples).
+struct PointView {
+  const float* data = nullptr;
+  std::size_t count = 0;
+};
+PointView pointsOf(const SceneObject& o) {
+  if (o.build && o.polyData && o.polyData->GetPoints()) {
+    auto* a = vtkFloatArray::SafeDownCast(o.polyData->GetPoints()->GetData());
+    if (a && a->GetNumberOfTuples() > 0) {
+      return {a->GetPointer(0), static_cast<std::size_t>(a->GetNumberOfTuples())};
+    }
+    return {};
+  }
+  if (!o.mesh || o.mesh->n_vertices() == 0) {
+    return {};
+  }
+  return {o.mesh->points()[0].data(), o.mesh->n_vertices()};
+}
+
+} // namespace
+
+Bounds localBounds(const SceneObject& o) {
+  Bounds b;
+  const PointView p = pointsOf(o);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    b.include(Vec3(p.data[3 * i], p.data[3 * i + 1], p.data[3 * i + 2]));
+  }
+  return b;
+}
+
+std::size_t Scene::addDrawn(std::string name, std::string file, std::string format,
+                            vtkSmartPointer<vtkPolyData> polyData) {
+  auto object = std::make_unique<SceneObject>();
+  object->name = uniqueName(name);
+  object->file = std::move(file);
+  object->format = std::move(format);
+  object->mesh = std::make_shared<PolyMesh>();
+  object->polyData = std::move(polyData);
+  objects_.push_back(std::move(object));
+  return objects_.size() - 1;
 }
 
 std::size_t Scene::add(std::string name, std::string file, std::string format, PolyMesh mesh) {
@@ -104,7 +151,7 @@ std::string Scene::uniqueName(const std::string& base) const {
 
 Bounds Scene::objectBounds(std::size_t i) const {
   const SceneObject& o = at(i);
-  const Bounds local = meshBounds(*o.mesh);
+  const Bounds local = localBounds(o);
   Bounds world;
   if (!local.valid) {
     return world;
@@ -149,13 +196,14 @@ bool Scene::sectionKeepsAnything() const {
     if (!o->visible) {
       continue;
     }
-    if (!o->clipped && o->mesh->n_vertices() > 0) {
+    const PointView p = pointsOf(*o);
+    if (!o->clipped && p.count > 0) {
       return true; // drawn whole
     }
     const Mat4 m = o->matrix * o->preview;
-    for (const auto vh : o->mesh->vertices()) {
-      const auto& p = o->mesh->point(vh);
-      if (signedDistance(section, transformPoint(m, Vec3(p[0], p[1], p[2]))) >= 0.0) {
+    for (std::size_t i = 0; i < p.count; ++i) {
+      const Vec3 v(p.data[3 * i], p.data[3 * i + 1], p.data[3 * i + 2]);
+      if (signedDistance(section, transformPoint(m, v)) >= 0.0) {
         return true; // the first kept vertex ends the search
       }
     }

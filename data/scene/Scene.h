@@ -28,6 +28,10 @@ public:
   // Takes the mesh without copying it (a loaded mesh: LoadedMesh::mesh).
   std::size_t add(std::string name, std::string file, std::string format,
                   std::shared_ptr<PolyMesh> mesh);
+  // An object drawn before its mesh exists (scene/MeshBuild.h): the
+  // polydata as given, the mesh empty until its build finishes.
+  std::size_t addDrawn(std::string name, std::string file, std::string format,
+                       vtkSmartPointer<vtkPolyData> polyData);
   void remove(std::size_t index);
   void clear();
   // Moves an object out of / back into the scene (undoable removal).
@@ -67,5 +71,8 @@ private:
 
 // Local (untransformed) bounds of a mesh.
 Bounds meshBounds(const PolyMesh& mesh);
+// An object's local bounds: its mesh's, or its polydata's while the mesh is
+// being built.
+Bounds localBounds(const SceneObject& o);
 
 } // namespace qv

@@ -16,6 +16,8 @@ class vtkPolyData;
 
 namespace qv {
 
+class MeshBuild;
+
 enum class Representation { Surface, Wireframe, SurfaceWithEdges, Points };
 
 struct SceneObject {
@@ -24,6 +26,10 @@ struct SceneObject {
   std::string format;
   std::shared_ptr<PolyMesh> mesh;
   vtkSmartPointer<vtkPolyData> polyData;
+  // Set while OpenMesh's mesh is built behind a first frame drawn from the
+  // file's arrays (scene/MeshBuild.h): `mesh` is empty and `fields` not yet
+  // known until finishMeshBuild(); polyData is the file's geometry.
+  std::shared_ptr<MeshBuild> build;
   Mat4 matrix{1.0}; // world transform (row/column as GLM: column-major)
   bool visible = true;
   Vec3 color = kDefaultSurfaceColor;

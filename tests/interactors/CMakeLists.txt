@@ -28,3 +28,11 @@ quatview_add_gtest(test_surface_mapper
   LABELS interactors fields
   RENDERS)
 vtk_module_autoinit(TARGETS test_surface_mapper MODULES VTK::RenderingOpenGL2)
+
+# A file's first frame from its arrays is the frame of its built mesh.
+quatview_add_gtest(test_first_frame
+  SOURCES test_first_frame.cpp
+  LIBS quatview_interactors quatview_test_shapes quatview_mesh_testsupport
+  LABELS interactors mesh
+  RENDERS)
+vtk_module_autoinit(TARGETS test_first_frame MODULES VTK::RenderingOpenGL2)

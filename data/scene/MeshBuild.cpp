@@ -1,0 +1,110 @@
+#include "scene/MeshBuild.h"
+
+#include "mesh/MeshBridge.h"
+
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+namespace qv {
+
+MeshBuild::MeshBuild(MeshDraft draft)
+    : result_(std::async(std::launch::async, [d = std::move(draft)]() mutable {
+        return buildLoadedMesh(std::move(d));
+      })) {}
+
+MeshBuild::~MeshBuild() {
+  if (result_.valid()) {
+    result_.wait();
+  }
+}
+
+bool MeshBuild::ready() const {
+  return !result_.valid() || result_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
+LoadedMesh MeshBuild::take() {
+  return result_.get();
+}
+
+namespace {
+
+// The file's colours are drawn (as the build keeps them).
+bool draftColors(const MeshDraft& d) {
+  return d.scan.colors && d.scan.arrays.colors.size() == 3 * d.scan.arrays.vertexCount();
+}
+
+vtkSmartPointer<vtkPolyData> draftPolyData(const MeshDraft& d) {
+  const MeshArrays& a = d.scan.arrays;
+  return toPolyData(a.points.data(), a.vertexCount(), a.faceIndices.data(), a.faceCount(),
+                    d.vertexNormals.data(), draftColors(d) ? a.colors.data() : nullptr);
+}
+
+void adopt(SceneObject& o, LoadedMesh& m) {
+  o.mesh = std::move(m.mesh);
+  o.normalsFromFile = m.normalsFromFile;
+  o.colorsFromFile = m.colorsFromFile;
+  o.loadWarnings = m.warnings;
+  o.fields = std::move(m.fields);
+}
+
+} // namespace
+
+std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft) {
+  if (!draft.drawable()) {
+    LoadedMesh m = buildLoadedMesh(std::move(draft));
+    const std::size_t i = scene.add(std::move(name), std::move(file), m.format, m.mesh);
+    adopt(scene.at(i), m);
+    return i;
+  }
+  const std::string format = draft.format;
+  vtkSmartPointer<vtkPolyData> polyData = draftPolyData(draft);
+  const bool colors = draftColors(draft);
+  std::vector<std::string> warnings = draft.scan.warnings;
+  warnings.insert(warnings.end(), draft.normalWarnings.begin(), draft.normalWarnings.end());
+  const bool normals = draft.normalsFromFile;
+  // The polydata first: the build takes the arrays it was made from.
+  auto build = std::make_shared<MeshBuild>(std::move(draft));
+  const std::size_t i = scene.addDrawn(std::move(name), std::move(file), format, polyData);
+  SceneObject& o = scene.at(i);
+  o.build = std::move(build);
+  o.normalsFromFile = normals;
+  o.colorsFromFile = colors;
+  o.loadWarnings = std::move(warnings);
+  return i;
+}
+
+bool meshBuildPending(const SceneObject& o) {
+  return o.build != nullptr;
+}
+
+BuildFinish finishMeshBuild(Scene& scene, std::size_t index) {
+  BuildFinish out;
+  SceneObject& o = scene.at(index);
+  if (!o.build) {
+    return out;
+  }
+  std::shared_ptr<MeshBuild> build = std::move(o.build);
+  LoadedMesh m = build->take(); // throws: the object keeps its draft, without a build
+  out.finished = true;
+  for (const std::string& w : m.warnings) {
+    if (std::find(o.loadWarnings.begin(), o.loadWarnings.end(), w) == o.loadWarnings.end()) {
+      out.warnings.push_back(w);
+    }
+  }
+  const bool same = m.matchesDraft;
+  adopt(o, m);
+  if (!same) {
+    o.polyData = toPolyData(*o.mesh);
+    out.polyDataReplaced = true;
+  }
+  return out;
+}
+
+void finishMeshBuilds(Scene& scene) {
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    finishMeshBuild(scene, i);
+  }
+}
+
+} // namespace qv

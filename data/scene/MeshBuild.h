@@ -1,0 +1,55 @@
+#pragma once
+// Opening a file in two steps (issue 16): the first frame is drawn from the
+// validated file's flat arrays, while OpenMesh's halfedge mesh is built from
+// them on a worker thread; what needs the mesh (statistics, Apply, save,
+// computed fields, --info) waits for finishMeshBuild().
+#include "meshio/MeshLoader.h"
+#include "scene/Scene.h"
+
+#include <future>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace qv {
+
+// One file's build, running from construction. Dropping it waits for the
+// thread (a future from std::async), so nothing outlives the scene.
+class MeshBuild {
+public:
+  explicit MeshBuild(MeshDraft draft);
+  ~MeshBuild();
+  MeshBuild(const MeshBuild&) = delete;
+  MeshBuild& operator=(const MeshBuild&) = delete;
+
+  bool ready() const;
+  // Waits; the mesh, or the MeshLoadError the build threw. Once only.
+  LoadedMesh take();
+
+private:
+  std::future<LoadedMesh> result_;
+};
+
+// Adds a drawable draft (MeshDraft::drawable()) as an object whose polydata
+// is drawn from its arrays now and whose mesh is built behind it; any other
+// draft is built here and added whole. Returns the object's index.
+std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft);
+
+// What finishing a build changed.
+struct BuildFinish {
+  bool finished = false;             // there was a build to finish
+  bool polyDataReplaced = false;     // the mesh differed from the draft: redraw it
+  std::vector<std::string> warnings; // the build's, beyond the draft's
+};
+
+// Waits for object `index`'s build (if it has one) and gives the object its
+// mesh, arrays, flags and every warning. Throws the build's MeshLoadError
+// (the object keeps its draft; the caller removes it).
+BuildFinish finishMeshBuild(Scene& scene, std::size_t index);
+// Every object's, in order; throws at the first that fails.
+void finishMeshBuilds(Scene& scene);
+bool meshBuildPending(const SceneObject& o);
+
+} // namespace qv
