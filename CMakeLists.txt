@@ -6,6 +6,12 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library quatview links is a Debian system library (ours are static),
+# so the build tree needs no RPATH. CMake's would be MPI's directory plus an
+# empty entry (room for install-time rewriting), which ld.so reads as the
+# current directory: every library was looked for in ~14 places (443 failed
+# opens before main), the first of them wherever quatview was started from.
+set(CMAKE_SKIP_BUILD_RPATH ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()

@@ -8,8 +8,10 @@
 #include "vtkQuatviewSurfaceMapper.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkCommand.h>
 #include <vtkHedgeHog.h>
 #include <vtkMaskPoints.h>
 #include <vtkMatrix4x4.h>
@@ -25,6 +27,7 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <chrono>
 
 namespace qv {
 namespace {
@@ -62,6 +65,7 @@ SceneRenderer::SceneRenderer(vtkRenderer* renderer)
 }
 
 SceneRenderer::~SceneRenderer() {
+  setBackgroundProxies(false);
   for (auto& e : entries_) {
     removeEntry(e);
   }
@@ -372,10 +376,81 @@ vtkPolyData* SceneRenderer::drawn(std::size_t index) const {
   return vtkPolyData::SafeDownCast(entries_[index].surface->GetMapper()->GetInput());
 }
 
+bool SceneRenderer::wantsProxy(const Entry& e) const {
+  return e.object && lodThreshold_ > 0 && e.surface->GetVisibility() &&
+         drawnTriangles(e.object->polyData) > lodThreshold_;
+}
+
+void SceneRenderer::startProxyBuild(Entry& e) {
+  vtkPolyData* full = e.object->polyData;
+  const bool colored = e.coloring->active();
+  // The worker gets a deep copy: VTK's lazily built caches (bounds, cell
+  // links, traversal state) would otherwise be written by two threads.
+  auto source = vtkSmartPointer<vtkPolyData>::New();
+  source->DeepCopy(colored ? e.coloring->proxySource(full).Get() : full);
+  const vtkIdType budget = lodBudget_;
+  e.proxyBuildOf = full->GetMTime();
+  e.proxyBuild = std::make_shared<std::future<vtkSmartPointer<vtkPolyData>>>(
+      std::async(std::launch::async,
+                 [source, budget, colored] { return makeLodProxy(source, budget, colored); }));
+}
+
+void SceneRenderer::prepareProxies() {
+  for (auto& e : entries_) {
+    if (!wantsProxy(e)) {
+      continue;
+    }
+    const vtkMTimeType now = e.object->polyData->GetMTime();
+    if ((e.proxy && e.proxyOf == now) || (e.proxyBuild && e.proxyBuildOf == now)) {
+      continue;
+    }
+    startProxyBuild(e);
+  }
+}
+
+void SceneRenderer::setBackgroundProxies(bool on) {
+  if (on == (afterRender_ != nullptr)) {
+    return;
+  }
+  if (!on) {
+    renderer_->RemoveObserver(afterRender_);
+    afterRender_ = nullptr;
+    return;
+  }
+  afterRender_ = vtkSmartPointer<vtkCallbackCommand>::New();
+  afterRender_->SetClientData(this);
+  afterRender_->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<SceneRenderer*>(self)->prepareProxies();
+  });
+  renderer_->AddObserver(vtkCommand::EndEvent, afterRender_);
+}
+
+bool SceneRenderer::proxyPending(std::size_t index) const {
+  return index < entries_.size() && entries_[index].proxyBuild != nullptr;
+}
+
 void SceneRenderer::showProxy(Entry& e, bool on) {
   vtkPolyData* full = e.object->polyData;
-  on =
-      on && lodThreshold_ > 0 && e.surface->GetVisibility() && drawnTriangles(full) > lodThreshold_;
+  on = on && wantsProxy(e);
+  if (on && (!e.proxy || e.proxyOf != full->GetMTime()) && e.proxyBuild &&
+      e.proxyBuildOf == full->GetMTime()) {
+    // Made in the background: taken when ready; until then this drag draws
+    // the full mesh rather than wait.
+    if (e.proxyBuild->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      e.proxy = e.proxyBuild->get();
+      e.proxyOf = e.proxyBuildOf;
+      e.proxyBuild.reset();
+      if (!e.proxyMapper) {
+        e.proxyMapper = vtkSmartPointer<vtkQuatviewSurfaceMapper>::New();
+      }
+      e.proxyMapper->SetInputData(e.proxy);
+    } else {
+      on = false;
+    }
+  } else if (on && (!e.proxy || e.proxyOf != full->GetMTime()) && afterRender_) {
+    startProxyBuild(e); // stale or none: made now, used from a later drag
+    on = false;
+  }
   if (on && (!e.proxy || e.proxyOf != full->GetMTime())) {
     // After a bake, or a new colouring (its values are on `full`), the old
     // proxy is stale; a coloured one carries the values as cell data.

@@ -7,12 +7,14 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <future>
 #include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
 
 class vtkActor;
+class vtkCallbackCommand;
 class vtkMapper;
 class vtkPolyDataMapper;
 class vtkPlane;
@@ -77,6 +79,13 @@ public:
   void setLodThreshold(vtkIdType triangles);
   vtkIdType lodThreshold() const { return lodThreshold_; }
   vtkIdType lodBudget() const { return lodBudget_; }
+  // The window's views: each big mesh's proxy is made on a worker thread
+  // after a frame that drew it (not on the first drag, which took 0.4-0.6 s
+  // at 1M-5M triangles), and a drag before it is ready draws the full mesh
+  // instead of waiting. Off (batch): made on the drag that needs it.
+  void setBackgroundProxies(bool on);
+  // A proxy being made for object `index` (for tests).
+  bool proxyPending(std::size_t index) const;
   // What the object's mapper draws now: its polydata or its proxy.
   vtkPolyData* drawn(std::size_t index) const;
 
@@ -103,13 +112,19 @@ private:
     vtkSmartPointer<vtkMapper> fullMapper;
     vtkSmartPointer<vtkPolyDataMapper> proxyMapper;
     vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
-    bool clipped = true;      // the object's flag as of its last updateObject()
+    // A proxy being made in the background, of the polydata at proxyBuildOf.
+    std::shared_ptr<std::future<vtkSmartPointer<vtkPolyData>>> proxyBuild;
+    vtkMTimeType proxyBuildOf = 0;
+    bool clipped = true; // the object's flag as of its last updateObject()
     std::shared_ptr<SurfaceColoring> coloring;
   };
   Entry makeEntry(const SceneObject& o);
   void removeEntry(Entry& e);
 
   void showProxy(Entry& e, bool on);
+  bool wantsProxy(const Entry& e) const;
+  void startProxyBuild(Entry& e);
+  void prepareProxies();
   void applyClip(Entry& e);
   void updateGrid();
   void updateScalarBar(const Scene& scene);
@@ -121,6 +136,7 @@ private:
   vtkSmartPointer<vtkActor> grid_;
   vtkIdType lodThreshold_ = kDefaultLodThreshold;
   vtkIdType lodBudget_ = kDefaultLodBudget;
+  vtkSmartPointer<vtkCallbackCommand> afterRender_; // set while proxies are made in the background
   vtkSmartPointer<vtkPlane> clipPlane_;
   vtkSmartPointer<vtkPlaneCollection> clipPlanes_;
   vtkSmartPointer<vtkProperty> inside_;

@@ -105,6 +105,12 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
       refresh();
     }
   });
+  // The file's arrays are known once its mesh is built (scene/MeshBuild.h).
+  connect(document_, &SceneDocument::meshBuilt, this, [this](int i, bool) {
+    if (i == index_) {
+      refresh();
+    }
+  });
   refresh();
 }
 

@@ -1,8 +1,15 @@
 #pragma once
-#include "meshio/MeshLoader.h"
+// Files as the loaders hand them to the document: drawable drafts (drawn at
+// once, built behind their first frame) or meshes built already.
+#include "scene/MeshBuild.h"
 
+#include <string>
 #include <vector>
 
 namespace qv {
-using LoadedMeshList = std::vector<LoadedMesh>;
+using LoadedMeshList = std::vector<OpenedMesh>;
+
+inline const std::string& fileOf(const OpenedMesh& m) {
+  return m.built ? m.built->file : m.draft.file;
 }
+} // namespace qv

@@ -94,6 +94,18 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   connect(document_, &SceneDocument::warnings, this, [this](const QStringList& w) {
     statusBar()->showMessage(w.join(QStringLiteral("; ")), 10000);
   });
+  // A mesh built behind its first frame: drawn again only when it differs
+  // from the file's arrays (its polydata is new).
+  connect(document_, &SceneDocument::meshBuilt, this, [this](int i, bool replaced) {
+    if (replaced) {
+      area_->syncScene(document_->scene());
+    } else {
+      area_->updateObject(i);
+    }
+    updateStatus();
+  });
+  connect(document_, &SceneDocument::buildFailed, this,
+          [this](const QString& error) { showErrors(tr("Could not open"), {error}); });
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
   connect(sessionActions_, &SessionActions::message, this,
@@ -368,8 +380,8 @@ void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
     statusBar()->showMessage(tr("Loading cancelled"), 5000);
   } else {
     QStringList opened; // a file that failed is no recent file
-    for (const LoadedMesh& m : result->meshes) {
-      opened << QString::fromStdString(m.file);
+    for (const OpenedMesh& m : result->meshes) {
+      opened << QString::fromStdString(fileOf(m));
     }
     document_->addLoaded(std::move(result->meshes));
     addRecent(opened);
@@ -422,6 +434,9 @@ void MainWindow::saveMeshAs() {
       tr("Meshes (%1)").arg(QString::fromStdString(writableMeshFileFilter())));
   if (path.isEmpty()) {
     return;
+  }
+  if (!document_->ensureMesh(static_cast<std::size_t>(i))) {
+    return; // its build failed, and said so
   }
   try {
     // A .vtp keeps the arrays, and a computed field the object is coloured by.

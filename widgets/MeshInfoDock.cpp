@@ -3,6 +3,8 @@
 #include "SceneDocument.h"
 #include "meshio/MeshInfo.h"
 
+#include <vtkPolyData.h>
+
 #include <QFontDatabase>
 #include <QPlainTextEdit>
 
@@ -18,6 +20,11 @@ MeshInfoDock::MeshInfoDock(SceneDocument* document, QWidget* parent)
   text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   setWidget(text_);
   connect(document_, &SceneDocument::objectsChanged, this, [this] { showObject(index_); });
+  connect(document_, &SceneDocument::meshBuilt, this, [this](int i, bool) {
+    if (i == index_) {
+      showObject(index_);
+    }
+  });
 }
 
 QString MeshInfoDock::text() const {
@@ -32,6 +39,17 @@ void MeshInfoDock::showObject(int index) {
     return;
   }
   const SceneObject& o = scene.at(static_cast<std::size_t>(index));
+  if (!document_->meshReady(static_cast<std::size_t>(index))) {
+    // Drawn from the file's arrays; the statistics need OpenMesh's mesh,
+    // which is being built (a few hundred ms for millions of faces).
+    text_->setPlainText(tr("Name        %1\nFile        %2\nVertices    %3\nFaces       %4\n\n"
+                           "Statistics: computing…")
+                            .arg(QString::fromStdString(o.name))
+                            .arg(QString::fromStdString(o.file))
+                            .arg(o.polyData->GetNumberOfPoints())
+                            .arg(o.polyData->GetNumberOfPolys()));
+    return;
+  }
   const MeshInfo info = computeMeshInfo(*o.mesh);
   QString faceSizes;
   for (const auto& [size, count] : info.faceSizes) {

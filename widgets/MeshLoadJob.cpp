@@ -32,7 +32,7 @@ MeshLoadJob::MeshLoadJob(const QStringList& files, QWidget* dialogParent) {
     auto* r = new MeshLoadResult;
     for (const QString& f : files) {
       try {
-        r->meshes.push_back(loadMesh(f.toStdString()));
+        r->meshes.push_back(openMesh(f.toStdString()));
       } catch (const MeshLoadError& e) {
         r->errors << QString::fromStdString(e.what());
       } catch (const std::exception& e) {

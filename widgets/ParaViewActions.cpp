@@ -81,6 +81,9 @@ bool ParaViewActions::exportScript(const QString& dir) {
   if (document_->scene().section != SectionPlane{}) {
     opts.clip = document_->scene().section; // as the view shows it, where the session keys none
   }
+  if (!document_->ensureAllMeshes()) {
+    return false; // a build failed, and said so
+  }
   try {
     const Scene& scene = document_->scene();
     for (std::size_t i = 0; i < scene.size(); ++i) {

@@ -3,6 +3,7 @@
 #include "KeyBindings.h"
 #include "ObjectMode.h"
 #include "QuatviewEvents.h"
+#include "SceneRenderer.h"
 #include "ViewController.h"
 #include "vtkQuatviewTrackballStyle.h"
 
@@ -42,6 +43,8 @@ RenderView::RenderView(QWidget* parent)
   window_->AddRenderer(renderer);
   controller_ = std::make_unique<ViewController>(renderer);
   controller_->attach(window_->GetInteractor());
+  // A person's first drag should not wait for the level-of-detail proxy.
+  controller_->sceneRenderer().setBackgroundProxies(true);
 
   observer_->SetClientData(this);
   observer_->SetCallback(&RenderView::onStyleEvent);

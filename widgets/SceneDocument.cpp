@@ -11,6 +11,7 @@
 #include <vtkPolyData.h>
 
 #include <QFileInfo>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <memory>
@@ -18,7 +19,79 @@
 
 namespace qv {
 
-SceneDocument::SceneDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {}
+SceneDocument::SceneDocument(QObject* parent)
+    : QObject(parent), undo_(new QUndoStack(this)), buildPoll_(new QTimer(this)) {
+  // A build takes a few hundred ms: looked at every 20 ms, its mesh is in
+  // within a frame or two of being ready.
+  buildPoll_->setInterval(20);
+  connect(buildPoll_, &QTimer::timeout, this, &SceneDocument::pollBuilds);
+}
+
+void SceneDocument::watchBuilds() {
+  for (std::size_t i = 0; i < scene_.size(); ++i) {
+    if (meshBuildPending(scene_.at(i))) {
+      buildPoll_->start();
+      return;
+    }
+  }
+  buildPoll_->stop();
+}
+
+void SceneDocument::pollBuilds() {
+  for (std::size_t i = 0; i < scene_.size(); ++i) {
+    const SceneObject& o = scene_.at(i);
+    if (meshBuildPending(o) && o.build->ready()) {
+      finishBuild(i);
+      break; // the indices may have changed; the rest on the next tick
+    }
+  }
+  watchBuilds();
+}
+
+bool SceneDocument::meshReady(std::size_t index) const {
+  return index >= scene_.size() || !meshBuildPending(scene_.at(index));
+}
+
+bool SceneDocument::ensureMesh(std::size_t index) {
+  return meshReady(index) || finishBuild(index);
+}
+
+bool SceneDocument::ensureAllMeshes() {
+  bool ok = true;
+  for (std::size_t i = scene_.size(); i-- > 0;) {
+    ok = ensureMesh(i) && ok;
+  }
+  return ok;
+}
+
+bool SceneDocument::finishBuild(std::size_t index) {
+  BuildFinish f;
+  try {
+    f = finishMeshBuild(scene_, index);
+  } catch (const std::exception& e) { // MeshLoadError: names the file
+    // Nothing half-loaded stays: the object goes, and with it the Open step
+    // whose undo would count it.
+    scene_.remove(index);
+    undo_->clear();
+    emit objectsChanged();
+    emit buildFailed(QString::fromStdString(e.what()));
+    watchBuilds();
+    return false;
+  }
+  if (f.finished) {
+    emit meshBuilt(static_cast<int>(index), f.polyDataReplaced);
+    if (!f.warnings.empty()) {
+      const QString file = QFileInfo(QString::fromStdString(scene_.at(index).file)).fileName();
+      QStringList lines;
+      for (const auto& w : f.warnings) {
+        lines << QStringLiteral("%1: %2").arg(file, QString::fromStdString(w));
+      }
+      emit warnings(lines);
+    }
+  }
+  watchBuilds();
+  return true;
+}
 
 SceneDocument::~SceneDocument() = default;
 
@@ -27,7 +100,7 @@ QStringList SceneDocument::openFiles(const QStringList& files) {
   LoadedMeshList loaded;
   for (const QString& file : files) {
     try {
-      loaded.push_back(loadMesh(file.toStdString()));
+      loaded.push_back(openMesh(file.toStdString()));
     } catch (const MeshLoadError& e) {
       errors << QString::fromStdString(e.what());
     }
@@ -50,19 +123,15 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
   const std::size_t first = scene_.size();
   QStringList warned;
   for (std::size_t k = 0; k < meshes.size(); ++k) {
-    LoadedMesh& m = meshes[k];
-    const QFileInfo info(QString::fromStdString(m.file));
+    const QFileInfo info(QString::fromStdString(fileOf(meshes[k])));
     const std::string name = k < names.size() ? names[k] : info.completeBaseName().toStdString();
     const std::size_t i =
-        scene_.add(name, info.absoluteFilePath().toStdString(), m.format, std::move(m.mesh));
-    scene_.at(i).normalsFromFile = m.normalsFromFile;
-    scene_.at(i).colorsFromFile = m.colorsFromFile;
-    scene_.at(i).loadWarnings = m.warnings;
-    scene_.at(i).fields = std::move(m.fields);
-    for (const auto& w : m.warnings) {
+        addOpened(scene_, name, info.absoluteFilePath().toStdString(), std::move(meshes[k]));
+    for (const auto& w : scene_.at(i).loadWarnings) {
       warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
     }
   }
+  watchBuilds();
   const std::size_t count = scene_.size() - first;
   emit objectsChanged();
   if (undoable) {
@@ -115,6 +184,13 @@ void SceneDocument::applyMatrix(std::size_t index, const Mat4& m) {
 
 void SceneDocument::refreshDistances(std::size_t moved) {
   // A distance is between two placed meshes: moving either changes it.
+  bool any = false;
+  for (std::size_t i = 0; i < scene_.size(); ++i) {
+    any = any || (scene_.at(i).coloring.active() && scene_.at(i).coloring.array == "distance");
+  }
+  if (any && !ensureAllMeshes()) {
+    return;
+  }
   for (std::size_t i = 0; i < scene_.size(); ++i) {
     if (scene_.at(i).coloring.active() && scene_.at(i).coloring.array == "distance" &&
         findField(scene_.at(i).fields, "distance") == nullptr) {
@@ -141,7 +217,7 @@ void SceneDocument::applyColor(std::size_t index, const Vec3& color) {
 }
 
 void SceneDocument::applyColoring(std::size_t index, const Coloring& coloring) {
-  if (index < scene_.size()) {
+  if (index < scene_.size() && ensureMesh(index)) {
     qv::setColoring(scene_, index, coloring); // checked when it was first set
     emit objectChanged(static_cast<int>(index));
   }
@@ -212,6 +288,12 @@ QString SceneDocument::setColoring(std::size_t index, const Coloring& coloring) 
   if (index >= scene_.size() || scene_.at(index).coloring == coloring) {
     return {};
   }
+  // The arrays and computed fields need the mesh ("distance": every mesh).
+  const std::size_t before = scene_.size();
+  if (!(coloring.array == "distance" ? ensureAllMeshes() : ensureMesh(index)) ||
+      scene_.size() != before) {
+    return tr("the mesh could not be built");
+  }
   const Coloring old = scene_.at(index).coloring;
   const std::string problem = qv::setColoring(scene_, index, coloring);
   if (!problem.empty()) {
@@ -270,6 +352,9 @@ void SceneDocument::setPreview(std::size_t index, const Mat4& preview) {
 
 void SceneDocument::applyGeometry(std::size_t index, const Mat4& x) {
   if (index >= scene_.size()) {
+    return;
+  }
+  if (!ensureMesh(index)) {
     return;
   }
   SceneObject& o = scene_.at(index);

@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 
+class QTimer;
 class QUndoStack;
 
 namespace qv {
@@ -66,6 +67,15 @@ public:
   std::size_t insertObject(std::size_t index, std::unique_ptr<SceneObject> object);
   std::unique_ptr<SceneObject> takeObject(std::size_t index);
 
+  // Files open in two steps (scene/MeshBuild.h): an object is drawn from its
+  // file's arrays while OpenMesh's mesh is built on a worker thread. Whatever
+  // needs the mesh (statistics, Apply, save, colouring) calls ensureMesh(),
+  // which waits for it; false when the build failed (the object is then
+  // removed and buildFailed() says why).
+  bool meshReady(std::size_t index) const;
+  bool ensureMesh(std::size_t index);
+  bool ensureAllMeshes();
+
   bool modified() const;
   // For undo texts: "Hide bunny", not "Hide Object".
   QString objectName(std::size_t index) const;
@@ -76,10 +86,19 @@ signals:
   void geometryChanged(int index); // its vertices moved (bake, reset)
   void inspectionChanged();        // the section plane or measurements, not by an edit
   void warnings(const QStringList& messages);
+  // Object `index` got its mesh; polyDataReplaced: it is drawn from a new
+  // polydata (the mesh differed from the file's arrays).
+  void meshBuilt(int index, bool polyDataReplaced);
+  void buildFailed(const QString& message);
 
 private:
+  void watchBuilds();
+  void pollBuilds();
+  bool finishBuild(std::size_t index);
+
   Scene scene_;
   QUndoStack* undo_;
+  QTimer* buildPoll_;
 };
 
 } // namespace qv

@@ -196,7 +196,7 @@ bool SessionActions::openSession(const QString& path) {
     LoadedMeshList meshes;
     std::vector<std::string> names;
     for (const MeshEntry& m : resolveMeshPaths(s, path.toStdString())) {
-      meshes.push_back(loadMesh(m.path));
+      meshes.push_back(openMesh(m.path));
       names.push_back(m.name);
     }
     // Only now, with everything read, is the open scene replaced.

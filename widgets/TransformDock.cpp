@@ -164,7 +164,7 @@ void TransformDock::onValueChanged() {
   }
   const auto i = static_cast<std::size_t>(index_);
   // About the centre of the mesh's own bounds: the object stays in place.
-  const Vec3 centre = meshBounds(*scene.at(i).mesh).center();
+  const Vec3 centre = localBounds(scene.at(i)).center();
   document_->setPreview(i, shearScaleMatrix(values(), centre));
 }
 

@@ -5,13 +5,33 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <mutex>
 
 namespace qv {
 
-MeshBuild::MeshBuild(MeshDraft draft)
-    : result_(std::async(std::launch::async, [d = std::move(draft)]() mutable {
-        return buildLoadedMesh(std::move(d));
-      })) {}
+namespace {
+std::mutex gateMutex;
+std::shared_future<void> gate; // see MeshBuild::setGate
+} // namespace
+
+void MeshBuild::setGate(std::shared_future<void> g) {
+  const std::lock_guard<std::mutex> lock(gateMutex);
+  gate = std::move(g);
+}
+
+MeshBuild::MeshBuild(MeshDraft draft) {
+  std::shared_future<void> wait;
+  {
+    const std::lock_guard<std::mutex> lock(gateMutex);
+    wait = gate;
+  }
+  result_ = std::async(std::launch::async, [d = std::move(draft), wait]() mutable {
+    if (wait.valid()) {
+      wait.wait();
+    }
+    return buildLoadedMesh(std::move(d));
+  });
+}
 
 MeshBuild::~MeshBuild() {
   if (result_.valid()) {
@@ -50,12 +70,31 @@ void adopt(SceneObject& o, LoadedMesh& m) {
 
 } // namespace
 
+OpenedMesh openMesh(const std::string& path) {
+  OpenedMesh out;
+  out.draft = readMeshDraft(path);
+  if (!out.draft.drawable()) {
+    out.built = buildLoadedMesh(std::move(out.draft));
+    out.draft = MeshDraft{};
+  }
+  return out;
+}
+
+std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMesh opened) {
+  if (!opened.built) {
+    return addDraft(scene, std::move(name), std::move(file), std::move(opened.draft));
+  }
+  LoadedMesh& m = *opened.built;
+  const std::size_t i = scene.add(std::move(name), std::move(file), m.format, m.mesh);
+  adopt(scene.at(i), m);
+  return i;
+}
+
 std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft) {
   if (!draft.drawable()) {
-    LoadedMesh m = buildLoadedMesh(std::move(draft));
-    const std::size_t i = scene.add(std::move(name), std::move(file), m.format, m.mesh);
-    adopt(scene.at(i), m);
-    return i;
+    OpenedMesh built;
+    built.built = buildLoadedMesh(std::move(draft));
+    return addOpened(scene, std::move(name), std::move(file), std::move(built));
   }
   const std::string format = draft.format;
   vtkSmartPointer<vtkPolyData> polyData = draftPolyData(draft);

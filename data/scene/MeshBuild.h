@@ -8,6 +8,7 @@
 
 #include <future>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,26 @@ public:
   // Waits; the mesh, or the MeshLoadError the build threw. Once only.
   LoadedMesh take();
 
+  // Builds started while a gate is set wait for it before they begin: how
+  // tests hold a window in its "drawn, mesh not built yet" state for as long
+  // as they look at it (a build's few hundred ms race the first frame).
+  // An invalid future clears it.
+  static void setGate(std::shared_future<void> gate);
+
 private:
   std::future<LoadedMesh> result_;
 };
+
+// A file as a loader hands it over: a drawable draft, built once it is in
+// the scene (behind its first frame), or anything else built already.
+struct OpenedMesh {
+  MeshDraft draft;
+  std::optional<LoadedMesh> built;
+};
+// Reads, validates, and builds unless the draft is drawable. Throws
+// MeshLoadError. For a loader thread: the drawing starts at addOpened.
+OpenedMesh openMesh(const std::string& path);
+std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMesh opened);
 
 // Adds a drawable draft (MeshDraft::drawable()) as an object whose polydata
 // is drawn from its arrays now and whose mesh is built behind it; any other

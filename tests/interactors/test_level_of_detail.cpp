@@ -19,10 +19,13 @@
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 
+#include <chrono>
 #include <gtest/gtest.h>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -254,4 +257,39 @@ TEST(LevelOfDetail, FileColoursComeBackAfterAFieldColouring) {
   f.view.controller().updateObject(0);
   f.view.render();
   EXPECT_GT(reddish(grab(f.view.window())), before * 9 / 10) << "the file's colours did not return";
+}
+
+// As the window's views do: the proxy is made on a worker after a frame, a
+// drag before it is ready draws the full mesh (no wait), and a later drag
+// draws the proxy without making one.
+TEST(LevelOfDetail, InTheBackgroundTheFirstDragDoesNotWaitForTheProxy) {
+  Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35));
+  f.view.controller().style()->SetSpinEnabled(false);
+  vtkPolyData* full = f.scene.at(0).polyData;
+  f.renderer().setBackgroundProxies(true);
+  EXPECT_FALSE(f.renderer().proxyPending(0));
+  f.view.render(); // the frame after which the proxy is made
+  ASSERT_TRUE(f.renderer().proxyPending(0));
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  EXPECT_EQ(f.renderer().drawn(0), full) << "a drag waited for the proxy";
+  f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
+  // Later drags take it once it is made (well under 10 s here).
+  vtkPolyData* drawn = full;
+  for (int i = 0; i < 200 && drawn == full; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+    drawn = f.renderer().drawn(0);
+    f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
+  }
+  ASSERT_NE(drawn, full) << "the background proxy never came";
+  EXPECT_FALSE(f.renderer().proxyPending(0));
+  EXPECT_LE(qv::drawnTriangles(drawn), qv::SceneRenderer::kDefaultLodBudget * 5 / 4);
+  // A bake (new points) makes the proxy stale: made again in the background.
+  f.scene.at(0).polyData->GetPoints()->Modified();
+  f.scene.at(0).polyData->Modified();
+  f.view.render();
+  EXPECT_TRUE(f.renderer().proxyPending(0));
+  f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
+  EXPECT_EQ(f.renderer().drawn(0), full) << "a stale proxy was drawn";
+  f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
 }
