@@ -12,6 +12,7 @@
 #include "Screenshot.h"
 #include "SessionActions.h"
 #include "SessionController.h"
+#include "StartupProfile.h"
 #include "ViewActions.h"
 #include "ViewController.h"
 #include "batch/StateDump.h"
@@ -40,6 +41,7 @@
 namespace qv {
 
 int runQuatview(int argc, char** argv) {
+  startupMark("main");
   QCoreApplication::setApplicationName(QStringLiteral("quatview"));
   QCoreApplication::setOrganizationName(QStringLiteral("quatview"));
   QCoreApplication::setApplicationVersion(QStringLiteral(QUATVIEW_VERSION));
@@ -51,6 +53,7 @@ int runQuatview(int argc, char** argv) {
     QCoreApplication core(argc, argv);
     options = parseCommandLine(QCoreApplication::arguments());
   }
+  startupMark("options parsed");
   if (!options.error.isEmpty()) {
     std::fprintf(stderr, "quatview: %s (see --help)\n", qPrintable(options.error));
     return 2;

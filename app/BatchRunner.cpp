@@ -9,6 +9,7 @@
 #include "SceneRenderer.h"
 #include "Screenshot.h"
 #include "SessionPlayback.h"
+#include "StartupProfile.h"
 #include "ViewController.h"
 #include "batch/EventLog.h"
 #include "fileio/AtomicFile.h"
@@ -134,6 +135,7 @@ int runBatch(const AppOptions& options) {
     if (scene.empty()) {
       scene.add("trefoil", "", "generated", makeTrefoilKnot());
     }
+    startupMark("files read, validated and drawable");
   } catch (const std::exception& e) { // MeshLoadError, SessionError: one line naming the file
     return fail(e.what());
   }
@@ -170,6 +172,7 @@ int runBatch(const AppOptions& options) {
     size = QSize(session.size->width, session.size->height);
   }
   OffscreenView view(size.width(), size.height());
+  startupMark("offscreen view made");
   ViewController& controller = view.controller();
   controller.style()->SetPlaybackMode(true);
   if (options.rotation) {
@@ -187,7 +190,10 @@ int runBatch(const AppOptions& options) {
   try {
     if (firstFrameOnly) {
       firstFrame = renderPng(view.window()); // the builds run meanwhile
-      if (finishBuilds(scene, files)) {
+      startupMark("first frame drawn");
+      const bool redraw = finishBuilds(scene, files);
+      startupMark("meshes built");
+      if (redraw) {
         controller.syncScene(scene);
         firstFrame.clear(); // drawn again from the meshes below
       }
@@ -250,6 +256,9 @@ int runBatch(const AppOptions& options) {
       writeScreenshot(firstFrame, options.screenshot.toStdString());
     } else if (!options.screenshot.isEmpty()) {
       saveScreenshot(view.window(), options.screenshot.toStdString());
+    }
+    if (!options.screenshot.isEmpty()) {
+      startupMark("screenshot written");
     }
     if (!options.dumpState.isEmpty()) {
       writeFileAtomically(options.dumpState.toStdString(),

@@ -4,6 +4,7 @@ add_library(quatview_app STATIC
   Application.cpp
   BatchRunner.cpp
   ParaViewCommand.cpp
+  StartupProfile.cpp
 )
 target_include_directories(quatview_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_app PUBLIC quatview_widgets)

@@ -263,13 +263,10 @@ void checkFinite(const MeshArrays& a) {
 
 // A drawable draft's normals, settled as settleAttributes settles a mesh's:
 // the file's normalized when every used vertex has a usable one, else all
-// computed; face normals always computed (mesh/FlatNormals.h).
+// computed (mesh/FlatNormals.h).
 void settleDraftNormals(MeshDraft& d) {
   const MeshArrays& a = d.scan.arrays;
   const std::size_t nv = a.vertexCount();
-  FlatNormals flat =
-      computeFlatNormals(a.points.data(), nv, {a.faceIndices.data(), nullptr, a.faceCount()}, true);
-  d.faceNormals = std::move(flat.face);
   d.normalsFromFile = d.scan.normals && a.normals.size() == 3 * nv;
   if (d.normalsFromFile) {
     std::vector<bool> used(nv, false);
@@ -297,7 +294,9 @@ void settleDraftNormals(MeshDraft& d) {
                                " no usable normal in the file; all normals were computed instead");
     d.normalsFromFile = false;
   }
-  d.vertexNormals = std::move(flat.vertex);
+  d.vertexNormals =
+      computeFlatNormals(a.points.data(), nv, {a.faceIndices.data(), nullptr, a.faceCount()}, false)
+          .vertex;
 }
 
 // The draft's normals into a mesh built from it in its order.
@@ -308,10 +307,8 @@ void takeDraftNormals(MeshDraft& d, PolyMesh& m) {
     std::memcpy(m.property(m.vertex_normals_pph()).data_vector()[0].data(), d.vertexNormals.data(),
                 d.vertexNormals.size() * sizeof(float));
   }
-  if (m.n_faces() > 0) {
-    std::memcpy(m.property(m.face_normals_pph()).data_vector()[0].data(), d.faceNormals.data(),
-                d.faceNormals.size() * sizeof(float));
-  }
+  m.update_face_normals();
+  d.vertexNormals = std::vector<float>(); // in the mesh now
 }
 
 MeshDraft readChecked(const std::string& path) {

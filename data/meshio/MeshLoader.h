@@ -46,11 +46,11 @@ struct MeshDraft {
   std::string file;
   std::string format;
   MeshFileScan scan;
-  // Drawable drafts only (drawable()): vertex and face normals settled as
-  // the build settles them (the file's, normalized, or computed), which the
-  // build then takes as they are.
+  // Drawable drafts only (drawable()): vertex normals settled as the build
+  // settles them (the file's, normalized, or computed), which the build then
+  // takes as they are. (Face normals, which nothing draws, are made on the
+  // built mesh: held here they raised the peak memory by 12 bytes a face.)
   std::vector<float> vertexNormals;
-  std::vector<float> faceNormals;
   bool normalsFromFile = false;
   std::vector<std::string> normalWarnings;
 
