@@ -119,7 +119,8 @@ int runQuatview(int argc, char** argv) {
                              errors.join(QLatin1Char('\n')));
       }
     }
-    if (options.coloring) { // every object, as in batch
+    if (options.coloring) {       // every object, as in batch
+      document.ensureAllMeshes(); // their arrays and fields: the built meshes'
       QStringList problems;
       Scene& scene = document.scene();
       for (std::size_t i = 0; i < scene.size(); ++i) {

@@ -23,6 +23,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+#define QUATVIEW_SANITIZED_NEW 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define QUATVIEW_SANITIZED_NEW 1
+#endif
+
+#ifndef QUATVIEW_SANITIZED_NEW // (flags given by hand: the runtime's stays)
 #include <sys/mman.h>
 
 namespace {
@@ -71,3 +81,5 @@ void* operator new(std::size_t size) {
     handler();
   }
 }
+
+#endif // QUATVIEW_SANITIZED_NEW

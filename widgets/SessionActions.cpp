@@ -29,6 +29,8 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 
+#include <algorithm>
+
 namespace qv {
 
 SessionActions::SessionActions(QWidget* window, SceneDocument* document, SessionController* session,
@@ -203,6 +205,10 @@ bool SessionActions::openSession(const QString& path) {
     if (!s.meshes.empty()) {
       document_->clearScene();
       document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
+      if (std::any_of(s.meshes.begin(), s.meshes.end(),
+                      [](const MeshEntry& m) { return m.coloring.active(); })) {
+        document_->ensureAllMeshes(); // colouring needs the built meshes' arrays
+      }
       // The session's scene: which objects the plane cuts, the measurements.
       Scene& scene = document_->scene();
       QStringList problems;

@@ -2,6 +2,7 @@
 
 #include "compute/ComputedFields.h"
 #include "fields/Colormap.h"
+#include "scene/MeshBuild.h"
 
 #include <cmath>
 #include <limits>
@@ -91,6 +92,18 @@ std::string setColoring(Scene& scene, std::size_t index, const Coloring& c) {
   }
   if (std::string problem = coloringProblem(c); !problem.empty()) {
     return problem;
+  }
+  // The arrays and computed fields are the built mesh's: a mesh still built
+  // behind its first frame is waited for here ("distance": every mesh), so
+  // no caller colours what is not there yet.
+  try {
+    for (std::size_t j = 0; j < scene.size(); ++j) {
+      if (j == index || c.array == "distance") {
+        finishMeshBuild(scene, j);
+      }
+    }
+  } catch (const std::exception& e) {
+    return e.what();
   }
   std::string problem;
   // Another map, range or scale of the field already drawn keeps it (and

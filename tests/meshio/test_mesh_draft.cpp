@@ -11,6 +11,7 @@
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
 #include "scene/MeshBuild.h"
+#include "scene/SceneColoring.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -227,4 +228,28 @@ TEST(MeshDraft, AFileThatFailsValidationHasNoDraft) {
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("nan.stl"), std::string::npos) << e.what();
   }
+}
+
+TEST(MeshDraft, ColouringAnObjectStillBeingBuiltWaitsForItsArrays) {
+  qvtest::TempDir dir;
+  const std::string path =
+      dir.write("q.ply", "ply\nformat ascii 1.0\n"
+                         "element vertex 4\nproperty float x\nproperty float y\n"
+                         "property float z\nproperty float quality\n"
+                         "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                         "0 0 0 0.5\n1 0 0 1.5\n1 1 0 2.5\n0 1 0 -2\n"
+                         "3 0 1 2\n3 0 2 3\n");
+  qv::Scene scene;
+  const std::size_t i = qv::addDraft(scene, "q", path, qv::readMeshDraft(path));
+  ASSERT_TRUE(qv::meshBuildPending(scene.at(i)));
+  EXPECT_TRUE(scene.at(i).fields.empty()) << "the arrays come with the mesh";
+  qv::Coloring c;
+  c.array = "quality";
+  EXPECT_EQ(qv::setColoring(scene, i, c), "");
+  EXPECT_FALSE(qv::meshBuildPending(scene.at(i)));
+  ASSERT_NE(scene.at(i).colorField, nullptr);
+  EXPECT_EQ(scene.at(i).colorField->values, (std::vector<double>{0.5, 1.5, 2.5, -2.0}));
+  c.array = "mean-curvature"; // computed from the mesh, which is there now
+  EXPECT_EQ(qv::setColoring(scene, i, c), "");
+  EXPECT_EQ(scene.at(i).colorField->tuples(), 4u);
 }
