@@ -140,10 +140,4 @@ BuildFinish finishMeshBuild(Scene& scene, std::size_t index) {
   return out;
 }
 
-void finishMeshBuilds(Scene& scene) {
-  for (std::size_t i = 0; i < scene.size(); ++i) {
-    finishMeshBuild(scene, i);
-  }
-}
-
 } // namespace qv

@@ -66,8 +66,6 @@ struct BuildFinish {
 // mesh, arrays, flags and every warning. Throws the build's MeshLoadError
 // (the object keeps its draft; the caller removes it).
 BuildFinish finishMeshBuild(Scene& scene, std::size_t index);
-// Every object's, in order; throws at the first that fails.
-void finishMeshBuilds(Scene& scene);
 bool meshBuildPending(const SceneObject& o);
 
 } // namespace qv

@@ -28,15 +28,6 @@ void Bounds::include(const Bounds& b) {
   }
 }
 
-Bounds meshBounds(const PolyMesh& mesh) {
-  Bounds b;
-  for (const auto vh : mesh.vertices()) {
-    const auto& p = mesh.point(vh);
-    b.include(Vec3(p[0], p[1], p[2]));
-  }
-  return b;
-}
-
 namespace {
 
 // The object's local points: its mesh's, or while that is built, the

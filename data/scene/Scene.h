@@ -69,10 +69,8 @@ private:
   std::vector<std::unique_ptr<SceneObject>> objects_;
 };
 
-// Local (untransformed) bounds of a mesh.
-Bounds meshBounds(const PolyMesh& mesh);
-// An object's local bounds: its mesh's, or its polydata's while the mesh is
-// being built.
+// An object's local (untransformed) bounds: its mesh's, or its polydata's
+// while the mesh is being built.
 Bounds localBounds(const SceneObject& o);
 
 } // namespace qv
