@@ -271,7 +271,9 @@ void settleDraftNormals(MeshDraft& d) {
   if (d.normalsFromFile) {
     std::vector<bool> used(nv, false);
     for (const std::uint32_t v : a.faceIndices) {
-      used[v] = true;
+      if (v < nv) { // (validated already; never trusted for an index)
+        used[v] = true;
+      }
     }
     std::vector<float> n = a.normals;
     std::size_t unusable = 0;
