@@ -395,16 +395,28 @@ void SceneRenderer::startProxyBuild(Entry& e) {
                  [source, budget, colored] { return makeLodProxy(source, budget, colored); }));
 }
 
+void SceneRenderer::prepareProxy(Entry& e) {
+  const vtkMTimeType now = e.object->polyData->GetMTime();
+  if (e.proxy && e.proxyOf == now) {
+    return;
+  }
+  if (e.proxyBuild) {
+    if (e.proxyBuildOf == now) {
+      return; // on its way
+    }
+    if (e.proxyBuild->wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      return; // a stale one still running: dropping it now would wait for it
+    }
+    e.proxyBuild.reset();
+  }
+  startProxyBuild(e);
+}
+
 void SceneRenderer::prepareProxies() {
   for (auto& e : entries_) {
-    if (!wantsProxy(e)) {
-      continue;
+    if (wantsProxy(e)) {
+      prepareProxy(e);
     }
-    const vtkMTimeType now = e.object->polyData->GetMTime();
-    if ((e.proxy && e.proxyOf == now) || (e.proxyBuild && e.proxyBuildOf == now)) {
-      continue;
-    }
-    startProxyBuild(e);
   }
 }
 
@@ -448,7 +460,7 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
       on = false;
     }
   } else if (on && (!e.proxy || e.proxyOf != full->GetMTime()) && afterRender_) {
-    startProxyBuild(e); // stale or none: made now, used from a later drag
+    prepareProxy(e); // stale or none: made behind, used from a later drag
     on = false;
   }
   if (on && (!e.proxy || e.proxyOf != full->GetMTime())) {

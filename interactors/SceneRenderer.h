@@ -124,6 +124,7 @@ private:
   void showProxy(Entry& e, bool on);
   bool wantsProxy(const Entry& e) const;
   void startProxyBuild(Entry& e);
+  void prepareProxy(Entry& e);
   void prepareProxies();
   void applyClip(Entry& e);
   void updateGrid();
