@@ -103,6 +103,13 @@ std::size_t countMarked(const PolyMesh& mesh) {
   return n;
 }
 
+// What both ways of settling a file's normals (a mesh's, a draft's) say
+// when some used vertex has none worth using.
+std::string unusableNormalsWarning(std::size_t unusable) {
+  return counted(unusable, "vertex has", "vertices have") +
+         " no usable normal in the file; all normals were computed instead";
+}
+
 bool filled(const std::vector<bool>& marks, std::size_t v) {
   return marks.empty() || marks[v];
 }
@@ -150,8 +157,7 @@ void settleAttributes(const MeshFileScan& scan, const std::vector<int>& origins,
       m.set_normal(vh, n / len);
     }
     if (unusable > 0) {
-      out.warnings.push_back(counted(unusable, "vertex has", "vertices have") +
-                             " no usable normal in the file; all normals were computed instead");
+      out.warnings.push_back(unusableNormalsWarning(unusable));
       out.normalsFromFile = false;
     }
   }
@@ -292,8 +298,7 @@ void settleDraftNormals(MeshDraft& d) {
       d.vertexNormals = std::move(n);
       return;
     }
-    d.normalWarnings.push_back(counted(unusable, "vertex has", "vertices have") +
-                               " no usable normal in the file; all normals were computed instead");
+    d.normalWarnings.push_back(unusableNormalsWarning(unusable));
     d.normalsFromFile = false;
   }
   d.vertexNormals =
