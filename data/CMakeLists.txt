@@ -77,6 +77,7 @@ add_library(quatview_data STATIC
   mesh/PointIds.cpp
   mesh/FaceList.cpp
   meshio/MeshLoader.cpp
+  meshio/MeshFileBytes.cpp
   meshio/MeshWriter.cpp
   meshio/MeshInfo.cpp
   meshio/MeshInfoJson.cpp
@@ -84,11 +85,13 @@ add_library(quatview_data STATIC
   meshio/CanonicalCopy.cpp
   meshio/DirectBuild.cpp
   meshio/formats/TextScan.cpp
+  meshio/formats/ArrayFaceCounts.cpp
   meshio/formats/ObjValidator.cpp
   meshio/formats/OffValidator.cpp
   meshio/formats/PlyHeader.cpp
   meshio/formats/PlyValueReader.cpp
   meshio/formats/PlyValidator.cpp
+  meshio/formats/PlyCommonLayout.cpp
   meshio/formats/StlValidator.cpp
   meshio/formats/OmValidator.cpp
   meshio/formats/OmTopologyCheck.cpp

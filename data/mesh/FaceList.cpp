@@ -58,12 +58,15 @@ std::size_t FaceList::unreferenced(std::size_t vertexCount) const {
 }
 
 std::size_t FaceList::nonManifoldEdges() const {
-  std::vector<std::uint64_t> sorted(edges_);
-  std::sort(sorted.begin(), sorted.end());
+  return countEdgesOfMoreThanTwoFaces(edges_);
+}
+
+std::size_t countEdgesOfMoreThanTwoFaces(std::vector<std::uint64_t> edges) {
+  std::sort(edges.begin(), edges.end());
   std::size_t count = 0;
-  for (std::size_t i = 0; i < sorted.size();) {
+  for (std::size_t i = 0; i < edges.size();) {
     std::size_t j = i;
-    while (j < sorted.size() && sorted[j] == sorted[i]) {
+    while (j < edges.size() && edges[j] == edges[i]) {
       ++j;
     }
     if (j - i > 2) {

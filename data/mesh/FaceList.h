@@ -34,4 +34,8 @@ private:
   std::size_t degenerate_ = 0;
 };
 
+// Of these edge keys ((smaller vertex << 32) | larger), how many distinct
+// ones occur more than twice (sorts them).
+std::size_t countEdgesOfMoreThanTwoFaces(std::vector<std::uint64_t> edges);
+
 } // namespace qv

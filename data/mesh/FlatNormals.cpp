@@ -1,7 +1,8 @@
 #include "mesh/FlatNormals.h"
 
+#include "mesh/TwoHalves.h"
+
 #include <cmath>
-#include <thread>
 
 namespace qv {
 namespace {
@@ -102,14 +103,7 @@ FlatNormals computeFlatNormals(const float* points, std::size_t nv, const FaceCo
     auto upper = [&] {
       sumRange(points, nv, faces, nf / 2, nf, second.data(), face);
     };
-    if (std::thread::hardware_concurrency() >= 2) {
-      std::thread other(upper);
-      lower();
-      other.join();
-    } else {
-      lower();
-      upper();
-    }
+    runBothHalves(lower, upper);
     for (std::size_t i = 0; i < out.vertex.size(); ++i) {
       out.vertex[i] += second[i];
     }

@@ -19,6 +19,13 @@ public:
   std::uint32_t id(const std::uint32_t key[3]);
   std::size_t size() const { return size_; }
 
+  // Asks the cache for the slot id(key) will look at first. A merge that
+  // calls this some points ahead waits for memory far less: the table is
+  // bigger than the cache and each point's slot is anywhere in it.
+  void prefetch(const std::uint32_t key[3]) const {
+    __builtin_prefetch(table_.data() + (hash(key) & (table_.size() - 1)));
+  }
+
 private:
   struct Slot {
     std::uint32_t key[3];

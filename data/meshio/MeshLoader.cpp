@@ -8,8 +8,10 @@
 #include "meshio/CanonicalCopy.h"
 #include "meshio/DirectBuild.h"
 #include "meshio/FieldTransfer.h"
+#include "meshio/MeshFileBytes.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshValidator.h"
+#include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/OmTopologyCheck.h"
 #include "meshio/formats/TextScan.h"
 
@@ -18,12 +20,10 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cerrno>
 #include <climits>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <new>
 
@@ -71,28 +71,6 @@ void checkPath(const std::string& path) {
     throw MeshLoadError(path, "has an unknown extension '." + ext + "'; quatview reads " +
                                   supportedList());
   }
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw MeshLoadError(path,
-                        std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
-  }
-  std::error_code ec;
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) {
-    throw MeshLoadError(path, "cannot be examined (" + ec.message() + ")");
-  }
-  if (size == 0) {
-    throw MeshLoadError(path, "is empty");
-  }
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(size));
-  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
-    throw MeshLoadError(path, "could not be read completely (it changed while loading?)");
-  }
-  return bytes;
 }
 
 std::size_t countMarked(const PolyMesh& mesh) {
@@ -323,10 +301,7 @@ MeshDraft readChecked(const std::string& path) {
   MeshDraft d;
   d.file = path;
   d.format = meshExtension(path);
-  {
-    const std::string bytes = readAll(path);
-    d.scan = validateMeshBytes(d.format, bytes);
-  }
+  d.scan = scanMeshFile(path, d.format);
   if (d.scan.vertices > static_cast<std::size_t>(INT_MAX)) {
     throw MeshFormatError("has more vertices than OpenMesh can index");
   }
@@ -374,9 +349,8 @@ LoadedMesh buildChecked(MeshDraft d) {
   if (ok) {
     scan.nonManifoldEdges = 0; // the direct build allows no edge of more than two faces
   } else {
-    if (scan.countNonManifoldEdges) {
-      scan.nonManifoldEdges = scan.countNonManifoldEdges();
-      scan.countNonManifoldEdges = nullptr; // its edge list goes before OpenMesh reads
+    if (scan.nonManifoldFromArrays) {
+      scan.nonManifoldEdges = countNonManifoldEdges(scan.arrays); // before the copy takes them
     }
     ScratchFile copy(fs::temp_directory_path(), "quatview-load-", "." + scan.canonicalExtension);
     {

@@ -10,7 +10,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,9 +27,10 @@ struct MeshFileScan {
   std::size_t degenerateFaces = 0;  // fewer than 3 distinct vertices: readers drop them
   std::size_t nonManifoldEdges = 0; // edges used by more than two faces
   // Set instead of nonManifoldEdges where counting is costly (a sort of all
-  // edges) and a manifold build makes it unnecessary: the loader calls it
-  // only when the direct triangle build refuses the mesh.
-  std::function<std::size_t()> countNonManifoldEdges;
+  // edges) and a manifold build makes it unnecessary: the loader counts them
+  // from `arrays` (countNonManifoldEdges) only when the direct triangle build
+  // refuses the mesh.
+  bool nonManifoldFromArrays = false;
   std::optional<std::size_t> unreferencedVertices; // used by no kept face (when known)
   bool normals = false;                            // the file carries per-vertex normals
   bool colors = false;                             // ... and per-vertex colours

@@ -1,6 +1,7 @@
 #include "meshio/formats/PlyValidator.h"
 
-#include "mesh/FaceList.h"
+#include "meshio/formats/ArrayFaceCounts.h"
+#include "meshio/formats/PlyCommonLayout.h"
 #include "meshio/formats/PlyHeader.h"
 #include "meshio/formats/PlyValueReader.h"
 
@@ -8,7 +9,6 @@
 #include <climits>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 namespace qv {
 namespace {
@@ -203,8 +203,8 @@ void checkRoom(const PlyHeader& header, const PlyElements& el, const PlyValueRea
 // What the records hold, as read once.
 struct PlyData {
   MeshArrays arrays;
-  FaceList faceList;
-  FieldList fields; // the vertex extras, then the face extras
+  std::size_t shortFaces = 0; // face records of fewer than 3 corners
+  FieldList fields;           // the vertex extras, then the face extras
 };
 
 // Fields for an element's extra properties; fieldOf[property] is the field's
@@ -265,8 +265,9 @@ void readFaceIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t 
   // counts it as dropped); keeping it out bounds the arrays by the data.
   if (indices.size() >= 3) {
     data.arrays.addFace(indices.data(), indices.size());
+  } else {
+    ++data.shortFaces;
   }
-  data.faceList.add(indices, FaceList::Repeats::Drop);
 }
 
 // One strip's index list (-1 restarts it) as triangles: (s0 s1 s2), (s2 s1
@@ -279,7 +280,6 @@ void readStripIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t
   checkListRoom(reader, e, r, p, count, "strip indices");
   run.clear();
   std::uint32_t tri[3];
-  std::vector<std::uint32_t> one;
   for (std::uint64_t j = 0; j < count; ++j) {
     const std::int64_t index = readVertexIndex(reader, e, r, p, nv, true);
     if (index == -1) {
@@ -297,8 +297,6 @@ void readStripIndices(PlyValueReader& reader, const PlyElement& e, std::uint64_t
     tri[2] = run[k - 1];
     if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) {
       data.arrays.addFace(tri, 3);
-      one.assign(tri, tri + 3);
-      data.faceList.add(one, FaceList::Repeats::Drop);
     }
     // Only the last two matter from here on: the run stays small.
     if (k > 64) {
@@ -456,23 +454,23 @@ MeshFileScan validatePly(std::string_view bytes) {
   const PlyElements el = findElements(header);
   PlyValueReader reader(bytes.substr(header.dataOffset), header.encoding);
   checkRoom(header, el, reader);
-  PlyData data = readRecords(header, el, reader);
-
-  const std::uint64_t nv = el.vertex->count;
-  scan.vertices = nv;
-  scan.faces = data.faceList.faces();
-  scan.degenerateFaces = data.faceList.degenerate();
-  scan.unreferencedVertices = data.faceList.unreferenced(nv);
+  scan.vertices = el.vertex->count;
   scan.normals = el.layout.normals;
   scan.colors = el.layout.colors;
+  if (std::optional<MeshArrays> arrays =
+          readCommonBinaryPly(header, bytes.substr(header.dataOffset))) {
+    scan.arrays = std::move(*arrays);
+    countArrayFaces(scan, 0);
+    return scan;
+  }
+  PlyData data = readRecords(header, el, reader);
+
   scan.arrays = std::move(data.arrays);
   scan.fields = std::move(data.fields);
   if (el.strips != nullptr && !el.faceExtras.empty()) {
     scan.warnings.push_back("the face properties were not kept: the file also has triangle strips");
   }
-  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(data.faceList))] {
-    return list->nonManifoldEdges();
-  };
+  countArrayFaces(scan, data.shortFaces);
   return scan;
 }
 

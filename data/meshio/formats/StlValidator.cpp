@@ -1,8 +1,8 @@
 #include "meshio/formats/StlValidator.h"
 
 #include "fileio/FileNames.h"
-#include "mesh/FaceList.h"
 #include "mesh/PointIds.h"
+#include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/LittleEndian.h"
 #include "meshio/formats/TextScan.h"
 
@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <unordered_map>
 
 namespace qv {
@@ -28,24 +27,43 @@ std::string floatText(float f) {
 }
 
 // Merges corners by exact position (-0 == +0) as triangles arrive, so no
-// list of every corner is held, and counts what the face list needs.
+// list of every corner is held.
 class StlMerger {
 public:
-  explicit StlMerger(std::size_t expectedTriangles) : ids_(expectedTriangles) {
+  // A closed triangle mesh has about half as many vertices as triangles, an
+  // open one a few more (its boundary): the table and the points are sized
+  // for that (a soup of separate triangles grows them).
+  explicit StlMerger(std::size_t expectedTriangles) : ids_(expectedTriangles / 2 + 16) {
     scan_.arrays.faceIndices.reserve(3 * expectedTriangles);
+    scan_.arrays.points.reserve(3 * (expectedTriangles / 2 + expectedTriangles / 32 + 16));
+  }
+
+  // A corner's key: its coordinates' bits, with one zero (-0 == +0) as
+  // OpenMesh's comparison has.
+  static void keyOf(const float corner[3], std::uint32_t key[3]) {
+    for (int a = 0; a < 3; ++a) {
+      float f = corner[a];
+      if (f == 0.0f) {
+        f = 0.0f;
+      }
+      std::memcpy(&key[a], &f, 4);
+    }
+  }
+
+  // Warms the table for a triangle still to come (binary STL: a few ahead).
+  void prefetch(const float corners[9]) const {
+    for (int c = 0; c < 3; ++c) {
+      std::uint32_t key[3];
+      keyOf(corners + 3 * c, key);
+      ids_.prefetch(key);
+    }
   }
 
   void addTriangle(const float corners[9]) {
     face_.clear();
     for (int c = 0; c < 3; ++c) {
       std::uint32_t key[3];
-      for (int a = 0; a < 3; ++a) {
-        float f = corners[3 * c + a];
-        if (f == 0.0f) {
-          f = 0.0f; // one zero, as OpenMesh's comparison has
-        }
-        std::memcpy(&key[a], &f, 4);
-      }
+      keyOf(corners + 3 * c, key);
       const std::uint32_t id = ids_.id(key);
       std::vector<float>& points = scan_.arrays.points;
       if (id == points.size() / 3) { // first seen
@@ -56,50 +74,55 @@ public:
       face_.push_back(id);
     }
     scan_.arrays.addFace(face_.data(), 3);
-    faceList_.add(face_, FaceList::Repeats::Drop);
   }
 
   MeshFileScan finish(std::string detail) {
-    if (faceList_.faces() == 0) {
+    if (scan_.arrays.faceCount() == 0) {
       throw MeshFormatError("contains no triangles");
     }
     scan_.canonicalExtension = "stl";
     scan_.detail = std::move(detail);
     scan_.vertices = ids_.size();
-    scan_.faces = faceList_.faces();
-    scan_.degenerateFaces = faceList_.degenerate();
-    scan_.unreferencedVertices = faceList_.unreferenced(ids_.size());
-    scan_.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList_))] {
-      return list->nonManifoldEdges();
-    };
+    countArrayFaces(scan_, 0);
     return std::move(scan_);
   }
 
 private:
   MeshFileScan scan_;
-  PointIds ids_; // a closed triangle mesh has about half as many vertices as corners
-  FaceList faceList_;
+  PointIds ids_;
   std::vector<std::uint32_t> face_;
 };
 
-MeshFileScan binaryStl(std::string_view bytes, std::size_t triangles) {
-  StlMerger merger(triangles);
+// The 9 corner coordinates of binary triangle record `rec`.
+void loadCorners(const char* rec, float corners[9]) {
+  for (int i = 0; i < 9; ++i) {
+    const std::uint32_t bits = loadLE32(rec + 12 + 4 * i);
+    std::memcpy(&corners[i], &bits, 4);
+  }
+}
+
+// Merges `count` binary records from `records`, the first being triangle
+// `first` of the file.
+void mergeRecords(StlMerger& merger, const char* records, std::size_t count, std::size_t first) {
+  // How many triangles ahead the merge warms the table: about as many
+  // lookups in flight as a core keeps misses outstanding.
+  constexpr std::size_t kAhead = 4;
   float corners[9];
-  for (std::size_t t = 0; t < triangles; ++t) {
-    const char* rec = bytes.data() + kHeader + kTriangle * t;
+  for (std::size_t t = 0; t < count; ++t) {
+    if (t + kAhead < count) {
+      float ahead[9];
+      loadCorners(records + kTriangle * (t + kAhead), ahead);
+      merger.prefetch(ahead); // (a non-finite one is refused when its turn comes)
+    }
+    loadCorners(records + kTriangle * t, corners);
     for (int i = 0; i < 9; ++i) {
-      const std::uint32_t bits = loadLE32(rec + 12 + 4 * i);
-      float f = 0.0f;
-      std::memcpy(&f, &bits, 4);
-      if (!std::isfinite(f)) {
-        throw MeshFormatError("triangle " + std::to_string(t) + " has a non-finite coordinate (" +
-                              floatText(f) + ")");
+      if (!std::isfinite(corners[i])) {
+        throw MeshFormatError("triangle " + std::to_string(first + t) +
+                              " has a non-finite coordinate (" + floatText(corners[i]) + ")");
       }
-      corners[i] = f;
     }
     merger.addTriangle(corners);
   }
-  return merger.finish("binary STL");
 }
 
 // Reads ASCII STL tokens line by line, keeping line numbers for messages.
@@ -222,13 +245,54 @@ bool startsWithSolid(std::string_view bytes) {
 
 } // namespace
 
+class BinaryStlStream::Merger : public StlMerger {
+public:
+  using StlMerger::StlMerger;
+};
+
+BinaryStlStream::BinaryStlStream(std::size_t triangles)
+    : merger_(std::make_unique<Merger>(triangles)), triangles_(triangles) {}
+
+BinaryStlStream::~BinaryStlStream() = default;
+
+void BinaryStlStream::add(std::string_view records) {
+  const std::size_t count = records.size() / kTriangle;
+  if (records.size() % kTriangle != 0 || count > triangles_ - seen_) {
+    throw MeshFormatError("binary STL records do not match the header's " +
+                          std::to_string(triangles_) + " triangles");
+  }
+  mergeRecords(*merger_, records.data(), count, seen_);
+  seen_ += count;
+}
+
+MeshFileScan BinaryStlStream::finish() {
+  if (seen_ != triangles_) {
+    throw MeshFormatError("binary STL ends after " + std::to_string(seen_) + " of the header's " +
+                          std::to_string(triangles_) + " triangles");
+  }
+  return merger_->finish("binary STL");
+}
+
+std::optional<std::size_t> binaryStlTriangles(std::string_view header, std::uint64_t fileSize) {
+  if (header.size() < kHeader) {
+    return std::nullopt;
+  }
+  const std::uint64_t declared = loadLE32(header.data() + 80);
+  if (kHeader + kTriangle * declared != fileSize) {
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(declared);
+}
+
 MeshFileScan validateStl(std::string_view bytes) {
+  if (const std::optional<std::size_t> triangles = binaryStlTriangles(bytes, bytes.size())) {
+    BinaryStlStream stream(*triangles);
+    stream.add(bytes.substr(kHeader));
+    return stream.finish();
+  }
   if (bytes.size() >= kHeader) {
     const std::uint64_t declared = loadLE32(bytes.data() + 80);
     const std::uint64_t expected = kHeader + kTriangle * declared;
-    if (expected == bytes.size()) {
-      return binaryStl(bytes, static_cast<std::size_t>(declared));
-    }
     const std::string binaryView = "as a binary STL its header declares " +
                                    std::to_string(declared) + " triangles (" +
                                    std::to_string(expected) + " bytes) but the file has " +

@@ -1,6 +1,6 @@
 #include "meshio/formats/VtkSurface.h"
 
-#include "mesh/FaceList.h"
+#include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/MeshFormatError.h"
 #include "meshio/formats/TextScan.h"
 
@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <limits>
-#include <memory>
 
 namespace qv {
 namespace {
@@ -237,7 +236,7 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
     }
   };
 
-  FaceList faceList;
+  std::size_t shortFaces = 0; // polygons of fewer than 3 points
   std::vector<std::uint32_t> face;
   vtkCellArray* polys = pd->GetPolys();
   vtkDataArray* off = polys->GetOffsetsArray();
@@ -251,8 +250,9 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
     if (face.size() >= 3) {
       a.addFace(face.data(), face.size());
       addCellValues(nVerts + nLines + c);
+    } else {
+      ++shortFaces;
     }
-    faceList.add(face, FaceList::Repeats::Drop);
   }
   // Strips as (s0 s1 s2), (s2 s1 s3), (s2 s3 s4), ...: every triangle keeps
   // the strip's orientation; the degenerate joins are no faces.
@@ -271,8 +271,6 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
       }
       a.addFace(tri, 3);
       addCellValues(nVerts + nLines + nPolys + c);
-      face.assign(tri, tri + 3);
-      faceList.add(face, FaceList::Repeats::Drop);
     }
   }
   if (nVerts + nLines > 0) {
@@ -281,13 +279,8 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
                             " left out: quatview shows surfaces");
   }
   scan.vertices = static_cast<std::size_t>(np);
-  scan.faces = faceList.faces();
-  scan.degenerateFaces = faceList.degenerate();
-  scan.unreferencedVertices = faceList.unreferenced(scan.vertices);
   scan.canonicalExtension = "ply";
-  scan.countNonManifoldEdges = [list = std::make_shared<FaceList>(std::move(faceList))] {
-    return list->nonManifoldEdges();
-  };
+  countArrayFaces(scan, shortFaces);
 }
 
 } // namespace qv

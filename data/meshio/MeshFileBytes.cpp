@@ -1,0 +1,84 @@
+#include "meshio/MeshFileBytes.h"
+
+#include "meshio/MeshLoadError.h"
+#include "meshio/MeshValidator.h"
+#include "meshio/formats/StlValidator.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+namespace qv {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::ifstream openForReading(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw MeshLoadError(path,
+                        std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
+  }
+  return in;
+}
+
+std::uintmax_t sizeOf(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) {
+    throw MeshLoadError(path, "cannot be examined (" + ec.message() + ")");
+  }
+  if (size == 0) {
+    throw MeshLoadError(path, "is empty");
+  }
+  return size;
+}
+
+[[noreturn]] void changedWhileRead(const std::string& path) {
+  throw MeshLoadError(path, "could not be read completely (it changed while loading?)");
+}
+
+} // namespace
+
+std::string readMeshFile(const std::string& path) {
+  std::ifstream in = openForReading(path);
+  const std::uintmax_t size = sizeOf(path);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    changedWhileRead(path);
+  }
+  return bytes;
+}
+
+MeshFileScan scanMeshFile(const std::string& path, const std::string& format) {
+  if (format == "stl") {
+    std::ifstream in = openForReading(path);
+    const std::uintmax_t size = sizeOf(path);
+    char header[84];
+    in.read(header, sizeof header);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (const auto triangles = binaryStlTriangles({header, got}, size)) {
+      // 20,000 records (1 MB) at a time, into one buffer used over and over.
+      constexpr std::size_t kRecords = 20000;
+      std::vector<char> chunk(50 * kRecords);
+      BinaryStlStream stream(*triangles);
+      for (std::size_t left = *triangles; left > 0;) {
+        const std::size_t n = std::min(left, kRecords);
+        in.read(chunk.data(), static_cast<std::streamsize>(50 * n));
+        if (static_cast<std::size_t>(in.gcount()) != 50 * n) {
+          changedWhileRead(path);
+        }
+        stream.add({chunk.data(), 50 * n});
+        left -= n;
+      }
+      return stream.finish();
+    }
+  }
+  const std::string bytes = readMeshFile(path);
+  return validateMeshBytes(format, bytes);
+}
+
+} // namespace qv
