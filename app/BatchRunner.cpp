@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -49,18 +50,43 @@ void printWarnings(const std::string& file, const std::vector<std::string>& warn
   }
 }
 
+// The files to open, as a session lists them and then the command line's.
+std::vector<MeshEntry> filesToOpen(const Session& session, const AppOptions& options) {
+  std::vector<MeshEntry> out;
+  if (!options.session.isEmpty()) {
+    out = resolveMeshPaths(session, options.session.toStdString());
+  }
+  for (const QString& file : options.files) {
+    out.emplace_back(QFileInfo(file).completeBaseName().toStdString(), file.toStdString());
+  }
+  return out;
+}
+
+// Every file read and validated, in order, on a thread of its own: the
+// offscreen view's GL context (a quarter of a second) is made meanwhile.
+// The future throws the first file's MeshLoadError.
+std::future<std::vector<MeshDraft>> readDrafts(std::vector<MeshEntry> entries) {
+  return std::async(std::launch::async, [entries = std::move(entries)] {
+    std::vector<MeshDraft> drafts;
+    drafts.reserve(entries.size());
+    for (const MeshEntry& m : entries) {
+      drafts.push_back(readMeshDraft(m.path));
+    }
+    return drafts;
+  });
+}
+
 // A validated file as an object: drawn from its arrays, its OpenMesh mesh
 // built on another thread until finishBuilds() (scene/MeshBuild.h).
-void addMesh(Scene& scene, const std::string& name, const std::string& file, bool clipped = true,
-             const Coloring& coloring = {}) {
+void addMesh(Scene& scene, const MeshEntry& m, MeshDraft draft) {
   const std::size_t i = addDraft(
-      scene, name, QFileInfo(QString::fromStdString(file)).absoluteFilePath().toStdString(),
-      readMeshDraft(file));
-  scene.at(i).clipped = clipped;
-  printWarnings(file, scene.at(i).loadWarnings);
+      scene, m.name, QFileInfo(QString::fromStdString(m.path)).absoluteFilePath().toStdString(),
+      std::move(draft));
+  scene.at(i).clipped = m.clipped;
+  printWarnings(m.path, scene.at(i).loadWarnings);
   // A session's colouring; "distance" needs the other meshes, so it is set
   // again once all are in (colorScene).
-  scene.at(i).coloring = coloring;
+  scene.at(i).coloring = m.coloring;
 }
 
 // Waits for every object's mesh; true when some polydata was replaced (the
@@ -120,23 +146,33 @@ int runBatch(const AppOptions& options) {
   Scene scene;
   Session session;
   std::vector<std::string> files; // as given, per object: warnings name them so
+  std::vector<MeshEntry> entries;
   try {
     if (!options.session.isEmpty()) {
       session = loadSession(options.session.toStdString());
-      for (const MeshEntry& m : resolveMeshPaths(session, options.session.toStdString())) {
-        addMesh(scene, m.name, m.path, m.clipped, m.coloring);
-        files.push_back(m.path);
-      }
     }
-    for (const QString& file : options.files) {
-      addMesh(scene, QFileInfo(file).completeBaseName().toStdString(), file.toStdString());
-      files.push_back(file.toStdString());
+    entries = filesToOpen(session, options);
+  } catch (const std::exception& e) { // SessionError: one line naming the file
+    return fail(e.what());
+  }
+  std::future<std::vector<MeshDraft>> drafts = readDrafts(entries);
+  QSize size = options.size;
+  if (!options.sizeGiven && session.size) {
+    size = QSize(session.size->width, session.size->height);
+  }
+  OffscreenView view(size.width(), size.height());
+  startupMark("offscreen view made (the files read meanwhile)");
+  try {
+    std::vector<MeshDraft> read = drafts.get();
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      addMesh(scene, entries[i], std::move(read[i]));
+      files.push_back(entries[i].path);
     }
     if (scene.empty()) {
       scene.add("trefoil", "", "generated", makeTrefoilKnot());
     }
     startupMark("files read, validated and drawable");
-  } catch (const std::exception& e) { // MeshLoadError, SessionError: one line naming the file
+  } catch (const std::exception& e) { // MeshLoadError: one line naming the file
     return fail(e.what());
   }
   const bool colored =
@@ -167,12 +203,6 @@ int runBatch(const AppOptions& options) {
     }
   }
 
-  QSize size = options.size;
-  if (!options.sizeGiven && session.size) {
-    size = QSize(session.size->width, session.size->height);
-  }
-  OffscreenView view(size.width(), size.height());
-  startupMark("offscreen view made");
   ViewController& controller = view.controller();
   controller.style()->SetPlaybackMode(true);
   if (options.rotation) {

@@ -3,6 +3,7 @@ add_library(quatview_app STATIC
   AppOptions.cpp
   Application.cpp
   BatchRunner.cpp
+  MallocArenas.cpp
   ParaViewCommand.cpp
   StartupProfile.cpp
 )
