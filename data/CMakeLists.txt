@@ -70,6 +70,7 @@ quatview_target_options(quatview_session)
 add_library(quatview_data STATIC
   mesh/Mesh.cpp
   mesh/FlatNormals.cpp
+  mesh/VertexClustering.cpp
   mesh/MeshBridge.cpp
   mesh/MeshTransform.cpp
   mesh/Primitives.cpp

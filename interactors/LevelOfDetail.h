@@ -4,6 +4,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
+#include <vector>
+
 class vtkPolyData;
 
 namespace qv {
@@ -19,5 +21,24 @@ vtkIdType drawnTriangles(vtkPolyData* mesh);
 // came from), which is how a coloured mesh keeps its colours in a drag.
 vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleBudget,
                                           bool copyCellData = false);
+
+// For a proxy made on a worker thread: what it is made of, copied on the
+// calling thread into plain arrays (from operator new, so a big copy lands on
+// huge pages: a deep copy of a 10M-triangle polydata into VTK's malloc'd
+// arrays took 290 ms of the window's time), so no VTK object is shared with
+// the worker. Empty (points and polygons both) when the points are not
+// floats: the caller copies the polydata instead.
+struct LodSource {
+  std::vector<float> points;
+  // As the polydata stores its polygons: one pair is filled.
+  std::vector<vtkTypeInt32> offsets32, connectivity32;
+  std::vector<vtkTypeInt64> offsets64, connectivity64;
+  bool empty() const { return points.empty(); }
+};
+LodSource lodSourceOf(vtkPolyData* full);
+
+// makeLodProxy(full, triangleBudget) for the polydata `source` was copied
+// from, made from the copy (any thread).
+vtkSmartPointer<vtkPolyData> makeLodProxy(const LodSource& source, vtkIdType triangleBudget);
 
 } // namespace qv

@@ -384,15 +384,24 @@ bool SceneRenderer::wantsProxy(const Entry& e) const {
 void SceneRenderer::startProxyBuild(Entry& e) {
   vtkPolyData* full = e.object->polyData;
   const bool colored = e.coloring->active();
-  // The worker gets a deep copy: VTK's lazily built caches (bounds, cell
-  // links, traversal state) would otherwise be written by two threads.
-  auto source = vtkSmartPointer<vtkPolyData>::New();
-  source->DeepCopy(colored ? e.coloring->proxySource(full).Get() : full);
+  // The worker gets a copy: VTK's lazily built caches (bounds, cell links,
+  // traversal state) would otherwise be written by two threads. A plain
+  // mesh's points and polygons as flat arrays (LodSource); a coloured one,
+  // or one with double points, as a deep copy of what its proxy is made of.
+  auto flat = std::make_shared<const LodSource>(colored ? LodSource{} : lodSourceOf(full));
+  vtkSmartPointer<vtkPolyData> source;
+  if (flat->empty()) {
+    vtkSmartPointer<vtkPolyData> from =
+        colored ? e.coloring->proxySource(full) : vtkSmartPointer<vtkPolyData>(full);
+    source = vtkSmartPointer<vtkPolyData>::New();
+    source->DeepCopy(from);
+  }
   const vtkIdType budget = lodBudget_;
   e.proxyBuildOf = full->GetMTime();
   e.proxyBuild = std::make_shared<std::future<vtkSmartPointer<vtkPolyData>>>(
-      std::async(std::launch::async,
-                 [source, budget, colored] { return makeLodProxy(source, budget, colored); }));
+      std::async(std::launch::async, [flat, source, budget, colored] {
+        return source ? makeLodProxy(source, budget, colored) : makeLodProxy(*flat, budget);
+      }));
 }
 
 void SceneRenderer::prepareProxy(Entry& e) {

@@ -293,3 +293,72 @@ TEST(LevelOfDetail, InTheBackgroundTheFirstDragDoesNotWaitForTheProxy) {
   EXPECT_EQ(f.renderer().drawn(0), full) << "a stale proxy was drawn";
   f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
 }
+
+namespace {
+// The proxy's triangles and bounds, for comparing two proxies of one shape.
+struct ProxyShape {
+  vtkIdType triangles;
+  double bounds[6];
+};
+ProxyShape shapeOf(vtkPolyData* proxy) {
+  ProxyShape s{qv::drawnTriangles(proxy), {}};
+  proxy->GetBounds(s.bounds);
+  return s;
+}
+} // namespace
+
+TEST(LevelOfDetail, DoublePointsGetTheFiltersProxyOfTheSameShape) {
+  // Float points take the flat clustering; doubles (a polydata from outside
+  // toPolyData) VTK's quadric clustering. Both keep the budget and the shape.
+  auto floats = qv::toPolyData(qvtest::makeTorus(500, 200, 1.0, 0.35));
+  auto doubles = vtkSmartPointer<vtkPolyData>::New();
+  doubles->DeepCopy(floats);
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->DeepCopy(floats->GetPoints());
+  doubles->SetPoints(points);
+  ASSERT_EQ(doubles->GetPoints()->GetDataType(), VTK_DOUBLE);
+  const vtkIdType budget = 20000;
+  const ProxyShape a = shapeOf(qv::makeLodProxy(floats, budget));
+  const ProxyShape b = shapeOf(qv::makeLodProxy(doubles, budget));
+  for (const ProxyShape& s : {a, b}) { // (the grid is sized from an estimate)
+    EXPECT_LE(s.triangles, budget * 3 / 2);
+    EXPECT_GE(s.triangles, budget / 8);
+  }
+  // The same grid: the same cells' triangles survive either way.
+  EXPECT_NEAR(static_cast<double>(a.triangles), static_cast<double>(b.triangles),
+              0.05 * static_cast<double>(b.triangles));
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(a.bounds[i], b.bounds[i], 0.05) << "bound " << i;
+  }
+}
+
+TEST(LevelOfDetail, AProxyFromTheCopiedArraysIsThePolyDatasProxy) {
+  // What a worker makes from lodSourceOf's copy is what makeLodProxy makes
+  // from the polydata itself, value for value.
+  auto full = qv::toPolyData(qvtest::makeTorus(400, 150, 1.0, 0.35));
+  const qv::LodSource source = qv::lodSourceOf(full);
+  ASSERT_FALSE(source.empty());
+  auto a = qv::makeLodProxy(full, 15000);
+  auto b = qv::makeLodProxy(source, 15000);
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  ASSERT_EQ(a->GetNumberOfPolys(), b->GetNumberOfPolys());
+  ASSERT_GT(a->GetNumberOfPolys(), 1000);
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i) {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    ASSERT_EQ(p[0], q[0]);
+    ASSERT_EQ(p[1], q[1]);
+    ASSERT_EQ(p[2], q[2]);
+  }
+  vtkIdType na = 0, nb = 0;
+  const vtkIdType *ia = nullptr, *ib = nullptr;
+  a->GetPolys()->InitTraversal();
+  b->GetPolys()->InitTraversal();
+  while (a->GetPolys()->GetNextCell(na, ia)) {
+    ASSERT_TRUE(b->GetPolys()->GetNextCell(nb, ib));
+    ASSERT_EQ(std::vector<vtkIdType>(ia, ia + na), std::vector<vtkIdType>(ib, ib + nb));
+  }
+  ASSERT_NE(b->GetPointData()->GetNormals(), nullptr);
+}
