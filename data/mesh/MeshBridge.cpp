@@ -102,30 +102,35 @@ vtkSmartPointer<vtkCellArray> buildPolys(const PolyMesh& mesh, AlsoLower&& alsoL
   using Id = typename IdArray::ValueType;
   const std::size_t nf = mesh.n_faces();
   auto offsets = newArray<IdArray>(static_cast<vtkIdType>(nf) + 1, 1);
-  // Each face has as many corners as halfedges; n_halfedges bounds the total.
-  auto connectivity =
-      newArray<IdArray>(static_cast<vtkIdType>(std::max(mesh.n_halfedges(), 3 * nf)), 1);
+  // Sized for triangles, the common case, so nothing is resized after.
+  auto connectivity = newArray<IdArray>(static_cast<vtkIdType>(3 * nf), 1);
   Id* off = offsets->GetPointer(0);
-  Id* con = connectivity->GetPointer(0);
   off[0] = 0;
   bool lowerOk = true;
   bool upperOk = true;
-  runBothHalves(
-      [&] {
-        lowerOk = fillTriangles(mesh, 0, nf / 2, off, con);
-        alsoLower();
-      },
-      [&] {
-        upperOk = fillTriangles(mesh, nf / 2, nf, off, con);
-        alsoUpper();
-      });
-  std::size_t faces = nf;
-  if (!lowerOk || !upperOk) {
-    faces = fillPolygons(mesh, off, con);
+  {
+    Id* con = connectivity->GetPointer(0);
+    runBothHalves(
+        [&] {
+          lowerOk = fillTriangles(mesh, 0, nf / 2, off, con);
+          alsoLower();
+        },
+        [&] {
+          upperOk = fillTriangles(mesh, nf / 2, nf, off, con);
+          alsoUpper();
+        });
   }
-  // Deleted faces (after garbage collection there are none) leave a tail.
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(faces) + 1);
-  connectivity->SetNumberOfValues(static_cast<vtkIdType>(off[faces]));
+  if (!lowerOk || !upperOk) {
+    // Polygons or deleted faces: every face has as many corners as
+    // halfedges, so n_halfedges bounds the total.
+    connectivity = newArray<IdArray>(static_cast<vtkIdType>(mesh.n_halfedges()), 1);
+    const std::size_t faces = fillPolygons(mesh, off, connectivity->GetPointer(0));
+    // The tails go. Shrinking may move an array (VTK copies a block it did
+    // not allocate): `off` is not read after.
+    const auto corners = static_cast<vtkIdType>(off[faces]);
+    offsets->SetNumberOfValues(static_cast<vtkIdType>(faces) + 1);
+    connectivity->SetNumberOfValues(corners);
+  }
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   polys->SetData(offsets, connectivity);
   return polys;

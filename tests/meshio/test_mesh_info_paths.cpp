@@ -1,0 +1,78 @@
+// What --info reports of a file read the fast way (the common PLY layout or
+// the chunked STL merge, then the direct halfedge build) equals what it
+// reports of the mesh OpenMesh's own reader makes of the same file, on
+// generated meshes and on every public mesh saved as PLY and STL.
+#include "MeshFiles.h"
+#include "TestShapes.h"
+#include "mesh/OpenMeshQuiet.h"
+#include "meshio/MeshInfo.h"
+#include "meshio/MeshInfoJson.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+namespace fs = std::filesystem;
+
+// The statistics of the mesh loadMesh builds and of OpenMesh's reading of
+// the file (which OpenMesh's reader would also have been for the old path).
+void expectSameInfo(const std::string& file) {
+  SCOPED_TRACE(file);
+  const qv::LoadedMesh fast = qv::loadMesh(file);
+  qv::PolyMesh old;
+  {
+    qv::OpenMeshQuiet quiet;
+    ASSERT_TRUE(OpenMesh::IO::read_mesh(old, file));
+  }
+  EXPECT_EQ(qv::meshInfoToJson(qv::computeMeshInfo(*fast.mesh)).dump(1),
+            qv::meshInfoToJson(qv::computeMeshInfo(old)).dump(1));
+}
+
+fs::path publicMeshes() {
+  return fs::path(QUATVIEW_SHARED_DIR) / "meshes";
+}
+
+TEST(MeshInfoPaths, TheFastPathsInfoIsOpenMeshsOnGeneratedMeshes) {
+  qvtest::TempDir dir;
+  qv::PolyMesh torus = qvtest::makeTorus(90, 40, 1.0, 0.35);
+  torus.triangulate();
+  qv::computeNormals(torus);
+  qv::saveMesh(torus, dir.file("torus.ply"));
+  qv::saveMesh(torus, dir.file("torus.stl"));
+  qv::PolyMesh cylinder = qvtest::makeOpenCylinder(48, 30, 0.5, 2.0); // boundaries
+  cylinder.triangulate();
+  qv::saveMesh(cylinder, dir.file("cylinder.ply"));
+  qv::saveMesh(cylinder, dir.file("cylinder.stl"));
+  for (const char* name : {"torus.ply", "torus.stl", "cylinder.ply", "cylinder.stl"}) {
+    expectSameInfo(dir.file(name));
+  }
+}
+
+TEST(MeshInfoPaths, TheFastPathsInfoIsOpenMeshsOnEveryPublicMesh) {
+  if (!fs::is_directory(publicMeshes())) {
+    GTEST_SKIP() << "no public meshes at " << publicMeshes().string();
+  }
+  qvtest::TempDir dir;
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(publicMeshes())) {
+    const std::string ext = entry.path().extension().string();
+    if (ext != ".obj" && ext != ".ply") {
+      continue;
+    }
+    const qv::LoadedMesh m = qv::loadMesh(entry.path().string());
+    for (const char* as : {".ply", ".stl"}) {
+      const std::string file = dir.file(entry.path().stem().string() + as);
+      qv::saveMesh(*m.mesh, file);
+      expectSameInfo(file);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 8);
+}
+
+} // namespace
