@@ -4,6 +4,7 @@
 // build refuses is drawn again from its mesh; the normals over flat arrays
 // agree with OpenMesh's own.
 #include "MeshFiles.h"
+#include "PublicMeshes.h"
 #include "TestShapes.h"
 #include "mesh/FlatNormals.h"
 #include "mesh/MeshBridge.h"
@@ -83,10 +84,6 @@ bool expectDraftMatchesBuild(const std::string& file, bool mustMatch = true) {
   return !f.polyDataReplaced;
 }
 
-fs::path publicMeshes() {
-  return fs::path(QUATVIEW_SHARED_DIR) / "meshes";
-}
-
 } // namespace
 
 TEST(FlatNormals, AgreeWithOpenMeshsOnTrianglesAndPolygons) {
@@ -161,28 +158,19 @@ TEST(MeshDraft, DrawsWhatTheBuiltMeshDrawsForGeneratedFiles) {
 }
 
 TEST(MeshDraft, DrawsWhatTheBuiltMeshDrawsForEveryPublicMesh) {
-  if (!fs::is_directory(publicMeshes())) {
-    GTEST_SKIP() << "no public meshes at " << publicMeshes().string();
-  }
   qvtest::TempDir dir;
+  const std::vector<std::string> files = qvtest::publicMeshesAsPlyAndStl(dir);
+  if (files.empty()) {
+    GTEST_SKIP() << "no public meshes at " << qvtest::publicMeshDir().string();
+  }
   int checked = 0;
-  for (const auto& entry : fs::directory_iterator(publicMeshes())) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".obj" && ext != ".ply") {
-      continue;
+  for (const std::string& file : files) {
+    qv::MeshDraft d = qv::readMeshDraft(file);
+    if (!d.drawable()) {
+      continue; // polygons (PLY keeps them), or faces a reader drops
     }
-    // Each as binary PLY and STL, the formats drawn before their build.
-    const qv::LoadedMesh m = qv::loadMesh(entry.path().string());
-    for (const char* as : {".ply", ".stl"}) {
-      const std::string file = dir.file(entry.path().stem().string() + as);
-      qv::saveMesh(*m.mesh, file);
-      qv::MeshDraft d = qv::readMeshDraft(file);
-      if (!d.drawable()) {
-        continue; // polygons (PLY keeps them), or faces a reader drops
-      }
-      // Some public meshes have edges of three faces: those are drawn again.
-      checked += expectDraftMatchesBuild(file, false) ? 1 : 0;
-    }
+    // Some public meshes have edges of three faces: those are drawn again.
+    checked += expectDraftMatchesBuild(file, false) ? 1 : 0;
   }
   EXPECT_GE(checked, 8) << "fewer meshes than expected were drawn before their build";
 }

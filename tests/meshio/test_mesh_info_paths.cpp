@@ -3,6 +3,7 @@
 // reports of the mesh OpenMesh's own reader makes of the same file, on
 // generated meshes and on every public mesh saved as PLY and STL.
 #include "MeshFiles.h"
+#include "PublicMeshes.h"
 #include "TestShapes.h"
 #include "mesh/OpenMeshQuiet.h"
 #include "meshio/MeshInfo.h"
@@ -33,10 +34,6 @@ void expectSameInfo(const std::string& file) {
             qv::meshInfoToJson(qv::computeMeshInfo(old)).dump(1));
 }
 
-fs::path publicMeshes() {
-  return fs::path(QUATVIEW_SHARED_DIR) / "meshes";
-}
-
 TEST(MeshInfoPaths, TheFastPathsInfoIsOpenMeshsOnGeneratedMeshes) {
   qvtest::TempDir dir;
   qv::PolyMesh torus = qvtest::makeTorus(90, 40, 1.0, 0.35);
@@ -54,25 +51,15 @@ TEST(MeshInfoPaths, TheFastPathsInfoIsOpenMeshsOnGeneratedMeshes) {
 }
 
 TEST(MeshInfoPaths, TheFastPathsInfoIsOpenMeshsOnEveryPublicMesh) {
-  if (!fs::is_directory(publicMeshes())) {
-    GTEST_SKIP() << "no public meshes at " << publicMeshes().string();
-  }
   qvtest::TempDir dir;
-  int checked = 0;
-  for (const auto& entry : fs::directory_iterator(publicMeshes())) {
-    const std::string ext = entry.path().extension().string();
-    if (ext != ".obj" && ext != ".ply") {
-      continue;
-    }
-    const qv::LoadedMesh m = qv::loadMesh(entry.path().string());
-    for (const char* as : {".ply", ".stl"}) {
-      const std::string file = dir.file(entry.path().stem().string() + as);
-      qv::saveMesh(*m.mesh, file);
-      expectSameInfo(file);
-      ++checked;
-    }
+  const std::vector<std::string> files = qvtest::publicMeshesAsPlyAndStl(dir);
+  if (files.empty()) {
+    GTEST_SKIP() << "no public meshes at " << qvtest::publicMeshDir().string();
   }
-  EXPECT_GE(checked, 8);
+  for (const std::string& file : files) {
+    expectSameInfo(file);
+  }
+  EXPECT_GE(files.size(), 8u);
 }
 
 } // namespace
