@@ -63,10 +63,11 @@ std::vector<MeshEntry> filesToOpen(const Session& session, const AppOptions& opt
 }
 
 // Every file read and validated, in order, on a thread of its own: the
-// offscreen view's GL context (a quarter of a second) is made meanwhile.
-// The future throws the first file's MeshLoadError.
+// offscreen view's GL context (a quarter of a second) is made meanwhile
+// (with no thread to spare, when the future is asked). The future throws
+// the first file's MeshLoadError.
 std::future<std::vector<MeshDraft>> readDrafts(std::vector<MeshEntry> entries) {
-  return std::async(std::launch::async, [entries = std::move(entries)] {
+  return std::async(std::launch::async | std::launch::deferred, [entries = std::move(entries)] {
     std::vector<MeshDraft> drafts;
     drafts.reserve(entries.size());
     for (const MeshEntry& m : entries) {

@@ -8,10 +8,12 @@
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkQuadricClustering.h>
+#include <vtkTypeInt32Array.h>
 
 #include <algorithm>
 #include <array>
@@ -162,6 +164,47 @@ vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleB
     }
   }
   return proxy;
+}
+
+vtkSmartPointer<vtkPolyData> makePointSample(vtkPolyData* full, vtkIdType maxPoints) {
+  const vtkIdType np = full->GetNumberOfPoints();
+  const vtkIdType stride =
+      std::max<vtkIdType>(1, (np + maxPoints - 1) / std::max<vtkIdType>(maxPoints, 1));
+  const vtkIdType n = (np + stride - 1) / stride;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(n);
+  vtkDataArray* fullNormals = full->GetPointData()->GetNormals();
+  auto normals = vtkSmartPointer<vtkFloatArray>::New();
+  if (fullNormals) {
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    normals->SetName("Normals");
+  }
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    full->GetPoint(i * stride, p);
+    points->SetPoint(i, p);
+    if (fullNormals) {
+      normals->SetTuple(i, fullNormals->GetTuple(i * stride));
+    }
+    offsets->SetValue(i, static_cast<vtkTypeInt32>(i));
+    connectivity->SetValue(i, static_cast<vtkTypeInt32>(i));
+  }
+  offsets->SetValue(n, static_cast<vtkTypeInt32>(n));
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  verts->SetData(offsets, connectivity);
+  auto sample = vtkSmartPointer<vtkPolyData>::New();
+  sample->SetPoints(points);
+  sample->SetVerts(verts);
+  if (fullNormals) {
+    sample->GetPointData()->SetNormals(normals);
+  }
+  return sample;
 }
 
 LodSource lodSourceOf(vtkPolyData* full) {

@@ -22,6 +22,13 @@ vtkIdType drawnTriangles(vtkPolyData* mesh);
 vtkSmartPointer<vtkPolyData> makeLodProxy(vtkPolyData* full, vtkIdType triangleBudget,
                                           bool copyCellData = false);
 
+// Every k-th point of `full` (k so that at most about `maxPoints` remain) as
+// vertices, with their normals: what a drag draws of a big mesh in the
+// moment before its proxy is made, as vtkLODActor's point-cloud level does.
+// Milliseconds to make and to draw, where a frame of the full mesh of 10M
+// triangles takes 300-400 ms on llvmpipe.
+vtkSmartPointer<vtkPolyData> makePointSample(vtkPolyData* full, vtkIdType maxPoints);
+
 // For a proxy made on a worker thread: what it is made of, copied on the
 // calling thread into plain arrays (from operator new, so a big copy lands on
 // huge pages: a deep copy of a 10M-triangle polydata into VTK's malloc'd

@@ -157,7 +157,8 @@ void SceneRenderer::applyClip(Entry& e) {
       a->GetMapper()->SetClippingPlanes(planes);
     }
   }
-  for (vtkMapper* m : {e.fullMapper.Get(), static_cast<vtkMapper*>(e.proxyMapper.Get())}) {
+  for (vtkMapper* m : {e.fullMapper.Get(), static_cast<vtkMapper*>(e.proxyMapper.Get()),
+                       static_cast<vtkMapper*>(e.sampleMapper.Get())}) {
     if (m) {
       m->SetClippingPlanes(planes);
     }
@@ -453,10 +454,11 @@ bool SceneRenderer::proxyPending(std::size_t index) const {
 void SceneRenderer::showProxy(Entry& e, bool on) {
   vtkPolyData* full = e.object->polyData;
   on = on && wantsProxy(e);
+  bool sample = false; // the point sample, while the proxy is made
   if (on && (!e.proxy || e.proxyOf != full->GetMTime()) && e.proxyBuild &&
       e.proxyBuildOf == full->GetMTime()) {
     // Made in the background: taken when ready; until then this drag draws
-    // the full mesh rather than wait.
+    // a point sample rather than wait (or draw full frames).
     if (e.proxyBuild->wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
       e.proxy = e.proxyBuild->get();
       e.proxyOf = e.proxyBuildOf;
@@ -467,10 +469,21 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
       e.proxyMapper->SetInputData(e.proxy);
     } else {
       on = false;
+      sample = true;
     }
   } else if (on && (!e.proxy || e.proxyOf != full->GetMTime()) && afterRender_) {
     prepareProxy(e); // stale or none: made behind, used from a later drag
     on = false;
+    sample = true;
+  }
+  if (sample && (!e.sampleMapper || e.sampleOf != full->GetMTime())) {
+    if (!e.sampleMapper) {
+      e.sampleMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      e.sampleMapper->ScalarVisibilityOff(); // the surface's colour, for half a second
+    }
+    // A quarter of the proxy's budget: llvmpipe draws a point as a quad.
+    e.sampleMapper->SetInputData(makePointSample(full, lodBudget_ / 4));
+    e.sampleOf = full->GetMTime();
   }
   if (on && (!e.proxy || e.proxyOf != full->GetMTime())) {
     // After a bake, or a new colouring (its values are on `full`), the old
@@ -493,7 +506,9 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
   // Two mappers, swapped on the actor: each keeps its uploaded buffers, so
   // the frame after a release does not upload the full mesh again.
   applyClip(e);
-  vtkMapper* want = on ? static_cast<vtkMapper*>(e.proxyMapper) : e.fullMapper.Get();
+  vtkMapper* want = on       ? static_cast<vtkMapper*>(e.proxyMapper)
+                    : sample ? static_cast<vtkMapper*>(e.sampleMapper)
+                             : e.fullMapper.Get();
   if (e.surface->GetMapper() != want) {
     e.surface->SetMapper(want);
   }

@@ -112,6 +112,9 @@ private:
     vtkSmartPointer<vtkMapper> fullMapper;
     vtkSmartPointer<vtkPolyDataMapper> proxyMapper;
     vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
+    // Drawn by a drag while the proxy is still being made (makePointSample).
+    vtkSmartPointer<vtkPolyDataMapper> sampleMapper;
+    vtkMTimeType sampleOf = 0;
     // A proxy being made in the background, of the polydata at proxyBuildOf.
     std::shared_ptr<std::future<vtkSmartPointer<vtkPolyData>>> proxyBuild;
     vtkMTimeType proxyBuildOf = 0;

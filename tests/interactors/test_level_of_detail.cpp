@@ -262,6 +262,17 @@ TEST(LevelOfDetail, FileColoursComeBackAfterAFieldColouring) {
 // As the window's views do: the proxy is made on a worker after a frame, a
 // drag before it is ready draws the full mesh (no wait), and a later drag
 // draws the proxy without making one.
+// What a drag draws while the proxy is made: vertices only, a sample of the
+// full mesh's points within the budget.
+void expectPointSample(vtkPolyData* drawn, vtkPolyData* full) {
+  ASSERT_NE(drawn, nullptr);
+  EXPECT_NE(drawn, full) << "a drag drew the full mesh while the proxy was made";
+  EXPECT_EQ(drawn->GetNumberOfPolys(), 0);
+  EXPECT_GT(drawn->GetNumberOfVerts(), 1000);
+  EXPECT_LE(drawn->GetNumberOfVerts(), qv::SceneRenderer::kDefaultLodBudget / 4);
+  EXPECT_NE(drawn->GetPointData()->GetNormals(), nullptr) << "the sample is unlit";
+}
+
 TEST(LevelOfDetail, InTheBackgroundTheFirstDragDoesNotWaitForTheProxy) {
   Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35));
   f.view.controller().style()->SetSpinEnabled(false);
@@ -271,17 +282,37 @@ TEST(LevelOfDetail, InTheBackgroundTheFirstDragDoesNotWaitForTheProxy) {
   f.view.render(); // the frame after which the proxy is made
   ASSERT_TRUE(f.renderer().proxyPending(0));
   f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
-  EXPECT_EQ(f.renderer().drawn(0), full) << "a drag waited for the proxy";
+  // Neither waits for the proxy nor draws the full mesh: a point sample.
+  expectPointSample(f.renderer().drawn(0), full);
+  f.send(vtkCommand::MouseMoveEvent, 240, 170);
+  expectPointSample(f.renderer().drawn(0), full);
+  const auto sampled = grab(f.view.window());
   f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
+  EXPECT_EQ(f.renderer().drawn(0), full) << "the release does not draw the full mesh";
+  // The sample covers the shape's silhouette, if thinly.
+  const auto still = grab(f.view.window());
+  const std::vector<bool> cloud = silhouette(sampled, f.empty);
+  const std::vector<bool> shape = silhouette(still, f.empty);
+  std::size_t inShape = 0, lit = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    lit += cloud[i] ? 1 : 0;
+    inShape += cloud[i] && shape[i] ? 1 : 0;
+  }
+  EXPECT_GT(lit, 2000u) << "the sample draws almost nothing";
+  EXPECT_GT(static_cast<double>(inShape), 0.9 * static_cast<double>(lit))
+      << "the sample is drawn outside the shape";
   // Later drags take it once it is made (well under 10 s here).
   vtkPolyData* drawn = full;
-  for (int i = 0; i < 200 && drawn == full; ++i) {
+  auto isProxy = [&](vtkPolyData* d) {
+    return d != full && d->GetNumberOfPolys() > 0;
+  };
+  for (int i = 0; i < 200 && !isProxy(drawn); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
     drawn = f.renderer().drawn(0);
     f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
   }
-  ASSERT_NE(drawn, full) << "the background proxy never came";
+  ASSERT_TRUE(isProxy(drawn)) << "the background proxy never came";
   EXPECT_FALSE(f.renderer().proxyPending(0));
   EXPECT_LE(qv::drawnTriangles(drawn), qv::SceneRenderer::kDefaultLodBudget * 5 / 4);
   // A bake (new points) makes the proxy stale: made again in the background.
@@ -290,7 +321,8 @@ TEST(LevelOfDetail, InTheBackgroundTheFirstDragDoesNotWaitForTheProxy) {
   f.view.render();
   EXPECT_TRUE(f.renderer().proxyPending(0));
   f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
-  EXPECT_EQ(f.renderer().drawn(0), full) << "a stale proxy was drawn";
+  EXPECT_NE(f.renderer().drawn(0), drawn) << "a stale proxy was drawn";
+  expectPointSample(f.renderer().drawn(0), full);
   f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
 }
 
