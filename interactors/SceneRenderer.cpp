@@ -503,8 +503,9 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
   if (!e.fullMapper) {
     e.fullMapper = e.surface->GetMapper();
   }
-  // Two mappers, swapped on the actor: each keeps its uploaded buffers, so
-  // the frame after a release does not upload the full mesh again.
+  // The mappers (full, proxy, point sample) are swapped on the actor: each
+  // keeps its uploaded buffers, so the frame after a release does not upload
+  // the full mesh again.
   applyClip(e);
   vtkMapper* want = on       ? static_cast<vtkMapper*>(e.proxyMapper)
                     : sample ? static_cast<vtkMapper*>(e.sampleMapper)
