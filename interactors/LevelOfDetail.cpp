@@ -46,11 +46,7 @@ double vtkSurfaceArea(vtkPolyData* mesh) {
     for (vtkIdType k = 1; k + 1 < n; ++k) {
       pts->GetPoint(ids[k], b);
       pts->GetPoint(ids[k + 1], c);
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
-                   z = u[0] * v[1] - u[1] * v[0];
-      area += 0.5 * std::sqrt(x * x + y * y + z * z);
+      area += triangleArea(a, b, c);
     }
   }
   return area;
@@ -74,9 +70,7 @@ vtkSmartPointer<vtkPolyData> quadricProxy(vtkPolyData* full, std::array<int, 3> 
   proxy->ShallowCopy(normals->GetOutput());
   return proxy;
 }
-} // namespace
 
-namespace {
 // The clustering grid over bounds `b`. Clustering leaves about two triangles
 // per grid cell the surface crosses, and a surface of area A crosses about
 // A / h^2 cells of side h: so h = sqrt(2 A / budget). A grid never finer

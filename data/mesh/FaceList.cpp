@@ -6,19 +6,17 @@ namespace qv {
 
 bool FaceList::add(std::vector<std::uint32_t>& face, Repeats repeats) {
   ++faces_;
-  // Sorting a copy finds repeats in O(n log n): a single face may list
-  // millions of indices in a hostile file.
-  scratch_.assign(face.begin(), face.end());
-  std::sort(scratch_.begin(), scratch_.end());
-  const bool hasRepeats = std::adjacent_find(scratch_.begin(), scratch_.end()) != scratch_.end();
-  if (hasRepeats) {
+  if (hasRepeatedCorner(face.data(), face.size(), scratch_)) {
     if (repeats == Repeats::Drop) {
       ++degenerate_;
       return false;
     }
-    // Keep the first occurrence of each vertex, in order, as OpenMesh does.
+    // Keep the first occurrence of each vertex, in order, as OpenMesh does
+    // (found in the sorted distinct vertices: O(n log n) for a big face).
     std::vector<std::uint32_t> kept;
     kept.reserve(face.size());
+    scratch_.assign(face.begin(), face.end());
+    std::sort(scratch_.begin(), scratch_.end());
     scratch_.erase(std::unique(scratch_.begin(), scratch_.end()), scratch_.end());
     std::vector<bool> seen(scratch_.size(), false);
     for (std::uint32_t v : face) {
@@ -36,11 +34,26 @@ bool FaceList::add(std::vector<std::uint32_t>& face, Repeats repeats) {
     return false;
   }
   for (std::size_t i = 0; i < face.size(); ++i) {
-    const std::uint64_t a = face[i];
-    const std::uint64_t b = face[(i + 1) % face.size()];
-    edges_.push_back(a < b ? (a << 32) | b : (b << 32) | a);
+    edges_.push_back(edgeKey(face[i], face[(i + 1) % face.size()]));
   }
   return true;
+}
+
+bool hasRepeatedCorner(const std::uint32_t* c, std::size_t n, std::vector<std::uint32_t>& scratch) {
+  if (n == 3) {
+    return c[0] == c[1] || c[1] == c[2] || c[0] == c[2];
+  }
+  if (n <= 16) {
+    for (std::size_t i = 1; i < n; ++i) {
+      if (std::find(c, c + i, c[i]) != c + i) {
+        return true;
+      }
+    }
+    return false;
+  }
+  scratch.assign(c, c + n);
+  std::sort(scratch.begin(), scratch.end());
+  return std::adjacent_find(scratch.begin(), scratch.end()) != scratch.end();
 }
 
 std::size_t FaceList::unreferenced(std::size_t vertexCount) const {

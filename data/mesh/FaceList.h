@@ -34,8 +34,19 @@ private:
   std::size_t degenerate_ = 0;
 };
 
-// Of these edge keys ((smaller vertex << 32) | larger), how many distinct
-// ones occur more than twice (sorts them).
+// Whether a face lists some vertex twice (what a reader that drops such
+// faces checks). `scratch` is reused memory: a big face, and a hostile file
+// may list millions of corners in one, is checked by sorting a copy.
+bool hasRepeatedCorner(const std::uint32_t* corners, std::size_t n,
+                       std::vector<std::uint32_t>& scratch);
+
+// The key of the edge between two vertices, either way round.
+inline std::uint64_t edgeKey(std::uint64_t a, std::uint64_t b) {
+  return a < b ? (a << 32) | b : (b << 32) | a;
+}
+
+// Of these edge keys (edgeKey), how many distinct ones occur more than twice
+// (sorts them).
 std::size_t countEdgesOfMoreThanTwoFaces(std::vector<std::uint64_t> edges);
 
 } // namespace qv

@@ -47,6 +47,14 @@ bool cornersInside(const Id* connectivity, std::size_t begin, std::size_t end, s
 
 } // namespace
 
+double triangleArea(const double a[3], const double b[3], const double c[3]) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
+               z = u[0] * v[1] - u[1] * v[0];
+  return 0.5 * std::sqrt(x * x + y * y + z * z);
+}
+
 template <typename Id>
 double surfaceArea(const float* points, std::size_t nv, const Id* offsets, const Id* connectivity,
                    std::size_t faceCount) {
@@ -57,15 +65,18 @@ double surfaceArea(const float* points, std::size_t nv, const Id* offsets, const
     if (!cornersInside(connectivity, begin, end, nv)) {
       continue;
     }
-    const float* a = points + 3 * static_cast<std::size_t>(connectivity[begin]);
+    auto at = [&](std::size_t i, double p[3]) {
+      const float* q = points + 3 * static_cast<std::size_t>(connectivity[i]);
+      p[0] = q[0];
+      p[1] = q[1];
+      p[2] = q[2];
+    };
+    double a[3], b[3], c[3];
+    at(begin, a);
     for (std::size_t i = begin + 1; i + 1 < end; ++i) {
-      const float* b = points + 3 * static_cast<std::size_t>(connectivity[i]);
-      const float* c = points + 3 * static_cast<std::size_t>(connectivity[i + 1]);
-      const double u[3] = {double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2]};
-      const double v[3] = {double(c[0]) - a[0], double(c[1]) - a[1], double(c[2]) - a[2]};
-      const double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
-                   z = u[0] * v[1] - u[1] * v[0];
-      area += 0.5 * std::sqrt(x * x + y * y + z * z);
+      at(i, b);
+      at(i + 1, c);
+      area += triangleArea(a, b, c);
     }
   }
   return area;

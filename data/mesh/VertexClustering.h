@@ -36,6 +36,9 @@ ClusteredMesh clusterVertices(const float* points, std::size_t nv, const Id* off
                               const Id* connectivity, std::size_t faceCount,
                               const ClusterGrid& grid);
 
+// The area of triangle a b c.
+double triangleArea(const double a[3], const double b[3], const double c[3]);
+
 // The area of those faces (polygons fanned from their first corner), for
 // sizing the grid; corners outside [0, nv) are skipped with their face.
 template <typename Id>

@@ -40,11 +40,8 @@ std::uintmax_t sizeOf(const std::string& path) {
   throw MeshLoadError(path, "could not be read completely (it changed while loading?)");
 }
 
-} // namespace
-
-std::string readMeshFile(const std::string& path) {
-  std::ifstream in = openForReading(path);
-  const std::uintmax_t size = sizeOf(path);
+// The rest of an open file of `size` bytes, from its start.
+std::string readWhole(std::ifstream& in, std::uintmax_t size, const std::string& path) {
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::uintmax_t>(in.gcount()) != size) {
@@ -53,10 +50,12 @@ std::string readMeshFile(const std::string& path) {
   return bytes;
 }
 
+} // namespace
+
 MeshFileScan scanMeshFile(const std::string& path, const std::string& format) {
+  std::ifstream in = openForReading(path);
+  const std::uintmax_t size = sizeOf(path);
   if (format == "stl") {
-    std::ifstream in = openForReading(path);
-    const std::uintmax_t size = sizeOf(path);
     char header[84];
     in.read(header, sizeof header);
     const auto got = static_cast<std::size_t>(in.gcount());
@@ -76,8 +75,10 @@ MeshFileScan scanMeshFile(const std::string& path, const std::string& format) {
       }
       return stream.finish();
     }
+    in.clear();  // (a file under 84 bytes ended the header read)
+    in.seekg(0); // ASCII, or a broken binary one: read whole, as any other
   }
-  const std::string bytes = readMeshFile(path);
+  const std::string bytes = readWhole(in, size, path);
   return validateMeshBytes(format, bytes);
 }
 

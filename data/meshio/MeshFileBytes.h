@@ -7,13 +7,10 @@
 
 namespace qv {
 
-// The whole file. Throws MeshLoadError naming it (cannot be opened, empty,
-// changed while read).
-std::string readMeshFile(const std::string& path);
-
-// validateMeshBytes(format, readMeshFile(path)), but a binary STL is read a
+// validateMeshBytes(format, the file's bytes), but a binary STL is read a
 // chunk at a time (BinaryStlStream): the same scan without the whole file in
-// memory. Throws MeshLoadError for the file, MeshFormatError for its content.
+// memory. Throws MeshLoadError naming the file (cannot be opened, empty,
+// changed while read), MeshFormatError for its content.
 MeshFileScan scanMeshFile(const std::string& path, const std::string& format);
 
 } // namespace qv
