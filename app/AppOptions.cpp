@@ -74,13 +74,18 @@ void parseColoring(const QCommandLineParser& parser, const QCommandLineOption& c
     c.colormap = parser.value(colormap).trimmed().toLower().toStdString();
   }
   if (parser.isSet(range)) {
+    const QString value = parser.value(range).trimmed().toLower();
     double v[2] = {};
-    if (!parseNumbers(parser.value(range), 2, v)) {
-      o.error =
-          QStringLiteral("--range wants two numbers MIN,MAX, got '%1'").arg(parser.value(range));
+    if (const auto mode = autoRangeFromName(value.toStdString())) {
+      c.autoRange = *mode;
+    } else if (parseNumbers(value, 2, v)) {
+      c.range = std::array<double, 2>{v[0], v[1]};
+    } else {
+      o.error = QStringLiteral("--range wants two numbers MIN,MAX, or auto, full or percentile, "
+                               "got '%1'")
+                    .arg(parser.value(range));
       return;
     }
-    c.range = std::array<double, 2>{v[0], v[1]};
   }
   c.log = parser.isSet(logScale);
   c.scalarBar = parser.isSet(scalarBar);
@@ -147,7 +152,7 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("T"));
   const QCommandLineOption saveSession(
       QStringLiteral("save-session"),
-      QStringLiteral("Save the session at the end (K in --play-events adds key frames)."),
+      QStringLiteral("Save the session at the end (k in --play-events adds key frames)."),
       QStringLiteral("SESSION.json"));
   const QCommandLineOption paraview(
       QStringLiteral("export-paraview"),
@@ -204,9 +209,11 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("MAP"));
   const QCommandLineOption range(
       QStringLiteral("range"),
-      QStringLiteral("Map MIN..MAX over the colormap (default: the values' finite range);\n"
-                     "values outside take the end colours."),
-      QStringLiteral("MIN,MAX"));
+      QStringLiteral("Map MIN..MAX over the colormap; values outside take the end colours.\n"
+                     "Or how the range is taken from the values: full (all of them),\n"
+                     "percentile (1st to 99th), auto (default: the percentiles where a few\n"
+                     "outliers would leave the surface one colour, else full)."),
+      QStringLiteral("MIN,MAX|MODE"));
   const QCommandLineOption logScale(
       QStringLiteral("log"), QStringLiteral("A logarithmic colour scale (positive values)."));
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),

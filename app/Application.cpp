@@ -72,8 +72,7 @@ int runQuatview(int argc, char** argv) {
     for (const QString& f : options.files) {
       files.push_back(f.toStdString());
     }
-    return runInfoCommand(files, std::cout, std::cerr,
-                          options.coloring ? options.coloring->array : std::string());
+    return runInfoCommand(files, std::cout, std::cerr, options.coloring.value_or(Coloring{}));
   }
   if (!options.exportParaView.isEmpty()) {
     return runParaViewExport(options);
@@ -113,7 +112,7 @@ int runQuatview(int argc, char** argv) {
     if (options.files.isEmpty() && options.session.isEmpty()) {
       document.addSample();
     } else if (!options.files.isEmpty()) {
-      const QStringList errors = window.openFilesNow(options.files);
+      const QStringList errors = window.openFilesNow(options.files, false); // no undo step
       if (!errors.isEmpty()) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),
                              errors.join(QLatin1Char('\n')));

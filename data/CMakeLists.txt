@@ -42,6 +42,7 @@ add_library(quatview_fields STATIC
   fields/ColormapData.cpp
   fields/Coloring.cpp
   fields/FieldHistogram.cpp
+  fields/ScaleTicks.cpp
 )
 target_include_directories(quatview_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 quatview_target_options(quatview_fields)
@@ -108,6 +109,7 @@ add_library(quatview_data STATIC
   scene/Scene.cpp
   scene/MeshBuild.cpp
   scene/SceneColoring.cpp
+  scene/GeometryEdit.cpp
   batch/EventLog.cpp
   batch/StateDump.cpp
   paraview/ParaViewExport.cpp

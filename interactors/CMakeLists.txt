@@ -9,6 +9,7 @@ add_library(quatview_interactors STATIC
   MeasurementActors.cpp
   SurfaceProbe.cpp
   SurfaceColoring.cpp
+  ColorBar.cpp
   vtkQuatviewSurfaceMapper.cpp
   InspectionTools.cpp
   KeyBindings.cpp

@@ -7,6 +7,7 @@
 #include "SessionPlayback.h"
 #include "ViewController.h"
 #include "fileio/AtomicFile.h"
+#include "meshio/formats/VtkMessageCapture.h"
 #include "session/SessionFrames.h"
 #include "session/SessionInterpolation.h"
 
@@ -72,16 +73,29 @@ int exportVideo(OffscreenView& view, Scene& scene, const Session& session, const
   writer->SetRate(static_cast<int>(std::lround(fps)));
   writer->SetQuality(2);
   bool started = false;
+  // The encoder's own words (a file it cannot open, a size it refuses) go
+  // into the error, not only to stderr.
+  std::string encoderSays;
+  const auto capturing = [&](const auto& call) {
+    VtkMessageCapture capture;
+    capture.watch(writer);
+    call();
+    if (capture.failed() && encoderSays.empty()) {
+      encoderSays = capture.error();
+    }
+  };
   const int n = renderFrames(view, scene, session, fps, progress, [&](int) {
     grab->Modified();
-    if (!started) {
-      writer->Start();
-      started = true;
-    }
-    writer->Write();
+    capturing([&] {
+      if (!started) {
+        writer->Start();
+        started = true;
+      }
+      writer->Write();
+    });
   });
   if (started) {
-    writer->End();
+    capturing([&] { writer->End(); });
   }
   std::error_code ec;
   if (n < 0 || writer->GetError()) {
@@ -89,7 +103,11 @@ int exportVideo(OffscreenView& view, Scene& scene, const Session& session, const
     if (n < 0) {
       return -1;
     }
-    throw std::runtime_error(path + ": the video writer failed");
+    const int* size = view.window()->GetSize();
+    throw std::runtime_error(
+        path + ": the video encoder (Ogg/Theora) failed at " + std::to_string(size[0]) + "x" +
+        std::to_string(size[1]) + ": " +
+        (encoderSays.empty() ? std::string("it gave no reason") : encoderSays));
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {

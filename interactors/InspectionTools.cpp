@@ -11,7 +11,29 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
+
 namespace qv {
+namespace {
+// Up and to the right of the cursor, as a tooltip sits; flipped to the
+// left or below where that would leave the view, so it is never cut off.
+void placeBeside(vtkTextActor* label, vtkRenderer* renderer, int x, int y) {
+  constexpr int kOffsetX = 14, kOffsetY = 10;
+  double box[4] = {0, 0, 0, 0};
+  label->SetPosition(0, 0);
+  label->GetBoundingBox(renderer, box);
+  const double w = box[1] - box[0], h = box[3] - box[2];
+  const int* size = renderer->GetSize();
+  double px = x + kOffsetX, py = y + kOffsetY;
+  if (px + w > size[0] - 2) {
+    px = x - kOffsetX - w;
+  }
+  if (py + h > size[1] - 2) {
+    py = y - kOffsetY - h;
+  }
+  label->SetPosition(std::max(0.0, px), std::max(0.0, py));
+}
+} // namespace
 
 InspectionTools::InspectionTools(vtkRenderer* renderer, SceneRenderer& actors,
                                  ObjectMode& objectMode, vtkQuatviewTrackballStyle* style)
@@ -74,7 +96,7 @@ void InspectionTools::applySection(const SectionPlane& p) {
   }
   edits_.setSection(p);
   if (scene_ && !scene_->sectionKeepsAnything()) {
-    edits_.message("The section plane removes every face: Shift+C keeps the other side");
+    edits_.message("The section plane removes every face: C keeps the other side");
   }
   if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
     iren->Render();
@@ -94,7 +116,7 @@ void InspectionTools::toggleSection() {
   }
   vtkCamera* cam = renderer_->GetActiveCamera();
   const double* dop = cam->GetDirectionOfProjection();
-  edits_.message("Section plane on: P over its outline moves it, Shift+C flips it, c hides it");
+  edits_.message("Section plane on: p over its outline moves it, C flips it, c hides it");
   applySection(planeFacingView(style_->GetCameraState().center, Vec3(dop[0], dop[1], dop[2])));
 }
 
@@ -159,6 +181,10 @@ void InspectionTools::redrawPending() {
   }
 }
 
+vtkTextActor* InspectionTools::probeLabel() const {
+  return label_;
+}
+
 void InspectionTools::setProbe(bool on) {
   probe_ = on;
   if (!on) {
@@ -176,7 +202,7 @@ void InspectionTools::hover(int x, int y) {
   const auto reading = probeAt(renderer_, actors_, *scene_, x, y);
   if (reading) {
     label_->SetInput(probeText(*reading, true).c_str());
-    label_->SetPosition(x + 14, y + 10);
+    placeBeside(label_, renderer_, x, y);
   }
   label_->SetVisibility(reading ? 1 : 0);
   edits_.probed(reading);

@@ -55,6 +55,8 @@ public:
   bool probing() const { return probe_; }
   // A mouse move at (x, y) with no button down: reads the surface there.
   void hover(int x, int y);
+  // The label by the cursor (where it is placed, for tests).
+  vtkTextActor* probeLabel() const;
 
 private:
   void applySection(const SectionPlane& p);

@@ -8,7 +8,7 @@ namespace qv {
 
 const std::vector<KeyBinding>& keyBindings() {
   static const std::vector<KeyBinding> table = {
-      {"pP", KeyAction::PickToggle, "object", "P", "pick the object under the cursor / release it",
+      {"pP", KeyAction::PickToggle, "object", "p", "pick the object under the cursor / release it",
        true},
       {"rR", KeyAction::ResetView, "camera", "r", "reset view: frame all visible objects", false},
       {"x", KeyAction::ViewPlusX, "camera", "x", "view from +x", false},
@@ -19,9 +19,9 @@ const std::vector<KeyBinding>& keyBindings() {
       {"Z", KeyAction::ViewMinusZ, "camera", "Z", "view from -z", false},
       {"iI", KeyAction::Isometric, "camera", "i", "isometric view", false},
       {"oO", KeyAction::ToggleProjection, "camera", "o", "parallel / perspective", false},
-      {"kK", KeyAction::AddKeyframe, "session", "K", "add a keyframe", true},
+      {"kK", KeyAction::AddKeyframe, "session", "k", "add a key frame", true},
       {"c", KeyAction::ToggleSection, "inspect", "c",
-       "section plane through the centre, facing you / off (P over its outline moves it)", true},
+       "section plane through the centre, facing you / off (p over its outline moves it)", true},
       {"C", KeyAction::FlipSection, "inspect", "C", "flip the section plane: keep the other side",
        true},
       {"mM", KeyAction::Measure, "inspect", "m",

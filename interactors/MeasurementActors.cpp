@@ -1,7 +1,9 @@
 #include "MeasurementActors.h"
 
 #include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkCoordinate.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -11,6 +13,8 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace qv {
@@ -40,9 +44,17 @@ vtkPolyData* dataOf(vtkActor2D* a) {
 } // namespace
 
 MeasurementActors::MeasurementActors(vtkRenderer* renderer)
-    : renderer_(renderer), lines_(overlayActor(renderer)), dots_(overlayActor(renderer)) {}
+    : renderer_(renderer), lines_(overlayActor(renderer)), dots_(overlayActor(renderer)),
+      beforeRender_(vtkSmartPointer<vtkCallbackCommand>::New()) {
+  beforeRender_->SetClientData(this);
+  beforeRender_->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    static_cast<MeasurementActors*>(self)->layoutLabels();
+  });
+  renderer_->AddObserver(vtkCommand::StartEvent, beforeRender_);
+}
 
 MeasurementActors::~MeasurementActors() {
+  renderer_->RemoveObserver(beforeRender_);
   clear();
   renderer_->RemoveActor2D(lines_);
   renderer_->RemoveActor2D(dots_);
@@ -50,9 +62,53 @@ MeasurementActors::~MeasurementActors() {
 
 void MeasurementActors::clear() {
   for (auto& l : labels_) {
-    renderer_->RemoveActor2D(l);
+    renderer_->RemoveActor2D(l.actor);
   }
   labels_.clear();
+}
+
+std::array<double, 4> MeasurementActors::labelBox(std::size_t i) const {
+  return i < labels_.size() ? labels_[i].box : std::array<double, 4>{};
+}
+
+void MeasurementActors::layoutLabels() {
+  // Places along each line, from its middle out, and a line's height above
+  // or below the middle: the first that no earlier label covers.
+  constexpr double kAlong[] = {0.5, 0.35, 0.65, 0.2, 0.8};
+  constexpr int kAcross[] = {0, 1, -1};
+  std::vector<std::array<double, 4>> taken;
+  for (Label& l : labels_) {
+    double box[4] = {0, 0, 0, 0};
+    l.actor->GetBoundingBox(renderer_, box);
+    const double w = box[1] - box[0], h = box[3] - box[2];
+    std::optional<std::array<double, 4>> chosen, middle;
+    for (int k = 0; k < 3 && !chosen; ++k) {
+      for (const double t : kAlong) {
+        const Vec3 p = l.a + t * (l.b - l.a);
+        renderer_->SetWorldPoint(p.x, p.y, p.z, 1.0);
+        renderer_->WorldToDisplay();
+        const double* d = renderer_->GetDisplayPoint();
+        const double y = d[1] + kAcross[k] * (h + 2.0);
+        const std::array<double, 4> candidate = {d[0], y, d[0] + w, y + h};
+        if (!middle) {
+          middle = candidate; // where it goes when no place is free
+        }
+        const bool overlaps = std::any_of(taken.begin(), taken.end(), [&](const auto& o) {
+          return candidate[0] < o[2] && candidate[2] > o[0] && candidate[1] < o[3] &&
+                 candidate[3] > o[1];
+        });
+        if (!overlaps) {
+          chosen = candidate;
+          break;
+        }
+      }
+    }
+    const std::array<double, 4> at = chosen ? *chosen : *middle;
+    l.actor->SetDisplayPosition(static_cast<int>(std::lround(at[0])),
+                                static_cast<int>(std::lround(at[1])));
+    l.box = at;
+    taken.push_back(at);
+  }
 }
 
 void MeasurementActors::sync(const Scene& scene, const std::optional<Vec3>& pending) {
@@ -80,17 +136,14 @@ void MeasurementActors::sync(const Scene& scene, const std::optional<Vec3>& pend
     std::snprintf(text, sizeof text, "%s: %.4g", m.name.c_str(), glm::length(*b - *a));
     auto label = vtkSmartPointer<vtkTextActor>::New();
     label->SetInput(text);
-    const Vec3 mid = 0.5 * (*a + *b);
-    label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-    label->GetPositionCoordinate()->SetValue(mid.x, mid.y, mid.z);
-    label->PickableOff();
+    label->PickableOff(); // placed by layoutLabels() before each frame
     vtkTextProperty* tp = label->GetTextProperty();
     tp->SetFontSize(15);
     tp->SetColor(1, 1, 1);
     tp->SetBackgroundColor(0.1, 0.1, 0.12);
     tp->SetBackgroundOpacity(0.7);
     renderer_->AddActor2D(label);
-    labels_.push_back(label);
+    labels_.push_back({label, *a, *b, {}});
   }
   if (pending) {
     dot(*pending);

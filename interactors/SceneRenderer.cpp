@@ -1,5 +1,6 @@
 #include "SceneRenderer.h"
 
+#include "ColorBar.h"
 #include "LevelOfDetail.h"
 #include "MeasurementActors.h"
 #include "SectionPlaneOutline.h"
@@ -23,14 +24,18 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
+#include <vtkShaderProperty.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <string>
 
 namespace qv {
 namespace {
+constexpr double kInsideAmbient = 0.25, kInsideDiffuse = 0.75;
+
 vtkSmartPointer<vtkActor> lineActor(vtkAlgorithm* source, double r, double g, double b) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputConnection(source->GetOutputPort());
@@ -44,6 +49,23 @@ vtkSmartPointer<vtkActor> lineActor(vtkAlgorithm* source, double r, double g, do
 }
 } // namespace
 
+// GLSL after VTK's colour code (the pre-replacement keeps its tag first):
+// back faces take kSectionInsideColor, lit as the inside_ property is.
+static std::string insideColorShader() {
+  char code[512];
+  std::snprintf(code, sizeof code,
+                "//VTK::Color::Impl\n"
+                "  if (!gl_FrontFacing) {\n"
+                "    ambientColor = %.4f * vec3(%.4f, %.4f, %.4f);\n"
+                "    diffuseColor = %.4f * vec3(%.4f, %.4f, %.4f);\n"
+                "    specularColor = vec3(0.0);\n"
+                "  }\n",
+                kInsideAmbient, kSectionInsideColor.x, kSectionInsideColor.y, kSectionInsideColor.z,
+                kInsideDiffuse, kSectionInsideColor.x, kSectionInsideColor.y,
+                kSectionInsideColor.z);
+  return code;
+}
+
 void toVtkMatrix(const Mat4& m, double out[16]) {
   const auto rows = toRowMajor(m);
   std::copy(rows.begin(), rows.end(), out);
@@ -54,11 +76,12 @@ SceneRenderer::SceneRenderer(vtkRenderer* renderer)
       clipPlanes_(vtkSmartPointer<vtkPlaneCollection>::New()),
       inside_(vtkSmartPointer<vtkProperty>::New()),
       outline_(std::make_unique<SectionPlaneOutline>(renderer)),
-      measurements_(std::make_unique<MeasurementActors>(renderer)) {
+      measurements_(std::make_unique<MeasurementActors>(renderer)),
+      colorBar_(std::make_unique<ColorBar>(renderer)) {
   clipPlanes_->AddItem(clipPlane_);
   inside_->SetColor(kSectionInsideColor.x, kSectionInsideColor.y, kSectionInsideColor.z);
-  inside_->SetAmbient(0.25);
-  inside_->SetDiffuse(0.75);
+  inside_->SetAmbient(kInsideAmbient);
+  inside_->SetDiffuse(kInsideDiffuse);
   inside_->SetSpecular(0.0);
   setBackground(kDefaultBackgroundBottom, kDefaultBackgroundTop);
   renderer_->AutomaticLightCreationOn(); // VTK's default light is a headlight
@@ -164,6 +187,20 @@ void SceneRenderer::applyClip(Entry& e) {
     }
   }
   e.surface->SetBackfaceProperty(on ? inside_.Get() : nullptr);
+  // A back face VTK colours from scalars (a field's colouring, a file's
+  // colours) ignores the backface property: the inside of a cut took the
+  // data's colours and could not be told from the outside (issue 27). The
+  // fragment shader gives back faces the inside colour after VTK's colour
+  // code, whatever it took the colour from.
+  vtkShaderProperty* shader = e.surface->GetShaderProperty();
+  if (on != e.insideShader) {
+    if (on) {
+      shader->AddFragmentShaderReplacement("//VTK::Color::Impl", true, insideColorShader(), false);
+    } else {
+      shader->ClearFragmentShaderReplacement("//VTK::Color::Impl", true);
+    }
+    e.insideShader = on;
+  }
 }
 
 void SceneRenderer::updateMeasurements(const Scene& scene) {
@@ -287,8 +324,8 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   applyClip(e);
 }
 
-vtkScalarBarActor* SceneRenderer::scalarBar() const {
-  return scalarBar_;
+ColorBar& SceneRenderer::colorBar() const {
+  return *colorBar_;
 }
 
 void SceneRenderer::updateScalarBar(const Scene& scene) {
@@ -303,48 +340,16 @@ void SceneRenderer::updateScalarBar(const Scene& scene) {
     }
   }
   if (shown == nullptr) {
-    if (scalarBar_) {
-      scalarBar_->SetVisibility(0);
-    }
+    colorBar_->hide();
     return;
   }
-  if (!scalarBar_) {
-    scalarBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
-    scalarBar_->SetNumberOfLabels(5);
-    scalarBar_->SetMaximumWidthInPixels(90);
-    scalarBar_->SetPosition(0.90, 0.12);
-    scalarBar_->SetWidth(0.08);
-    scalarBar_->SetHeight(0.72);
-    scalarBar_->PickableOff();
-    scalarBar_->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* t :
-         {scalarBar_->GetTitleTextProperty(), scalarBar_->GetLabelTextProperty()}) {
-      t->SetFontSize(13);
-      t->SetColor(0.92, 0.93, 0.95);
-      t->ShadowOff();
-      t->BoldOff();
-      t->ItalicOff();
-    }
-    scalarBar_->SetNanAnnotation("NaN");
-    renderer_->AddActor2D(scalarBar_);
-  }
-  std::string title = object->coloring.array;
-  if (object->colorField && object->colorField->components > 1) {
-    title += object->coloring.component < 0
-                 ? " (magnitude)"
-                 : " [" + std::to_string(object->coloring.component) + "]";
-  }
-  if (object->coloring.log) {
-    title += " (log)";
-  }
-  scalarBar_->SetTitle(title.c_str());
-  // VTK 9.1 spaces a log bar's inner labels linearly (wrong values at their
-  // places): a log bar is labelled at its two ends only.
-  scalarBar_->SetNumberOfLabels(object->coloring.log ? 2 : 5);
-  // The NaN swatch only when there are such values to explain.
-  scalarBar_->SetDrawNanAnnotation(shown->hasNonFinite());
-  scalarBar_->SetLookupTable(shown->transferFunction());
-  scalarBar_->SetVisibility(1);
+  ColorBar::Content c;
+  c.title =
+      colorBarTitle(object->coloring, object->colorField ? object->colorField->components : 1);
+  c.scale = shown->scale();
+  c.colors = shown->transferFunction();
+  c.nanSwatch = shown->hasNonFinite(); // the NaN swatch only when there are such values
+  colorBar_->show(std::move(c));
 }
 
 vtkActor* SceneRenderer::actor(std::size_t index) const {

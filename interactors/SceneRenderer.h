@@ -23,10 +23,10 @@ class vtkPolyData;
 class vtkProp;
 class vtkProperty;
 class vtkRenderer;
-class vtkScalarBarActor;
 
 namespace qv {
 
+class ColorBar;
 class MeasurementActors;
 class SectionPlaneOutline;
 class SurfaceColoring;
@@ -59,9 +59,9 @@ public:
   // Refreshes one object's transform, visibility, colour (or colouring by
   // a field) and display style.
   void updateObject(const Scene& scene, std::size_t index);
-  // The colour bar of the first visible object whose colouring asks for one
-  // (null until one does); hidden when none does.
-  vtkScalarBarActor* scalarBar() const;
+  // The colour bar of the first visible object whose colouring asks for one;
+  // hidden when none does.
+  ColorBar& colorBar() const;
 
   vtkActor* actor(std::size_t index) const;
   // The scene index of a picked prop, or -1.
@@ -118,7 +118,8 @@ private:
     // A proxy being made in the background, of the polydata at proxyBuildOf.
     std::shared_ptr<std::future<vtkSmartPointer<vtkPolyData>>> proxyBuild;
     vtkMTimeType proxyBuildOf = 0;
-    bool clipped = true; // the object's flag as of its last updateObject()
+    bool clipped = true;       // the object's flag as of its last updateObject()
+    bool insideShader = false; // back faces take the inside colour in the shader
     std::shared_ptr<SurfaceColoring> coloring;
   };
   Entry makeEntry(const SceneObject& o);
@@ -149,7 +150,7 @@ private:
   std::unique_ptr<SectionPlaneOutline> outline_;
   std::unique_ptr<MeasurementActors> measurements_;
   std::optional<MeasureEnd> pending_;
-  vtkSmartPointer<vtkScalarBarActor> scalarBar_;
+  std::unique_ptr<ColorBar> colorBar_;
 };
 
 // Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.

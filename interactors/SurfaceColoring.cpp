@@ -132,8 +132,13 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
     field_ = o.colorField;
     component_ = o.coloring.component;
   }
-  const ColorScale scale = colorScale(o.coloring, *f);
-  lut_ = makeTransferFunction(o.coloring, scale.valid ? scale : ColorScale{0.0, 1.0, false, true});
+  scale_ = colorScale(o.coloring, *f);
+  ColorScale mapped = scale_;
+  if (!mapped.valid) { // no value to map (all NaN): any scale draws them in the NaN colour
+    mapped = ColorScale{};
+    mapped.valid = true;
+  }
+  lut_ = makeTransferFunction(o.coloring, mapped);
   mapper->SetLookupTable(lut_);
   mapper->UseLookupTableScalarRangeOn();
   mapper->SetColorModeToMapScalars();

@@ -35,6 +35,8 @@ public:
   void apply(const SceneObject& o, vtkMapper* mapper);
   bool active() const { return active_; }
   vtkColorTransferFunction* transferFunction() const;
+  // The scale the values are mapped over (colorScale() of the colouring).
+  const ColorScale& scale() const { return scale_; }
   // Whether some value drawn is NaN or infinite (the bar then explains the NaN colour).
   bool hasNonFinite() const { return nonFinite_; }
 
@@ -57,6 +59,7 @@ private:
   std::shared_ptr<const FieldArray> field_;
   int component_ = kMagnitude;
   Coloring applied_; // the settings the transfer function was made for
+  ColorScale scale_;
   bool active_ = false;
   bool nonFinite_ = false;
 };

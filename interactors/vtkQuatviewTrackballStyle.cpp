@@ -520,6 +520,11 @@ void vtkQuatviewTrackballStyle::OnKeyPress() {
     this->InvokeEvent(qv::ReleasePickRequestEvent);
     return;
   }
+  // A key with Ctrl or Alt is the window's (Ctrl+Shift+Z is redo, not the
+  // view from -Z): no binding of the view acts on it.
+  if (this->ModifiedKey()) {
+    return;
+  }
   // Keys without a character (arrows) come from the binding table too.
   const qv::KeySymBinding* binding =
       qv::findKeySymBinding(sym, this->Interactor->GetShiftKey() != 0);
@@ -534,7 +539,7 @@ void vtkQuatviewTrackballStyle::OnChar() {
   // Keys come from one table (KeyBindings.h). VTK's default bindings (e/q
   // quit, 3 stereo, p pick, w/s, j/t, f, u) are deliberately not inherited:
   // a key the table does not name does nothing.
-  if (!this->Interactor) {
+  if (!this->Interactor || this->ModifiedKey()) {
     return;
   }
   const int* pos = this->Interactor->GetEventPosition();
@@ -544,6 +549,11 @@ void vtkQuatviewTrackballStyle::OnChar() {
     return; // object mode: the camera is frozen, keys included
   }
   this->RunKeyAction(binding->action);
+}
+
+bool vtkQuatviewTrackballStyle::ModifiedKey() const {
+  return this->Interactor &&
+         (this->Interactor->GetControlKey() != 0 || this->Interactor->GetAltKey() != 0);
 }
 
 void vtkQuatviewTrackballStyle::RunKeyAction(qv::KeyAction action) {

@@ -87,6 +87,8 @@ public:
   void Spin() override; // VTK's name for turning about the view axis: our roll
   // What a key of the binding table does (also for menus that mirror keys).
   void RunKeyAction(qv::KeyAction action);
+  // Ctrl or Alt held: the key belongs to the window's shortcuts, not to a binding.
+  bool ModifiedKey() const;
 
   // The camera applied from the state (also after the renderer changes).
   void ApplyCamera();

@@ -48,6 +48,7 @@ target_link_libraries(quatview_test_shapes PUBLIC quatview_data)
 quatview_target_options(quatview_test_shapes)
 
 add_subdirectory(math)
+add_subdirectory(fields)
 add_subdirectory(meshio)
 add_subdirectory(compute)
 add_subdirectory(interactors)

@@ -21,6 +21,10 @@ add_library(quatview_widgets STATIC
   InspectionEdits.cpp
   InspectionActions.cpp
   MeasurementsDock.cpp
+  WindowStatusBar.cpp
+  ObjectActions.cpp
+  QuitQuestion.cpp
+  RecentFiles.cpp
   MainWindow.cpp
 )
 target_include_directories(quatview_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

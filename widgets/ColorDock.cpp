@@ -1,5 +1,6 @@
 #include "ColorDock.h"
 
+#include "DockScroll.h"
 #include "FieldHistogramView.h"
 #include "SceneDocument.h"
 #include "compute/ComputedFields.h"
@@ -22,14 +23,23 @@ constexpr int kBins = 48;
 QString number(double v) {
   return QString::number(v, 'g', 6);
 }
+
+// A range field shows its number from the start (a long one is cut on the
+// right, never shows only its tail) and the whole value as its tooltip.
+void showNumber(QLineEdit* e, const QString& text, double exact) {
+  e->setText(text);
+  e->setCursorPosition(0);
+  e->setToolTip(text.isEmpty() ? QString() : QString::number(exact, 'g', 17));
+}
 } // namespace
 
 ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
     : QDockWidget(tr("Colour"), parent), document_(document), array_(new QComboBox),
       component_(new QComboBox), colormap_(new QComboBox),
-      automatic_(new QCheckBox(tr("Automatic"))), min_(new QLineEdit), max_(new QLineEdit),
-      log_(new QCheckBox(tr("Log scale"))), scalarBar_(new QCheckBox(tr("Colour bar"))),
-      values_(new QLabel), problem_(new QLabel), histogram_(new FieldHistogramView) {
+      automatic_(new QCheckBox(tr("Automatic"))), autoKind_(new QComboBox), min_(new QLineEdit),
+      max_(new QLineEdit), log_(new QCheckBox(tr("Log scale"))),
+      scalarBar_(new QCheckBox(tr("Colour bar"))), values_(new QLabel), problem_(new QLabel),
+      histogram_(new FieldHistogramView) {
   setObjectName(QStringLiteral("ColorDock"));
   array_->setObjectName(QStringLiteral("colorByBox"));
   colormap_->setObjectName(QStringLiteral("colormapBox"));
@@ -43,14 +53,32 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   }
   min_->setPlaceholderText(tr("min"));
   max_->setPlaceholderText(tr("max"));
+  min_->setObjectName(QStringLiteral("rangeMin"));
+  max_->setObjectName(QStringLiteral("rangeMax"));
+  // Wide enough for "-0.00175555" or "-1195.52" whole.
+  const int numberWidth = min_->fontMetrics().horizontalAdvance(QStringLiteral("-0.00175555")) + 12;
+  min_->setMinimumWidth(numberWidth);
+  max_->setMinimumWidth(numberWidth);
+  autoKind_->setObjectName(QStringLiteral("autoRangeBox"));
+  autoKind_->addItem(tr("clip outliers"), static_cast<int>(AutoRange::Smart));
+  autoKind_->addItem(tr("full range"), static_cast<int>(AutoRange::Full));
+  autoKind_->addItem(tr("1-99 %"), static_cast<int>(AutoRange::Percentile));
+  autoKind_->setToolTip(tr("How the automatic range is taken from the values: the 1st to 99th "
+                           "percentile where a few outliers would leave the surface one colour "
+                           "(the default), always the whole range, or always the percentiles. "
+                           "Values beyond take the end colours."));
   values_->setWordWrap(true);
   problem_->setWordWrap(true);
   problem_->setStyleSheet(QStringLiteral("color: #d9534f"));
 
   auto* range = new QHBoxLayout;
   range->addWidget(automatic_);
-  range->addWidget(min_, 1);
-  range->addWidget(max_, 1);
+  range->addWidget(autoKind_, 1);
+  range->addStretch(0);
+  auto* numbers = new QHBoxLayout;
+  numbers->addWidget(min_, 1);
+  numbers->addWidget(new QLabel(QStringLiteral("..")));
+  numbers->addWidget(max_, 1);
   auto* checks = new QHBoxLayout;
   checks->addWidget(log_);
   checks->addWidget(scalarBar_);
@@ -59,6 +87,7 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   form->addRow(tr("Component"), component_);
   form->addRow(tr("Colormap"), colormap_);
   form->addRow(tr("Range"), range);
+  form->addRow(QString(), numbers);
   form->addRow(QString(), checks);
   auto* box = new QVBoxLayout;
   box->addLayout(form);
@@ -67,7 +96,7 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   box->addWidget(problem_);
   auto* w = new QWidget;
   w->setLayout(box);
-  setWidget(w);
+  setWidget(scrollable(w));
 
   auto edited = [this] {
     if (!updating_) {
@@ -83,6 +112,7 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   connect(component_, qOverload<int>(&QComboBox::activated), this, edited);
   connect(colormap_, qOverload<int>(&QComboBox::activated), this, edited);
   connect(automatic_, &QCheckBox::toggled, this, edited);
+  connect(autoKind_, qOverload<int>(&QComboBox::activated), this, edited);
   connect(min_, &QLineEdit::editingFinished, this, edited);
   connect(max_, &QLineEdit::editingFinished, this, edited);
   connect(log_, &QCheckBox::toggled, this, edited);
@@ -132,6 +162,7 @@ Coloring ColorDock::fromControls() const {
   c.colormap = colormap_->currentText().toStdString();
   c.log = log_->isChecked();
   c.scalarBar = scalarBar_->isChecked();
+  c.autoRange = static_cast<AutoRange>(autoKind_->currentData().toInt());
   if (!automatic_->isChecked()) {
     bool a = false, b = false;
     const double lo = QLocale::c().toDouble(min_->text(), &a);
@@ -158,7 +189,8 @@ void ColorDock::refresh() {
   }
   const QSignalBlocker blocks[] = {QSignalBlocker(array_),    QSignalBlocker(component_),
                                    QSignalBlocker(colormap_), QSignalBlocker(automatic_),
-                                   QSignalBlocker(log_),      QSignalBlocker(scalarBar_)};
+                                   QSignalBlocker(autoKind_), QSignalBlocker(log_),
+                                   QSignalBlocker(scalarBar_)};
   updating_ = true;
   const Scene& scene = document_->scene();
   const bool valid = index_ >= 0 && index_ < static_cast<int>(scene.size());
@@ -189,6 +221,7 @@ void ColorDock::refresh() {
   log_->setChecked(c.log);
   scalarBar_->setChecked(c.scalarBar);
   automatic_->setChecked(!c.range);
+  autoKind_->setCurrentIndex(std::max(0, autoKind_->findData(static_cast<int>(c.autoRange))));
   const FieldArray* f = c.active() ? o.colorField.get() : nullptr;
   component_->clear();
   component_->addItem(tr("Magnitude"), kMagnitude);
@@ -201,9 +234,10 @@ void ColorDock::refresh() {
                      static_cast<QWidget*>(log_), static_cast<QWidget*>(scalarBar_)}) {
     w->setEnabled(f != nullptr);
   }
+  autoKind_->setEnabled(f != nullptr && !c.range);
   if (f == nullptr) {
-    min_->clear();
-    max_->clear();
+    showNumber(min_, QString(), 0.0);
+    showNumber(max_, QString(), 0.0);
     min_->setEnabled(false);
     max_->setEnabled(false);
     values_->setText(c.active() ? tr("'%1' cannot be shown.").arg(QString::fromStdString(c.array))
@@ -216,8 +250,8 @@ void ColorDock::refresh() {
   const ColorScale scale = colorScale(c, *f);
   min_->setEnabled(c.range.has_value());
   max_->setEnabled(c.range.has_value());
-  min_->setText(scale.valid ? number(scale.min) : QString());
-  max_->setText(scale.valid ? number(scale.max) : QString());
+  showNumber(min_, scale.valid ? number(scale.min) : QString(), scale.min);
+  showNumber(max_, scale.valid ? number(scale.max) : QString(), scale.max);
   QString text =
       r.valid() ? tr("Values %1 .. %2, mean %3; %4 values, one per %5")
                       .arg(number(r.min), number(r.max), number(r.mean))
@@ -227,9 +261,22 @@ void ColorDock::refresh() {
   if (r.nonFinite > 0) {
     text += tr("; %1 NaN or infinite, drawn magenta").arg(r.nonFinite);
   }
+  if (scale.valid) {
+    // Which range is in use, and what it leaves out.
+    text += tr(". Colours over %1 .. %2 (%3)")
+                .arg(number(scale.min), number(scale.max),
+                     QString::fromLatin1(colorScaleKindName(scale.kind)));
+    const std::size_t beyond = valuesBeyond(*f, c.component, scale);
+    if (beyond > 0) {
+      text += tr(": %1 values beyond it take the end colours").arg(beyond);
+    }
+    if (!scale.categories.empty()) {
+      text += tr("; %1 categories").arg(scale.categories.size());
+    }
+  }
   values_->setText(text);
   histogram_->setHistogram(fieldHistogram(*f, c.component, scale, kBins),
-                           QString::fromStdString(c.colormap));
+                           QString::fromStdString(c.colormap), scale);
   updating_ = false;
 }
 

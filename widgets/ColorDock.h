@@ -28,6 +28,7 @@ public:
   QComboBox* arrayBox() const { return array_; }
   QComboBox* colormapBox() const { return colormap_; }
   QCheckBox* automaticBox() const { return automatic_; }
+  QComboBox* autoRangeBox() const { return autoKind_; }
   QLineEdit* minEdit() const { return min_; }
   QLineEdit* maxEdit() const { return max_; }
   QCheckBox* scalarBarBox() const { return scalarBar_; }
@@ -46,6 +47,7 @@ private:
   QComboBox* component_;
   QComboBox* colormap_;
   QCheckBox* automatic_;
+  QComboBox* autoKind_;
   QLineEdit* min_;
   QLineEdit* max_;
   QCheckBox* log_;

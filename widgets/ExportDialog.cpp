@@ -45,6 +45,20 @@ ExportDialog::ExportDialog(const QString& title, double fps, int width, int heig
   form->addRow(buttons);
 }
 
+void ExportDialog::accept() {
+  // Enter in a field confirms the dialog with what was typed: it is taken
+  // and made even here too, whatever order the field's own editingFinished
+  // comes in, so the numbers shown are the ones exported.
+  for (QAbstractSpinBox* box :
+       {static_cast<QAbstractSpinBox*>(fps_), static_cast<QAbstractSpinBox*>(width_),
+        static_cast<QAbstractSpinBox*>(height_)}) {
+    box->interpretText();
+  }
+  width_->setValue(evenSize(width_->value()));
+  height_->setValue(evenSize(height_->value()));
+  QDialog::accept();
+}
+
 double ExportDialog::fps() const {
   return fps_->value();
 }

@@ -21,6 +21,8 @@ public:
   // The nearest even size not above n (at least 2).
   static int evenSize(int n);
 
+  void accept() override;
+
 private:
   QDoubleSpinBox* fps_;
   QSpinBox* width_;

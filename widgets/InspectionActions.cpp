@@ -33,12 +33,12 @@ void InspectionActions::populate(QMenu* menu) {
   // The menu items run what the keys run, at the active view (the keys are
   // shown as hints, not shortcuts: single keys belong to the view under the
   // pointer, ViewKeyForwarder).
-  section_ = menu->addAction(tr("&Section Plane\tC"), this, [this] {
+  section_ = menu->addAction(tr("&Section Plane\tc"), this, [this] {
     area_->activeView()->controller().inspection().toggleSection();
   });
   section_->setObjectName(QStringLiteral("actionSectionPlane"));
   section_->setCheckable(true);
-  flip_ = menu->addAction(tr("&Flip Section Plane\tShift+C"), this,
+  flip_ = menu->addAction(tr("&Flip Section Plane\tC"), this,
                           [this] { area_->activeView()->controller().inspection().flipSection(); });
   flip_->setObjectName(QStringLiteral("actionFlipSection"));
   QAction* pick =
@@ -55,7 +55,7 @@ void InspectionActions::populate(QMenu* menu) {
   cutObject_->setCheckable(true);
   connect(menu, &QMenu::aboutToShow, this, &InspectionActions::syncChecks);
   menu->addSeparator();
-  probe_ = menu->addAction(tr("&Probe\tV"), this, [this](bool on) {
+  probe_ = menu->addAction(tr("&Probe\tv"), this, [this](bool on) {
     area_->activeView()->controller().inspection().setProbe(on);
   });
   probe_->setObjectName(QStringLiteral("actionProbe"));

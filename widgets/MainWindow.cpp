@@ -7,8 +7,11 @@
 #include "MeasurementsDock.h"
 #include "MeshInfoDock.h"
 #include "MeshLoadJob.h"
+#include "ObjectActions.h"
 #include "ObjectMode.h"
 #include "ParaViewActions.h"
+#include "QuitQuestion.h"
+#include "RecentFiles.h"
 #include "RenderView.h"
 #include "SceneDock.h"
 #include "SceneDocument.h"
@@ -22,6 +25,7 @@
 #include "ViewArea.h"
 #include "ViewController.h"
 #include "ViewKeyForwarder.h"
+#include "WindowStatusBar.h"
 #include "batch/EventLog.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
@@ -44,15 +48,29 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUndoStack>
+
+#include <cstdio>
 
 namespace qv {
 namespace {
-constexpr int kMaxRecent = 10;
-constexpr int kLayoutVersion = 4; // docks as in createDocks() (3: Measurements, 4: Colour)
+constexpr int kLayoutVersion = 5; // docks as in createDocks() (4: Colour, 5: Measurements tabbed)
 constexpr int kDockColumnWidth = 280;
+// The platform's redo keys and Ctrl+Shift+Z, each once: a sequence bound
+// twice to one action is "ambiguous" to Qt, which then triggers nothing (on
+// X11 QKeySequence::Redo is Ctrl+Shift+Z already).
+QList<QKeySequence> redoShortcuts() {
+  QList<QKeySequence> keys = QKeySequence::keyBindings(QKeySequence::Redo);
+  const QKeySequence ctrlShiftZ(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
+  if (!keys.contains(ctrlShiftZ)) {
+    keys << ctrlShiftZ;
+  }
+  return keys;
+}
 bool isMeshPath(const QString& path) {
   return isSupportedMeshExtension(QFileInfo(path).suffix().toLower().toStdString());
 }
@@ -71,7 +89,7 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   inspection_ = new InspectionActions(this, document_, area_, [this] { return currentObject(); });
   createDocks();
   createMenus();
-  createStatusBar();
+  status_ = new WindowStatusBar(statusBar());
   for (int i = 0; i < area_->viewCount(); ++i) {
     connectView(area_->view(i));
   }
@@ -90,10 +108,13 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
   connect(document_, &SceneDocument::objectChanged, this, [this](int i) {
     area_->updateObject(i);
     updateStatus();
+    if (i == currentObject()) {
+      viewActions_->syncDisplayStyle();
+    }
+    updateTitle();
   });
-  connect(document_, &SceneDocument::warnings, this, [this](const QStringList& w) {
-    statusBar()->showMessage(w.join(QStringLiteral("; ")), 10000);
-  });
+  connect(document_, &SceneDocument::warnings, this,
+          [this](const QStringList& w) { showStatus(w.join(QStringLiteral("; ")), 10000); });
   // A mesh built behind its first frame: drawn again only when it differs
   // from the file's arrays (its polydata is new).
   connect(document_, &SceneDocument::meshBuilt, this, [this](int i, bool replaced) {
@@ -108,10 +129,11 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
           [this](const QString& error) { showErrors(tr("Could not open"), {error}); });
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this,
           [this](bool clean) { setWindowModified(!clean); });
+  connect(sessionActions_, &SessionActions::pathChanged, this, &MainWindow::updateTitle);
   connect(sessionActions_, &SessionActions::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 15000); });
+          [this](const QString& text) { showStatus(text, 15000); });
   connect(inspection_, &InspectionActions::message, this,
-          [this](const QString& text, int ms) { statusBar()->showMessage(text, ms); });
+          [this](const QString& text, int ms) { showStatus(text, ms); });
   // Single keys reach the view under the pointer whatever has the focus.
   keys_ = new ViewKeyForwarder(area_, this);
   qApp->installEventFilter(keys_);
@@ -146,11 +168,12 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, infoDock_);
   tabifyDockWidget(infoDock_, transformDock_);
   tabifyDockWidget(transformDock_, colorDock_);
+  // A tab beside the Scene list, there from the start: the first
+  // measurement raises it without resizing the view (a dock appearing beside
+  // the view made the model jump).
+  tabifyDockWidget(sceneDock_, inspection_->measurementsDock());
+  sceneDock_->raise();
   infoDock_->raise();
-  // On the right, shown by Inspect > Measurements or the first measurement:
-  // the default window keeps its one column of docks.
-  addDockWidget(Qt::RightDockWidgetArea, inspection_->measurementsDock());
-  inspection_->measurementsDock()->hide();
   connect(inspection_->edits(), &InspectionEdits::sectionChanged, sceneDock_,
           &SceneDock::refreshSectionRow);
   connect(sceneDock_, &SceneDock::sectionToggled, inspection_->edits(),
@@ -165,6 +188,9 @@ void MainWindow::createDocks() {
     infoDock_->showObject(i);
     transformDock_->setObject(i);
     colorDock_->setObject(i);
+    if (viewActions_) {
+      viewActions_->syncDisplayStyle();
+    }
   });
   connect(document_, &SceneDocument::geometryChanged, infoDock_, [this](int i) {
     if (i == currentObject()) {
@@ -205,7 +231,7 @@ void MainWindow::createMenus() {
   QAction* undo = named(document_->undoStack()->createUndoAction(this, tr("&Undo")), "actionUndo");
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = named(document_->undoStack()->createRedoAction(this, tr("&Redo")), "actionRedo");
-  redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+  redo->setShortcuts(redoShortcuts());
   edit->addAction(undo);
   edit->addAction(redo);
   sessionActions_->populateEdit(edit);
@@ -227,34 +253,9 @@ void MainWindow::createMenus() {
   }
 
   QMenu* object = menuBar()->addMenu(tr("&Object"));
-  named(object->addAction(tr("&Pick / Release Object Under Cursor\tP"), this,
-                          [this] {
-                            // The same path as the P key: at the cursor in the active view.
-                            RenderView* v = activeView();
-                            const QPoint p = v->vtkWidget()->mapFromGlobal(QCursor::pos());
-                            const int h = v->vtkWidget()->height();
-                            v->controller().objectMode().togglePick(p.x(), h - 1 - p.y());
-                            v->render();
-                          }),
-        "actionPick");
-  named(object->addAction(tr("Select Current Object"), this,
-                          [this] {
-                            if (currentObject() >= 0) {
-                              activeView()->controller().objectMode().select(
-                                  static_cast<std::size_t>(currentObject()));
-                              activeView()->render();
-                            }
-                          }),
-        "actionSelectCurrent");
-  named(object->addAction(tr("&Reset Transform"), this,
-                          [this] {
-                            const auto sel = activeView()->controller().objectMode().selected();
-                            const int i = sel ? static_cast<int>(*sel) : currentObject();
-                            if (i >= 0) {
-                              document_->resetTransform(static_cast<std::size_t>(i));
-                            }
-                          }),
-        "actionResetTransform");
+  objectActions_ = new ObjectActions(
+      document_, area_, [this] { return currentObject(); }, this);
+  objectActions_->populate(object);
   object->addAction(transformDock_->toggleViewAction());
   object->addAction(colorDock_->toggleViewAction());
 
@@ -266,21 +267,8 @@ void MainWindow::createMenus() {
         "actionShortcuts")
       ->setShortcut(QKeySequence::HelpContents);
   named(help->addAction(tr("&About quatview"), this, &MainWindow::showAbout), "actionAbout");
-  rebuildRecentMenu();
-}
-
-void MainWindow::createStatusBar() {
-  modeLabel_ = new QLabel(this);
-  frameLabel_ = new QLabel(this);
-  trianglesLabel_ = new QLabel(this);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 0);
-  progress_->setMaximumWidth(160);
-  progress_->hide();
-  statusBar()->addPermanentWidget(progress_);
-  statusBar()->addPermanentWidget(trianglesLabel_);
-  statusBar()->addPermanentWidget(frameLabel_);
-  statusBar()->addPermanentWidget(modeLabel_);
+  recent_ = new RecentFiles(
+      recentMenu_, [this](const QStringList& files) { openFiles(files); }, this);
 }
 
 void MainWindow::connectView(RenderView* view) {
@@ -306,7 +294,17 @@ void MainWindow::connectView(RenderView* view) {
       }
     }
   });
-  connect(view, &RenderView::pickModeChanged, this, &MainWindow::updateStatus);
+  connect(view, &RenderView::pickModeChanged, this, [this, view] {
+    // What p picked is the current object everywhere: the Scene dock's row,
+    // and with it the Transform, Colour and Mesh Info docks.
+    ObjectMode& mode = view->controller().objectMode();
+    if (const auto sel = mode.selected()) {
+      sceneDock_->setCurrentIndex(static_cast<int>(*sel));
+    } else if (mode.sectionPlaneSelected()) {
+      sceneDock_->setSectionCurrent();
+    }
+    updateStatus();
+  });
   connect(view, &RenderView::keyframeRequested, this, [this, view] {
     session_->setView(view);
     session_->addKeyframeAtCursor();
@@ -320,30 +318,20 @@ void MainWindow::connectView(RenderView* view) {
   connect(view, &RenderView::interactionEnded, this, &MainWindow::updateStatus);
 }
 
+void MainWindow::showStatus(const QString& text, int ms) {
+  status_->showMessage(text, ms);
+}
+
 QString MainWindow::statusMode() const {
-  return modeLabel_->text();
+  return status_->mode();
 }
 
 QString MainWindow::statusTriangles() const {
-  return trianglesLabel_->text();
+  return status_->triangles();
 }
 
 void MainWindow::updateStatus() {
-  RenderView* v = activeView();
-  const auto sel = v->controller().objectMode().selected();
-  const bool plane = v->controller().objectMode().sectionPlaneSelected();
-  modeLabel_->setText(
-      plane ? tr("Object: section plane")
-      : sel && *sel < document_->scene().size()
-          ? tr("Object: %1").arg(QString::fromStdString(document_->scene().at(*sel).name))
-          : tr("Camera"));
-  modeLabel_->setStyleSheet(
-      sel || plane ? QStringLiteral("QLabel { background: #f0b020; color: black; padding: 0 6px; }")
-                   : QString());
-  frameLabel_->setText(
-      tr("%1 ms").arg(v->renderer()->GetLastRenderTimeInSeconds() * 1000.0, 0, 'f', 1));
-  trianglesLabel_->setText(
-      tr("%L1 triangles").arg(v->controller().sceneRenderer().triangleCount()));
+  status_->update(activeView(), document_->scene());
 }
 
 void MainWindow::onObjectsChanged() {
@@ -352,29 +340,30 @@ void MainWindow::onObjectsChanged() {
   }
   area_->syncScene(document_->scene());
   updateStatus();
+  updateTitle();
 }
 
 void MainWindow::openFiles(const QStringList& files) {
   ++loadsRunning_;
-  progress_->show();
+  status_->setLoading(true);
   auto* job = new MeshLoadJob(files, this);
   connect(job, &MeshLoadJob::finished, this, &MainWindow::onLoaded);
 }
 
-QStringList MainWindow::openFilesNow(const QStringList& files) {
+QStringList MainWindow::openFilesNow(const QStringList& files, bool undoable) {
   const std::size_t before = document_->scene().size();
-  const QStringList errors = document_->openFiles(files);
+  const QStringList errors = document_->openFiles(files, undoable);
   QStringList opened; // a file that failed is no recent file
   for (std::size_t i = before; i < document_->scene().size(); ++i) {
     opened << QString::fromStdString(document_->scene().at(i).file);
   }
-  addRecent(opened);
+  recent_->add(opened);
   return errors;
 }
 
 void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
   if (--loadsRunning_ == 0) {
-    progress_->hide();
+    status_->setLoading(false);
   }
   if (cancelled) {
     statusBar()->showMessage(tr("Loading cancelled"), 5000);
@@ -384,7 +373,7 @@ void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
       opened << QString::fromStdString(fileOf(m));
     }
     document_->addLoaded(std::move(result->meshes));
-    addRecent(opened);
+    recent_->add(opened);
     showErrors(tr("Could not open"), result->errors);
   }
   emit loadFinished();
@@ -392,6 +381,9 @@ void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
 
 void MainWindow::showErrors(const QString& title, const QStringList& errors) {
   if (!errors.isEmpty()) {
+    for (const QString& e : errors) {
+      std::fprintf(stderr, "quatview: %s\n", qPrintable(e)); // whole, for a terminal or a log
+    }
     QMessageBox::warning(this, title, errors.join(QLatin1Char('\n')));
   }
 }
@@ -412,7 +404,7 @@ bool MainWindow::playEventLog(const QString& path, QString* error) {
 void MainWindow::showOpenDialog() {
   // open(), not exec(): the window keeps running (renders, loads) meanwhile.
   // In the folder of the last file opened, not the working directory.
-  const QString folder = QSettings().value(QStringLiteral("lastDirectory")).toString();
+  const QString folder = RecentFiles::lastDirectory();
   auto* dialog = new QFileDialog(
       this, tr("Open Meshes"), folder,
       tr("Meshes (%1);;All files (*)").arg(QString::fromStdString(meshFileFilter())));
@@ -465,35 +457,6 @@ void MainWindow::saveScreenshot() {
   }
 }
 
-void MainWindow::addRecent(const QStringList& files) {
-  if (files.isEmpty()) {
-    return;
-  }
-  QSettings settings;
-  settings.setValue(QStringLiteral("lastDirectory"), QFileInfo(files.last()).absolutePath());
-  QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
-  for (const QString& f : files) {
-    const QString abs = QFileInfo(f).absoluteFilePath();
-    recent.removeAll(abs);
-    recent.prepend(abs);
-  }
-  while (recent.size() > kMaxRecent) {
-    recent.removeLast();
-  }
-  settings.setValue(QStringLiteral("recentFiles"), recent);
-  rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu() {
-  recentMenu_->clear();
-  const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
-  for (const QString& f : recent) {
-    recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFiles({f}); })
-        ->setToolTip(f);
-  }
-  recentMenu_->setEnabled(!recent.isEmpty());
-}
-
 void MainWindow::showShortcuts() {
   QMessageBox box(this);
   box.setWindowTitle(tr("Keyboard and Mouse"));
@@ -543,52 +506,82 @@ void MainWindow::readSettings() {
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
   // A layout saved by an older version (other docks) is not restored.
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
-  viewActions_->spinAction()->setChecked(
-      settings.value(QStringLiteral("view/spin"), true).toBool());
-  viewActions_->lodAction()->setChecked(
-      settings.value(QStringLiteral("view/levelOfDetail"), true).toBool());
-  viewActions_->gridAction()->setChecked(
-      settings.value(QStringLiteral("view/grid"), false).toBool());
-  viewActions_->setBackground(
-      settings.value(QStringLiteral("view/background"), QStringLiteral("gradient")).toString());
-  viewActions_->linkAction()->setChecked(
-      settings.value(QStringLiteral("view/linked"), true).toBool());
-  const auto mode = rotationModeFromName(
-      settings.value(QStringLiteral("view/rotationMode")).toString().toStdString());
-  viewActions_->setRotationMode(mode.value_or(RotationMode::Incremental));
-  viewActions_->setRotationStep(
-      settings.value(QStringLiteral("view/rotationStep"), 15.0).toDouble());
+  layoutRestored_ =
+      restoreState(settings.value(QStringLiteral("window/state")).toByteArray(), kLayoutVersion);
+  viewActions_->readSettings(settings);
 }
 
 void MainWindow::writeSettings() {
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState(kLayoutVersion));
-  settings.setValue(QStringLiteral("view/spin"), viewActions_->spinAction()->isChecked());
-  settings.setValue(QStringLiteral("view/levelOfDetail"), viewActions_->lodAction()->isChecked());
-  settings.setValue(QStringLiteral("view/grid"), viewActions_->gridAction()->isChecked());
-  settings.setValue(QStringLiteral("view/background"), viewActions_->background());
-  settings.setValue(QStringLiteral("view/linked"), viewActions_->linkAction()->isChecked());
-  settings.setValue(QStringLiteral("view/rotationMode"),
-                    QString::fromStdString(rotationModeName(viewActions_->rotationMode())));
-  settings.setValue(QStringLiteral("view/rotationStep"), viewActions_->rotationStep());
+  viewActions_->writeSettings(settings);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  // After the layout has placed the docks for the new size.
+  QTimer::singleShot(0, this, &MainWindow::keepViewsLarge);
+}
+
+void MainWindow::keepViewsLarge() {
+  // The views keep at least half of the window's width and height (issue
+  // 27): docked columns and the session strip give way, their contents
+  // scroll (DockScroll.h). Only what is larger than its share shrinks, so
+  // a column the user narrowed stays as it is.
+  const int halfWidth = width() / 2,
+            halfHeight = (centralWidget()->height() + sessionDock_->height()) / 2;
+  if (!layoutRestored_ && !firstLayoutDone_ && isVisible()) {
+    // The first time the window is shown small, the column gets what it
+    // would have up to the views' half, not the bare minimum Qt leaves it.
+    firstLayoutDone_ = true;
+    resizeDocks({sceneDock_}, {std::min(kDockColumnWidth, halfWidth - 8)}, Qt::Horizontal);
+  }
+  for (Qt::DockWidgetArea area : {Qt::LeftDockWidgetArea, Qt::RightDockWidgetArea}) {
+    QList<QDockWidget*> column;
+    QList<int> widths;
+    for (QDockWidget* d : findChildren<QDockWidget*>()) {
+      if (dockWidgetArea(d) == area && d->isVisible() && !d->isFloating()) {
+        column << d;
+        widths << std::min(d->width(), std::max(80, halfWidth - 8));
+      }
+    }
+    if (!column.isEmpty() && column.first()->width() > halfWidth - 8) {
+      resizeDocks(column, widths, Qt::Horizontal);
+    }
+  }
+  if (sessionDock_->isVisible() && !sessionDock_->isFloating() &&
+      sessionDock_->height() > halfHeight - 8) {
+    resizeDocks({sessionDock_}, {std::max(60, halfHeight / 2)}, Qt::Vertical);
+  }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (document_->modified() || session_->modified()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Quit quatview"),
-        session_->modified() ? tr("The camera session has changes that are not saved. Quit anyway?")
-                             : tr("The scene has changes that are not saved. Quit anyway?"),
-        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
-    if (answer != QMessageBox::Discard) {
-      event->ignore();
-      return;
-    }
+  if (!QuitQuestion(this, *document_, *session_, *sessionActions_).mayClose()) {
+    event->ignore(); // cancelled, or the save did not happen
+    return;
   }
   writeSettings();
   event->accept();
+}
+
+void MainWindow::updateTitle() {
+  // "name — quatview", the session's file or the first object's; [*] is
+  // Qt's mark for unsaved changes.
+  QString name;
+  const Scene& scene = document_->scene();
+  if (!sessionActions_->sessionPath().isEmpty()) {
+    name = QFileInfo(sessionActions_->sessionPath()).fileName();
+  } else if (!scene.empty()) {
+    const SceneObject& o = scene.at(0);
+    name = o.file.empty() ? QString::fromStdString(o.name)
+                          : QFileInfo(QString::fromStdString(o.file)).fileName();
+    if (scene.size() > 1) {
+      name += tr(" and %1 more").arg(scene.size() - 1);
+    }
+  }
+  setWindowTitle(name.isEmpty() ? QStringLiteral("quatview[*]")
+                                : name + QStringLiteral(" \u2014 quatview[*]"));
 }
 
 } // namespace qv

@@ -6,9 +6,7 @@
 #include <QStringList>
 
 class QAction;
-class QLabel;
 class QMenu;
-class QProgressBar;
 
 namespace qv {
 
@@ -25,7 +23,10 @@ class SessionDock;
 class TransformDock;
 class ViewActions;
 class ViewArea;
+class ObjectActions;
+class RecentFiles;
 class ViewKeyForwarder;
+class WindowStatusBar;
 struct MeshLoadResult;
 
 class MainWindow : public QMainWindow {
@@ -49,12 +50,16 @@ public:
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
   QString statusTriangles() const;
+  // A status bar message, shortened to fit beside the permanent widgets.
+  void showStatus(const QString& text, int ms);
 
   // Opens files on a worker thread (progress dialog with Cancel); errors are
   // shown in one dialog. `loadFinished` is emitted when done.
   void openFiles(const QStringList& files);
-  // The same, synchronously (batch-like start-up and tests).
-  QStringList openFilesNow(const QStringList& files);
+  // The same, synchronously (batch-like start-up and tests). The files the
+  // user started with are no undo step (`undoable` false): a Ctrl+Z must not
+  // empty the scene they asked for.
+  QStringList openFilesNow(const QStringList& files, bool undoable = true);
 
   // Plays an event log on the active view (the --play-events of the window).
   bool playEventLog(const QString& path, QString* error);
@@ -64,19 +69,17 @@ signals:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
 private:
   void createDocks();
   void createMenus();
-  void createStatusBar();
   void connectView(RenderView* view);
   void onLoaded(MeshLoadResult* result, bool cancelled);
   void onObjectsChanged();
   void updateStatus();
-  void addRecent(const QStringList& files);
-  void rebuildRecentMenu();
   void showOpenDialog();
   void saveMeshAs();
   void saveScreenshot();
@@ -84,6 +87,8 @@ private:
   void showAbout();
   void showErrors(const QString& title, const QStringList& errors);
   int currentObject() const;
+  void updateTitle();
+  void keepViewsLarge();
   void readSettings();
   void writeSettings();
 
@@ -101,12 +106,13 @@ private:
   InspectionActions* inspection_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
-  QLabel* modeLabel_ = nullptr;
-  QLabel* frameLabel_ = nullptr;
-  QLabel* trianglesLabel_ = nullptr;
-  QProgressBar* progress_ = nullptr;
+  WindowStatusBar* status_ = nullptr;
+  RecentFiles* recent_ = nullptr;
+  ObjectActions* objectActions_ = nullptr;
   ViewKeyForwarder* keys_ = nullptr;
   int loadsRunning_ = 0;
+  bool layoutRestored_ = false; // the saved dock layout was taken
+  bool firstLayoutDone_ = false;
 };
 
 } // namespace qv

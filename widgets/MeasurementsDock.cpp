@@ -1,5 +1,6 @@
 #include "MeasurementsDock.h"
 
+#include "DockScroll.h"
 #include "InspectionEdits.h"
 #include "SceneDocument.h"
 
@@ -42,7 +43,7 @@ MeasurementsDock::MeasurementsDock(SceneDocument* document, InspectionEdits* edi
   buttons->addWidget(copy);
   buttons->addWidget(remove);
   layout->addLayout(buttons);
-  setWidget(body);
+  setWidget(scrollable(body));
 
   // Ctrl+C and Delete in the table act on measurements, not on the view.
   auto* copyAction = new QAction(tr("Copy Measurements"), table_);

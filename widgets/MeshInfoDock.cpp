@@ -6,17 +6,19 @@
 #include <vtkPolyData.h>
 
 #include <QFontDatabase>
-#include <QPlainTextEdit>
+#include <QTextBlockFormat>
+#include <QTextCursor>
+#include <QTextEdit>
 
 namespace qv {
 
 MeshInfoDock::MeshInfoDock(SceneDocument* document, QWidget* parent)
-    : QDockWidget(tr("Mesh Info"), parent), document_(document), text_(new QPlainTextEdit) {
+    : QDockWidget(tr("Mesh Info"), parent), document_(document), text_(new QTextEdit) {
   setObjectName(QStringLiteral("MeshInfoDock"));
   text_->setReadOnly(true);
-  // Columns stay columns: long paths and bounds scroll, they do not wrap
-  // into the label column.
-  text_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  text_->setLineWrapMode(QTextEdit::WidgetWidth);
+  text_->setWordWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere); // a path anywhere
+  text_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   text_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   setWidget(text_);
   connect(document_, &SceneDocument::objectsChanged, this, [this] { showObject(index_); });
@@ -31,23 +33,38 @@ QString MeshInfoDock::text() const {
   return text_->toPlainText();
 }
 
+void MeshInfoDock::setText(const QString& text) {
+  text_->setPlainText(text);
+  // A hanging indent: a wrapped line goes on under the values.
+  const qreal labels =
+      text_->fontMetrics().horizontalAdvance(QString(kLabelColumn, QLatin1Char(' ')));
+  QTextBlockFormat hanging;
+  hanging.setLeftMargin(labels);
+  hanging.setTextIndent(-labels);
+  QTextCursor all(text_->document());
+  all.select(QTextCursor::Document);
+  all.mergeBlockFormat(hanging);
+}
+
 void MeshInfoDock::showObject(int index) {
   index_ = index;
   const Scene& scene = document_->scene();
   if (index < 0 || index >= static_cast<int>(scene.size())) {
-    text_->setPlainText(tr("No object selected."));
+    setText(tr("No object selected."));
+    text_->setToolTip(QString());
     return;
   }
   const SceneObject& o = scene.at(static_cast<std::size_t>(index));
+  text_->setToolTip(o.file.empty() ? QString() : QString::fromStdString(o.file));
   if (!document_->meshReady(static_cast<std::size_t>(index))) {
     // Drawn from the file's arrays; the statistics need OpenMesh's mesh,
     // which is being built (a few hundred ms for millions of faces).
-    text_->setPlainText(tr("Name        %1\nFile        %2\nVertices    %3\nFaces       %4\n\n"
-                           "Statistics: computing…")
-                            .arg(QString::fromStdString(o.name))
-                            .arg(QString::fromStdString(o.file))
-                            .arg(o.polyData->GetNumberOfPoints())
-                            .arg(o.polyData->GetNumberOfPolys()));
+    setText(tr("Name        %1\nFile        %2\nVertices    %3\nFaces       %4\n\n"
+               "Statistics: computing…")
+                .arg(QString::fromStdString(o.name))
+                .arg(QString::fromStdString(o.file))
+                .arg(o.polyData->GetNumberOfPoints())
+                .arg(o.polyData->GetNumberOfPolys()));
     return;
   }
   const MeshInfo info = computeMeshInfo(*o.mesh);
@@ -100,7 +117,7 @@ void MeshInfoDock::showObject(int index) {
   for (const auto& w : o.loadWarnings) {
     s += tr("Warning: %1\n").arg(QString::fromStdString(w));
   }
-  text_->setPlainText(s);
+  setText(s);
 }
 
 } // namespace qv

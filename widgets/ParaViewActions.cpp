@@ -1,9 +1,11 @@
 #include "ParaViewActions.h"
 
+#include "MainWindow.h"
 #include "RenderView.h"
 #include "SceneDocument.h"
 #include "SceneRenderer.h"
 #include "SessionController.h"
+#include "SessionPlayback.h"
 #include "ViewArea.h"
 #include "ViewController.h"
 #include "meshio/MeshWriter.h"
@@ -65,9 +67,10 @@ void ParaViewActions::populate(QMenu* menu) {
 bool ParaViewActions::exportScript(const QString& dir) {
   Session s = session_->session();
   if (s.keyframes.empty()) {
-    QMessageBox::warning(window_, tr("Export to ParaView"),
-                         tr("The session has no key frames yet: add some with K."));
-    return false;
+    // No key frames: the view as it is now, as a session of one frame (what
+    // ParaView users export most: the picture in front of them).
+    s.keyframes.push_back(
+        captureKeyframe(0.0, area_->activeView()->controller(), document_->scene()));
   }
   const std::string out = dir.toStdString();
   ParaViewExportOptions opts = paraViewExportOptionsFor(s);
@@ -121,10 +124,13 @@ bool ParaViewActions::exportScript(const QString& dir) {
     return false;
   }
   if (auto* main = qobject_cast<QMainWindow*>(window_)) {
-    main->statusBar()->showMessage(
-        tr("Wrote %1: render it with xvfb-run -a pvbatch %1")
-            .arg(QDir(dir).filePath(QString::fromLatin1(kParaViewScriptName))),
-        10000);
+    const QString text = tr("Wrote %1: render it with xvfb-run -a pvbatch %1")
+                             .arg(QDir(dir).filePath(QString::fromLatin1(kParaViewScriptName)));
+    if (auto* quatview = qobject_cast<MainWindow*>(main)) {
+      quatview->showStatus(text, 10000);
+    } else {
+      main->statusBar()->showMessage(text, 10000);
+    }
   }
   return true;
 }

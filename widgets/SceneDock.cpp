@@ -1,5 +1,6 @@
 #include "SceneDock.h"
 
+#include "DockScroll.h"
 #include "SceneDocument.h"
 
 #include <QColorDialog>
@@ -37,7 +38,7 @@ SceneDock::SceneDock(SceneDocument* document, QWidget* parent)
   buttons->addWidget(color);
   buttons->addWidget(remove);
   layout->addLayout(buttons);
-  setWidget(body);
+  setWidget(scrollable(body));
 
   connect(color, &QPushButton::clicked, this, &SceneDock::chooseColor);
   connect(remove, &QPushButton::clicked, this, &SceneDock::removeCurrent);
@@ -69,6 +70,14 @@ int SceneDock::sectionRow() const {
 
 void SceneDock::setCurrentIndex(int index) {
   list_->setCurrentRow(index);
+}
+
+void SceneDock::setSectionCurrent() {
+  const int row = sectionRow();
+  if (row >= 0 && list_->currentRow() != row) {
+    const QScopedValueRollback<bool> guard(updating_, true);
+    list_->setCurrentRow(row);
+  }
 }
 
 void SceneDock::rebuild() {
@@ -109,7 +118,7 @@ QListWidgetItem* SceneDock::makeSectionItem() const {
   item->setFlags((item->flags() | Qt::ItemIsUserCheckable) & ~Qt::ItemIsEditable);
   item->setCheckState(document_->scene().section.enabled ? Qt::Checked : Qt::Unchecked);
   item->setIcon(swatch(Vec3(0.35, 0.85, 0.95)));
-  item->setToolTip(tr("Cuts every object; P over its outline, or select this row, to move it"));
+  item->setToolTip(tr("Cuts every object; p over its outline, or select this row, to move it"));
   return item;
 }
 

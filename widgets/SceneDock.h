@@ -21,6 +21,9 @@ public:
 
   int currentIndex() const;
   void setCurrentIndex(int index);
+  // The section plane's row becomes current (the plane was picked in a view):
+  // the docks show no object, and nothing is picked again.
+  void setSectionCurrent();
   QListWidget* list() const { return list_; }
   // The section plane's row, or -1.
   int sectionRow() const;

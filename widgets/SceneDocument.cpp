@@ -6,6 +6,7 @@
 #include "mesh/MeshTransform.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshLoadError.h"
+#include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
 
 #include <vtkPolyData.h>
@@ -14,7 +15,9 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace qv {
@@ -95,7 +98,7 @@ bool SceneDocument::finishBuild(std::size_t index) {
 
 SceneDocument::~SceneDocument() = default;
 
-QStringList SceneDocument::openFiles(const QStringList& files) {
+QStringList SceneDocument::openFiles(const QStringList& files, bool undoable) {
   QStringList errors;
   LoadedMeshList loaded;
   for (const QString& file : files) {
@@ -105,7 +108,7 @@ QStringList SceneDocument::openFiles(const QStringList& files) {
       errors << QString::fromStdString(e.what());
     }
   }
-  addLoaded(std::move(loaded));
+  addLoaded(std::move(loaded), {}, undoable);
   return errors;
 }
 
@@ -119,6 +122,13 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
                               bool undoable) {
   if (meshes.empty()) {
     return;
+  }
+  if (placeholderUntouched()) {
+    // The start-up sample makes way for the user's file, as a viewer's
+    // splash content does; the view frames what came instead (an empty
+    // scene in between: a camera moved around the sample does not count).
+    scene_.remove(0);
+    emit objectsChanged();
   }
   const std::size_t first = scene_.size();
   QStringList warned;
@@ -159,7 +169,7 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
                              ? tr("Open %1").arg(QString::fromStdString(scene_.at(first).name))
                              : tr("Open %1 Meshes").arg(count);
     const bool wasClean = undo_->isClean();
-    undo_->push(new SceneEditCommand(text, redo, undo));
+    undo_->push(new SceneEditCommand(text, redo, undo, SceneEditCommand::Kind::Open));
     if (wasClean) {
       undo_->setClean(); // opening a file is no unsaved change
     }
@@ -169,9 +179,23 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
   }
 }
 
-void SceneDocument::addSample() {
-  scene_.add("trefoil", "", "generated", makeTrefoilKnot());
+void SceneDocument::addSample(bool placeholder) {
+  const std::size_t i = scene_.add("trefoil", "", "generated", makeTrefoilKnot());
+  scene_.at(i).placeholder = placeholder;
   emit objectsChanged();
+}
+
+bool SceneDocument::placeholderUntouched() const {
+  if (scene_.size() != 1 || !scene_.at(0).placeholder || undo_->count() > 0 ||
+      !scene_.measurements.empty() || scene_.section != SectionPlane{}) {
+    return false; // another object, an edit, a measurement or a plane: it is the user's now
+  }
+  const SceneObject& o = scene_.at(0);
+  const SceneObject fresh;
+  return o.matrix == Mat4(1.0) && o.preview == Mat4(1.0) && o.baked == Mat4(1.0) && o.visible &&
+         o.color == fresh.color && !o.coloring.active() &&
+         o.representation == fresh.representation && o.flatShading == fresh.flatShading &&
+         !o.showNormals && !o.showBounds && o.name == "trefoil";
 }
 
 void SceneDocument::applyMatrix(std::size_t index, const Mat4& m) {
@@ -350,28 +374,37 @@ void SceneDocument::setPreview(std::size_t index, const Mat4& preview) {
   }
 }
 
-void SceneDocument::applyGeometry(std::size_t index, const Mat4& x) {
-  if (index >= scene_.size()) {
-    return;
-  }
-  if (!ensureMesh(index)) {
-    return;
-  }
-  SceneObject& o = scene_.at(index);
-  applyTransform(*o.mesh, x); // points by x, normals by its inverse transpose
-  o.baked = x * o.baked;
-  for (Measurement& m : scene_.measurements) { // ends lie on the vertices: they move too
-    for (MeasureEnd* end : {&m.a, &m.b}) {
-      if (end->object == o.name) {
-        end->point = transformPoint(x, end->point);
-      }
-    }
-  }
-  updatePolyDataGeometry(*o.mesh, o.polyData);
-  refreshColorField(scene_, index); // curvature, quality, area of the new geometry
+void SceneDocument::geometryEdited(std::size_t index) {
   emit geometryChanged(static_cast<int>(index));
   emit objectChanged(static_cast<int>(index));
   refreshDistances(index);
+}
+
+void SceneDocument::pushGeometryEdit(std::size_t index, const QString& text, const Mat4& x,
+                                     const Mat4& bakedAfter) {
+  if (!ensureMesh(index)) {
+    return; // its build failed, and said so
+  }
+  // The first redo bakes and keeps what it replaced; undo puts that back
+  // exactly, and a redo after it bakes the same numbers again. The preview
+  // is the dock's uncommitted edit: neither side of the step keeps it.
+  auto before = std::make_shared<std::optional<GeometryRecord>>();
+  undo_->push(new SceneEditCommand(
+      text,
+      [=] {
+        scene_.at(index).preview = Mat4(1.0);
+        *before = bakeGeometry(scene_, index, x);
+        scene_.at(index).baked = bakedAfter;
+        geometryEdited(index);
+      },
+      [=] {
+        scene_.at(index).preview = Mat4(1.0);
+        if (*before) {
+          restoreGeometry(scene_, index, **before);
+          before->reset();
+        }
+        geometryEdited(index);
+      }));
 }
 
 void SceneDocument::bakePreview(std::size_t index) {
@@ -379,38 +412,22 @@ void SceneDocument::bakePreview(std::size_t index) {
     return;
   }
   const Mat4 p = scene_.at(index).preview;
-  undo_->push(new SceneEditCommand(
-      tr("Apply Shear/Scale to %1").arg(objectName(index)),
-      [=] {
-        scene_.at(index).preview = Mat4(1.0);
-        applyGeometry(index, p);
-      },
-      [=] {
-        applyGeometry(index, inverseGeneral(p));
-        setPreview(index, p);
-      }));
+  pushGeometryEdit(index, tr("Apply Shear/Scale to %1").arg(objectName(index)), p,
+                   p * scene_.at(index).baked);
 }
 
 void SceneDocument::resetGeometry(std::size_t index) {
   if (index >= scene_.size()) {
     return;
   }
-  const Mat4 baked = scene_.at(index).baked, preview = scene_.at(index).preview;
-  if (maxAbsDifference(baked, Mat4(1.0)) == 0.0 && maxAbsDifference(preview, Mat4(1.0)) == 0.0) {
+  const Mat4 baked = scene_.at(index).baked;
+  if (maxAbsDifference(baked, Mat4(1.0)) == 0.0) {
+    setPreview(index, Mat4(1.0)); // only a preview to drop: no step
     return;
   }
-  undo_->push(new SceneEditCommand(
-      tr("Reset Geometry of %1").arg(objectName(index)),
-      [=] {
-        scene_.at(index).preview = Mat4(1.0);
-        applyGeometry(index, inverseGeneral(baked));
-        scene_.at(index).baked = Mat4(1.0); // exactly the loaded state again
-      },
-      [=] {
-        applyGeometry(index, baked);
-        scene_.at(index).baked = baked;
-        setPreview(index, preview);
-      }));
+  // baked is Mat4(1.0) after it: exactly the loaded state again.
+  pushGeometryEdit(index, tr("Reset Geometry of %1").arg(objectName(index)), inverseGeneral(baked),
+                   Mat4(1.0));
 }
 
 QString SceneDocument::objectName(std::size_t index) const {
@@ -419,6 +436,23 @@ QString SceneDocument::objectName(std::size_t index) const {
 
 bool SceneDocument::modified() const {
   return !undo_->isClean();
+}
+
+int SceneDocument::unsavedEdits() const {
+  if (undo_->isClean()) {
+    return 0;
+  }
+  // The steps between the saved state and now, either way (undone ones
+  // count too: the saved state had them). Opening files is no work to lose.
+  const int clean = undo_->cleanIndex();
+  const int from = clean < 0 ? 0 : std::min(clean, undo_->index());
+  const int to = clean < 0 ? undo_->count() : std::max(clean, undo_->index());
+  int n = 0;
+  for (int i = from; i < to; ++i) {
+    const auto* c = dynamic_cast<const SceneEditCommand*>(undo_->command(i));
+    n += c == nullptr || c->kind() != SceneEditCommand::Kind::Open ? 1 : 0;
+  }
+  return n;
 }
 
 } // namespace qv

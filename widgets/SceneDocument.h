@@ -26,7 +26,7 @@ public:
 
   // Loads each file synchronously and adds it; a file that fails leaves the
   // scene as it was and its one-line error is returned (the others still load).
-  QStringList openFiles(const QStringList& files);
+  QStringList openFiles(const QStringList& files, bool undoable = true);
   // Adds meshes already loaded (by a background loader), named after their
   // files unless `names` gives one per mesh: one undoable "Open" step, or
   // none when `undoable` is false (a session replacing the scene).
@@ -34,8 +34,12 @@ public:
                  bool undoable = true);
   // Removes every object and forgets the undo history (a new scene).
   void clearScene();
-  // Adds the generated sample mesh.
-  void addSample();
+  // Adds the generated sample mesh. As a placeholder (a start with no file)
+  // the first file opened replaces it while it is untouched; tests that
+  // need it beside other meshes add it as an ordinary object.
+  void addSample(bool placeholder = true);
+  // The scene is the placeholder sample alone, as it was added.
+  bool placeholderUntouched() const;
 
   // Edits. Matrix changes, visibility, colour, rename and removal are undoable.
   void setMatrix(std::size_t index, const Mat4& before, const Mat4& after, const QString& what);
@@ -48,12 +52,13 @@ public:
   void rename(std::size_t index, const QString& name);
   void remove(std::size_t index);
   // Shear/scale preview on the actor only (no vertex touched, not undoable);
-  // bake applies it to OpenMesh's vertices (undoable); resetGeometry undoes
-  // every bake since loading (undoable).
+  // bake applies it to OpenMesh's vertices (undoable: undo gives back the
+  // geometry before it exactly, without the preview); resetGeometry undoes
+  // every bake since loading (undoable), or drops a preview when nothing was
+  // baked.
   void setPreview(std::size_t index, const Mat4& preview);
   void bakePreview(std::size_t index);
   void resetGeometry(std::size_t index);
-  void applyGeometry(std::size_t index, const Mat4& x); // bake x into the vertices now
 
   // For the undo commands: apply without recording.
   void applyMatrix(std::size_t index, const Mat4& m);
@@ -77,6 +82,9 @@ public:
   bool ensureAllMeshes();
 
   bool modified() const;
+  // Undo steps since the last save that quitting would lose: every edit
+  // (moves, bakes, colours, measurements, the plane), not opening files.
+  int unsavedEdits() const;
   // For undo texts: "Hide bunny", not "Hide Object".
   QString objectName(std::size_t index) const;
 
@@ -92,6 +100,11 @@ signals:
   void buildFailed(const QString& message);
 
 private:
+  // One undoable bake of x into object `index`, after which its `baked`
+  // matrix is bakedAfter.
+  void pushGeometryEdit(std::size_t index, const QString& text, const Mat4& x,
+                        const Mat4& bakedAfter);
+  void geometryEdited(std::size_t index);
   void watchBuilds();
   void pollBuilds();
   bool finishBuild(std::size_t index);

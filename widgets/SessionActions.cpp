@@ -28,6 +28,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QUndoStack>
 
 #include <algorithm>
 
@@ -53,13 +54,7 @@ void SessionActions::populateFile(QMenu* file) {
   });
   open->setObjectName(QStringLiteral("actionOpenSession"));
   open->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
-  QAction* save = file->addAction(tr("Save Sessio&n..."), this, [this] {
-    const QString p = QFileDialog::getSaveFileName(window_, tr("Save Session"), path_,
-                                                   tr("Sessions (*.json *.qvsession)"));
-    if (!p.isEmpty()) {
-      saveSession(p);
-    }
-  });
+  QAction* save = file->addAction(tr("Save Sessio&n..."), this, [this] { saveSessionAs(); });
   save->setObjectName(QStringLiteral("actionSaveSession"));
   save->setShortcut(QKeySequence::Save);
   QAction* frames = file->addAction(tr("Export &Frames..."), this, [this] {
@@ -99,8 +94,8 @@ void SessionActions::populateEdit(QMenu* edit) {
 }
 
 void SessionActions::populateSession(QMenu* menu) {
-  // No shortcut on the action: K reaches the view, so recorded logs hold it.
-  menu->addAction(tr("Add &Key Frame\tK"), this, [this] { session_->addKeyframeAtCursor(); })
+  // No shortcut on the action: k reaches the view, so recorded logs hold it.
+  menu->addAction(tr("Add &Key Frame\tk"), this, [this] { session_->addKeyframeAtCursor(); })
       ->setObjectName(QStringLiteral("actionAddKeyframe"));
   QAction* record = menu->addAction(tr("&Record Camera"));
   record->setObjectName(QStringLiteral("actionRecord"));
@@ -230,11 +225,18 @@ bool SessionActions::openSession(const QString& path) {
     }
     session_->setSession(std::move(s));
     path_ = path;
+    emit pathChanged();
     return true;
   } catch (const std::exception& e) {
     error(tr("Could not open session"), QString::fromStdString(e.what()));
     return false;
   }
+}
+
+bool SessionActions::saveSessionAs() {
+  const QString p = QFileDialog::getSaveFileName(window_, tr("Save Session"), path_,
+                                                 tr("Sessions (*.json *.qvsession)"));
+  return !p.isEmpty() && saveSession(p);
 }
 
 bool SessionActions::saveSession(const QString& path) {
@@ -252,7 +254,11 @@ bool SessionActions::saveSession(const QString& path) {
     qv::saveSession(withRelativeMeshPaths(s, path.toStdString()),
                     path.toStdString()); // write, then rename
     session_->setModified(false);
+    // The file holds the scene's edits (measurements, colourings, the plane)
+    // with the key frames: none is unsaved any more.
+    document_->undoStack()->setClean();
     path_ = path;
+    emit pathChanged();
     return true;
   } catch (const std::exception& e) {
     error(tr("Could not save session"), QString::fromStdString(e.what()));
@@ -263,7 +269,7 @@ bool SessionActions::saveSession(const QString& path) {
 bool SessionActions::exportReplay(const QString& target, bool isVideo, double fps, int width,
                                   int height) {
   if (session_->session().keyframes.empty()) {
-    error(tr("Export"), tr("The session has no key frames yet: add some with K."));
+    error(tr("Export"), tr("The session has no key frames yet: add some with k."));
     return false;
   }
   RenderView* active = area_->activeView();

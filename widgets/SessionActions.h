@@ -32,6 +32,9 @@ public:
   // Replaces the scene with the session's meshes; errors in a dialog.
   bool openSession(const QString& path);
   bool saveSession(const QString& path);
+  // File > Save Session: asks where (the last session file offered); false
+  // when cancelled or the write failed (and said why).
+  bool saveSessionAs();
   QString sessionPath() const { return path_; }
   // Renders to PNG frames (isVideo false) or an .ogv, with a progress
   // dialog, at width x height (0: the active view's size), rounded down to
@@ -47,6 +50,7 @@ public:
 
 signals:
   void message(const QString& text); // for the status bar
+  void pathChanged();                // a session file was opened or saved
 
 private:
   void askAndExport(const QString& target, bool isVideo);

@@ -223,15 +223,30 @@ void SessionController::setRecording(bool on) {
   recording_ = on;
   emit recordingChanged(on);
   if (on) {
-    recordClock_.start();
-    lastRecordMs_ = -kRecordEveryMs;
     time_ = session_.keyframes.empty() ? 0.0 : nextKeyframeTime(session_);
     playStart_ = time_;
+    // The view as it is now starts the take, at the cursor (0 in a new
+    // session). It is kept once the camera first moves, and the take's clock
+    // starts then: the seconds before the first motion are no still.
+    if (view_) {
+      recordStart_ = captureKeyframe(time_, view_->controller(), document_->scene());
+    }
+  } else {
+    recordStart_.reset();
   }
 }
 
 void SessionController::onCameraChanged() {
   if (!recording_ || applying_ || !view_) {
+    return;
+  }
+  if (recordStart_) {
+    qv::addKeyframe(session_, std::move(*recordStart_));
+    recordStart_.reset();
+    recordClock_.start();
+    lastRecordMs_ = 0;
+    edited();
+    emit timeChanged(time_);
     return;
   }
   const qint64 now = recordClock_.elapsed();

@@ -8,6 +8,8 @@
 #include <QObject>
 #include <QTimer>
 
+#include <optional>
+
 namespace qv {
 
 class RenderView;
@@ -23,8 +25,8 @@ public:
   void setSession(Session s);
   void setView(RenderView* view) { view_ = view; }
 
-  // The cursor: where K adds a key frame and where playback starts. It runs
-  // past the session's end while looping and after K (see shownTime()).
+  // The cursor: where k adds a key frame and where playback starts. It runs
+  // past the session's end while looping and after k (see shownTime()).
   double time() const { return time_; }
   // The session time on screen, in [0, duration()], for the timeline.
   double shownTime() const;
@@ -80,6 +82,8 @@ private:
   double playStart_ = 0.0;
   QElapsedTimer recordClock_;
   qint64 lastRecordMs_ = -1000;
+  std::optional<Keyframe>
+      recordStart_; // the view when Record was pressed, kept at the first motion
 };
 
 } // namespace qv

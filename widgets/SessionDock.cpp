@@ -1,5 +1,6 @@
 #include "SessionDock.h"
 
+#include "DockScroll.h"
 #include "SessionController.h"
 
 #include <QCheckBox>
@@ -10,6 +11,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScopedValueRollback>
+#include <QScrollBar>
 #include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -38,13 +40,13 @@ SessionDock::SessionDock(SessionController* session, QWidget* parent)
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setFixedHeight(92); // three rows; it scrolls beyond
-  table_->setMinimumWidth(300);
+  table_->setMinimumWidth(170);
   layout->addWidget(table_, 2);
 
   auto* controls = new QVBoxLayout;
   layout->addLayout(controls, 3);
   auto* keys = new QHBoxLayout;
-  add_ = new QPushButton(tr("Add Key Frame (K)"));
+  add_ = new QPushButton(tr("Add Key Frame (k)"));
   auto* remove = new QPushButton(tr("Delete"));
   keys->addWidget(add_);
   keys->addWidget(remove);
@@ -74,7 +76,13 @@ SessionDock::SessionDock(SessionController* session, QWidget* parent)
   transport->addWidget(closed_);
   transport->addStretch(1);
   controls->addLayout(transport);
-  setWidget(body);
+  // A strip: it scrolls sideways in a narrow window, and is always as tall
+  // as its controls (the scroll bar included), never cut off below.
+  QScrollArea* scroll = scrollable(body);
+  scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumHeight(body->minimumSizeHint().height() +
+                           scroll->horizontalScrollBar()->sizeHint().height());
+  setWidget(scroll);
 
   connect(add_, &QPushButton::clicked, session_, [this] { session_->addKeyframeAtCursor(); });
   connect(remove, &QPushButton::clicked, this, [this] { session_->removeKeyframe(selectedRow()); });

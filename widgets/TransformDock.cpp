@@ -1,5 +1,6 @@
 #include "TransformDock.h"
 
+#include "DockScroll.h"
 #include "SceneDocument.h"
 
 #include <QDoubleSpinBox>
@@ -7,7 +8,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QSlider>
 #include <QVBoxLayout>
 
@@ -72,11 +72,7 @@ TransformDock::TransformDock(SceneDocument* document, QWidget* parent)
   layout->addLayout(buttons);
   layout->addStretch(1);
   // Ten rows do not fit every window: they scroll instead of squeezing.
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(body);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  setWidget(scroll);
+  setWidget(scrollable(body));
   connect(applyButton, &QPushButton::clicked, this, &TransformDock::apply);
   connect(resetButton, &QPushButton::clicked, this, &TransformDock::reset);
   connect(uniform_.box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double u) {
@@ -89,6 +85,13 @@ TransformDock::TransformDock(SceneDocument* document, QWidget* parent)
     }
     updating_ = false;
     onValueChanged();
+  });
+  // A bake, its undo or a reset drops the object's preview: the dock's
+  // numbers go back to the identity with it, so what it shows is drawn.
+  connect(document_, &SceneDocument::geometryChanged, this, [this](int i) {
+    if (i == index_) {
+      clearValues();
+    }
   });
   setObject(-1);
 }

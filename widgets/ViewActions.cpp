@@ -14,6 +14,7 @@
 #include <QColorDialog>
 #include <QInputDialog>
 #include <QMenu>
+#include <QSettings>
 
 #include <algorithm>
 
@@ -56,9 +57,9 @@ void ViewActions::populate(QMenu* menu) {
                            [this] { area_->activeView()->controller().resetView(); });
   QMenu* presets = menu->addMenu(tr("&Presets"));
   const std::pair<const char*, ViewPreset> views[] = {
-      {"From +X\tx", ViewPreset::PlusX},      {"From -X\tShift+X", ViewPreset::MinusX},
-      {"From +Y\ty", ViewPreset::PlusY},      {"From -Y\tShift+Y", ViewPreset::MinusY},
-      {"From +Z\tz", ViewPreset::PlusZ},      {"From -Z\tShift+Z", ViewPreset::MinusZ},
+      {"From +X\tx", ViewPreset::PlusX},      {"From -X\tX", ViewPreset::MinusX},
+      {"From +Y\ty", ViewPreset::PlusY},      {"From -Y\tY", ViewPreset::MinusY},
+      {"From +Z\tz", ViewPreset::PlusZ},      {"From -Z\tZ", ViewPreset::MinusZ},
       {"Isometric\ti", ViewPreset::Isometric}};
   for (const auto& [name, preset] : views) {
     const ViewPreset p = preset;
@@ -72,7 +73,10 @@ void ViewActions::populate(QMenu* menu) {
   });
   menu->addSeparator();
 
+  // Checkable, so the menu shows the current object's style (one
+  // representation of four, flat or smooth, normals and box on or off).
   QMenu* style = menu->addMenu(tr("&Display Style"));
+  representations_ = new QActionGroup(this);
   const std::pair<const char*, Representation> reps[] = {
       {"&Surface", Representation::Surface},
       {"&Wireframe", Representation::Wireframe},
@@ -80,18 +84,33 @@ void ViewActions::populate(QMenu* menu) {
       {"&Points", Representation::Points}};
   for (const auto& [name, rep] : reps) {
     const Representation r = rep;
-    style->addAction(tr(name), this,
-                     [this, r] { setDisplay([r](SceneObject& o) { o.representation = r; }); });
+    QAction* a = style->addAction(
+        tr(name), this, [this, r] { setDisplay([r](SceneObject& o) { o.representation = r; }); });
+    a->setCheckable(true);
+    a->setData(static_cast<int>(r));
+    representations_->addAction(a);
   }
   style->addSeparator();
-  style->addAction(tr("&Flat Shading"), this,
-                   [this] { setDisplay([](SceneObject& o) { o.flatShading = true; }); });
-  style->addAction(tr("S&mooth Shading"), this,
-                   [this] { setDisplay([](SceneObject& o) { o.flatShading = false; }); });
-  style->addAction(tr("Show/Hide &Normals"), this,
-                   [this] { setDisplay([](SceneObject& o) { o.showNormals = !o.showNormals; }); });
-  style->addAction(tr("Show/Hide &Bounding Box"), this,
-                   [this] { setDisplay([](SceneObject& o) { o.showBounds = !o.showBounds; }); });
+  shading_ = new QActionGroup(this);
+  flat_ = style->addAction(tr("&Flat Shading"), this,
+                           [this] { setDisplay([](SceneObject& o) { o.flatShading = true; }); });
+  smooth_ = style->addAction(tr("S&mooth Shading"), this,
+                             [this] { setDisplay([](SceneObject& o) { o.flatShading = false; }); });
+  for (QAction* a : {flat_, smooth_}) {
+    a->setCheckable(true);
+    shading_->addAction(a);
+  }
+  style->addSeparator();
+  normals_ = style->addAction(tr("Show &Normals"), this, [this](bool on) {
+    setDisplay([on](SceneObject& o) { o.showNormals = on; });
+  });
+  bounds_ = style->addAction(tr("Show &Bounding Box"), this, [this](bool on) {
+    setDisplay([on](SceneObject& o) { o.showBounds = on; });
+  });
+  normals_->setCheckable(true);
+  bounds_->setCheckable(true);
+  connect(style, &QMenu::aboutToShow, this, &ViewActions::syncDisplayStyle);
+  syncDisplayStyle();
 
   QMenu* rotation = menu->addMenu(tr("&Rotation Mode"));
   rotationModes_ = new QActionGroup(this);
@@ -235,10 +254,73 @@ void ViewActions::setBackground(const QString& name) {
 void ViewActions::setDisplay(const std::function<void(SceneObject&)>& edit) {
   const int i = currentObject_();
   if (i < 0 || i >= static_cast<int>(document_->scene().size())) {
+    syncDisplayStyle(); // nothing to style: the checks stay as they were
     return;
   }
   edit(document_->scene().at(static_cast<std::size_t>(i)));
   emit document_->objectChanged(i);
+  syncDisplayStyle();
+}
+
+void ViewActions::syncDisplayStyle() {
+  if (!representations_) {
+    return;
+  }
+  const int i = currentObject_();
+  const bool valid = i >= 0 && i < static_cast<int>(document_->scene().size());
+  for (QActionGroup* g : {representations_, shading_}) {
+    g->setEnabled(valid);
+  }
+  normals_->setEnabled(valid);
+  bounds_->setEnabled(valid);
+  if (!valid) {
+    return;
+  }
+  const SceneObject& o = document_->scene().at(static_cast<std::size_t>(i));
+  for (QAction* a : representations_->actions()) {
+    a->setChecked(a->data().toInt() == static_cast<int>(o.representation));
+  }
+  (o.flatShading ? flat_ : smooth_)->setChecked(true);
+  normals_->setChecked(o.showNormals);
+  bounds_->setChecked(o.showBounds);
+}
+
+QAction* ViewActions::displayAction(const QString& text) const {
+  for (QAction* a : {flat_, smooth_, normals_, bounds_}) {
+    if (a && a->text().remove(QLatin1Char('&')) == text) {
+      return a;
+    }
+  }
+  for (QAction* a : representations_ ? representations_->actions() : QList<QAction*>{}) {
+    if (a->text().remove(QLatin1Char('&')) == text) {
+      return a;
+    }
+  }
+  return nullptr;
+}
+
+void ViewActions::readSettings(const QSettings& settings) {
+  spinAction()->setChecked(settings.value(QStringLiteral("view/spin"), true).toBool());
+  lodAction()->setChecked(settings.value(QStringLiteral("view/levelOfDetail"), true).toBool());
+  gridAction()->setChecked(settings.value(QStringLiteral("view/grid"), false).toBool());
+  setBackground(
+      settings.value(QStringLiteral("view/background"), QStringLiteral("gradient")).toString());
+  linkAction()->setChecked(settings.value(QStringLiteral("view/linked"), true).toBool());
+  const auto mode = rotationModeFromName(
+      settings.value(QStringLiteral("view/rotationMode")).toString().toStdString());
+  setRotationMode(mode.value_or(RotationMode::Incremental));
+  setRotationStep(settings.value(QStringLiteral("view/rotationStep"), 15.0).toDouble());
+}
+
+void ViewActions::writeSettings(QSettings& settings) const {
+  settings.setValue(QStringLiteral("view/spin"), spinAction()->isChecked());
+  settings.setValue(QStringLiteral("view/levelOfDetail"), lodAction()->isChecked());
+  settings.setValue(QStringLiteral("view/grid"), gridAction()->isChecked());
+  settings.setValue(QStringLiteral("view/background"), background());
+  settings.setValue(QStringLiteral("view/linked"), linkAction()->isChecked());
+  settings.setValue(QStringLiteral("view/rotationMode"),
+                    QString::fromStdString(rotationModeName(rotationMode())));
+  settings.setValue(QStringLiteral("view/rotationStep"), rotationStep());
 }
 
 } // namespace qv

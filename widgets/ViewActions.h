@@ -13,6 +13,7 @@
 class QAction;
 class QMenu;
 class QActionGroup;
+class QSettings;
 
 namespace qv {
 
@@ -50,6 +51,16 @@ public:
   double rotationStep() const { return rotationStep_; }
   void setRotationStep(double degrees);
 
+  // Ticks Display Style after the current object (its representation,
+  // shading, normals and box).
+  void syncDisplayStyle();
+  // A Display Style item by its text without '&' ("Wireframe", "Flat Shading").
+  QAction* displayAction(const QString& text) const;
+
+  // The view options kept between runs (QSettings' "view/" keys).
+  void readSettings(const QSettings& settings);
+  void writeSettings(QSettings& settings) const;
+
   // "gradient" (quatview's), or a colour as "#rrggbb"; for QSettings.
   QString background() const { return background_; }
   void setBackground(const QString& name);
@@ -70,6 +81,12 @@ private:
   QActionGroup* backgrounds_ = nullptr;
   QString background_ = QStringLiteral("gradient");
   QActionGroup* layouts_ = nullptr;
+  QActionGroup* representations_ = nullptr;
+  QActionGroup* shading_ = nullptr;
+  QAction* flat_ = nullptr;
+  QAction* smooth_ = nullptr;
+  QAction* normals_ = nullptr;
+  QAction* bounds_ = nullptr;
   QActionGroup* rotationModes_ = nullptr;
   RotationMode rotationMode_ = RotationMode::Incremental;
   double rotationStep_ = 15.0;

@@ -24,6 +24,9 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
       coloring["association"] = associationName(o.colorField->association);
       coloring["drawn_range"] =
           scale.valid ? nlohmann::json::array({scale.min, scale.max}) : nlohmann::json(nullptr);
+      coloring["range_kind"] = colorScaleKindName(scale.kind);
+      coloring["clipped_below"] = scale.clippedBelow;
+      coloring["clipped_above"] = scale.clippedAbove;
     }
     objects.push_back({{"name", o.name},
                        {"file", o.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.file)},

@@ -19,6 +19,16 @@ double fieldValue(const FieldArray& f, std::size_t tuple, int component) {
   return std::sqrt(sum);
 }
 
+std::string componentName(int components, int component) {
+  if (component < 0) {
+    return "Magnitude";
+  }
+  if (components <= 3) {
+    return std::string(1, static_cast<char>('X' + component));
+  }
+  return std::to_string(component);
+}
+
 FieldRange fieldRange(const FieldArray& f, int component) {
   FieldRange r;
   double sum = 0.0;

@@ -2,9 +2,11 @@
 // What a field holds, summarised: the range and mean of its finite values
 // (NaN and inf are counted apart, never folded into a range), for one
 // component or for the magnitude of its tuples.
+#include "fields/ColorScale.h"
 #include "fields/FieldArray.h"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,9 @@ namespace qv {
 // sign kept, so scalars read the same either way.
 inline constexpr int kMagnitude = -1;
 double fieldValue(const FieldArray& f, std::size_t tuple, int component);
+// How a component is named to a user, as ParaView does: "Magnitude", "X",
+// "Y", "Z" for up to three components, else its number.
+std::string componentName(int components, int component);
 
 struct FieldRange {
   double min = 0.0, max = 0.0, mean = 0.0;
@@ -32,6 +37,8 @@ struct FieldSummary {
   int components = 1;
   FieldRange range;      // of the magnitude for vectors
   bool computed = false; // made by quatview (--color-by mean-curvature), not read
+  // The colour scale of the colouring that names it (--info --color-by).
+  std::optional<ColorScale> scale;
 };
 
 std::vector<FieldSummary> summarizeFields(const FieldList& fields);

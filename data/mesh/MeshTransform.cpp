@@ -64,9 +64,9 @@ void transformNormals(const Mat3& m, float* p, std::size_t n) {
   });
 }
 
-// The same mesh with every face's vertex order reversed; vertex handles and
-// vertex and face properties quatview uses are kept.
-PolyMesh reversed(const PolyMesh& mesh) {
+} // namespace
+
+PolyMesh withFacesReversed(const PolyMesh& mesh) {
   PolyMesh out;
   if (mesh.has_vertex_normals()) {
     out.request_vertex_normals();
@@ -100,8 +100,6 @@ PolyMesh reversed(const PolyMesh& mesh) {
   }
   return out;
 }
-
-} // namespace
 
 void applyTransform(PolyMesh& mesh, const Mat4& x) {
   for (int c = 0; c < 4; ++c) {
@@ -139,7 +137,7 @@ void applyTransform(PolyMesh& mesh, const Mat4& x) {
                      mesh.n_faces());
   }
   if (det < 0.0) {
-    mesh = reversed(mesh);
+    mesh = withFacesReversed(mesh);
   }
 }
 

@@ -12,4 +12,9 @@ namespace qv {
 // the mesh unchanged, for a matrix that is not finite, not affine or singular.
 void applyTransform(PolyMesh& mesh, const Mat4& x);
 
+// The same mesh with every face's vertex order reversed; vertex handles and
+// the vertex and face properties quatview uses are kept. Twice gives the
+// faces' first order back.
+PolyMesh withFacesReversed(const PolyMesh& mesh);
+
 } // namespace qv

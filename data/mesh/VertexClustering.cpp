@@ -130,9 +130,20 @@ ClusteredMesh clusterVertices(const float* points, std::size_t nv, const Id* off
       out.points[3 * k + a] = static_cast<float>(sums[3 * k + a] / counts[k]);
     }
   }
-  // Pass 3: triangles spanning three clusters, each once, in the input's
-  // winding (a triple is keyed by its sorted corners).
+  // Pass 3: triangles spanning three clusters, each once (a triple is keyed
+  // by its sorted corners), facing the way the input face they came from
+  // faces. Snapping corners to cluster means can fold a small triangle over:
+  // in the input's winding it would face inward, and two-sided lighting
+  // drew it as a black speck on the proxy. Such a triangle is turned, and
+  // one the snapping made flat (no direction of its own) is left out.
   std::unordered_set<std::array<std::uint32_t, 3>, TripleHash> seen;
+  const auto normalOf = [](const float* p, const float* q, const float* r, double n[3]) {
+    const double u[3] = {q[0] - double(p[0]), q[1] - double(p[1]), q[2] - double(p[2])};
+    const double w[3] = {r[0] - double(p[0]), r[1] - double(p[1]), r[2] - double(p[2])};
+    n[0] = u[1] * w[2] - u[2] * w[1];
+    n[1] = u[2] * w[0] - u[0] * w[2];
+    n[2] = u[0] * w[1] - u[1] * w[0];
+  };
   for (std::size_t f = 0; f < faceCount; ++f) {
     const auto begin = static_cast<std::size_t>(offsets[f]);
     const auto end = static_cast<std::size_t>(offsets[f + 1]);
@@ -146,12 +157,26 @@ ClusteredMesh clusterVertices(const float* points, std::size_t nv, const Id* off
       if (a == b || b == c || a == c) {
         continue;
       }
+      double proxy[3], source[3];
+      normalOf(&out.points[3 * a], &out.points[3 * b], &out.points[3 * c], proxy);
+      if (!(proxy[0] * proxy[0] + proxy[1] * proxy[1] + proxy[2] * proxy[2] > 0.0)) {
+        continue; // flat after snapping
+      }
       std::array<std::uint32_t, 3> key = {a, b, c};
       std::sort(key.begin(), key.end());
-      if (seen.insert(key).second) {
-        out.triangles.insert(out.triangles.end(), {a, b, c});
-        out.sourceFace.push_back(f);
+      if (!seen.insert(key).second) {
+        continue;
       }
+      normalOf(points + 3 * static_cast<std::size_t>(connectivity[begin]),
+               points + 3 * static_cast<std::size_t>(connectivity[i]),
+               points + 3 * static_cast<std::size_t>(connectivity[i + 1]), source);
+      const double facing = proxy[0] * source[0] + proxy[1] * source[1] + proxy[2] * source[2];
+      if (facing < 0.0) {
+        out.triangles.insert(out.triangles.end(), {a, c, b}); // folded over: turned back
+      } else {
+        out.triangles.insert(out.triangles.end(), {a, b, c});
+      }
+      out.sourceFace.push_back(f);
     }
   }
   return out;

@@ -53,6 +53,17 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
     if (a.computed) {
       e["computed"] = true;
     }
+    if (a.scale) {
+      json scale;
+      scale["range"] = a.scale->valid ? json::array({a.scale->min, a.scale->max}) : json(nullptr);
+      scale["kind"] = colorScaleKindName(a.scale->kind);
+      scale["clipped_below"] = a.scale->clippedBelow;
+      scale["clipped_above"] = a.scale->clippedAbove;
+      if (!a.scale->categories.empty()) {
+        scale["categories"] = a.scale->categories;
+      }
+      e["color_scale"] = std::move(scale);
+    }
     arrays.push_back(std::move(e));
   }
   j["arrays"] = std::move(arrays);
@@ -61,7 +72,8 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
 }
 
 int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std::ostream& err,
-                   const std::string& colorBy) {
+                   const Coloring& coloring) {
+  const std::string& colorBy = coloring.array;
   auto all = nlohmann::ordered_json::array();
   bool failed = false;
   std::vector<MeshInfo> infos;
@@ -86,18 +98,23 @@ int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std
     return 1;
   }
   for (std::size_t i = 0; i < scene.size(); ++i) {
-    if (findField(scene.at(i).fields, colorBy) != nullptr) {
-      continue; // listed with the file's arrays already
-    }
     std::string problem;
     const auto field = resolveField(scene, i, colorBy, problem);
     if (!field) {
       err << "quatview: " << files[i] << ": " << problem << '\n';
       return 1;
     }
-    FieldSummary s = summarizeFields({*field}).front();
-    s.computed = true;
-    infos[i].arrays.push_back(std::move(s));
+    const bool own = findField(scene.at(i).fields, colorBy) != nullptr;
+    if (!own) {
+      FieldSummary s = summarizeFields({*field}).front();
+      s.computed = true;
+      infos[i].arrays.push_back(std::move(s));
+    }
+    for (FieldSummary& s : infos[i].arrays) {
+      if (s.name == colorBy) {
+        s.scale = colorScale(coloring, *field); // the range the colouring draws
+      }
+    }
   }
   for (const MeshInfo& info : infos) {
     all.push_back(meshInfoToJson(info));

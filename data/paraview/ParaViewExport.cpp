@@ -1,6 +1,7 @@
 #include "paraview/ParaViewExport.h"
 
 #include "fields/Colormap.h"
+#include "fields/ScaleTicks.h"
 #include "fileio/AtomicFile.h"
 #include "fileio/FileNames.h"
 #include "math/TrackballMath.h"
@@ -16,6 +17,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -261,7 +263,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   });
   s += "# Per mesh coloured by a field: (its .vtp relative to this script's folder, array,\n";
   s += "# POINTS or CELLS, RGB points [x, r, g, b, ...] over the scale drawn, log scale,\n";
-  s += "# colour bar title or None).\n";
+  s += "# colour bar title or None, the bar's label values and their texts).\n";
   s += "COLORINGS = {\n";
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const auto it = opts.coloring.find(names[m]);
@@ -284,7 +286,8 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     s += "    " + std::to_string(m) + ": (" + pyBytes(relativePath(c.file, outDir)) + ", " +
          pyBytes(c.array) + ", \"" + (c.cell ? "CELLS" : "POINTS") + "\", " +
          list(points.data(), points.size()) + ", " + (c.log ? "True" : "False") + ", " +
-         (c.scalarBar ? pyBytes(c.title) : std::string("None")) + "),\n";
+         (c.scalarBar ? pyBytes(c.title) : std::string("None")) + ", " +
+         list(c.labelValues.data(), c.labelValues.size()) + "),\n";
   }
   s += "}\n";
   s += "NAN_COLOR = " + vec(Vec3(kNanColor.r, kNanColor.g, kNanColor.b)) + "\n";
@@ -363,13 +366,16 @@ ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
   ParaViewColoring c;
   c.file = path;
   c.array = values.name;
-  c.title = o.coloring.array;
+  c.title = colorBarTitle(o.coloring, f.components);
   c.cell = f.association == FieldAssociation::Cell;
   c.colormap = o.coloring.colormap;
   c.min = scale.valid ? scale.min : 0.0;
   c.max = scale.valid ? scale.max : 1.0;
   c.log = scale.valid && scale.log;
   c.scalarBar = o.coloring.scalarBar;
+  for (const ScaleTick& t : scaleTicks(scale, 7)) {
+    c.labelValues.push_back(std::strtod(t.label.c_str(), nullptr));
+  }
   return c;
 }
 

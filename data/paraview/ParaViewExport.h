@@ -31,12 +31,16 @@ inline constexpr const char* kParaViewColorArray = "quatview colouring ";
 struct ParaViewColoring {
   std::string file;  // the .vtp
   std::string array; // its array: kParaViewColorArray + index
-  std::string title; // the colour bar's title: the field's name
+  std::string title; // the colour bar's title, as quatview's (colorBarTitle)
   bool cell = false; // cell data (flat) rather than point data
   std::string colormap = "viridis";
   double min = 0.0, max = 1.0; // the scale drawn (ColorScale), not the values'
   bool log = false;
   bool scalarBar = false;
+  // The colour bar's tick labels, as quatview's bar has them (ScaleTicks.h),
+  // each the number its text reads, so ParaView's "%g" writes the same
+  // words; the range's ends are ParaView's range labels.
+  std::vector<double> labelValues;
 };
 
 struct ParaViewExportOptions {

@@ -183,7 +183,7 @@ def color_by_field(pv, display, coloring, view):
     # quatview's colouring: the same control points over the same scale, in
     # RGB, NaN in its colour; lit so a face toward the light shows the map's
     # colour (ambient + diffuse = 1, no highlight), as quatview draws it.
-    _, array, association, points, log, title = coloring
+    _, array, association, points, log, title, label_values = coloring
     array = array.decode("utf-8")
     display.Ambient = 0.15
     display.Diffuse = 0.85
@@ -199,14 +199,30 @@ def color_by_field(pv, display, coloring, view):
     lut.NanColor = NAN_COLOR
     lut.ScalarRangeInitialized = 1
     if view is not None and title is not None:
+        # quatview's bar: its title (the component named: "displacement Z"),
+        # its tick labels at the same values (the numbers as quatview writes
+        # them, so "%g" writes the same words), the ends as quatview writes
+        # them, all inside the view.
         bar = pv.GetScalarBar(lut, view)
         bar.Title = title.decode("utf-8")
         bar.ComponentTitle = ""
-        bar.DrawTickLabels = 0  # the range at the ends, as quatview's log bar
+        bar.HorizontalTitle = 1  # above the bar, as quatview's
+        bar.TitleJustification = "Right"
+        bar.AddRangeLabels = 1  # the ends, to 3 significant digits
+        bar.RangeLabelFormat = "%-.3g"
+        bar.AutomaticLabelFormat = 0
+        bar.LabelFormat = "%-.6g"
+        bar.UseCustomLabels = 1
+        bar.CustomLabels = label_values
+        bar.DrawTickLabels = 1
+        bar.DrawTickMarks = 1
         bar.WindowLocation = "Any Location"
-        bar.Position = [0.89, 0.12]
-        bar.ScalarBarLength = 0.72
+        bar.Position = [0.86, 0.2]  # its labels and title clear of the right edge
+        bar.ScalarBarLength = 0.55
         bar.Visibility = 1
+        if has(bar, "TitleFontSize"):
+            bar.TitleFontSize = 13
+            bar.LabelFontSize = 13
 
 
 def style(pv, display, source, args, coloring=None, view=None):

@@ -48,6 +48,9 @@ struct SceneObject {
   Mat4 baked{1.0};
   // What loading reported (shown in the mesh-info dock, never hidden).
   std::vector<std::string> loadWarnings;
+  // The sample shown at a start with no file: the first file the user opens
+  // replaces it, as long as nothing was done to it (SceneDocument).
+  bool placeholder = false;
   // The file's arrays, one tuple per vertex or face of `mesh`.
   FieldList fields;
   // Colouring by a field (inactive: `color`); colorField is the field it

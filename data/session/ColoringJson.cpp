@@ -17,6 +17,9 @@ nlohmann::ordered_json coloringToJson(const Coloring& c) {
   j["colormap"] = c.colormap;
   j["range"] = c.range ? nlohmann::ordered_json::array({(*c.range)[0], (*c.range)[1]})
                        : nlohmann::ordered_json(nullptr);
+  if (c.autoRange != AutoRange::Smart) { // absent: the default (files before it read the same)
+    j["auto_range"] = autoRangeName(c.autoRange);
+  }
   j["log"] = c.log;
   j["scalar_bar"] = c.scalarBar;
   return j;
@@ -28,8 +31,8 @@ Coloring coloringFromJson(const nlohmann::json& j, const std::string& where) {
   }
   for (const auto& item : j.items()) {
     const std::string& k = item.key();
-    if (k != "array" && k != "component" && k != "colormap" && k != "range" && k != "log" &&
-        k != "scalar_bar") {
+    if (k != "array" && k != "component" && k != "colormap" && k != "range" && k != "auto_range" &&
+        k != "log" && k != "scalar_bar") {
       throw JsonFieldError(where + ": unknown field '" + k + "'");
     }
   }
@@ -58,6 +61,13 @@ Coloring coloringFromJson(const nlohmann::json& j, const std::string& where) {
     }
     c.range = std::array<double, 2>{requireNumber(r[0], where + ".range[0]"),
                                     requireNumber(r[1], where + ".range[1]")};
+  }
+  if (j.contains("auto_range")) {
+    const auto mode = autoRangeFromName(requireString(j["auto_range"], where + ".auto_range"));
+    if (!mode) {
+      throw JsonFieldError(where + ".auto_range: expected \"auto\", \"full\" or \"percentile\"");
+    }
+    c.autoRange = *mode;
   }
   if (j.contains("log")) {
     c.log = requireBool(j["log"], where + ".log");

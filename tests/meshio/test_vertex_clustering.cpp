@@ -137,3 +137,66 @@ TEST(VertexClustering, FacesWithCornersOutsideThePointsAreSkipped) {
 }
 
 } // namespace
+
+// Issue 27, item 23: snapping corners to cluster means folded some small
+// triangles over; in the input's winding they faced inward and two-sided
+// lighting drew them as black specks on the proxy of a bumpy surface.
+TEST(VertexClustering, EveryTriangleFacesTheWayItsSourceFaceFaces) {
+  // A wavy, jittered sphere of triangles (outward winding), clustered coarsely.
+  Grid g;
+  g.offsets = {0};
+  const int slices = 120, stacks = 60;
+  std::uint32_t seed = 12345;
+  auto jitter = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return (static_cast<double>(seed >> 8) / 16777216.0 - 0.5) * 0.03;
+  };
+  for (int j = 0; j <= stacks; ++j) {
+    for (int i = 0; i < slices; ++i) {
+      const double th = M_PI * j / stacks, ph = 2 * M_PI * i / slices;
+      const double r = 1.0 + 0.08 * std::sin(7 * ph) * std::sin(5 * th) + jitter();
+      g.points.insert(g.points.end(),
+                      {float(r * std::sin(th) * std::cos(ph)),
+                       float(r * std::sin(th) * std::sin(ph)), float(r * std::cos(th))});
+    }
+  }
+  auto id = [&](int i, int j) {
+    return static_cast<std::int32_t>(j * slices + (i % slices));
+  };
+  for (int j = 0; j < stacks; ++j) {
+    for (int i = 0; i < slices; ++i) {
+      for (const auto& f :
+           {std::array<std::int32_t, 3>{id(i, j), id(i, j + 1), id(i + 1, j + 1)},
+            std::array<std::int32_t, 3>{id(i, j), id(i + 1, j + 1), id(i + 1, j)}}) {
+        g.connectivity.insert(g.connectivity.end(), f.begin(), f.end());
+        g.offsets.push_back(static_cast<std::int32_t>(g.connectivity.size()));
+      }
+    }
+  }
+  qv::ClusterGrid grid;
+  grid.origin = {-1.2, -1.2, -1.2};
+  grid.cell = {0.11, 0.11, 0.11};
+  grid.divisions = {22, 22, 22};
+  const qv::ClusteredMesh m =
+      qv::clusterVertices(g.points.data(), g.points.size() / 3, g.offsets.data(),
+                          g.connectivity.data(), g.offsets.size() - 1, grid);
+  ASSERT_GT(m.sourceFace.size(), 1000u);
+  auto normal = [](const float* a, const float* b, const float* c) {
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                 u[0] * v[1] - u[1] * v[0]};
+  };
+  int inward = 0, flat = 0;
+  for (std::size_t t = 0; t < m.sourceFace.size(); ++t) {
+    const auto n = normal(&m.points[3 * m.triangles[3 * t]], &m.points[3 * m.triangles[3 * t + 1]],
+                          &m.points[3 * m.triangles[3 * t + 2]]);
+    const std::int32_t* f = &g.connectivity[static_cast<std::size_t>(g.offsets[m.sourceFace[t]])];
+    const auto s = normal(&g.points[3 * f[0]], &g.points[3 * f[1]], &g.points[3 * f[2]]);
+    const double facing = n[0] * s[0] + n[1] * s[1] + n[2] * s[2];
+    inward += facing < 0.0 ? 1 : 0;
+    flat += (n[0] == 0 && n[1] == 0 && n[2] == 0) ? 1 : 0;
+  }
+  EXPECT_EQ(inward, 0) << "of " << m.sourceFace.size() << " proxy triangles";
+  EXPECT_EQ(flat, 0);
+}

@@ -12,6 +12,8 @@
 //
 // This file: the script and camera file as text, no ParaView needed.
 #include "ParaViewHarness.h"
+#include "fields/ScaleTicks.h"
+#include "scene/SceneColoring.h"
 
 #include <gtest/gtest.h>
 
@@ -168,3 +170,38 @@ TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
 // The whole hand-off as a user does it: quatview writes the script, pvbatch
 // renders it, and ParaView's frames show the meshes where quatview's own
 // --export-frames shows them (both over the same gradient background).
+
+// Issue 27, item 24: ParaView's bar had no title of quatview's and its
+// labels were clipped; it now gets quatview's title and tick values.
+TEST(ParaViewExport, TheColourBarGetsQuatviewsTitleAndTicks) {
+  qv::Scene scene;
+  const std::size_t i = scene.add("cube", "", "generated", qvtest::makeCube());
+  qv::FieldArray disp;
+  disp.name = "displacement";
+  disp.components = 3;
+  for (int v = 0; v < 8; ++v) {
+    disp.values.insert(disp.values.end(), {0.0, 0.0, -100.0 + 40.0 * v});
+  }
+  scene.at(i).fields.push_back(disp);
+  qv::Coloring c;
+  c.array = "displacement";
+  c.component = 2;
+  c.scalarBar = true;
+  ASSERT_EQ(qv::setColoring(scene, i, c), "");
+  qvtest::TempDir dir;
+  const qv::ParaViewColoring pv = qv::writeParaViewColoring(scene, i, dir.file("c.vtp"));
+  EXPECT_EQ(pv.title, "displacement Z");
+  const qv::ColorScale scale = qv::colorScale(c, disp);
+  std::vector<double> ticks;
+  for (const qv::ScaleTick& t : qv::scaleTicks(scale, 7)) {
+    ticks.push_back(std::stod(t.label));
+  }
+  EXPECT_EQ(pv.labelValues, ticks);
+  EXPECT_EQ(ticks, (std::vector<double>{-100, -50, 0, 50, 100, 150}));
+  const std::string script =
+      qvtest::readText(std::string(QUATVIEW_SOURCE_DIR) + "/data/paraview/render_session.py");
+  for (const char* setting : {"bar.HorizontalTitle = 1", "bar.CustomLabels = label_values",
+                              "bar.RangeLabelFormat = \"%-.3g\""}) {
+    EXPECT_NE(script.find(setting), std::string::npos) << setting;
+  }
+}

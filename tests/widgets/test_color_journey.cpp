@@ -4,6 +4,7 @@
 // the colormap, a fixed range and the colour bar are set from the dock, the
 // histogram counts every vertex, and undo returns to the solid colour.
 // Screenshots under build/tests/journey/colour-*.png.
+#include "ColorBar.h"
 #include "ColorDock.h"
 #include "FieldHistogramView.h"
 #include "JourneyUtil.h"
@@ -11,8 +12,6 @@
 #include "SceneRenderer.h"
 #include "ViewActions.h"
 #include "ViewController.h"
-
-#include <vtkScalarBarActor.h>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -134,10 +133,9 @@ TEST(WindowJourney, ColourDockColoursByAFieldWithMapRangeBarAndUndo) {
   // 4. The colour bar.
   ASSERT_TRUE(XDo::click(dock->scalarBarBox(), QPoint(8, dock->scalarBarBox()->height() / 2)));
   ASSERT_TRUE(waitFor([&] { return scene.at(0).coloring.scalarBar; }, 3000));
-  vtkScalarBarActor* bar = view->controller().sceneRenderer().scalarBar();
-  ASSERT_NE(bar, nullptr);
-  EXPECT_TRUE(bar->GetVisibility());
-  EXPECT_STREQ(bar->GetTitle(), "t");
+  const qv::ColorBar& bar = view->controller().sceneRenderer().colorBar();
+  EXPECT_TRUE(bar.visible());
+  EXPECT_EQ(bar.title(), "t");
   shot(w.window, "colour-3-bar");
 
   // 5. Undo, step by step, back to the solid colour.
@@ -149,6 +147,6 @@ TEST(WindowJourney, ColourDockColoursByAFieldWithMapRangeBarAndUndo) {
   }
   EXPECT_FALSE(scene.at(0).coloring.active());
   EXPECT_EQ(dock->arrayBox()->currentText(), QStringLiteral("Solid colour"));
-  EXPECT_FALSE(bar->GetVisibility());
+  EXPECT_FALSE(bar.visible());
   w.document.undoStack()->setClean();
 }

@@ -88,7 +88,7 @@ private:
 };
 
 QString infoText(TestWindow& w) {
-  return w.window.meshInfoDock()->findChild<QPlainTextEdit*>()->toPlainText();
+  return w.window.meshInfoDock()->text();
 }
 
 } // namespace

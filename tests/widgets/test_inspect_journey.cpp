@@ -67,8 +67,14 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   w.document.undoStack()->undo();
   EXPECT_EQ(scene.section.normal, n0);
 
-  // Inspect > Cut Current Object, unticked: the trefoil is whole again (only
-  // the outline differs from the picture before the plane).
+  // Picking the plane made its row current; the trefoil's row, clicked,
+  // makes the knot current again. Inspect > Cut Current Object, unticked:
+  // the trefoil is whole again (only the outline differs from the picture
+  // before the plane).
+  EXPECT_EQ(dock->list()->currentRow(), dock->sectionRow()) << "p selects what it picks";
+  ASSERT_TRUE(XDo::click(dock->list()->viewport(),
+                         dock->list()->visualItemRect(dock->list()->item(0)).center()));
+  ASSERT_TRUE(waitFor([&] { return dock->currentIndex() == 0; }, 3000));
   clickMenu(w.window, QStringLiteral("Inspect"), {QStringLiteral("Cut Current Object")});
   ASSERT_TRUE(waitFor([&] { return !scene.at(0).clipped; }, 3000));
   EXPECT_LT(differingPixels(before, viewImage(view)), differingPixels(before, cut) / 4);

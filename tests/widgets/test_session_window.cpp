@@ -173,17 +173,9 @@ TEST(SessionWindow, ExportsAParaViewScriptWithTheSampleAndItsPreviewedShear) {
   SessionWindow w;
   TempDir dir;
   const QString out = QString::fromStdString(dir.file("pv"));
-  QString refusal;
-  QTimer::singleShot(300, [&] {
-    for (QWidget* top : QApplication::topLevelWidgets()) {
-      if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
-        refusal = box->text();
-        box->accept();
-      }
-    }
-  });
-  EXPECT_FALSE(w.window.paraViewActions()->exportScript(out));
-  EXPECT_TRUE(refusal.contains(QStringLiteral("key frames"))) << refusal.toStdString();
+  // No key frames yet: the view as it is, one frame (issue 27).
+  ASSERT_TRUE(w.window.paraViewActions()->exportScript(out));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("pv/render_session.py")));
 
   w.press('k');
   w.turn(0.8);
@@ -225,8 +217,8 @@ TEST(SessionWindow, AColouredObjectGoesToParaViewAndIntoTheSession) {
   const std::size_t at = script.find("COLORINGS = {\n    0: (");
   ASSERT_NE(at, std::string::npos) << script.substr(0, 3000);
   EXPECT_NE(script.find("meshes/trefoil-colouring.vtp", at), std::string::npos);
-  EXPECT_NE(script.find("\"CELLS\"", at), std::string::npos);  // area is per face
-  EXPECT_NE(script.find("b\"area\")", at), std::string::npos); // the bar's title
+  EXPECT_NE(script.find("\"CELLS\"", at), std::string::npos);    // area is per face
+  EXPECT_NE(script.find("b\"area\", [", at), std::string::npos); // the bar's title, its labels
   // The window's session file keeps it (File > Save Session As).
   const std::string session = dir.file("s.json");
   ASSERT_TRUE(w.window.sessionActions()->saveSession(QString::fromStdString(session)));

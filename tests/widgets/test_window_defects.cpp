@@ -39,6 +39,8 @@
 #include <QSlider>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QTextBlock>
+#include <QTextEdit>
 
 #include <filesystem>
 
@@ -367,7 +369,10 @@ TEST(WindowDefects, ExportFramesWritesEvenSizesAndSaysWhereItWroteWhat) {
   png->Update();
   EXPECT_EQ(png->GetOutput()->GetDimensions()[0], offeredWidth);
   EXPECT_EQ(png->GetOutput()->GetDimensions()[0] % 2, 0);
-  const QString said = w.window.statusBar()->currentMessage();
+  // The whole message (the status bar shows it shortened when it is long).
+  const QString said = w.window.statusBar()->toolTip().isEmpty()
+                           ? w.window.statusBar()->currentMessage()
+                           : w.window.statusBar()->toolTip();
   EXPECT_TRUE(said.contains(QString::fromStdString(out))) << said.toStdString();
   EXPECT_TRUE(said.contains(QLatin1String("5 frames"))) << said.toStdString(); // 1 s at 4 fps
 }
@@ -482,10 +487,14 @@ TEST(WindowDefects, TheViewGetsMostOfTheDefaultWindow) {
   const double share =
       static_cast<double>(view->width() * view->height()) / (w.window.width() * w.window.height());
   EXPECT_GE(share, 0.60) << "the 3-D view has " << view->width() << "x" << view->height();
-  // Mesh info keeps its columns: no wrapping into the label column.
-  auto* info = w.window.meshInfoDock()->findChild<QPlainTextEdit*>();
-  ASSERT_NE(info, nullptr);
-  EXPECT_EQ(info->lineWrapMode(), QPlainTextEdit::NoWrap);
+  // Mesh info keeps its columns: a long line wraps under its value (a
+  // hanging indent), not into the label column nor behind a scroll bar.
+  QTextEdit* info = w.window.meshInfoDock()->textWidget();
+  EXPECT_EQ(info->lineWrapMode(), QTextEdit::WidgetWidth);
+  EXPECT_EQ(info->horizontalScrollBarPolicy(), Qt::ScrollBarAlwaysOff);
+  const QTextBlockFormat block = info->document()->firstBlock().blockFormat();
+  EXPECT_GT(block.leftMargin(), 0.0);
+  EXPECT_EQ(block.textIndent(), -block.leftMargin());
   // The transform sliders are wide enough to use and fine near 0 / 1.
   w.window.transformDock()->show();
   w.window.transformDock()->raise();

@@ -80,7 +80,9 @@ TEST(WindowJourney, OpenOrbitPickShearKeyframesPlayExportAndFourViews) {
   writeText(cube, cubeOff(3.0));
   TestWindow w(1280, 860);
   w.window.viewActions()->spinAction()->setChecked(false); // images must not depend on timing
-  w.document.addSample();
+  // The knot as a mesh of the user's: the start-up sample would make way
+  // for the cube opened below (issue 27; that journey is its own).
+  w.document.addSample(false);
   ASSERT_TRUE(XDo::focus(&w.window));
   qv::RenderView* view = w.window.activeView();
   QWidget* vtk = view->vtkWidget();

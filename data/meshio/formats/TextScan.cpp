@@ -96,14 +96,13 @@ bool parseInteger(std::string_view token, long long& out) {
   return ec == std::errc() && ptr == end;
 }
 
-std::string printable(std::string_view token) {
-  constexpr std::size_t kMax = 32;
+std::string printable(std::string_view token, std::size_t maxLength) {
   std::string s;
-  for (char c : token.substr(0, kMax)) {
+  for (char c : token.substr(0, maxLength)) {
     const auto u = static_cast<unsigned char>(c);
     s += (u < 0x20 || u >= 0x7f) ? '?' : c; // keep messages printable
   }
-  if (token.size() > kMax) {
+  if (token.size() > maxLength) {
     s += "...";
   }
   return s;

@@ -35,8 +35,10 @@ bool parseInteger(std::string_view token, long long& out);
 
 // "a non-finite coordinate (nan)", "an invalid coordinate 'abc'", ...
 std::string numberProblem(NumberStatus status, std::string_view token, const char* what);
-// The token shortened and made printable for a one-line message; quoted() adds ''.
-std::string printable(std::string_view token);
+// The token shortened (to `maxLength` characters, "..." after) and made
+// printable for a one-line message; quoted() adds ''. A file's token is kept
+// short; a whole message (VTK's, with its line and column) gets a larger bound.
+std::string printable(std::string_view token, std::size_t maxLength = 32);
 std::string quoted(std::string_view token);
 // "1 vertex", "3 vertices".
 std::string counted(std::size_t n, const char* singular, const char* pluralForm);

@@ -92,6 +92,13 @@ VtkMessageCapture::VtkMessageCapture() : previous_(tCapture) {
 }
 
 VtkMessageCapture::~VtkMessageCapture() {
+  // An object watched may outlive the capture (a writer called again): its
+  // observer must not call into a capture that is gone.
+  for (auto& [object, tag] : watched_) {
+    if (object) {
+      object->RemoveObserver(tag);
+    }
+  }
   unmute();
   tCapture = previous_;
 }
@@ -102,7 +109,7 @@ void VtkMessageCapture::watch(vtkObject* object) {
   cb->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
     static_cast<VtkMessageCapture*>(client)->take(static_cast<const char*>(call), true);
   });
-  object->AddObserver(vtkCommand::ErrorEvent, cb);
+  watched_.emplace_back(object, object->AddObserver(vtkCommand::ErrorEvent, cb));
   callbacks_.push_back(cb);
 }
 
@@ -118,7 +125,16 @@ void VtkMessageCapture::take(const char* text, bool isError) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) {
     s.pop_back();
   }
-  error_ = printable(s.empty() ? "unknown problem" : s);
+  // VTK's whole message, its line and column included ("Error parsing XML in
+  // stream at line 3, column 12, byte index 57: not well-formed"), on one
+  // line; a bound only against a hostile file's pages of text.
+  for (char& c : s) {
+    if (c == '\n' || c == '\t' || c == '\r') {
+      c = ' ';
+    }
+  }
+  constexpr std::size_t kMessageLength = 600;
+  error_ = printable(s.empty() ? "unknown problem" : s, kMessageLength);
 }
 
 } // namespace qv

@@ -3,13 +3,15 @@
 // warnings) is kept instead, so a hostile file makes one clear message, not
 // pages of stderr, and the first error becomes that message. Other threads
 // (the window rendering while a file loads) print as before.
+#include <vtkObject.h>
 #include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkCallbackCommand;
-class vtkObject;
 
 namespace qv {
 
@@ -32,6 +34,7 @@ public:
 private:
   VtkMessageCapture* previous_;
   std::vector<vtkSmartPointer<vtkCallbackCommand>> callbacks_;
+  std::vector<std::pair<vtkWeakPointer<vtkObject>, unsigned long>> watched_;
   std::string error_;
 };
 
