@@ -1,5 +1,6 @@
 #include "AppOptions.h"
 
+#include "meshio/MeshLoader.h"
 #include "session/SessionJson.h"
 
 #include <QCommandLineParser>
@@ -32,6 +33,15 @@ bool parseNumbers(const QString& text, int count, double* out) {
     out[i] = parts[i].trimmed().toDouble(&ok);
   }
   return ok;
+}
+
+// "OBJ, OFF, PLY, ...": the format table's extensions (meshio/MeshFormats.h).
+QString formatNames() {
+  QStringList names;
+  for (const std::string& e : supportedMeshExtensions()) {
+    names << QString::fromStdString(e).toUpper();
+  }
+  return names.join(QStringLiteral(", "));
 }
 
 // --color-by and the options that shape it, checked as a whole.
@@ -225,11 +235,11 @@ AppOptions parseCommandLine(const QStringList& arguments) {
                           &component,    &colormap, &range,       &logScale,   &scalarBar}) {
     parser.addOption(*opt);
   }
-  parser.addPositionalArgument(
-      QStringLiteral("files"),
-      QStringLiteral("Mesh files to open (OBJ, OFF, PLY, STL, OM, VTP, VTK, VTU); a session\n"
-                     "file (.json, .qvsession) opens as --session."),
-      QStringLiteral("[FILE...]"));
+  parser.addPositionalArgument(QStringLiteral("files"),
+                               QStringLiteral("Mesh files to open (%1); a session\n"
+                                              "file (.json, .qvsession) opens as --session.")
+                                   .arg(formatNames()),
+                               QStringLiteral("[FILE...]"));
   o.helpText = parser.helpText();
   if (!parser.parse(arguments)) {
     o.error = parser.errorText();

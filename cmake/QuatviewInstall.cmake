@@ -8,9 +8,22 @@ option(QUATVIEW_DESKTOP_FILES
 
 set(desktop_dir ${PROJECT_SOURCE_DIR}/app/desktop)
 install(TARGETS quatview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${desktop_dir}/quatview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES ${desktop_dir}/quatview-mime.xml
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME quatview.xml)
+# The desktop entry's MIME types and their definitions come from the format
+# table (data/meshio/MeshFormats.h), written by a tool of the build.
+add_executable(make_desktop_files ${desktop_dir}/make_desktop_files.cpp)
+target_link_libraries(make_desktop_files PRIVATE quatview_meshio)
+quatview_target_options(make_desktop_files)
+set(desktop_out ${PROJECT_BINARY_DIR}/desktop)
+add_custom_command(OUTPUT ${desktop_out}/quatview.desktop ${desktop_out}/quatview.xml
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${desktop_out}
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:make_desktop_files>
+          ${desktop_dir}/quatview.desktop.in ${desktop_dir}/quatview-mime.xml.in ${desktop_out}
+  DEPENDS make_desktop_files ${desktop_dir}/quatview.desktop.in ${desktop_dir}/quatview-mime.xml.in
+  COMMENT "Desktop entry and MIME types from the format table")
+add_custom_target(quatview_desktop_entry ALL
+  DEPENDS ${desktop_out}/quatview.desktop ${desktop_out}/quatview.xml)
+install(FILES ${desktop_out}/quatview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${desktop_out}/quatview.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
 install(FILES ${desktop_dir}/quatview.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -8,7 +8,14 @@
 #                               statistics and their colouring
 #   quatview_inspect  inspect/  math: section planes and measurements as values
 #   quatview_session  session/  math + inspect + fields + fileio + JSON: no OpenMesh, no VTK
-#   quatview_data     mesh/ meshio/ compute/ scene/ batch/ paraview/, on top of those
+#   quatview_mesh     mesh/     OpenMesh, VTK's data model: the mesh and its bridge to VTK
+#   quatview_formats  meshio/formats/  one parser per file format
+#   quatview_meshio   meshio/   loading, writing, statistics
+#   quatview_compute  compute/  fields computed from the geometry
+#   quatview_scene    scene/    the objects on screen and their edits
+#   quatview_batch    batch/    event logs, the state dump, the info command
+#   quatview_paraview paraview/ the pvbatch hand-off
+#   quatview_data     all of them (an interface library for the layers above)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(quatview_math STATIC
@@ -68,7 +75,12 @@ target_link_libraries(quatview_session PUBLIC quatview_math quatview_inspect qua
   nlohmann_json::nlohmann_json)
 quatview_target_options(quatview_session)
 
-add_library(quatview_data STATIC
+# The folders on top of those, one library each, so a cycle between them
+# is a link error and not a habit:
+#   mesh ← meshio/formats ← meshio ← scene ← batch, paraview;  mesh ← compute ← scene
+set(vtk_data VTK::CommonCore VTK::CommonDataModel)
+
+add_library(quatview_mesh STATIC
   mesh/Mesh.cpp
   mesh/FlatNormals.cpp
   mesh/VertexClustering.cpp
@@ -78,46 +90,84 @@ add_library(quatview_data STATIC
   mesh/TriangleMeshBuilder.cpp
   mesh/PointIds.cpp
   mesh/FaceList.cpp
-  meshio/MeshLoader.cpp
-  meshio/MeshFileBytes.cpp
-  meshio/MeshWriter.cpp
-  meshio/MeshInfo.cpp
-  meshio/MeshInfoJson.cpp
-  meshio/MeshValidator.cpp
-  meshio/CanonicalCopy.cpp
-  meshio/DirectBuild.cpp
+)
+target_link_libraries(quatview_mesh PUBLIC quatview_math OpenMeshCore ${vtk_data} Threads::Threads)
+quatview_target_options(quatview_mesh)
+
+add_library(quatview_formats STATIC
   meshio/formats/TextScan.cpp
   meshio/formats/ArrayFaceCounts.cpp
-  meshio/formats/ObjValidator.cpp
-  meshio/formats/OffValidator.cpp
+  meshio/formats/ObjParser.cpp
+  meshio/formats/OffParser.cpp
   meshio/formats/PlyHeader.cpp
   meshio/formats/PlyValueReader.cpp
-  meshio/formats/PlyValidator.cpp
+  meshio/formats/PlyParser.cpp
   meshio/formats/PlyCommonLayout.cpp
-  meshio/formats/StlValidator.cpp
-  meshio/formats/OmValidator.cpp
+  meshio/formats/StlParser.cpp
+  meshio/formats/OmParser.cpp
   meshio/formats/OmTopologyCheck.cpp
   meshio/formats/VtkMessageCapture.cpp
   meshio/formats/VtkLegacyReader.cpp
   meshio/formats/VtkPrecheck.cpp
   meshio/formats/VtkSurface.cpp
-  meshio/formats/VtkValidator.cpp
+  meshio/formats/VtkParser.cpp
+)
+target_link_libraries(quatview_formats PUBLIC quatview_mesh quatview_fields quatview_fileio
+  PRIVATE VTK::IOLegacy VTK::IOXML VTK::FiltersGeometry VTK::CommonMisc)
+quatview_target_options(quatview_formats)
+
+add_library(quatview_meshio STATIC
+  meshio/MeshLoader.cpp
+  meshio/MeshFileBytes.cpp
+  meshio/MeshWriter.cpp
+  meshio/MeshInfo.cpp
+  meshio/MeshInfoJson.cpp
+  meshio/MeshFormats.cpp
+  meshio/CanonicalCopy.cpp
+  meshio/DirectBuild.cpp
   meshio/FieldTransfer.cpp
+)
+target_link_libraries(quatview_meshio PUBLIC quatview_formats quatview_mesh quatview_fields
+  quatview_fileio nlohmann_json::nlohmann_json PRIVATE VTK::IOXML VTK::IOLegacy)
+quatview_target_options(quatview_meshio)
+
+add_library(quatview_compute STATIC
   compute/ComputedFields.cpp
   compute/Curvature.cpp
   compute/DistanceField.cpp
+)
+target_link_libraries(quatview_compute PUBLIC quatview_mesh quatview_fields
+  PRIVATE VTK::CommonDataModel)
+quatview_target_options(quatview_compute)
+
+add_library(quatview_scene STATIC
   scene/Scene.cpp
   scene/MeshBuild.cpp
   scene/SceneColoring.cpp
   scene/GeometryEdit.cpp
+)
+target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_compute quatview_inspect
+  quatview_mesh quatview_fields)
+quatview_target_options(quatview_scene)
+
+add_library(quatview_batch STATIC
   batch/EventLog.cpp
   batch/StateDump.cpp
+  batch/InfoCommand.cpp
+)
+target_link_libraries(quatview_batch PUBLIC quatview_scene quatview_session)
+quatview_target_options(quatview_batch)
+
+add_library(quatview_paraview STATIC
   paraview/ParaViewExport.cpp
 )
-target_link_libraries(quatview_data PUBLIC quatview_session quatview_fields quatview_math quatview_fileio
-  OpenMeshCore VTK::CommonCore VTK::CommonDataModel nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE VTK::IOLegacy VTK::IOXML VTK::FiltersGeometry VTK::CommonMisc)
-quatview_target_options(quatview_data)
+target_link_libraries(quatview_paraview PUBLIC quatview_scene quatview_session quatview_meshio)
+quatview_target_options(quatview_paraview)
+
+# Everything below the rendering, for the layers above.
+add_library(quatview_data INTERFACE)
+target_link_libraries(quatview_data INTERFACE quatview_batch quatview_paraview quatview_scene
+  quatview_meshio quatview_compute quatview_formats quatview_mesh)
 
 # The pvbatch script is a Python file of its own (tools can read and check
 # it); the build embeds its text for exportParaViewScript.
@@ -128,5 +178,5 @@ add_custom_command(OUTPUT ${render_session_h}
           -DNAME=kRenderSessionScript -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   DEPENDS ${render_session_py} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
   COMMENT "Embedding paraview/render_session.py")
-target_sources(quatview_data PRIVATE ${render_session_h})
-target_include_directories(quatview_data PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_sources(quatview_paraview PRIVATE ${render_session_h})
+target_include_directories(quatview_paraview PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,5 @@
 #pragma once
-// The faces of a file as its validator saw them, kept only as edges: enough to
+// The faces of a file as its parser saw them, kept only as edges: enough to
 // count edges shared by more than two faces, which OpenMesh cannot represent
 // (it re-adds such faces on duplicated vertices, so after loading they are gone).
 #include <cstddef>

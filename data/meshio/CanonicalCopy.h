@@ -12,7 +12,7 @@ namespace qv {
 // PLY: binary little-endian, float x y z [nx ny nz] [uchar r g b], faces as
 // "list int int vertex_indices". STL: binary, zero facet normals (OpenMesh
 // computes its own), corners from the merged vertices. Other formats: the
-// validator's copy, moved out of `scan`.
+// parser's copy, moved out of `scan`.
 std::string takeCanonicalCopy(MeshFileScan& scan);
 
 } // namespace qv

@@ -1,6 +1,6 @@
 #pragma once
 // The fast way from a validated file to an OpenMesh mesh: the arrays a PLY or
-// STL validator parsed (once) go to buildTriangleMesh, instead of OpenMesh's
+// STL parser read (once) go to buildTriangleMesh, instead of OpenMesh's
 // reader parsing a copy and adding face by face.
 #include "mesh/Mesh.h"
 #include "meshio/formats/MeshFileScan.h"

@@ -1,8 +1,8 @@
 #include "meshio/MeshFileBytes.h"
 
+#include "meshio/MeshFormats.h"
 #include "meshio/MeshLoadError.h"
-#include "meshio/MeshValidator.h"
-#include "meshio/formats/StlValidator.h"
+#include "meshio/formats/StlParser.h"
 
 #include <cerrno>
 #include <cstring>
@@ -79,7 +79,7 @@ MeshFileScan scanMeshFile(const std::string& path, const std::string& format) {
     in.seekg(0); // ASCII, or a broken binary one: read whole, as any other
   }
   const std::string bytes = readWhole(in, size, path);
-  return validateMeshBytes(format, bytes);
+  return parseMeshBytes(format, bytes);
 }
 
 } // namespace qv

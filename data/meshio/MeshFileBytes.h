@@ -1,13 +1,13 @@
 #pragma once
-// A mesh file's bytes, read for its validator: whole, or, for a binary STL,
-// in chunks the validator takes as they come.
+// A mesh file's bytes, read for its parser: whole, or, for a binary STL,
+// in chunks the parser takes as they come.
 #include "meshio/formats/MeshFileScan.h"
 
 #include <string>
 
 namespace qv {
 
-// validateMeshBytes(format, the file's bytes), but a binary STL is read a
+// parseMeshBytes(format, the file's bytes), but a binary STL is read a
 // chunk at a time (BinaryStlStream): the same scan without the whole file in
 // memory. Throws MeshLoadError naming the file (cannot be opened, empty,
 // changed while read), MeshFormatError for its content.

@@ -9,8 +9,8 @@
 #include "meshio/DirectBuild.h"
 #include "meshio/FieldTransfer.h"
 #include "meshio/MeshFileBytes.h"
+#include "meshio/MeshFormats.h"
 #include "meshio/MeshLoadError.h"
-#include "meshio/MeshValidator.h"
 #include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/OmTopologyCheck.h"
 #include "meshio/formats/TextScan.h"
@@ -32,16 +32,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kExtensions[] = {"obj", "off", "ply", "stl", "om", "vtp", "vtk", "vtu"};
-
-// ".obj, .off, ... and .vtu files", from the one list above.
+// ".obj, .off, ... and .vtu files", from the format table.
 std::string supportedList() {
+  return formatPhrase([](const MeshFormat&) { return true; }) + " files";
+}
+
+// "*.obj *.off ..." of the formats `keep` takes.
+template <typename Keep> std::string filterOf(Keep keep) {
   std::string s;
-  const std::size_t n = std::size(kExtensions);
-  for (std::size_t i = 0; i < n; ++i) {
-    s += (i == 0 ? "." : (i + 1 == n ? " and ." : ", .")) + std::string(kExtensions[i]);
+  for (const MeshFormat& f : meshFormats()) {
+    if (keep(f)) {
+      s += (s.empty() ? "*." : " *.") + std::string(f.extension);
+    }
   }
-  return s + " files";
+  return s;
 }
 
 // Path problems, before a byte is read.
@@ -341,7 +345,7 @@ LoadedMesh buildChecked(MeshDraft d) {
     faceKept = keptFaces(scan.arrays);
   }
   // Plain triangle meshes (PLY, STL) skip OpenMesh's reader: the arrays the
-  // validator parsed go straight into the halfedge structure. Everything
+  // parser read go straight into the halfedge structure. Everything
   // else, and anything that path refuses, is read by OpenMesh from a
   // canonical copy, written only now.
   bool ok = buildDirect(scan, *out.mesh);
@@ -415,34 +419,28 @@ template <typename Body> auto namingErrors(const std::string& path, Body&& body)
 } // namespace
 
 bool isSupportedMeshExtension(const std::string& extension) {
-  return std::any_of(std::begin(kExtensions), std::end(kExtensions),
-                     [&](const char* k) { return extension == k; });
+  return findMeshFormat(extension) != nullptr;
 }
 
 std::vector<std::string> supportedMeshExtensions() {
-  return {std::begin(kExtensions), std::end(kExtensions)};
+  std::vector<std::string> out;
+  for (const MeshFormat& f : meshFormats()) {
+    out.emplace_back(f.extension);
+  }
+  return out;
 }
 
 std::string meshFileFilter() {
-  std::string s;
-  for (const char* e : kExtensions) {
-    s += (s.empty() ? "*." : " *.") + std::string(e);
-  }
-  return s;
+  return filterOf([](const MeshFormat&) { return true; });
 }
 
 bool isWritableMeshExtension(const std::string& extension) {
-  return isSupportedMeshExtension(extension) && extension != "vtk" && extension != "vtu";
+  const MeshFormat* f = findMeshFormat(extension);
+  return f != nullptr && f->writable;
 }
 
 std::string writableMeshFileFilter() {
-  std::string s;
-  for (const char* e : kExtensions) {
-    if (isWritableMeshExtension(e)) {
-      s += (s.empty() ? "*." : " *.") + std::string(e);
-    }
-  }
-  return s;
+  return filterOf([](const MeshFormat& f) { return f.writable; });
 }
 
 std::string meshExtension(const std::string& path) {

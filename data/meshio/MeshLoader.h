@@ -1,7 +1,12 @@
 #pragma once
-// Reads mesh files through OpenMesh's readers, after validating them: every
-// file is parsed and checked first (MeshValidator), OpenMesh reads a canonical
-// copy, and what it made is compared with what the file declared.
+// Reads mesh files into OpenMesh's halfedge mesh. Every file is parsed and
+// checked first by its format's parser (MeshFormats.h, meshio/formats), into
+// flat arrays. Plain triangle meshes (PLY, STL, VTK) go from those arrays
+// straight into the halfedge build (DirectBuild.h); anything else, or what
+// that build refuses, is written as a canonical copy for OpenMesh's reader
+// (CanonicalCopy.h), and what OpenMesh made is compared with what the file
+// declared. readMeshDraft stops after the parse, so a first frame can be
+// drawn from the arrays while buildLoadedMesh runs.
 #include "fields/FieldArray.h"
 #include "mesh/Mesh.h"
 #include "meshio/formats/MeshFileScan.h"
@@ -61,7 +66,8 @@ struct MeshDraft {
   bool drawable() const;
 };
 
-// Formats by file extension (lower case, without the dot).
+// Formats by file extension (lower case, without the dot), from the format
+// table (MeshFormats.h).
 bool isSupportedMeshExtension(const std::string& extension);
 std::vector<std::string>
 supportedMeshExtensions();    // {"obj", "off", "ply", "stl", "om", "vtp", ...}

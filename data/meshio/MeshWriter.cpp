@@ -4,6 +4,7 @@
 #include "fileio/ScratchFile.h"
 #include "mesh/MeshBridge.h"
 #include "mesh/OpenMeshQuiet.h"
+#include "meshio/MeshFormats.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshSaveError.h"
 
@@ -103,7 +104,9 @@ void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOption
   if (!isWritableMeshExtension(ext)) {
     throw MeshSaveError(path, (ext.empty() ? std::string("has no extension")
                                            : "has an unknown extension '." + ext + "'") +
-                                  "; quatview writes .obj, .off, .ply, .stl, .om and .vtp files");
+                                  "; quatview writes " +
+                                  formatPhrase([](const MeshFormat& f) { return f.writable; }) +
+                                  " files");
   }
   for (const auto vh : mesh.vertices()) {
     const auto& p = mesh.point(vh);

@@ -6,6 +6,8 @@
 #include "fileio/FileNames.h"
 #include "math/TrackballMath.h"
 #include "math/Transforms.h"
+#include "meshio/MeshFormats.h"
+#include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
 #include "paraview/RenderSessionScript.h" // generated from render_session.py
 #include "scene/SceneLook.h"
@@ -140,8 +142,8 @@ std::string relativePath(const fs::path& target, const fs::path& from) {
 } // namespace
 
 bool paraViewReadsFile(const std::string& path) {
-  const std::string ext = lowerExtension(path);
-  return ext == ".ply" || ext == ".stl" || ext == ".obj" || ext == ".vtk" || ext == ".vtp";
+  const MeshFormat* f = findMeshFormat(meshExtension(path));
+  return f != nullptr && f->paraViewReads;
 }
 
 ParaViewExportOptions paraViewExportOptionsFor(const Session& session) {
@@ -166,10 +168,10 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     if (!paraViewReadsFile(m.path)) {
       const std::string ext = lowerExtension(m.path);
       throw std::invalid_argument(
-          "ParaView export: mesh '" + m.name + "' (" + m.path + "): ParaView has no reader for '" +
-          ext +
-          "' files; save it as PLY and point the session at that (ParaView reads .ply, "
-          ".stl, .obj, .vtk and .vtp)");
+          "ParaView export: mesh '" + m.name + "' (" + m.path + "): the script does not read '" +
+          ext + "' files (it reads " +
+          formatPhrase([](const MeshFormat& f) { return f.paraViewReads; }) +
+          "); save it as PLY and point the session at that");
     }
   }
   const std::vector<std::string> names = sceneNames(meshes);

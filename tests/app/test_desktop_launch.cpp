@@ -11,7 +11,8 @@ using namespace qvtest;
 namespace {
 
 std::string execLine() {
-  std::ifstream in(std::string(QUATVIEW_SOURCE_DIR) + "/app/desktop/quatview.desktop");
+  // The entry the build wrote (its MIME types from the format table).
+  std::ifstream in(std::string(QUATVIEW_BINARY_DIR) + "/desktop/quatview.desktop");
   std::string line;
   while (std::getline(in, line)) {
     if (line.rfind("Exec=", 0) == 0) {

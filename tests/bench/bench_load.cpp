@@ -8,8 +8,8 @@
 #include "BenchInputs.h"
 #include "mesh/Mesh.h"
 #include "mesh/MeshBridge.h"
+#include "meshio/MeshFormats.h"
 #include "meshio/MeshLoader.h"
-#include "meshio/MeshValidator.h"
 #include "scene/Scene.h"
 
 #include <vtkOBJReader.h>
@@ -51,7 +51,7 @@ void registerStages(const std::string& ext, const std::string& path, const qvben
   qvbench::registerSizedCase(base + "validate", g, [ext, path](benchmark::State& state) {
     for (auto _ : state) {
       const std::string bytes = qvbench::readBytes(path);
-      auto scan = qv::validateMeshBytes(ext, bytes);
+      auto scan = qv::parseMeshBytes(ext, bytes);
       benchmark::DoNotOptimize(scan.faces);
     }
   });

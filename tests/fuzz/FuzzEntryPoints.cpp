@@ -3,6 +3,7 @@
 #include "FuzzChecks.h"
 #include "batch/EventLog.h"
 #include "mesh/MeshBridge.h"
+#include "meshio/MeshFormats.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
 
@@ -20,10 +21,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bytes 0-4 keep the formats the kept inputs were found with (all start
-// with one of them); the VTK formats came later.
-const std::array<const char*, 8> kMeshExtensions = {"obj", "off", "ply", "stl",
-                                                    "om",  "vtp", "vtk", "vtu"};
+// The format table's order (meshio/MeshFormats.h): bytes 0-4 keep the
+// formats the kept inputs were found with (all start with one of them), and
+// a new format comes last.
+const std::vector<qv::MeshFormat>& formats() {
+  return qv::meshFormats();
+}
 
 // A folder of this process's own for the mesh inputs, removed at exit.
 class ScratchFolder {
@@ -68,12 +71,12 @@ void writeBytes(const std::string& path, const std::uint8_t* data, std::size_t s
 } // namespace
 
 std::string meshExtensionForByte(std::uint8_t first) {
-  return kMeshExtensions[first % kMeshExtensions.size()];
+  return formats()[first % formats().size()].extension;
 }
 
 std::uint8_t byteForMeshExtension(const std::string& extension) {
-  for (std::size_t i = 0; i < kMeshExtensions.size(); ++i) {
-    if (extension == kMeshExtensions[i]) {
+  for (std::size_t i = 0; i < formats().size(); ++i) {
+    if (extension == formats()[i].extension) {
       return static_cast<std::uint8_t>(i);
     }
   }

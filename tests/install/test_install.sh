@@ -154,14 +154,26 @@ case "$check" in
     cp /usr/share/mime/packages/freedesktop.org.xml "$mime/packages/" 2>/dev/null || true
     XDG_DATA_DIRS=$work/prefix/share update-mime-database "$mime" 2>&1 | (grep -v '^$' || true) >"$work/mime.log"
     [ -s "$work/mime.log" ] && fail "update-mime-database: $(cat "$work/mime.log")"
-    for t in application/x-quatview-session model/x-ply model/x-off model/x-openmesh; do
+    # Every type the desktop entry claims (the format table's) is known, and
+    # every extension quatview opens has its glob.
+    entry=$work/prefix/share/applications/quatview.desktop
+    types=$(sed -n 's/^MimeType=//p' "$entry" | tr ';' ' ')
+    for t in $types; do
       [ -f "$mime/$t.xml" ] || fail "the MIME database has no $t"
     done
     grep -q 'quatview-session' "$mime/magic" || fail "no magic for a session's \"format\" field"
-    for g in '*.qvsession' '*.ply' '*.off' '*.om'; do
+    globs='*.qvsession'
+    # The formats --help names (its lines joined: Qt wraps them).
+    formats=$(run_clean "$work/prefix/bin/quatview" --help | tr -s ' \n' ' ' |
+      sed -n 's/.*Mesh files to open (\([^)]*\)).*/\1/p' | tr -d ',' | tr 'A-Z' 'a-z')
+    for e in $formats; do
+      globs="$globs *.$e"
+    done
+    [ "$globs" != '*.qvsession' ] || fail "--help names no formats"
+    for g in $globs; do
       grep -qF ":$g" "$mime/globs2" || fail "no glob $g"
     done
-    echo "MIME types: session, PLY, OFF, OM known to update-mime-database"
+    echo "MIME types: $(wc -w <<<"$types") known to update-mime-database, globs $globs"
     ;;
   man-page)
     install_to "$work/prefix"

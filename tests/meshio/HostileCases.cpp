@@ -317,7 +317,7 @@ std::vector<HostileCase> omCases() {
 } // namespace
 
 // VTK files: bounded before VTK's readers allocate, checked before anything
-// walks their cells (formats/VtkPrecheck.h, VtkValidator.h).
+// walks their cells (formats/VtkPrecheck.h, VtkParser.h).
 std::vector<HostileCase> vtkCases() {
   const std::string head = "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET POLYDATA\n";
   const std::string tri = "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n";

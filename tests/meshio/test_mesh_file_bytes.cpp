@@ -1,12 +1,12 @@
 // scanMeshFile reads a binary STL a chunk at a time (meshio/MeshFileBytes.h):
-// the scan must be the one validateMeshBytes gives for the whole file, across
+// the scan must be the one parseMeshBytes gives for the whole file, across
 // chunk boundaries, and a problem must name the same triangle.
 #include "MeshFiles.h"
 #include "meshio/MeshFileBytes.h"
+#include "meshio/MeshFormats.h"
 #include "meshio/MeshLoadError.h"
-#include "meshio/MeshValidator.h"
 #include "meshio/formats/MeshFormatError.h"
-#include "meshio/formats/StlValidator.h"
+#include "meshio/formats/StlParser.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -52,7 +52,7 @@ TEST(MeshFileBytes, AChunkedBinaryStlScansAsTheWholeFile) {
   tris.push_back({0, 0, 0, 0, 0, 0, 1, 1, 1}); // a degenerate one, in the last chunk
   const std::string bytes = qvtest::binaryStl(tris);
   const std::string path = dir.write("grid.stl", bytes);
-  const qv::MeshFileScan whole = qv::validateMeshBytes("stl", bytes);
+  const qv::MeshFileScan whole = qv::parseMeshBytes("stl", bytes);
   const qv::MeshFileScan chunked = qv::scanMeshFile(path, "stl");
   EXPECT_EQ(chunked.arrays.points, whole.arrays.points);
   EXPECT_EQ(chunked.arrays.faceIndices, whole.arrays.faceIndices);
@@ -76,7 +76,7 @@ TEST(MeshFileBytes, AProblemInALaterChunkNamesItsTriangle) {
   const std::string chunked = refusal([&] { qv::scanMeshFile(path, "stl"); });
   EXPECT_NE(chunked.find("triangle 25001 has a non-finite coordinate (nan)"), std::string::npos)
       << chunked;
-  EXPECT_EQ(chunked, refusal([&] { qv::validateMeshBytes("stl", bytes); }));
+  EXPECT_EQ(chunked, refusal([&] { qv::parseMeshBytes("stl", bytes); }));
 }
 
 TEST(MeshFileBytes, WhatIsNotABinaryStlIsReadWhole) {
@@ -86,12 +86,12 @@ TEST(MeshFileBytes, WhatIsNotABinaryStlIsReadWhole) {
   const qv::MeshFileScan a = qv::scanMeshFile(dir.write("cube.stl", ascii), "stl");
   EXPECT_EQ(a.detail, "ASCII STL");
   EXPECT_EQ(a.vertices, 8u);
-  // A binary STL one byte short: the whole-file validator's message.
+  // A binary STL one byte short: the whole-file parser's message.
   const std::string cut = qvtest::binaryStl(cube).substr(0, 84 + 50 * 12 - 1);
   const std::string path = dir.write("cut.stl", cut);
   const std::string problem = refusal([&] { qv::scanMeshFile(path, "stl"); });
   EXPECT_NE(problem.find("declares 12 triangles"), std::string::npos) << problem;
-  EXPECT_EQ(problem, refusal([&] { qv::validateMeshBytes("stl", cut); }));
+  EXPECT_EQ(problem, refusal([&] { qv::parseMeshBytes("stl", cut); }));
 }
 
 TEST(MeshFileBytes, AStreamTakesWholeRecordsUpToItsCount) {

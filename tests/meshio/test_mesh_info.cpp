@@ -1,6 +1,7 @@
 // Statistics with known answers, their JSON form, and the info command.
 #include "MeshFiles.h"
 #include "TestShapes.h"
+#include "batch/InfoCommand.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshInfoJson.h"

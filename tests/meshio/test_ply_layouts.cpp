@@ -4,7 +4,7 @@
 // must be refused with the same message, so the fast reader can never accept
 // what the general one would not, nor read it differently.
 #include "MeshFiles.h"
-#include "meshio/MeshValidator.h"
+#include "meshio/MeshFormats.h"
 #include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/MeshFormatError.h"
 
@@ -149,7 +149,7 @@ void expectSameScan(const qv::MeshFileScan& a, const qv::MeshFileScan& b) {
 
 std::string refusal(const std::string& bytes) {
   try {
-    qv::validateMeshBytes("ply", bytes);
+    qv::parseMeshBytes("ply", bytes);
   } catch (const qv::MeshFormatError& e) {
     return e.what();
   }
@@ -174,8 +174,8 @@ TEST(PlyLayouts, TheCommonLayoutReadsAsTheGeneralReaderReadsIt) {
         SCOPED_TRACE("layout bits " + std::to_string(bits) +
                      (other.bigEndian ? " against big-endian" : " against an int count") +
                      (degenerate ? ", with a degenerate face" : ""));
-        const qv::MeshFileScan fast = qv::validateMeshBytes("ply", ply(m, common));
-        const qv::MeshFileScan slow = qv::validateMeshBytes("ply", ply(m, other));
+        const qv::MeshFileScan fast = qv::parseMeshBytes("ply", ply(m, common));
+        const qv::MeshFileScan slow = qv::parseMeshBytes("ply", ply(m, other));
         expectSameScan(fast, slow);
         EXPECT_EQ(fast.degenerateFaces, degenerate ? 1u : 0u);
         EXPECT_EQ(fast.unreferencedVertices, std::optional<std::size_t>(1));
@@ -189,13 +189,13 @@ TEST(PlyLayouts, WhatTheCommonLayoutCannotHoldStillLoads) {
   TestMesh m = strip(10, false);
   Layout extra;
   extra.extraVertexField = true; // a field: the general reader keeps it
-  const qv::MeshFileScan withField = qv::validateMeshBytes("ply", ply(m, extra));
+  const qv::MeshFileScan withField = qv::parseMeshBytes("ply", ply(m, extra));
   ASSERT_EQ(withField.fields.size(), 1u);
   EXPECT_EQ(withField.fields[0].name, "quality");
   EXPECT_EQ(withField.fields[0].values.size(), m.points.size() / 3);
 
   m.faces.push_back({0, 1, 3, 2}); // a quad among the triangles
-  const qv::MeshFileScan quad = qv::validateMeshBytes("ply", ply(m, Layout{}));
+  const qv::MeshFileScan quad = qv::parseMeshBytes("ply", ply(m, Layout{}));
   EXPECT_FALSE(quad.arrays.allTriangles());
   EXPECT_EQ(quad.arrays.faceCount(), m.faces.size());
   EXPECT_EQ(quad.arrays.faceSize(m.faces.size() - 1), 4u);
@@ -242,7 +242,7 @@ TEST(PlyLayouts, NonManifoldEdgesAreCountedFromTheArrays) {
   // (and edge 0-2 two).
   m.faces.push_back({2, 4, 0});
   m.faces.push_back({2, 4, 12});
-  const qv::MeshFileScan scan = qv::validateMeshBytes("ply", ply(m, Layout{}));
+  const qv::MeshFileScan scan = qv::parseMeshBytes("ply", ply(m, Layout{}));
   EXPECT_TRUE(scan.nonManifoldFromArrays);
   EXPECT_EQ(qv::countNonManifoldEdges(scan.arrays), 1u);
 }

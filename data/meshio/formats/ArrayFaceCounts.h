@@ -1,8 +1,8 @@
 #pragma once
-// What the loader needs to know of the faces a validator parsed into
+// What the loader needs to know of the faces a parser read into
 // MeshArrays (PLY, STL, VTK), counted from the arrays themselves. Nothing is
 // kept while the file is read: FaceList's edge list (8 bytes an edge, grown
-// face by face) had been the validators' largest block and most of their
+// face by face) had been the parsers' largest block and most of their
 // page faults, for a count the loader needs only when the direct build
 // refuses the mesh (countNonManifoldEdges then runs once, over the arrays).
 #include "meshio/formats/MeshFileScan.h"

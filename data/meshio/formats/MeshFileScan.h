@@ -1,5 +1,5 @@
 #pragma once
-// What a format validator learned about a mesh file before OpenMesh reads it.
+// What a format parser learned about a mesh file before OpenMesh reads it.
 // OpenMesh 9.0's readers misbehave on malformed input (heap writes, hangs,
 // silent loss), so every file is parsed and checked here first. PLY and STL
 // are parsed once into arrays; OBJ, OFF and OM are rewritten into a canonical

@@ -4,7 +4,7 @@
 
 namespace qv {
 
-// A problem found in a file's bytes, thrown by the validators. One line; the
+// A problem found in a file's bytes, thrown by the parsers. One line; the
 // loader turns it into MeshLoadError("FILE", problem).
 class MeshFormatError : public std::runtime_error {
 public:

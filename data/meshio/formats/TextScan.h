@@ -1,5 +1,5 @@
 #pragma once
-// Small, locale-independent text helpers shared by the text-format validators.
+// Small, locale-independent text helpers shared by the text-format parsers.
 // std::from_chars/to_chars are used because Qt calls setlocale(LC_ALL, ""),
 // which would make strtod read "1,5" in some locales.
 #include <cstddef>

@@ -12,6 +12,6 @@
 namespace qv {
 
 // `ext` is "vtp", "vtk" or "vtu". Throws MeshFormatError naming the problem.
-MeshFileScan validateVtk(std::string_view bytes, const std::string& ext);
+MeshFileScan parseVtk(std::string_view bytes, const std::string& ext);
 
 } // namespace qv

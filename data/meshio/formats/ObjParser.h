@@ -10,6 +10,6 @@ namespace qv {
 // or texture indices, skips unparsable vertices (shifting every later index)
 // and opens mtllib files relative to its working directory.
 // Numbers in messages are 1-based, as OBJ counts.
-MeshFileScan validateObj(std::string_view bytes);
+MeshFileScan parseObj(std::string_view bytes);
 
 } // namespace qv

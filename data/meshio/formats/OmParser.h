@@ -11,6 +11,6 @@ namespace qv {
 // and circulates forever on inconsistent topology. The canonical copy is the
 // file itself; OmTopologyCheck.h checks the mesh OpenMesh restores from it.
 // Numbers in messages are 0-based.
-MeshFileScan validateOm(std::string_view bytes);
+MeshFileScan parseOm(std::string_view bytes);
 
 } // namespace qv

@@ -1,4 +1,4 @@
-#include "meshio/formats/ObjValidator.h"
+#include "meshio/formats/ObjParser.h"
 
 #include "mesh/FaceList.h"
 #include "meshio/formats/TextScan.h"
@@ -274,7 +274,7 @@ std::string canonicalObj(const ObjVertexData& d, const ObjFaces& f, bool colors)
 
 } // namespace
 
-MeshFileScan validateObj(std::string_view bytes) {
+MeshFileScan parseObj(std::string_view bytes) {
   const std::string_view text = checkedText(bytes, "OBJ");
   MeshFileScan scan;
   scan.canonicalExtension = "obj";

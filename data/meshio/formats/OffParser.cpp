@@ -1,4 +1,4 @@
-#include "meshio/formats/OffValidator.h"
+#include "meshio/formats/OffParser.h"
 
 #include "mesh/FaceList.h"
 #include "meshio/formats/TextScan.h"
@@ -259,7 +259,7 @@ std::string canonicalOff(const OffCounts& h, const OffVertices& v, const std::st
 
 } // namespace
 
-MeshFileScan validateOff(std::string_view bytes) {
+MeshFileScan parseOff(std::string_view bytes) {
   const std::string_view text = checkedText(bytes, "OFF");
   MeshFileScan scan;
   scan.canonicalExtension = "off";

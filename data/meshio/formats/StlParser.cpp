@@ -1,4 +1,4 @@
-#include "meshio/formats/StlValidator.h"
+#include "meshio/formats/StlParser.h"
 
 #include "fileio/FileNames.h"
 #include "mesh/PointIds.h"
@@ -284,7 +284,7 @@ std::optional<std::size_t> binaryStlTriangles(std::string_view header, std::uint
   return static_cast<std::size_t>(declared);
 }
 
-MeshFileScan validateStl(std::string_view bytes) {
+MeshFileScan parseStl(std::string_view bytes) {
   if (const std::optional<std::size_t> triangles = binaryStlTriangles(bytes, bytes.size())) {
     BinaryStlStream stream(*triangles);
     stream.add(bytes.substr(kHeader));

@@ -1,4 +1,4 @@
-#include "meshio/formats/OmValidator.h"
+#include "meshio/formats/OmParser.h"
 
 #include "meshio/formats/LittleEndian.h"
 
@@ -407,7 +407,7 @@ private:
 
 } // namespace
 
-MeshFileScan validateOm(std::string_view bytes) {
+MeshFileScan parseOm(std::string_view bytes) {
   Cursor in(bytes, 4);
   const OmHeader header = readOmHeader(bytes, in);
   MeshFileScan scan;

@@ -1,4 +1,4 @@
-#include "meshio/formats/VtkValidator.h"
+#include "meshio/formats/VtkParser.h"
 
 #include "meshio/formats/TextScan.h"
 #include "meshio/formats/VtkLegacyReader.h"
@@ -166,7 +166,7 @@ vtkSmartPointer<vtkPolyData> outerSurface(vtkDataSet* data) {
 
 } // namespace
 
-MeshFileScan validateVtk(std::string_view bytes, const std::string& ext) {
+MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
   vtkSmartPointer<vtkDataObject> data;
   MeshFileScan scan;
   if (ext == "vtk") {

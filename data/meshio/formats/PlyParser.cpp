@@ -1,4 +1,4 @@
-#include "meshio/formats/PlyValidator.h"
+#include "meshio/formats/PlyParser.h"
 
 #include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/PlyCommonLayout.h"
@@ -444,7 +444,7 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
 
 } // namespace
 
-MeshFileScan validatePly(std::string_view bytes) {
+MeshFileScan parsePly(std::string_view bytes) {
   const PlyHeader header = parsePlyHeader(bytes);
   MeshFileScan scan;
   scan.canonicalExtension = "ply";

@@ -14,17 +14,17 @@ namespace qv {
 // ASCII and silently returns 0 faces. Vertices are merged by exact position,
 // as OpenMesh's reader does, so the counts can be compared after loading.
 // Numbers in messages are 0-based.
-MeshFileScan validateStl(std::string_view bytes);
+MeshFileScan parseStl(std::string_view bytes);
 
 // The triangle count of a binary STL: the count its header (the file's first
 // 84 bytes, or fewer) declares when the file's size is exactly 84 + 50 per
-// triangle, else nullopt (ASCII, or broken: validateStl says which).
+// triangle, else nullopt (ASCII, or broken: parseStl says which).
 std::optional<std::size_t> binaryStlTriangles(std::string_view header, std::uint64_t fileSize);
 
 // A binary STL whose triangle records arrive in pieces, for a loader that
 // reads a big file in chunks rather than holding it whole: 50 bytes a
 // triangle is 50 MB of fresh memory at 1M triangles, which cost more than
-// reading it. The scan is the one validateStl gives for the whole file.
+// reading it. The scan is the one parseStl gives for the whole file.
 class BinaryStlStream {
 public:
   explicit BinaryStlStream(std::size_t triangles); // binaryStlTriangles' count

@@ -10,6 +10,6 @@ namespace qv {
 // trusts the counts blindly (bad_alloc, minutes of re-adding the last face),
 // loses every face after a comment, and mis-parses counts on the OFF line.
 // Numbers in messages are 0-based, as OFF face lists count.
-MeshFileScan validateOff(std::string_view bytes);
+MeshFileScan parseOff(std::string_view bytes);
 
 } // namespace qv

@@ -11,6 +11,6 @@ namespace qv {
 // header counts (bad_alloc), writes out of bounds for out-of-range face indices with face colours,
 // mis-skips list properties of other elements, returns partial meshes for truncated files and reads
 // tristrips as 0 faces. Numbers in messages are 0-based, as PLY indices count.
-MeshFileScan validatePly(std::string_view bytes);
+MeshFileScan parsePly(std::string_view bytes);
 
 } // namespace qv

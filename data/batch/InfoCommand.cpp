@@ -1,0 +1,66 @@
+#include "batch/InfoCommand.h"
+
+#include "meshio/MeshInfoJson.h"
+#include "meshio/MeshLoadError.h"
+#include "meshio/MeshLoader.h"
+#include "scene/Scene.h"
+#include "scene/SceneColoring.h"
+
+#include <nlohmann/json.hpp>
+
+namespace qv {
+
+int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std::ostream& err,
+                   const Coloring& coloring) {
+  const std::string& colorBy = coloring.array;
+  auto all = nlohmann::ordered_json::array();
+  bool failed = false;
+  std::vector<MeshInfo> infos;
+  Scene scene; // the meshes, in place, when a computed field is asked for
+  for (const std::string& file : files) {
+    try {
+      LoadedMesh loaded = loadMesh(file);
+      infos.push_back(computeMeshInfo(loaded));
+      if (!colorBy.empty()) {
+        const std::size_t i = scene.add(file, file, loaded.format, std::move(loaded.mesh));
+        scene.at(i).fields = std::move(loaded.fields);
+      }
+    } catch (const MeshLoadError& e) {
+      err << "quatview: " << e.what() << '\n';
+      failed = true;
+    } catch (const std::exception& e) {
+      err << "quatview: " << file << ": cannot compute its statistics (" << e.what() << ")\n";
+      failed = true;
+    }
+  }
+  if (failed) {
+    return 1;
+  }
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    std::string problem;
+    const auto field = resolveField(scene, i, colorBy, problem);
+    if (!field) {
+      err << "quatview: " << files[i] << ": " << problem << '\n';
+      return 1;
+    }
+    const bool own = findField(scene.at(i).fields, colorBy) != nullptr;
+    if (!own) {
+      FieldSummary s = summarizeFields({*field}).front();
+      s.computed = true;
+      infos[i].arrays.push_back(std::move(s));
+    }
+    for (FieldSummary& s : infos[i].arrays) {
+      if (s.name == colorBy) {
+        s.scale = colorScale(coloring, *field); // the range the colouring draws
+      }
+    }
+  }
+  for (const MeshInfo& info : infos) {
+    all.push_back(meshInfoToJson(info));
+  }
+  // Replacement of invalid UTF-8 in file names keeps the output valid JSON.
+  out << all.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
+  return 0;
+}
+
+} // namespace qv

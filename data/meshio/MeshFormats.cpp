@@ -1,0 +1,73 @@
+#include "meshio/MeshFormats.h"
+
+#include "meshio/formats/MeshFormatError.h"
+#include "meshio/formats/ObjParser.h"
+#include "meshio/formats/OffParser.h"
+#include "meshio/formats/OmParser.h"
+#include "meshio/formats/PlyParser.h"
+#include "meshio/formats/StlParser.h"
+#include "meshio/formats/VtkParser.h"
+
+#include <algorithm>
+
+namespace qv {
+namespace {
+template <MeshFileScan (*Parse)(std::string_view)>
+MeshFileScan anyExtension(std::string_view bytes, const std::string&) {
+  return Parse(bytes);
+}
+} // namespace
+
+const std::vector<MeshFormat>& meshFormats() {
+  static const std::vector<MeshFormat> table = {
+      {"obj", "Wavefront OBJ mesh", anyExtension<parseObj>, true, true, "model/obj", false, "", "",
+       ""},
+      {"off", "OFF polygon mesh (Geomview Object File Format)", anyExtension<parseOff>, true, false,
+       "model/x-off", true, "", "", ""},
+      {"ply", "PLY polygon mesh", anyExtension<parsePly>, true, true, "model/x-ply", true, "ply",
+       "0", ""},
+      {"stl", "STL mesh", anyExtension<parseStl>, true, true, "model/stl", false, "", "", ""},
+      {"om", "OpenMesh binary mesh", anyExtension<parseOm>, true, false, "model/x-openmesh", true,
+       "", "", ""},
+      {"vtp", "VTK XML polygonal data", parseVtk, true, true, "application/x-vtk-polydata", true,
+       "<VTKFile", "0:256", "application/xml"},
+      {"vtk", "VTK legacy data", parseVtk, false, true, "application/x-vtk", true, "# vtk DataFile",
+       "0", ""},
+      // ParaView reads .vtu too; the hand-off gives it the outer surface
+      // quatview draws (as PLY), so both show the same surface.
+      {"vtu", "VTK XML unstructured grid", parseVtk, false, false,
+       "application/x-vtk-unstructured-grid", true, "<VTKFile", "0:256", "application/xml"},
+  };
+  return table;
+}
+
+std::string formatPhrase(const std::function<bool(const MeshFormat&)>& keep) {
+  std::vector<std::string> exts;
+  for (const MeshFormat& f : meshFormats()) {
+    if (keep(f)) {
+      exts.push_back("." + std::string(f.extension));
+    }
+  }
+  std::string s;
+  for (std::size_t i = 0; i < exts.size(); ++i) {
+    s += (i == 0 ? "" : (i + 1 == exts.size() ? " and " : ", ")) + exts[i];
+  }
+  return s;
+}
+
+MeshFileScan parseMeshBytes(const std::string& extension, std::string_view bytes) {
+  const MeshFormat* f = findMeshFormat(extension);
+  if (f == nullptr) {
+    throw MeshFormatError("has no parser for format '" + extension + "'");
+  }
+  return f->parse(bytes, extension);
+}
+
+const MeshFormat* findMeshFormat(std::string_view extension) {
+  const auto& t = meshFormats();
+  const auto it = std::find_if(t.begin(), t.end(),
+                               [&](const MeshFormat& f) { return extension == f.extension; });
+  return it == t.end() ? nullptr : &*it;
+}
+
+} // namespace qv
