@@ -1,7 +1,11 @@
 #pragma once
-// One render view's logic, shared by the window and by batch mode: the scene's
-// actors, the trackball style, object mode and the camera. The window and
-// batch differ only in the render window and interactor they attach.
+// One render view's logic, shared by the window (RenderView), batch mode and
+// exports (OffscreenView): the scene's actors, the trackball style, object
+// mode, the inspection tools and the camera. What differs is attached from
+// outside: the render window and interactor, where edits go (the window's
+// undo stack through InspectionTools::Edits and the step callback, batch's
+// scene directly), and whether level-of-detail proxies are made in the
+// background (the window's views only).
 #include "ObjectManipulator.h"
 #include "batch/StateDump.h"
 #include "scene/Scene.h"

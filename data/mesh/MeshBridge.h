@@ -1,5 +1,7 @@
 #pragma once
-// OpenMesh -> vtkPolyData. VTK only draws; OpenMesh owns the geometry.
+// The vtkPolyData VTK draws, made from OpenMesh's mesh or, before that mesh
+// exists, from a file's flat arrays (a first frame drawn while the halfedge
+// build runs); and a bake's new points copied back into it.
 #include "mesh/Mesh.h"
 
 #include <vtkSmartPointer.h>

@@ -62,6 +62,9 @@ std::vector<fs::path> regressionInputs(const std::string& target) {
 
 void replayRegressions(const std::string& target, const Entry& entry) {
   const auto files = regressionInputs(target);
+  // A replay of nothing passes whatever the parser does: a target keeps
+  // inputs (what fuzzing found, and hostile shapes written by hand).
+  ASSERT_FALSE(files.empty()) << "no regression inputs in tests/fuzz/regressions/" << target;
   for (const fs::path& file : files) {
     EXPECT_TRUE(replay(entry, file.string(), readFile(file)));
   }

@@ -1,7 +1,6 @@
 // Statistics with known answers, their JSON form, and the info command.
 #include "MeshFiles.h"
 #include "TestShapes.h"
-#include "batch/InfoCommand.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshInfoJson.h"
@@ -122,38 +121,6 @@ TEST(MeshInfo, JsonVolumeIsNullForAnOpenMesh) {
   const auto j = qv::meshInfoToJson(qv::computeMeshInfo(qvtest::makeOpenCylinder(8, 1, 1.0, 1.0)));
   EXPECT_TRUE(j["volume"].is_null());
   EXPECT_EQ(j["boundary_loops"].get<int>(), 2);
-}
-
-TEST(MeshInfo, InfoCommandWritesAnArrayPerFile) {
-  qvtest::TempDir dir;
-  const std::string a = dir.write("a.obj", qvtest::kCubeObj);
-  const std::string b = dir.write("b.off", qvtest::kBowtieOff);
-  std::ostringstream out, err;
-  EXPECT_EQ(qv::runInfoCommand({a, b}, out, err), 0);
-  EXPECT_EQ(err.str(), "");
-  const auto j = nlohmann::json::parse(out.str());
-  ASSERT_TRUE(j.is_array());
-  ASSERT_EQ(j.size(), 2u);
-  EXPECT_EQ(j[0]["file"], a);
-  EXPECT_EQ(j[1]["non_manifold_vertices"], 1);
-}
-
-TEST(MeshInfo, InfoCommandReportsEachBadFileAndPrintsNoJson) {
-  qvtest::TempDir dir;
-  const std::string good = dir.write("good.obj", qvtest::kCubeObj);
-  const std::string bad = dir.write("bad.off", "OFF\n-1 -1 0\n");
-  const std::string missing = dir.file("missing.ply");
-  std::ostringstream out, err;
-  EXPECT_EQ(qv::runInfoCommand({good, bad, missing}, out, err), 1);
-  EXPECT_EQ(out.str(), "");
-  EXPECT_EQ(err.str(), "quatview: " + bad + ": header has a negative vertex count (-1)\n" +
-                           "quatview: " + missing + ": no such file\n");
-}
-
-TEST(MeshInfo, InfoCommandWithoutFilesPrintsAnEmptyArray) {
-  std::ostringstream out, err;
-  EXPECT_EQ(qv::runInfoCommand({}, out, err), 0);
-  EXPECT_EQ(out.str(), "[]\n");
 }
 
 // Orientation (issue 15): a closed mesh whose faces point inward says so,

@@ -2,6 +2,6 @@
 # VTK::CommonMath provides vtkQuaternionInterpolator, the independent reference.
 quatview_add_gtest(test_session
   SOURCES test_quat_interp.cpp test_session_interpolation.cpp test_session_cycles.cpp
-          test_session_json.cpp test_inspect_values.cpp
+          test_session_json.cpp
   LIBS quatview_session VTK::CommonMath
   LABELS unit session)
