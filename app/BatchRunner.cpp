@@ -83,11 +83,8 @@ void addMesh(Scene& scene, const MeshEntry& m, MeshDraft draft) {
   const std::size_t i = addDraft(
       scene, m.name, QFileInfo(QString::fromStdString(m.path)).absoluteFilePath().toStdString(),
       std::move(draft));
-  scene.at(i).clipped = m.clipped;
+  scene.setClipped(scene.at(i).id, m.clipped);
   printWarnings(m.path, scene.at(i).loadWarnings);
-  // A session's colouring; "distance" needs the other meshes, so it is set
-  // again once all are in (colorScene).
-  scene.at(i).coloring = m.coloring;
 }
 
 // Waits for every object's mesh; true when some polydata was replaced (the
@@ -103,11 +100,13 @@ bool finishBuilds(Scene& scene, const std::vector<std::string>& files) {
   return replaced;
 }
 
-// Resolves every object's colouring (--color-by overrides a session's);
-// throws naming the file of the first that cannot be coloured.
-void colorScene(Scene& scene, const std::optional<Coloring>& override) {
+// Colours every object as its entry says (--color-by overrides a session's),
+// once all are in ("distance" needs the others); throws naming the file of
+// the first that cannot be coloured.
+void colorScene(Scene& scene, const std::vector<MeshEntry>& entries,
+                const std::optional<Coloring>& override) {
   for (std::size_t i = 0; i < scene.size(); ++i) {
-    const Coloring c = override ? *override : scene.at(i).coloring;
+    const Coloring c = override ? *override : i < entries.size() ? entries[i].coloring : Coloring{};
     const std::string problem = setColoring(scene, i, c);
     if (!problem.empty()) {
       const std::string& file = scene.at(i).file;
@@ -190,7 +189,7 @@ int runBatch(const AppOptions& options) {
     if (colored || !firstFrameOnly) {
       finishBuilds(scene, files); // all that follows may use the meshes
     }
-    colorScene(scene, options.coloring);
+    colorScene(scene, entries, options.coloring);
   } catch (const std::exception& e) {
     return fail(e.what());
   }
@@ -212,9 +211,9 @@ int runBatch(const AppOptions& options) {
   if (options.rotationStep > 0.0) {
     controller.style()->SetRotationStep(options.rotationStep);
   }
-  scene.measurements = session.measurements;
+  scene.setMeasurements(session.measurements);
   if (options.clip) {
-    scene.section = *options.clip;
+    scene.setSection(*options.clip);
   }
   controller.syncScene(scene);
   std::string firstFrame;
@@ -300,7 +299,7 @@ int runBatch(const AppOptions& options) {
     }
     if (!options.saveSession.isEmpty()) {
       session.meshes = meshEntries(scene);
-      session.measurements = scene.measurements;
+      session.measurements = scene.measurements();
       saveSession(withRelativeMeshPaths(session, options.saveSession.toStdString()),
                   options.saveSession.toStdString());
     }

@@ -2,6 +2,7 @@
 
 #include "meshio/MeshLoader.h"
 #include "paraview/ParaViewExport.h"
+#include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
@@ -27,9 +28,7 @@ void colorForParaView(const Session& session, const std::string& sessionPath,
   }
   Scene scene;
   for (const MeshEntry& m : meshes) {
-    LoadedMesh loaded = loadMesh(m.path);
-    const std::size_t i = scene.add(m.name, m.path, loaded.format, std::move(loaded.mesh));
-    scene.at(i).fields = std::move(loaded.fields);
+    addOpened(scene, m.name, m.path, OpenedMesh{{}, loadMesh(m.path)});
   }
   std::filesystem::create_directories(dir);
   for (std::size_t i = 0; i < scene.size(); ++i) {

@@ -66,7 +66,7 @@ void InspectionTools::setEdits(Edits edits) {
   if (!edits.setSection) {
     edits.setSection = [this](const SectionPlane& p) {
       if (scene_) {
-        scene_->section = p;
+        scene_->setSection(p);
         actors_.updateSection(*scene_);
       }
     };
@@ -74,7 +74,9 @@ void InspectionTools::setEdits(Edits edits) {
   if (!edits.addMeasurement) {
     edits.addMeasurement = [this](const Measurement& m) {
       if (scene_) {
-        scene_->measurements.push_back(m);
+        std::vector<Measurement> list = scene_->measurements();
+        list.push_back(m);
+        scene_->setMeasurements(std::move(list));
         actors_.updateMeasurements(*scene_);
       }
     };
@@ -107,8 +109,8 @@ void InspectionTools::toggleSection() {
   if (!scene_) {
     return;
   }
-  if (scene_->section.enabled) {
-    SectionPlane off = scene_->section;
+  if (scene_->section().enabled) {
+    SectionPlane off = scene_->section();
     off.enabled = false;
     edits_.message("Section plane off");
     applySection(off);
@@ -121,8 +123,8 @@ void InspectionTools::toggleSection() {
 }
 
 void InspectionTools::flipSection() {
-  if (scene_ && scene_->section.enabled) {
-    applySection(flipped(scene_->section));
+  if (scene_ && scene_->section().enabled) {
+    applySection(flipped(scene_->section()));
   }
 }
 
@@ -152,7 +154,7 @@ void InspectionTools::measureAt(int x, int y) {
     return;
   }
   Measurement m;
-  m.name = nextMeasurementName(scene_->measurements);
+  m.name = nextMeasurementName(scene_->measurements());
   m.a = *pending_;
   m.b = end;
   m.distance = glm::length(*scene_->worldPoint(m.b) - *scene_->worldPoint(m.a));

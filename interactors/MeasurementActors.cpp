@@ -121,7 +121,7 @@ void MeasurementActors::sync(const Scene& scene, const std::optional<Vec3>& pend
     const vtkIdType id = dotPoints->InsertNextPoint(p.x, p.y, p.z);
     dotCells->InsertNextCell(1, &id);
   };
-  for (const Measurement& m : scene.measurements) {
+  for (const Measurement& m : scene.measurements()) {
     const auto a = scene.worldPoint(m.a);
     const auto b = scene.worldPoint(m.b);
     if (!a || !b) {

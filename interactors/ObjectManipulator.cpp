@@ -25,15 +25,20 @@ Mat4 viewMatrixOf(vtkCamera* camera) {
 } // namespace
 
 ManipulatedPose objectPose(Scene& scene, std::size_t index) {
+  // By id: the object stays the one picked whatever else is opened or
+  // removed meanwhile; gone, it is left alone.
+  const ObjectId id = scene.at(index).id;
   ManipulatedPose pose;
-  pose.matrix = [&scene, index] {
-    return scene.at(index).matrix;
+  pose.matrix = [&scene, id] {
+    const auto i = scene.indexOf(id);
+    return i ? scene.at(*i).matrix : Mat4(1.0);
   };
-  pose.setMatrix = [&scene, index](const Mat4& m) {
-    scene.at(index).matrix = m;
+  pose.setMatrix = [&scene, id](const Mat4& m) {
+    scene.setMatrix(id, m);
   };
-  pose.centre = [&scene, index] {
-    return scene.objectBounds(index).center();
+  pose.centre = [&scene, id] {
+    const auto i = scene.indexOf(id);
+    return i ? scene.objectBounds(*i).center() : Vec3(0.0);
   };
   pose.index = index;
   return pose;

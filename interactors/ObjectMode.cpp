@@ -53,7 +53,7 @@ bool ObjectMode::togglePick(int x, int y) {
     return true;
   }
   // The outline first: it lies in front of what it cuts.
-  if (scene_ && scene_->section.enabled && actors_.sectionOutline().near(renderer_, x, y)) {
+  if (scene_ && scene_->section().enabled && actors_.sectionOutline().near(renderer_, x, y)) {
     selectSectionPlane();
     return true;
   }
@@ -75,7 +75,7 @@ void ObjectMode::start(ManipulatedPose pose) {
 }
 
 void ObjectMode::selectSectionPlane() {
-  if (!scene_ || !scene_->section.enabled) {
+  if (!scene_ || !scene_->section().enabled) {
     return;
   }
   SectionPlaneOutline& outline = actors_.sectionOutline();
@@ -86,10 +86,10 @@ void ObjectMode::selectSectionPlane() {
   pose.setMatrix = [this, &outline](const Mat4& m) {
     // The frame stays rigid under (9.5)/(9.6); its rotation is the new spin.
     outline.setSpin(glm::quat_cast(Mat3(m)));
-    scene_->section = planeFromFrame(m, scene_->section.enabled);
+    scene_->setSection(planeFromFrame(m, scene_->section().enabled));
   };
   pose.centre = [this] {
-    return scene_->section.origin;
+    return scene_->section().origin;
   };
   start(std::move(pose));
   manipulator_->setChangedCallback([this] { actors_.updateSection(*scene_); });
@@ -105,7 +105,7 @@ void ObjectMode::select(std::size_t index) {
   start(objectPose(*scene_, index));
   manipulator_->setChangedCallback([this, index] {
     actors_.updateObject(*scene_, index);
-    if (!scene_->measurements.empty()) {
+    if (!scene_->measurements().empty()) {
       actors_.updateMeasurements(*scene_); // their ends move with the object
     }
     refreshHighlight();

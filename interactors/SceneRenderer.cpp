@@ -99,7 +99,8 @@ SceneRenderer::~SceneRenderer() {
 
 SceneRenderer::Entry SceneRenderer::makeEntry(const SceneObject& o) {
   Entry e;
-  e.object = &o;
+  e.id = o.id;
+  e.polyData = o.polyData;
   auto mapper = vtkSmartPointer<vtkQuatviewSurfaceMapper>::New();
   mapper->SetInputData(o.polyData);
   mapper->SetScalarVisibility(o.colorsFromFile);
@@ -125,21 +126,21 @@ void SceneRenderer::removeEntry(Entry& e) {
 }
 
 void SceneRenderer::sync(const Scene& scene) {
-  // Objects are matched by identity, so removing one keeps the others' actors.
+  // Objects are matched by id, so removing one keeps the others' actors.
   std::vector<Entry> next;
   for (std::size_t i = 0; i < scene.size(); ++i) {
-    const SceneObject* o = &scene.at(i);
+    const SceneObject& o = scene.at(i);
     auto it = std::find_if(entries_.begin(), entries_.end(),
-                           [&](const Entry& e) { return e.object == o; });
+                           [&](const Entry& e) { return e.id == o.id; });
     if (it != entries_.end()) {
       next.push_back(*it);
-      it->object = nullptr; // taken
+      it->id = kNoObject; // taken
     } else {
-      next.push_back(makeEntry(*o));
+      next.push_back(makeEntry(o));
     }
   }
   for (auto& e : entries_) {
-    if (e.object) {
+    if (e.id != kNoObject) {
       removeEntry(e);
     }
   }
@@ -158,7 +159,7 @@ void SceneRenderer::sync(const Scene& scene) {
 }
 
 void SceneRenderer::updateSection(const Scene& scene) {
-  const SectionPlane& p = scene.section;
+  const SectionPlane& p = scene.section();
   clipOn_ = p.enabled;
   clipPlane_->SetOrigin(p.origin.x, p.origin.y, p.origin.z);
   clipPlane_->SetNormal(p.normal.x, p.normal.y, p.normal.z);
@@ -171,8 +172,8 @@ void SceneRenderer::updateSection(const Scene& scene) {
 
 void SceneRenderer::applyClip(Entry& e) {
   // The mapper keeps what the plane function is >= 0 on: the normal's side.
-  // e.clipped, not e.object: between a scene change and the next sync() the
-  // entries may still point at objects that are gone.
+  // e.clipped, the object's flag as of its last update (the object itself
+  // may be gone until the next sync()).
   const bool on = clipOn_ && e.clipped;
   vtkPlaneCollection* planes = on ? clipPlanes_.Get() : nullptr;
   for (vtkActor* a : {e.surface.Get(), e.normals.Get(), e.bounds.Get()}) {
@@ -256,10 +257,11 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   }
   const SceneObject& o = scene.at(index);
   Entry& e = entries_[index];
-  if (e.fullMapper && e.fullMapper->GetInput() != o.polyData.Get()) {
-    // A new polydata (a mesh built behind its first frame that differed
-    // from it): new actors, since the normals and bounds pipelines and the
-    // colouring hold the old one.
+  if (e.id != o.id || e.polyData != o.polyData) {
+    // Another object at this place (before the next sync), or a new
+    // polydata (a mesh built behind its first frame that differed from it,
+    // a mirroring bake): new actors, since the normals and bounds pipelines
+    // and the colouring hold the old one.
     removeEntry(e);
     e = makeEntry(o);
   }
@@ -272,11 +274,12 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   e.surface->SetUserMatrix(matrix);
   e.surface->SetVisibility(o.visible);
   p->SetColor(o.color.x, o.color.y, o.color.z);
-  p->SetInterpolation(o.flatShading ? VTK_FLAT : VTK_PHONG);
-  p->SetRepresentation(o.representation == Representation::Wireframe ? VTK_WIREFRAME
-                       : o.representation == Representation::Points  ? VTK_POINTS
-                                                                     : VTK_SURFACE);
-  p->SetEdgeVisibility(o.representation == Representation::SurfaceWithEdges);
+  const DisplayStyle& style = o.display;
+  p->SetInterpolation(style.flatShading ? VTK_FLAT : VTK_PHONG);
+  p->SetRepresentation(style.representation == Representation::Wireframe ? VTK_WIREFRAME
+                       : style.representation == Representation::Points  ? VTK_POINTS
+                                                                         : VTK_SURFACE);
+  p->SetEdgeVisibility(style.representation == Representation::SurfaceWithEdges);
   p->SetEdgeColor(0.15, 0.15, 0.18);
   p->SetPointSize(3.0);
   const bool wasColored = e.coloring->active();
@@ -291,7 +294,7 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
     updateScalarBar(scene);
   }
 
-  if (o.showNormals && !e.normals && o.polyData->GetPointData()) {
+  if (o.display.showNormals && !e.normals && o.polyData->GetPointData()) {
     // At most ~20k arrows, so a big mesh stays interactive.
     auto mask = vtkSmartPointer<vtkMaskPoints>::New();
     mask->SetInputData(o.polyData);
@@ -307,7 +310,7 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
     e.normals = lineActor(hedgehog, 0.3, 0.9, 0.4);
     renderer_->AddActor(e.normals);
   }
-  if (o.showBounds && !e.bounds) {
+  if (o.display.showBounds && !e.bounds) {
     auto outline = vtkSmartPointer<vtkOutlineFilter>::New();
     outline->SetInputData(o.polyData);
     e.bounds = lineActor(outline, 0.9, 0.9, 0.9);
@@ -315,11 +318,11 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
   }
   if (e.normals) {
     e.normals->SetUserMatrix(matrix);
-    e.normals->SetVisibility(o.visible && o.showNormals);
+    e.normals->SetVisibility(o.visible && o.display.showNormals);
   }
   if (e.bounds) {
     e.bounds->SetUserMatrix(matrix);
-    e.bounds->SetVisibility(o.visible && o.showBounds);
+    e.bounds->SetVisibility(o.visible && o.display.showBounds);
   }
   applyClip(e);
 }
@@ -368,8 +371,8 @@ int SceneRenderer::indexOf(vtkProp* prop) const {
 std::size_t SceneRenderer::triangleCount() const {
   std::size_t n = 0;
   for (const auto& e : entries_) {
-    if (e.object && e.surface->GetVisibility()) {
-      n += static_cast<std::size_t>(drawnTriangles(e.object->polyData));
+    if (e.id != kNoObject && e.surface->GetVisibility()) {
+      n += static_cast<std::size_t>(drawnTriangles(e.polyData));
     }
   }
   return n;
@@ -383,12 +386,12 @@ vtkPolyData* SceneRenderer::drawn(std::size_t index) const {
 }
 
 bool SceneRenderer::wantsProxy(const Entry& e) const {
-  return e.object && lodThreshold_ > 0 && e.surface->GetVisibility() &&
-         drawnTriangles(e.object->polyData) > lodThreshold_;
+  return e.id != kNoObject && lodThreshold_ > 0 && e.surface->GetVisibility() &&
+         drawnTriangles(e.polyData) > lodThreshold_;
 }
 
 void SceneRenderer::startProxyBuild(Entry& e) {
-  vtkPolyData* full = e.object->polyData;
+  vtkPolyData* full = e.polyData;
   const bool colored = e.coloring->active();
   // The worker gets a copy: VTK's lazily built caches (bounds, cell links,
   // traversal state) would otherwise be written by two threads. A plain
@@ -411,7 +414,7 @@ void SceneRenderer::startProxyBuild(Entry& e) {
 }
 
 void SceneRenderer::prepareProxy(Entry& e) {
-  const vtkMTimeType now = e.object->polyData->GetMTime();
+  const vtkMTimeType now = e.polyData->GetMTime();
   if (e.proxy && e.proxyOf == now) {
     return;
   }
@@ -457,7 +460,7 @@ bool SceneRenderer::proxyPending(std::size_t index) const {
 }
 
 void SceneRenderer::showProxy(Entry& e, bool on) {
-  vtkPolyData* full = e.object->polyData;
+  vtkPolyData* full = e.polyData;
   on = on && wantsProxy(e);
   bool sample = false; // the point sample, while the proxy is made
   if (on && (!e.proxy || e.proxyOf != full->GetMTime()) && e.proxyBuild &&
@@ -523,7 +526,7 @@ void SceneRenderer::showProxy(Entry& e, bool on) {
 void SceneRenderer::setInteracting(bool on) {
   interacting_ = on;
   for (auto& e : entries_) {
-    if (e.object) {
+    if (e.id != kNoObject) {
       showProxy(e, on);
     }
   }

@@ -104,7 +104,8 @@ public:
 
 private:
   struct Entry {
-    const SceneObject* object = nullptr;
+    ObjectId id = kNoObject;               // the object drawn (kNoObject: gone, or taken by a sync)
+    vtkSmartPointer<vtkPolyData> polyData; // its surface as of its last update
     vtkSmartPointer<vtkActor> surface;
     vtkSmartPointer<vtkActor> normals; // made on first use
     vtkSmartPointer<vtkActor> bounds;

@@ -9,15 +9,15 @@ namespace qv {
 void applySessionSample(const SessionSample& sample, ViewController& view, Scene& scene) {
   for (const auto& [name, matrix] : sample.objects) {
     if (const auto i = scene.find(name)) {
-      scene.at(*i).matrix = matrix;
+      scene.setMatrix(scene.at(*i).id, matrix);
       view.updateObject(*i);
     }
   }
   if (sample.clip) {
-    scene.section = *sample.clip;
+    scene.setSection(*sample.clip);
     view.sceneRenderer().updateSection(scene);
   }
-  if (!scene.measurements.empty()) {
+  if (!scene.measurements().empty()) {
     view.sceneRenderer().updateMeasurements(scene);
   }
   view.style()->SetCameraState(sample.camera); // updates the camera and renders
@@ -30,8 +30,8 @@ Keyframe captureKeyframe(double time, const ViewController& view, const Scene& s
   for (std::size_t i = 0; i < scene.size(); ++i) {
     k.objects[scene.at(i).name] = scene.at(i).matrix;
   }
-  if (scene.section != SectionPlane{}) { // on, or off after it was shown
-    k.clip = scene.section;
+  if (scene.section() != SectionPlane{}) { // on, or off after it was shown
+    k.clip = scene.section();
   }
   return k;
 }

@@ -67,7 +67,7 @@ void InspectionActions::populate(QMenu* menu) {
 void InspectionActions::connectView(RenderView* view) {
   InspectionTools::Edits e;
   e.setSection = [this](const SectionPlane& p) {
-    const SectionPlane before = document_->scene().section;
+    const SectionPlane before = document_->scene().section();
     const QString what = p.enabled && !before.enabled ? tr("Show Section Plane")
                          : !p.enabled                 ? tr("Hide Section Plane")
                                                       : tr("Flip Section Plane");
@@ -90,14 +90,12 @@ void InspectionActions::connectView(RenderView* view) {
 
 void InspectionActions::recordPlaneMove(const ManipulationStep& step) {
   // The plane moved live; the step holds its frame before and after.
-  SectionPlane before = planeFromFrame(step.before, document_->scene().section.enabled);
-  const SectionPlane after = document_->scene().section;
-  document_->scene().section = before; // so the push's redo moves it, as for objects
-  edits_->setSectionPlane(after, tr("Move Section Plane"));
+  const SectionPlane before = planeFromFrame(step.before, document_->scene().section().enabled);
+  edits_->recordSectionMove(before, document_->scene().section());
 }
 
 void InspectionActions::pickSectionPlane() {
-  if (!document_->scene().section.enabled) {
+  if (!document_->scene().section().enabled) {
     return; // the dock's row of a hidden plane: its tick shows it
   }
   RenderView* v = area_->activeView();
@@ -106,7 +104,7 @@ void InspectionActions::pickSectionPlane() {
 }
 
 void InspectionActions::refreshViews() {
-  const bool on = document_->scene().section.enabled;
+  const bool on = document_->scene().section().enabled;
   for (int i = 0; i < area_->viewCount(); ++i) {
     ViewController& c = area_->view(i)->controller();
     if (!on && c.objectMode().sectionPlaneSelected()) {
@@ -140,8 +138,8 @@ void InspectionActions::scheduleRender() {
 
 void InspectionActions::syncChecks() {
   if (section_) {
-    section_->setChecked(document_->scene().section.enabled);
-    flip_->setEnabled(document_->scene().section.enabled);
+    section_->setChecked(document_->scene().section().enabled);
+    flip_->setEnabled(document_->scene().section().enabled);
   }
   if (probe_) {
     probe_->setChecked(area_->activeView()->controller().inspection().probing());

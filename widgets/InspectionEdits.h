@@ -21,6 +21,9 @@ public:
   // `undoable` false: as given on the command line, no undo step.
   void setSectionPlane(const SectionPlane& plane, const QString& what, bool undoable = true);
   void setSectionEnabled(bool on);
+  // The plane was moved live (a drag in a view) from `before` to where it is,
+  // `after`: one undo step (its first redo changes nothing).
+  void recordSectionMove(const SectionPlane& before, const SectionPlane& after);
   void addMeasurement(const Measurement& m);
   void removeMeasurement(std::size_t index);
   void renameMeasurement(std::size_t index, const QString& name);

@@ -113,6 +113,11 @@ MainWindow::MainWindow(SceneDocument* document, QWidget* parent)
     }
     updateTitle();
   });
+  // A move, live in a view or played by a session: every view follows.
+  connect(document_, &SceneDocument::objectMoved, this, [this](int i) {
+    area_->objectMoved(i);
+    updateStatus();
+  });
   connect(document_, &SceneDocument::warnings, this,
           [this](const QStringList& w) { showStatus(w.join(QStringLiteral("; ")), 10000); });
   // A mesh built behind its first frame: drawn again only when it differs
@@ -284,15 +289,6 @@ void MainWindow::connectView(RenderView* view) {
     }
     document_->setMatrix(*step.index, step.before, step.after,
                          tr("Move %1").arg(document_->objectName(*step.index)));
-  });
-  connect(view, &RenderView::objectChanged, this, [this, view](int i) {
-    // The manipulated view already shows it; the others follow.
-    for (int k = 0; k < area_->viewCount(); ++k) {
-      if (area_->view(k) != view) {
-        area_->view(k)->controller().updateObject(static_cast<std::size_t>(i));
-        area_->view(k)->render();
-      }
-    }
   });
   connect(view, &RenderView::pickModeChanged, this, [this, view] {
     // What p picked is the current object everywhere: the Scene dock's row,

@@ -69,9 +69,9 @@ MeasurementsDock::MeasurementsDock(SceneDocument* document, InspectionEdits* edi
 void MeasurementsDock::rebuild() {
   const QScopedValueRollback<bool> guard(updating_, true);
   const Scene& scene = document_->scene();
-  table_->setRowCount(static_cast<int>(scene.measurements.size()));
-  for (std::size_t i = 0; i < scene.measurements.size(); ++i) {
-    const Measurement& m = scene.measurements[i];
+  table_->setRowCount(static_cast<int>(scene.measurements().size()));
+  for (std::size_t i = 0; i < scene.measurements().size(); ++i) {
+    const Measurement& m = scene.measurements()[i];
     const auto a = scene.worldPoint(m.a), b = scene.worldPoint(m.b);
     const int row = static_cast<int>(i);
     auto* name = new QTableWidgetItem(QString::fromStdString(m.name));
@@ -104,8 +104,8 @@ QString MeasurementsDock::selectionText() const {
   }
   const Scene& scene = document_->scene();
   QStringList lines;
-  for (std::size_t i = 0; i < scene.measurements.size(); ++i) {
-    const Measurement& m = scene.measurements[i];
+  for (std::size_t i = 0; i < scene.measurements().size(); ++i) {
+    const Measurement& m = scene.measurements()[i];
     const auto a = scene.worldPoint(m.a), b = scene.worldPoint(m.b);
     if ((rows.empty() || rows.count(static_cast<int>(i))) && a && b) {
       lines << QString::fromStdString(measurementText(m.name, *a, *b));

@@ -81,8 +81,8 @@ bool ParaViewActions::exportScript(const QString& dir) {
   std::tie(opts.backgroundBottom, opts.backgroundTop) =
       area_->activeView()->controller().sceneRenderer().background();
   s.meshes.clear();
-  if (document_->scene().section != SectionPlane{}) {
-    opts.clip = document_->scene().section; // as the view shows it, where the session keys none
+  if (document_->scene().section() != SectionPlane{}) {
+    opts.clip = document_->scene().section(); // as the view shows it, where the session keys none
   }
   if (!document_->ensureAllMeshes()) {
     return false; // a build failed, and said so

@@ -100,7 +100,7 @@ void SceneDock::rebuild() {
       fillRow(item, scene.at(i));
       list_->addItem(item);
     }
-    if (scene.section != SectionPlane{}) { // on, or off after it was shown
+    if (scene.section() != SectionPlane{}) { // on, or off after it was shown
       list_->addItem(makeSectionItem());
     }
   }
@@ -116,7 +116,7 @@ void SceneDock::rebuild() {
 QListWidgetItem* SceneDock::makeSectionItem() const {
   auto* item = new QListWidgetItem(tr("Section plane"));
   item->setFlags((item->flags() | Qt::ItemIsUserCheckable) & ~Qt::ItemIsEditable);
-  item->setCheckState(document_->scene().section.enabled ? Qt::Checked : Qt::Unchecked);
+  item->setCheckState(document_->scene().section().enabled ? Qt::Checked : Qt::Unchecked);
   item->setIcon(swatch(Vec3(0.35, 0.85, 0.95)));
   item->setToolTip(tr("Cuts every object; p over its outline, or select this row, to move it"));
   return item;
@@ -130,7 +130,7 @@ void SceneDock::refreshSectionRow() {
   }
   const QScopedValueRollback<bool> guard(updating_, true);
   const QSignalBlocker block(list_);
-  const bool wanted = scene.section != SectionPlane{};
+  const bool wanted = scene.section() != SectionPlane{};
   const int row = sectionRow();
   if (wanted && row < 0) {
     list_->addItem(makeSectionItem());
@@ -141,7 +141,7 @@ void SceneDock::refreshSectionRow() {
       list_->setCurrentRow(objectRows_ - 1);
     }
   } else if (row >= 0) {
-    list_->item(row)->setCheckState(scene.section.enabled ? Qt::Checked : Qt::Unchecked);
+    list_->item(row)->setCheckState(scene.section().enabled ? Qt::Checked : Qt::Unchecked);
   }
 }
 

@@ -2,14 +2,10 @@
 
 #include "SceneEditCommand.h"
 #include "math/Transforms.h"
-#include "mesh/MeshBridge.h"
-#include "mesh/MeshTransform.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshLoadError.h"
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
-
-#include <vtkPolyData.h>
 
 #include <QFileInfo>
 #include <QTimer>
@@ -22,17 +18,83 @@
 
 namespace qv {
 
+SceneDocument::Batch::Batch(SceneDocument* d) : d_(d) {
+  ++d_->batching_;
+}
+
+SceneDocument::Batch::~Batch() {
+  if (--d_->batching_ == 0) {
+    std::vector<SceneChange> notes;
+    notes.swap(d_->pending_);
+    for (const SceneChange& c : notes) {
+      d_->emitChange(c);
+    }
+  }
+}
+
 SceneDocument::SceneDocument(QObject* parent)
     : QObject(parent), undo_(new QUndoStack(this)), buildPoll_(new QTimer(this)) {
+  scene_.observe([this](const SceneChange& c) { onSceneChange(c); });
   // A build takes a few hundred ms: looked at every 20 ms, its mesh is in
   // within a frame or two of being ready.
   buildPoll_->setInterval(20);
   connect(buildPoll_, &QTimer::timeout, this, &SceneDocument::pollBuilds);
 }
 
+SceneDocument::~SceneDocument() = default;
+
+void SceneDocument::onSceneChange(const SceneChange& c) {
+  if (batching_ == 0) {
+    emitChange(c);
+    return;
+  }
+  const bool seen = std::any_of(pending_.begin(), pending_.end(), [&](const SceneChange& p) {
+    return p.kind == c.kind && p.object == c.object;
+  });
+  if (!seen) {
+    pending_.push_back(c);
+  }
+}
+
+void SceneDocument::emitChange(const SceneChange& c) {
+  using Kind = SceneChange::Kind;
+  const auto index = scene_.indexOf(c.object);
+  const int i = index ? static_cast<int>(*index) : -1;
+  switch (c.kind) {
+  case Kind::Objects:
+    emit objectsChanged();
+    break;
+  case Kind::Placement:
+    if (i >= 0) {
+      emit objectMoved(i);
+    }
+    break;
+  case Kind::Look:
+  case Kind::Coloring:
+    if (i >= 0) {
+      emit objectChanged(i);
+    }
+    break;
+  case Kind::Geometry:
+    if (i >= 0) {
+      emit geometryChanged(i);
+      emit objectChanged(i);
+    }
+    break;
+  case Kind::MeshBuilt:
+    break; // finishBuild says it, with what the build changed
+  case Kind::Section:
+    emit sectionChanged();
+    break;
+  case Kind::Measurements:
+    emit measurementsChanged();
+    break;
+  }
+}
+
 void SceneDocument::watchBuilds() {
   for (std::size_t i = 0; i < scene_.size(); ++i) {
-    if (meshBuildPending(scene_.at(i))) {
+    if (scene_.at(i).meshState() == MeshState::Building) {
       buildPoll_->start();
       return;
     }
@@ -43,7 +105,7 @@ void SceneDocument::watchBuilds() {
 void SceneDocument::pollBuilds() {
   for (std::size_t i = 0; i < scene_.size(); ++i) {
     const SceneObject& o = scene_.at(i);
-    if (meshBuildPending(o) && o.build->ready()) {
+    if (o.meshState() == MeshState::Building && o.build->ready()) {
       finishBuild(i);
       break; // the indices may have changed; the rest on the next tick
     }
@@ -52,7 +114,7 @@ void SceneDocument::pollBuilds() {
 }
 
 bool SceneDocument::meshReady(std::size_t index) const {
-  return index >= scene_.size() || !meshBuildPending(scene_.at(index));
+  return index >= scene_.size() || scene_.at(index).meshState() != MeshState::Building;
 }
 
 bool SceneDocument::ensureMesh(std::size_t index) {
@@ -76,7 +138,6 @@ bool SceneDocument::finishBuild(std::size_t index) {
     // whose undo would count it.
     scene_.remove(index);
     undo_->clear();
-    emit objectsChanged();
     emit buildFailed(QString::fromStdString(e.what()));
     watchBuilds();
     return false;
@@ -96,8 +157,6 @@ bool SceneDocument::finishBuild(std::size_t index) {
   return true;
 }
 
-SceneDocument::~SceneDocument() = default;
-
 QStringList SceneDocument::openFiles(const QStringList& files, bool undoable) {
   QStringList errors;
   LoadedMeshList loaded;
@@ -114,8 +173,8 @@ QStringList SceneDocument::openFiles(const QStringList& files, bool undoable) {
 
 void SceneDocument::clearScene() {
   undo_->clear();
+  const Batch batch(this);
   scene_.clear();
-  emit objectsChanged();
 }
 
 void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::string>& names,
@@ -128,46 +187,47 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
     // splash content does; the view frames what came instead (an empty
     // scene in between: a camera moved around the sample does not count).
     scene_.remove(0);
-    emit objectsChanged();
   }
   const std::size_t first = scene_.size();
   QStringList warned;
-  for (std::size_t k = 0; k < meshes.size(); ++k) {
-    const QFileInfo info(QString::fromStdString(fileOf(meshes[k])));
-    const std::string name = k < names.size() ? names[k] : info.completeBaseName().toStdString();
-    const std::size_t i =
-        addOpened(scene_, name, info.absoluteFilePath().toStdString(), std::move(meshes[k]));
-    for (const auto& w : scene_.at(i).loadWarnings) {
-      warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
+  std::vector<ObjectId> opened;
+  {
+    const Batch batch(this);
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+      const QFileInfo info(QString::fromStdString(fileOf(meshes[k])));
+      const std::string name = k < names.size() ? names[k] : info.completeBaseName().toStdString();
+      const std::size_t i =
+          addOpened(scene_, name, info.absoluteFilePath().toStdString(), std::move(meshes[k]));
+      opened.push_back(scene_.at(i).id);
+      for (const auto& w : scene_.at(i).loadWarnings) {
+        warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
+      }
     }
+    watchBuilds();
   }
-  watchBuilds();
-  const std::size_t count = scene_.size() - first;
-  emit objectsChanged();
   if (undoable) {
     // The objects are in the scene already; the command only moves them out
-    // (undo) and back (redo), so no mesh is copied. Everything pushed after
-    // the Open is undone before it, so its objects are the last ones again.
-    auto held = std::make_shared<std::vector<std::unique_ptr<SceneObject>>>();
-    auto redo = [this, held, first] {
-      if (held->empty()) {
-        return; // the push: already added above
-      }
-      for (std::size_t k = 0; k < held->size(); ++k) {
-        scene_.insert(first + k, std::move((*held)[k]));
+    // (undo) and back (redo), so no mesh is copied.
+    auto held =
+        std::make_shared<std::vector<std::pair<std::size_t, std::unique_ptr<SceneObject>>>>();
+    auto redo = [this, held] {
+      const Batch batch(this);
+      for (auto& [index, object] : *held) { // back where they were, first one first
+        scene_.insert(index, std::move(object));
       }
       held->clear();
-      emit objectsChanged();
     };
-    auto undo = [this, held, first, count] {
-      for (std::size_t k = 0; k < count && first < scene_.size(); ++k) {
-        held->push_back(scene_.take(first));
+    auto undo = [this, held, opened] {
+      const Batch batch(this);
+      for (auto id = opened.rbegin(); id != opened.rend(); ++id) {
+        if (const auto i = scene_.indexOf(*id)) {
+          held->insert(held->begin(), {*i, scene_.take(*i)});
+        }
       }
-      emit objectsChanged();
     };
-    const QString text = count == 1
+    const QString text = opened.size() == 1
                              ? tr("Open %1").arg(QString::fromStdString(scene_.at(first).name))
-                             : tr("Open %1 Meshes").arg(count);
+                             : tr("Open %1 Meshes").arg(opened.size());
     const bool wasClean = undo_->isClean();
     undo_->push(new SceneEditCommand(text, redo, undo, SceneEditCommand::Kind::Open));
     if (wasClean) {
@@ -180,105 +240,72 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
 }
 
 void SceneDocument::addSample(bool placeholder) {
-  const std::size_t i = scene_.add("trefoil", "", "generated", makeTrefoilKnot());
-  scene_.at(i).placeholder = placeholder;
-  emit objectsChanged();
+  auto o = std::make_unique<SceneObject>();
+  o->name = "trefoil";
+  o->format = "generated";
+  o->mesh = std::make_shared<PolyMesh>(makeTrefoilKnot());
+  o->placeholder = placeholder;
+  scene_.add(std::move(o));
 }
 
 bool SceneDocument::placeholderUntouched() const {
   if (scene_.size() != 1 || !scene_.at(0).placeholder || undo_->count() > 0 ||
-      !scene_.measurements.empty() || scene_.section != SectionPlane{}) {
+      !scene_.measurements().empty() || scene_.section() != SectionPlane{}) {
     return false; // another object, an edit, a measurement or a plane: it is the user's now
   }
   const SceneObject& o = scene_.at(0);
   const SceneObject fresh;
   return o.matrix == Mat4(1.0) && o.preview == Mat4(1.0) && o.baked == Mat4(1.0) && o.visible &&
-         o.color == fresh.color && !o.coloring.active() &&
-         o.representation == fresh.representation && o.flatShading == fresh.flatShading &&
-         !o.showNormals && !o.showBounds && o.name == "trefoil";
+         o.color == fresh.color && !o.coloring.active() && o.display == fresh.display &&
+         o.name == "trefoil";
 }
 
-void SceneDocument::applyMatrix(std::size_t index, const Mat4& m) {
-  if (index < scene_.size()) {
-    scene_.at(index).matrix = m;
-    emit objectChanged(static_cast<int>(index));
-    refreshDistances(index);
-  }
-}
-
-void SceneDocument::refreshDistances(std::size_t moved) {
+void SceneDocument::refreshDistances() {
   // A distance is between two placed meshes: moving either changes it.
+  const auto isDistance = [this](std::size_t i) {
+    const SceneObject& o = scene_.at(i);
+    return o.coloring.active() && o.coloring.array == "distance" &&
+           findField(o.fields, "distance") == nullptr;
+  };
   bool any = false;
   for (std::size_t i = 0; i < scene_.size(); ++i) {
-    any = any || (scene_.at(i).coloring.active() && scene_.at(i).coloring.array == "distance");
+    any = any || isDistance(i);
   }
-  if (any && !ensureAllMeshes()) {
+  if (!any || !ensureAllMeshes()) {
     return;
   }
   for (std::size_t i = 0; i < scene_.size(); ++i) {
-    if (scene_.at(i).coloring.active() && scene_.at(i).coloring.array == "distance" &&
-        findField(scene_.at(i).fields, "distance") == nullptr) {
+    if (isDistance(i)) {
       refreshColorField(scene_, i);
-      if (i != moved) {
-        emit objectChanged(static_cast<int>(i));
-      }
     }
   }
 }
 
-void SceneDocument::applyVisible(std::size_t index, bool visible) {
-  if (index < scene_.size()) {
-    scene_.at(index).visible = visible;
-    emit objectChanged(static_cast<int>(index));
-  }
-}
-
-void SceneDocument::applyColor(std::size_t index, const Vec3& color) {
-  if (index < scene_.size()) {
-    scene_.at(index).color = color;
-    emit objectChanged(static_cast<int>(index));
-  }
-}
-
-void SceneDocument::applyColoring(std::size_t index, const Coloring& coloring) {
-  if (index < scene_.size() && ensureMesh(index)) {
-    qv::setColoring(scene_, index, coloring); // checked when it was first set
-    emit objectChanged(static_cast<int>(index));
-  }
-}
-
-void SceneDocument::applyName(std::size_t index, const std::string& name) {
-  if (index < scene_.size()) {
-    for (Measurement& m : scene_.measurements) { // their ends name the object
-      for (MeasureEnd* end : {&m.a, &m.b}) {
-        if (end->object == scene_.at(index).name) {
-          end->object = name;
-        }
-      }
-    }
-    scene_.at(index).name = name;
-    emit objectChanged(static_cast<int>(index));
-  }
-}
-
-std::size_t SceneDocument::insertObject(std::size_t index, std::unique_ptr<SceneObject> object) {
-  const std::size_t i = scene_.insert(index, std::move(object));
-  emit objectsChanged();
-  return i;
-}
-
-std::unique_ptr<SceneObject> SceneDocument::takeObject(std::size_t index) {
-  auto o = scene_.take(index);
-  emit objectsChanged();
-  return o;
+void SceneDocument::pushObjectEdit(const QString& text, ObjectId id,
+                                   std::function<void(ObjectId, bool)> apply) {
+  undo_->push(new SceneEditCommand(
+      text,
+      [this, id, apply] {
+        const Batch batch(this);
+        apply(id, true);
+      },
+      [this, id, apply] {
+        const Batch batch(this);
+        apply(id, false);
+      }));
 }
 
 void SceneDocument::setMatrix(std::size_t index, const Mat4& before, const Mat4& after,
                               const QString& what) {
+  if (index >= scene_.size()) {
+    return;
+  }
   // The matrix is already `after` when a manipulation finishes; the first
   // redo re-applies it, which changes nothing.
-  undo_->push(new SceneEditCommand(
-      what, [=] { applyMatrix(index, after); }, [=] { applyMatrix(index, before); }));
+  pushObjectEdit(what, scene_.at(index).id, [this, before, after](ObjectId id, bool redo) {
+    scene_.setMatrix(id, redo ? after : before);
+    refreshDistances();
+  });
 }
 
 void SceneDocument::resetTransform(std::size_t index) {
@@ -293,9 +320,10 @@ void SceneDocument::setVisible(std::size_t index, bool visible) {
   if (index >= scene_.size() || scene_.at(index).visible == visible) {
     return;
   }
-  undo_->push(new SceneEditCommand(
+  pushObjectEdit(
       visible ? tr("Show %1").arg(objectName(index)) : tr("Hide %1").arg(objectName(index)),
-      [=] { applyVisible(index, visible); }, [=] { applyVisible(index, !visible); }));
+      scene_.at(index).id,
+      [this, visible](ObjectId id, bool redo) { scene_.setVisible(id, redo == visible); });
 }
 
 void SceneDocument::setColor(std::size_t index, const Vec3& color) {
@@ -303,9 +331,9 @@ void SceneDocument::setColor(std::size_t index, const Vec3& color) {
     return;
   }
   const Vec3 old = scene_.at(index).color;
-  undo_->push(new SceneEditCommand(
-      tr("Colour %1").arg(objectName(index)), [=] { applyColor(index, color); },
-      [=] { applyColor(index, old); }));
+  pushObjectEdit(
+      tr("Colour %1").arg(objectName(index)), scene_.at(index).id,
+      [this, color, old](ObjectId id, bool redo) { scene_.setColor(id, redo ? color : old); });
 }
 
 QString SceneDocument::setColoring(std::size_t index, const Coloring& coloring) {
@@ -323,21 +351,19 @@ QString SceneDocument::setColoring(std::size_t index, const Coloring& coloring) 
   if (!problem.empty()) {
     return QString::fromStdString(problem);
   }
-  emit objectChanged(static_cast<int>(index));
   const QString text =
       coloring.active()
           ? tr("Colour %1 by %2").arg(objectName(index)).arg(QString::fromStdString(coloring.array))
           : tr("Solid Colour for %1").arg(objectName(index));
   // Set above already: the first redo is the push's and changes nothing.
   auto first = std::make_shared<bool>(true);
-  undo_->push(new SceneEditCommand(
-      text,
-      [=] {
-        if (!std::exchange(*first, false)) {
-          applyColoring(index, coloring);
-        }
-      },
-      [=] { applyColoring(index, old); }));
+  pushObjectEdit(text, scene_.at(index).id, [this, coloring, old, first](ObjectId id, bool redo) {
+    const auto i = scene_.indexOf(id);
+    if ((redo && std::exchange(*first, false)) || !i || !ensureMesh(*i)) {
+      return;
+    }
+    qv::setColoring(scene_, *i, redo ? coloring : old); // checked when first set
+  });
   return {};
 }
 
@@ -351,33 +377,39 @@ void SceneDocument::rename(std::size_t index, const QString& name) {
     return;
   }
   wanted = scene_.uniqueName(wanted);
-  undo_->push(new SceneEditCommand(
+  pushObjectEdit(
       tr("Rename %1 to %2").arg(QString::fromStdString(old), QString::fromStdString(wanted)),
-      [=] { applyName(index, wanted); }, [=] { applyName(index, old); }));
+      scene_.at(index).id,
+      [this, old, wanted](ObjectId id, bool redo) { scene_.setName(id, redo ? wanted : old); });
 }
 
 void SceneDocument::remove(std::size_t index) {
   if (index >= scene_.size()) {
     return;
   }
-  // The removed object lives in the command until it is undone or dropped.
-  auto held = std::make_shared<std::unique_ptr<SceneObject>>();
-  undo_->push(new SceneEditCommand(
-      tr("Remove %1").arg(objectName(index)), [=] { *held = takeObject(index); },
-      [=] { insertObject(index, std::move(*held)); }));
+  // The removed object lives in the command until it is undone or dropped,
+  // and goes back to the row it had.
+  auto held = std::make_shared<std::pair<std::size_t, std::unique_ptr<SceneObject>>>();
+  pushObjectEdit(tr("Remove %1").arg(objectName(index)), scene_.at(index).id,
+                 [this, held](ObjectId id, bool redo) {
+                   if (!redo) {
+                     scene_.insert(held->first, std::move(held->second));
+                   } else if (const auto i = scene_.indexOf(id)) {
+                     *held = {*i, scene_.take(*i)};
+                   }
+                 });
 }
 
 void SceneDocument::setPreview(std::size_t index, const Mat4& preview) {
   if (index < scene_.size()) {
-    scene_.at(index).preview = preview;
-    emit objectChanged(static_cast<int>(index));
+    scene_.setPreview(scene_.at(index).id, preview);
   }
 }
 
-void SceneDocument::geometryEdited(std::size_t index) {
-  emit geometryChanged(static_cast<int>(index));
-  emit objectChanged(static_cast<int>(index));
-  refreshDistances(index);
+void SceneDocument::setDisplay(std::size_t index, const DisplayStyle& style) {
+  if (index < scene_.size()) {
+    scene_.setDisplay(scene_.at(index).id, style);
+  }
 }
 
 void SceneDocument::pushGeometryEdit(std::size_t index, const QString& text, const Mat4& x,
@@ -389,22 +421,20 @@ void SceneDocument::pushGeometryEdit(std::size_t index, const QString& text, con
   // exactly, and a redo after it bakes the same numbers again. The preview
   // is the dock's uncommitted edit: neither side of the step keeps it.
   auto before = std::make_shared<std::optional<GeometryRecord>>();
-  undo_->push(new SceneEditCommand(
-      text,
-      [=] {
-        scene_.at(index).preview = Mat4(1.0);
-        *before = bakeGeometry(scene_, index, x);
-        scene_.at(index).baked = bakedAfter;
-        geometryEdited(index);
-      },
-      [=] {
-        scene_.at(index).preview = Mat4(1.0);
-        if (*before) {
-          restoreGeometry(scene_, index, **before);
-          before->reset();
-        }
-        geometryEdited(index);
-      }));
+  pushObjectEdit(text, scene_.at(index).id, [this, before, x, bakedAfter](ObjectId id, bool redo) {
+    const auto i = scene_.indexOf(id);
+    if (!i) {
+      return;
+    }
+    scene_.setPreview(id, Mat4(1.0));
+    if (redo) {
+      *before = bakeGeometry(scene_, *i, x, bakedAfter);
+    } else if (*before) {
+      restoreGeometry(scene_, *i, **before);
+      before->reset();
+    }
+    refreshDistances();
+  });
 }
 
 void SceneDocument::bakePreview(std::size_t index) {

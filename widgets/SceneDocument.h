@@ -1,13 +1,20 @@
 #pragma once
 // The open scene as a Qt object: it owns qv::Scene and the undo stack, adds
-// loaded meshes, and tells the views what changed. Every edit a user can make
-// goes through here, as an undoable command where it changes the scene.
+// loaded meshes, and wraps the scene's edits (scene/Scene.h) in undo steps.
+// It turns the scene's notes of what changed into the signals the views and
+// docks follow, whoever made the change (an edit here, a drag in a view, a
+// session playing): nothing else writes the scene behind its back. Undo
+// steps hold object ids, so a step still finds its object after others were
+// opened, removed or renamed.
 #include "LoadedMeshList.h"
 #include "scene/Scene.h"
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
+
+#include <set>
+#include <utility>
 
 class QTimer;
 class QUndoStack;
@@ -25,7 +32,8 @@ public:
   QUndoStack* undoStack() const { return undo_; }
 
   // Loads each file synchronously and adds it; a file that fails leaves the
-  // scene as it was and its one-line error is returned (the others still load).
+  // scene as it was and its one-line error is returned (the others still
+  // load). The files the user started with are no undo step (`undoable`).
   QStringList openFiles(const QStringList& files, bool undoable = true);
   // Adds meshes already loaded (by a background loader), named after their
   // files unless `names` gives one per mesh: one undoable "Open" step, or
@@ -41,7 +49,7 @@ public:
   // The scene is the placeholder sample alone, as it was added.
   bool placeholderUntouched() const;
 
-  // Edits. Matrix changes, visibility, colour, rename and removal are undoable.
+  // Undoable edits of object `index` (its row now).
   void setMatrix(std::size_t index, const Mat4& before, const Mat4& after, const QString& what);
   void resetTransform(std::size_t index);
   void setVisible(std::size_t index, bool visible);
@@ -59,18 +67,8 @@ public:
   void setPreview(std::size_t index, const Mat4& preview);
   void bakePreview(std::size_t index);
   void resetGeometry(std::size_t index);
-
-  // For the undo commands: apply without recording.
-  void applyMatrix(std::size_t index, const Mat4& m);
-  void applyVisible(std::size_t index, bool visible);
-  void applyColor(std::size_t index, const Vec3& color);
-  void applyColoring(std::size_t index, const Coloring& coloring);
-  // Fields computed from where the meshes are ("distance") after `moved`
-  // moved or changed shape: made again, their objects redrawn.
-  void refreshDistances(std::size_t moved);
-  void applyName(std::size_t index, const std::string& name);
-  std::size_t insertObject(std::size_t index, std::unique_ptr<SceneObject> object);
-  std::unique_ptr<SceneObject> takeObject(std::size_t index);
+  // How it is drawn (View > Display Style; not undoable, as a view setting).
+  void setDisplay(std::size_t index, const DisplayStyle& style);
 
   // Files open in two steps (scene/MeshBuild.h): an object is drawn from its
   // file's arrays while OpenMesh's mesh is built on a worker thread. Whatever
@@ -90,21 +88,46 @@ public:
 
 signals:
   void objectsChanged();           // objects added or removed
-  void objectChanged(int index);   // one object's matrix, visibility, colour or name
+  void objectChanged(int index);   // one object's look, name or colouring
+  void objectMoved(int index);     // its matrix or preview, also while a view drags it
   void geometryChanged(int index); // its vertices moved (bake, reset)
-  void inspectionChanged();        // the section plane or measurements, not by an edit
+  void sectionChanged();           // the section plane
+  void measurementsChanged();      // the measurements
   void warnings(const QStringList& messages);
   // Object `index` got its mesh; polyDataReplaced: it is drawn from a new
   // polydata (the mesh differed from the file's arrays).
   void meshBuilt(int index, bool polyDataReplaced);
   void buildFailed(const QString& message);
 
+public:
+  // While one lives, the scene's notes wait and come out as one signal each,
+  // in order, when the last one goes (an Open of five files: one
+  // objectsChanged; a session's frame: one objectMoved per object).
+  class Batch {
+  public:
+    explicit Batch(SceneDocument* document);
+    ~Batch();
+    Batch(const Batch&) = delete;
+    Batch& operator=(const Batch&) = delete;
+
+  private:
+    SceneDocument* d_;
+  };
+
 private:
+  void onSceneChange(const SceneChange& change);
+  void emitChange(const SceneChange& change);
+
+  // One undo step that edits object `id` by `apply(true)` and back by
+  // `apply(false)` (first applied when pushed).
+  void pushObjectEdit(const QString& text, ObjectId id, std::function<void(ObjectId, bool)> apply);
   // One undoable bake of x into object `index`, after which its `baked`
   // matrix is bakedAfter.
   void pushGeometryEdit(std::size_t index, const QString& text, const Mat4& x,
                         const Mat4& bakedAfter);
-  void geometryEdited(std::size_t index);
+  // Fields computed from where the meshes are ("distance") after a move or
+  // a bake: made again.
+  void refreshDistances();
   void watchBuilds();
   void pollBuilds();
   bool finishBuild(std::size_t index);
@@ -112,6 +135,8 @@ private:
   Scene scene_;
   QUndoStack* undo_;
   QTimer* buildPoll_;
+  int batching_ = 0;
+  std::vector<SceneChange> pending_;
 };
 
 } // namespace qv

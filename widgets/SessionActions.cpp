@@ -31,6 +31,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <memory>
 
 namespace qv {
 
@@ -198,6 +199,7 @@ bool SessionActions::openSession(const QString& path) {
     }
     // Only now, with everything read, is the open scene replaced.
     if (!s.meshes.empty()) {
+      const SceneDocument::Batch batch(document_); // one signal each for the new scene
       document_->clearScene();
       document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
       if (std::any_of(s.meshes.begin(), s.meshes.end(),
@@ -209,7 +211,7 @@ bool SessionActions::openSession(const QString& path) {
       QStringList problems;
       for (const MeshEntry& m : s.meshes) {
         if (const auto i = scene.find(m.name)) {
-          scene.at(*i).clipped = m.clipped;
+          scene.setClipped(scene.at(*i).id, m.clipped);
           const std::string problem = setColoring(scene, *i, m.coloring);
           if (!problem.empty()) {
             problems << QString::fromStdString(m.path + ": " + problem);
@@ -219,9 +221,7 @@ bool SessionActions::openSession(const QString& path) {
       if (!problems.isEmpty()) {
         error(tr("Could not colour"), problems.join(QLatin1Char('\n')));
       }
-      emit document_->objectsChanged();
-      scene.measurements = s.measurements;
-      emit document_->inspectionChanged();
+      scene.setMeasurements(s.measurements);
     }
     session_->setSession(std::move(s));
     path_ = path;
@@ -243,7 +243,7 @@ bool SessionActions::saveSession(const QString& path) {
   Session s = session_->session();
   s.meshes.clear();
   Scene& scene = document_->scene();
-  s.measurements = scene.measurements;
+  s.measurements = scene.measurements();
   for (std::size_t i = 0; i < scene.size(); ++i) {
     if (!scene.at(i).file.empty()) {
       s.meshes.push_back(
@@ -277,11 +277,13 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
   const int size[2] = {ExportDialog::evenSize(width > 0 ? width : viewSize[0]),
                        ExportDialog::evenSize(height > 0 ? height : viewSize[1])};
   Scene& scene = document_->scene();
-  const SectionPlane section = scene.section; // the export plays the plane as well
+  const SectionPlane section = scene.section(); // the export plays the plane as well
   std::vector<Mat4> matrices;
   for (std::size_t i = 0; i < scene.size(); ++i) {
     matrices.push_back(scene.at(i).matrix);
   }
+  // The export plays the session on the scene: the window hears of it once, at the end.
+  auto quiet = std::make_unique<SceneDocument::Batch>(document_);
   QProgressDialog progress(tr("Exporting..."), tr("Cancel"), 0, 100, window_);
   progress.setWindowModality(Qt::WindowModal);
   progress.setMinimumDuration(0);
@@ -311,9 +313,12 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
     failure = QString::fromStdString(e.what());
   }
   for (std::size_t i = 0; i < scene.size() && i < matrices.size(); ++i) {
-    scene.at(i).matrix = matrices[i]; // the export played the objects too
+    scene.setMatrix(scene.at(i).id, matrices[i]); // the export played the objects too
   }
-  scene.section = section;
+  scene.setSection(section);
+  quiet.reset();
+  // The export's offscreen view coloured the same polydata as the window's
+  // views: they take their colourings again.
   emit document_->objectsChanged();
   if (!failure.isEmpty()) {
     error(tr("Export failed"), failure);

@@ -143,15 +143,12 @@ void SessionController::seek(double time) {
   if (view_ && !session_.keyframes.empty()) {
     applying_ = true; // our own camera changes are not recorded
     const SessionSample now = sample(session_, localTime(session_, time_));
-    applySessionSample(now, view_->controller(), document_->scene());
+    {
+      // The other views and docks follow what the session moved, once a frame.
+      const SceneDocument::Batch batch(document_);
+      applySessionSample(now, view_->controller(), document_->scene());
+    }
     applying_ = false;
-    // The other views and docks follow the objects the session moved.
-    for (std::size_t i = 0; i < document_->scene().size(); ++i) {
-      emit document_->objectChanged(static_cast<int>(i));
-    }
-    if (now.clip || !document_->scene().measurements.empty()) {
-      emit document_->inspectionChanged(); // the plane it keys, the ends it moved: every view
-    }
   }
   emit timeChanged(time_);
 }

@@ -85,7 +85,7 @@ void ViewActions::populate(QMenu* menu) {
   for (const auto& [name, rep] : reps) {
     const Representation r = rep;
     QAction* a = style->addAction(
-        tr(name), this, [this, r] { setDisplay([r](SceneObject& o) { o.representation = r; }); });
+        tr(name), this, [this, r] { setDisplay([r](DisplayStyle& s) { s.representation = r; }); });
     a->setCheckable(true);
     a->setData(static_cast<int>(r));
     representations_->addAction(a);
@@ -93,19 +93,20 @@ void ViewActions::populate(QMenu* menu) {
   style->addSeparator();
   shading_ = new QActionGroup(this);
   flat_ = style->addAction(tr("&Flat Shading"), this,
-                           [this] { setDisplay([](SceneObject& o) { o.flatShading = true; }); });
-  smooth_ = style->addAction(tr("S&mooth Shading"), this,
-                             [this] { setDisplay([](SceneObject& o) { o.flatShading = false; }); });
+                           [this] { setDisplay([](DisplayStyle& s) { s.flatShading = true; }); });
+  smooth_ = style->addAction(tr("S&mooth Shading"), this, [this] {
+    setDisplay([](DisplayStyle& s) { s.flatShading = false; });
+  });
   for (QAction* a : {flat_, smooth_}) {
     a->setCheckable(true);
     shading_->addAction(a);
   }
   style->addSeparator();
   normals_ = style->addAction(tr("Show &Normals"), this, [this](bool on) {
-    setDisplay([on](SceneObject& o) { o.showNormals = on; });
+    setDisplay([on](DisplayStyle& s) { s.showNormals = on; });
   });
   bounds_ = style->addAction(tr("Show &Bounding Box"), this, [this](bool on) {
-    setDisplay([on](SceneObject& o) { o.showBounds = on; });
+    setDisplay([on](DisplayStyle& s) { s.showBounds = on; });
   });
   normals_->setCheckable(true);
   bounds_->setCheckable(true);
@@ -251,14 +252,15 @@ void ViewActions::setBackground(const QString& name) {
   applyToViews();
 }
 
-void ViewActions::setDisplay(const std::function<void(SceneObject&)>& edit) {
+void ViewActions::setDisplay(const std::function<void(DisplayStyle&)>& edit) {
   const int i = currentObject_();
   if (i < 0 || i >= static_cast<int>(document_->scene().size())) {
     syncDisplayStyle(); // nothing to style: the checks stay as they were
     return;
   }
-  edit(document_->scene().at(static_cast<std::size_t>(i)));
-  emit document_->objectChanged(i);
+  DisplayStyle style = document_->scene().at(static_cast<std::size_t>(i)).display;
+  edit(style);
+  document_->setDisplay(static_cast<std::size_t>(i), style);
   syncDisplayStyle();
 }
 
@@ -278,11 +280,11 @@ void ViewActions::syncDisplayStyle() {
   }
   const SceneObject& o = document_->scene().at(static_cast<std::size_t>(i));
   for (QAction* a : representations_->actions()) {
-    a->setChecked(a->data().toInt() == static_cast<int>(o.representation));
+    a->setChecked(a->data().toInt() == static_cast<int>(o.display.representation));
   }
-  (o.flatShading ? flat_ : smooth_)->setChecked(true);
-  normals_->setChecked(o.showNormals);
-  bounds_->setChecked(o.showBounds);
+  (o.display.flatShading ? flat_ : smooth_)->setChecked(true);
+  normals_->setChecked(o.display.showNormals);
+  bounds_->setChecked(o.display.showBounds);
 }
 
 QAction* ViewActions::displayAction(const QString& text) const {

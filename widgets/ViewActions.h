@@ -66,7 +66,7 @@ public:
   void setBackground(const QString& name);
 
 private:
-  void setDisplay(const std::function<void(struct SceneObject&)>& edit);
+  void setDisplay(const std::function<void(struct DisplayStyle&)>& edit);
 
   ViewArea* area_;
   SceneDocument* document_;

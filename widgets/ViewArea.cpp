@@ -138,6 +138,16 @@ void ViewArea::updateObject(int index) {
   renderAll();
 }
 
+void ViewArea::objectMoved(int index) {
+  for (RenderView* v : views_) {
+    v->controller().updateObject(static_cast<std::size_t>(index));
+    vtkQuatviewTrackballStyle* style = v->controller().style();
+    if (style->GetState() == VTKIS_NONE && !style->IsSpinning()) {
+      v->render();
+    }
+  }
+}
+
 void ViewArea::renderAll() {
   for (RenderView* v : views_) {
     v->render();

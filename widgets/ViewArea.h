@@ -34,6 +34,9 @@ public:
   // Applies to every view.
   void syncScene(Scene& scene);
   void updateObject(int index);
+  // Object `index` moved: every view places it again; a view that is moving
+  // it (a drag or spin of its own) draws itself, the others are drawn now.
+  void objectMoved(int index);
   void renderAll();
 
 signals:

@@ -3,7 +3,7 @@
 #include "meshio/MeshInfoJson.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
-#include "scene/Scene.h"
+#include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
 
 #include <nlohmann/json.hpp>
@@ -22,8 +22,7 @@ int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std
       LoadedMesh loaded = loadMesh(file);
       infos.push_back(computeMeshInfo(loaded));
       if (!colorBy.empty()) {
-        const std::size_t i = scene.add(file, file, loaded.format, std::move(loaded.mesh));
-        scene.at(i).fields = std::move(loaded.fields);
+        addOpened(scene, file, file, OpenedMesh{{}, std::move(loaded)});
       }
     } catch (const MeshLoadError& e) {
       err << "quatview: " << e.what() << '\n';

@@ -35,11 +35,11 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
                        {"clipped", o.clipped},
                        {"coloring", coloring}});
   }
-  nlohmann::json clip = nlohmann::json(sectionPlaneToJson(scene.section));
+  nlohmann::json clip = nlohmann::json(sectionPlaneToJson(scene.section()));
   clip["picked"] = s.sectionPicked;
   clip["keeps_any_face"] = scene.sectionKeepsAnything();
   nlohmann::json measurements = nlohmann::json::array();
-  for (const Measurement& m : scene.measurements) {
+  for (const Measurement& m : scene.measurements()) {
     const auto a = scene.worldPoint(m.a), b = scene.worldPoint(m.b);
     if (!a || !b) {
       continue; // its object is gone: not shown, not listed

@@ -3,7 +3,6 @@
 #include "math/Transforms.h"
 #include "mesh/MeshBridge.h"
 #include "mesh/MeshTransform.h"
-#include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
 
 #include <vtkPolyData.h>
@@ -30,9 +29,14 @@ void redraw(SceneObject& o, bool facesChanged) {
 } // namespace
 
 GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x) {
-  SceneObject& o = scene.at(index);
-  if (meshBuildPending(o)) {
-    throw std::logic_error("bakeGeometry: the mesh is still being built");
+  return bakeGeometry(scene, index, x, x * scene.at(index).baked);
+}
+
+GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x,
+                            const Mat4& bakedAfter) {
+  SceneObject& o = scene.editable(index);
+  if (o.meshState() != MeshState::Built) {
+    throw std::logic_error("bakeGeometry: the mesh is not built");
   }
   PolyMesh& mesh = *o.mesh;
   GeometryRecord r;
@@ -45,10 +49,10 @@ GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x) {
   }
   r.reversedFaces = glm::determinant(linearPart(x)) < 0.0;
   r.baked = o.baked;
-  r.measurements = scene.measurements;
+  r.measurements = scene.measurements_;
   applyTransform(mesh, x); // points by x, normals by its inverse transpose; throws first
-  o.baked = x * o.baked;
-  for (Measurement& m : scene.measurements) { // ends lie on the vertices: they move too
+  o.baked = bakedAfter;
+  for (Measurement& m : scene.measurements_) { // ends lie on the vertices: they move too
     for (MeasureEnd* end : {&m.a, &m.b}) {
       if (end->object == o.name) {
         end->point = transformPoint(x, end->point);
@@ -56,12 +60,16 @@ GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x) {
     }
   }
   redraw(o, r.reversedFaces);
+  scene.changed(SceneChange::Kind::Geometry, o.id);
+  if (!r.measurements.empty()) {
+    scene.changed(SceneChange::Kind::Measurements);
+  }
   refreshColorField(scene, index); // curvature, quality, area of the new geometry
   return r;
 }
 
 void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& before) {
-  SceneObject& o = scene.at(index);
+  SceneObject& o = scene.editable(index);
   PolyMesh& mesh = *o.mesh;
   if (before.points.size() != mesh.n_vertices()) {
     throw std::logic_error("restoreGeometry: the mesh is not the one that was baked");
@@ -80,8 +88,13 @@ void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& befo
     std::copy(before.faceNormals.begin(), before.faceNormals.end(), n.begin());
   }
   o.baked = before.baked;
-  scene.measurements = before.measurements;
+  const bool measured = !scene.measurements_.empty() || !before.measurements.empty();
+  scene.measurements_ = before.measurements;
   redraw(o, before.reversedFaces);
+  scene.changed(SceneChange::Kind::Geometry, o.id);
+  if (measured) {
+    scene.changed(SceneChange::Kind::Measurements);
+  }
   refreshColorField(scene, index);
 }
 

@@ -24,9 +24,13 @@ struct GeometryRecord {
 // Applies x to object `index`: its mesh (points, normals, and the winding
 // of its faces when x mirrors), the polydata it is drawn from, the ends of
 // measurements on it, its `baked` matrix and a computed colouring (curvature
-// of the new shape). The mesh must be built. Throws std::invalid_argument
-// (nothing changed) for a matrix applyTransform refuses.
+// of the new shape); the observers hear of it. The mesh must be built.
+// Throws std::invalid_argument (nothing changed) for a matrix
+// applyTransform refuses.
 GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x);
+// The same, `baked` set to bakedAfter (Reset makes it exactly the identity,
+// which x * baked only comes close to).
+GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x, const Mat4& bakedAfter);
 
 // Puts back what bakeGeometry replaced, bit for bit.
 void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& before);

@@ -85,9 +85,13 @@ std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMe
     return addDraft(scene, std::move(name), std::move(file), std::move(opened.draft));
   }
   LoadedMesh& m = *opened.built;
-  const std::size_t i = scene.add(std::move(name), std::move(file), m.format, m.mesh);
-  adopt(scene.at(i), m);
-  return i;
+  auto o = std::make_unique<SceneObject>();
+  o->name = std::move(name);
+  o->file = std::move(file);
+  o->format = m.format;
+  adopt(*o, m);
+  o->polyData = toPolyData(*o->mesh);
+  return scene.add(std::move(o));
 }
 
 std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft) {
@@ -103,23 +107,25 @@ std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft
   warnings.insert(warnings.end(), draft.normalWarnings.begin(), draft.normalWarnings.end());
   const bool normals = draft.normalsFromFile;
   // The polydata first: the build takes the arrays it was made from.
-  auto build = std::make_shared<MeshBuild>(std::move(draft));
-  const std::size_t i = scene.addDrawn(std::move(name), std::move(file), format, polyData);
-  SceneObject& o = scene.at(i);
-  o.build = std::move(build);
-  o.normalsFromFile = normals;
-  o.colorsFromFile = colors;
-  o.loadWarnings = std::move(warnings);
-  return i;
+  auto o = std::make_unique<SceneObject>();
+  o->build = std::make_shared<MeshBuild>(std::move(draft));
+  o->name = std::move(name);
+  o->file = std::move(file);
+  o->format = format;
+  o->polyData = std::move(polyData);
+  o->normalsFromFile = normals;
+  o->colorsFromFile = colors;
+  o->loadWarnings = std::move(warnings);
+  return scene.add(std::move(o));
 }
 
 bool meshBuildPending(const SceneObject& o) {
-  return o.build != nullptr;
+  return o.meshState() == MeshState::Building;
 }
 
 BuildFinish finishMeshBuild(Scene& scene, std::size_t index) {
   BuildFinish out;
-  SceneObject& o = scene.at(index);
+  SceneObject& o = scene.editable(index);
   if (!o.build) {
     return out;
   }
@@ -137,6 +143,7 @@ BuildFinish finishMeshBuild(Scene& scene, std::size_t index) {
     o.polyData = toPolyData(*o.mesh);
     out.polyDataReplaced = true;
   }
+  scene.changed(SceneChange::Kind::MeshBuilt, o.id);
   return out;
 }
 

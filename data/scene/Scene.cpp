@@ -37,7 +37,7 @@ struct PointView {
   std::size_t count = 0;
 };
 PointView pointsOf(const SceneObject& o) {
-  if (o.build && o.polyData && o.polyData->GetPoints()) {
+  if (o.meshState() != MeshState::Built && o.polyData && o.polyData->GetPoints()) {
     auto* a = vtkFloatArray::SafeDownCast(o.polyData->GetPoints()->GetData());
     if (a && a->GetNumberOfTuples() > 0) {
       return {a->GetPointer(0), static_cast<std::size_t>(a->GetNumberOfTuples())};
@@ -61,16 +61,56 @@ Bounds localBounds(const SceneObject& o) {
   return b;
 }
 
-std::size_t Scene::addDrawn(std::string name, std::string file, std::string format,
-                            vtkSmartPointer<vtkPolyData> polyData) {
-  auto object = std::make_unique<SceneObject>();
-  object->name = uniqueName(name);
-  object->file = std::move(file);
-  object->format = std::move(format);
-  object->mesh = std::make_shared<PolyMesh>();
-  object->polyData = std::move(polyData);
+Scene::Scene() = default;
+Scene::~Scene() = default;
+
+std::size_t Scene::observe(Observer observer) {
+  observers_.emplace_back(nextToken_, std::move(observer));
+  return nextToken_++;
+}
+
+void Scene::unobserve(std::size_t token) {
+  observers_.erase(std::remove_if(observers_.begin(), observers_.end(),
+                                  [token](const auto& o) { return o.first == token; }),
+                   observers_.end());
+}
+
+void Scene::changed(SceneChange::Kind kind, ObjectId id) {
+  const SceneChange change{kind, id};
+  // A copy: an observer may add or remove observers.
+  const auto observers = observers_;
+  for (const auto& [token, observer] : observers) {
+    observer(change);
+  }
+}
+
+SceneObject* Scene::byId(ObjectId id) {
+  const auto i = indexOf(id);
+  return i ? objects_[*i].get() : nullptr;
+}
+
+std::optional<std::size_t> Scene::indexOf(ObjectId id) const {
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->id == id) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+std::size_t Scene::adopt(std::unique_ptr<SceneObject> object) {
+  object->name = uniqueName(object->name);
+  object->id = nextId_++;
   objects_.push_back(std::move(object));
+  changed(SceneChange::Kind::Objects);
   return objects_.size() - 1;
+}
+
+std::size_t Scene::add(std::unique_ptr<SceneObject> object) {
+  if (!object->polyData && object->mesh) {
+    object->polyData = toPolyData(*object->mesh);
+  }
+  return adopt(std::move(object));
 }
 
 std::size_t Scene::add(std::string name, std::string file, std::string format, PolyMesh mesh) {
@@ -81,25 +121,28 @@ std::size_t Scene::add(std::string name, std::string file, std::string format, P
 std::size_t Scene::add(std::string name, std::string file, std::string format,
                        std::shared_ptr<PolyMesh> mesh) {
   auto object = std::make_unique<SceneObject>();
-  object->name = uniqueName(name);
+  object->name = std::move(name);
   object->file = std::move(file);
   object->format = std::move(format);
   object->mesh = mesh ? std::move(mesh) : std::make_shared<PolyMesh>();
   object->polyData = toPolyData(*object->mesh);
-  objects_.push_back(std::move(object));
-  return objects_.size() - 1;
+  return adopt(std::move(object));
 }
 
 void Scene::remove(std::size_t index) {
   if (index < objects_.size()) {
     objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(index));
+    changed(SceneChange::Kind::Objects);
   }
 }
 
 void Scene::clear() {
   objects_.clear();
-  section = SectionPlane{};
-  measurements.clear();
+  section_ = SectionPlane{};
+  measurements_.clear();
+  changed(SceneChange::Kind::Objects);
+  changed(SceneChange::Kind::Section);
+  changed(SceneChange::Kind::Measurements);
 }
 
 std::unique_ptr<SceneObject> Scene::take(std::size_t index) {
@@ -108,12 +151,14 @@ std::unique_ptr<SceneObject> Scene::take(std::size_t index) {
   }
   std::unique_ptr<SceneObject> o = std::move(objects_[index]);
   objects_.erase(objects_.begin() + static_cast<std::ptrdiff_t>(index));
+  changed(SceneChange::Kind::Objects);
   return o;
 }
 
 std::size_t Scene::insert(std::size_t index, std::unique_ptr<SceneObject> object) {
   index = std::min(index, objects_.size());
   objects_.insert(objects_.begin() + static_cast<std::ptrdiff_t>(index), std::move(object));
+  changed(SceneChange::Kind::Objects);
   return index;
 }
 
@@ -124,6 +169,79 @@ std::optional<std::size_t> Scene::find(const std::string& name) const {
     }
   }
   return std::nullopt;
+}
+
+void Scene::setMatrix(ObjectId id, const Mat4& matrix) {
+  if (SceneObject* o = byId(id)) {
+    o->matrix = matrix;
+    changed(SceneChange::Kind::Placement, id);
+  }
+}
+
+void Scene::setPreview(ObjectId id, const Mat4& preview) {
+  if (SceneObject* o = byId(id)) {
+    o->preview = preview;
+    changed(SceneChange::Kind::Placement, id);
+  }
+}
+
+void Scene::setVisible(ObjectId id, bool visible) {
+  if (SceneObject* o = byId(id)) {
+    o->visible = visible;
+    changed(SceneChange::Kind::Look, id);
+  }
+}
+
+void Scene::setColor(ObjectId id, const Vec3& color) {
+  if (SceneObject* o = byId(id)) {
+    o->color = color;
+    changed(SceneChange::Kind::Look, id);
+  }
+}
+
+void Scene::setDisplay(ObjectId id, const DisplayStyle& style) {
+  if (SceneObject* o = byId(id)) {
+    o->display = style;
+    changed(SceneChange::Kind::Look, id);
+  }
+}
+
+void Scene::setClipped(ObjectId id, bool clipped) {
+  if (SceneObject* o = byId(id)) {
+    o->clipped = clipped;
+    changed(SceneChange::Kind::Look, id);
+  }
+}
+
+void Scene::setName(ObjectId id, const std::string& name) {
+  SceneObject* o = byId(id);
+  if (o == nullptr) {
+    return;
+  }
+  bool ends = false;
+  for (Measurement& m : measurements_) { // their ends name the object
+    for (MeasureEnd* end : {&m.a, &m.b}) {
+      if (end->object == o->name) {
+        end->object = name;
+        ends = true;
+      }
+    }
+  }
+  o->name = name;
+  changed(SceneChange::Kind::Look, id);
+  if (ends) {
+    changed(SceneChange::Kind::Measurements);
+  }
+}
+
+void Scene::setSection(const SectionPlane& plane) {
+  section_ = plane;
+  changed(SceneChange::Kind::Section);
+}
+
+void Scene::setMeasurements(std::vector<Measurement> measurements) {
+  measurements_ = std::move(measurements);
+  changed(SceneChange::Kind::Measurements);
 }
 
 std::string uniqueSceneName(const std::string& base,
@@ -180,7 +298,7 @@ MeasureEnd Scene::endAt(std::size_t i, const Vec3& world) const {
 }
 
 bool Scene::sectionKeepsAnything() const {
-  if (!section.enabled) {
+  if (!section_.enabled) {
     return true;
   }
   for (const auto& o : objects_) {
@@ -194,7 +312,7 @@ bool Scene::sectionKeepsAnything() const {
     const Mat4 m = o->matrix * o->preview;
     for (std::size_t i = 0; i < p.count; ++i) {
       const Vec3 v(p.data[3 * i], p.data[3 * i + 1], p.data[3 * i + 2]);
-      if (signedDistance(section, transformPoint(m, v)) >= 0.0) {
+      if (signedDistance(section_, transformPoint(m, v)) >= 0.0) {
         return true; // the first kept vertex ends the search
       }
     }

@@ -1,14 +1,24 @@
 #pragma once
-// The objects on screen, in the order they were opened. No rendering here.
+// The scene: its objects in the order they were opened, the section plane
+// and the measurements. Every change goes through the edits below (and the
+// scene/ functions that colour, bake and finish builds), each of which tells
+// the observers what changed; the window's SceneDocument wraps them in undo
+// steps and turns the notes into Qt signals, batch mode calls them directly.
+// No rendering here.
 #include "inspect/Measurement.h"
 #include "inspect/SectionPlane.h"
 #include "scene/SceneObject.h"
 
-#include <array>
+#include <functional>
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace qv {
+
+struct BuildFinish;
+struct GeometryRecord;
 
 struct Bounds {
   Vec3 min{0.0};
@@ -20,41 +30,79 @@ struct Bounds {
   void include(const Bounds& b);
 };
 
+// What an edit changed, for the observers.
+struct SceneChange {
+  enum class Kind {
+    Objects,      // objects added, removed or put back
+    Placement,    // an object's matrix or preview (it moved, or a shear is previewed)
+    Look,         // its visibility, colour, display style, name or clipping
+    Coloring,     // its colouring or the field it is coloured by
+    Geometry,     // its vertices (a bake, its undo)
+    MeshBuilt,    // its halfedge mesh came (drawn from a new polydata when it differed)
+    Section,      // the section plane
+    Measurements, // the list of measurements
+  };
+  Kind kind;
+  ObjectId object = kNoObject; // for the kinds about one object
+};
+
 class Scene {
 public:
-  // Takes the mesh, makes its polydata, and gives it a name unique in the
-  // scene ("bunny", "bunny (2)", ...). Returns the new object's index.
+  Scene();
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  // Observers are told of every change, in the order they were added.
+  using Observer = std::function<void(const SceneChange&)>;
+  std::size_t observe(Observer observer); // a token for unobserve
+  void unobserve(std::size_t token);
+
+  // Adds an object with a name unique in the scene ("bunny", "bunny (2)",
+  // ...) and a new id; returns its index. A mesh is taken without copying
+  // (a loaded mesh: LoadedMesh::mesh) and drawn from its polydata.
   std::size_t add(std::string name, std::string file, std::string format, PolyMesh mesh);
-  // Takes the mesh without copying it (a loaded mesh: LoadedMesh::mesh).
   std::size_t add(std::string name, std::string file, std::string format,
                   std::shared_ptr<PolyMesh> mesh);
-  // An object drawn before its mesh exists (scene/MeshBuild.h): the
-  // polydata as given, the mesh empty until its build finishes.
-  std::size_t addDrawn(std::string name, std::string file, std::string format,
-                       vtkSmartPointer<vtkPolyData> polyData);
+  // An object made elsewhere (a loaded file with its arrays; scene/MeshBuild.h:
+  // drawn before its mesh is built), drawn from its mesh when it brings no
+  // polydata.
+  std::size_t add(std::unique_ptr<SceneObject> object);
   void remove(std::size_t index);
-  void clear();
-  // Moves an object out of / back into the scene (undoable removal).
+  void clear(); // the objects, the plane and the measurements
+  // Moves an object out of / back into the scene (undoable removal); it
+  // keeps its id.
   std::unique_ptr<SceneObject> take(std::size_t index);
   std::size_t insert(std::size_t index, std::unique_ptr<SceneObject> object);
 
   std::size_t size() const { return objects_.size(); }
   bool empty() const { return objects_.empty(); }
-  SceneObject& at(std::size_t i) { return *objects_.at(i); }
   const SceneObject& at(std::size_t i) const { return *objects_.at(i); }
+  std::optional<std::size_t> indexOf(ObjectId id) const;
   std::optional<std::size_t> find(const std::string& name) const;
-
   std::string uniqueName(const std::string& base) const;
+
+  // Edits of object `id`; an id no object has changes nothing.
+  void setMatrix(ObjectId id, const Mat4& matrix);
+  void setPreview(ObjectId id, const Mat4& preview);
+  void setVisible(ObjectId id, bool visible);
+  void setColor(ObjectId id, const Vec3& color);
+  void setDisplay(ObjectId id, const DisplayStyle& style);
+  void setClipped(ObjectId id, bool clipped);
+  // Measurement ends on the object follow its new name.
+  void setName(ObjectId id, const std::string& name);
+
+  // Looking inside (issue 18). The plane cuts every object; measurements
+  // hold their ends in their objects' coordinates.
+  const SectionPlane& section() const { return section_; }
+  void setSection(const SectionPlane& plane);
+  const std::vector<Measurement>& measurements() const { return measurements_; }
+  void setMeasurements(std::vector<Measurement> measurements);
 
   // World-space bounds of one object (its transform applied to its box
   // corners) and of all visible ones.
   Bounds objectBounds(std::size_t i) const;
   Bounds visibleBounds() const;
-
-  // Looking inside (issue 18). The plane cuts every object; measurements
-  // hold their ends in their objects' coordinates.
-  SectionPlane section;
-  std::vector<Measurement> measurements;
   // A measurement end in the world (its object drawn as matrix * preview),
   // unset when no object of that name is in the scene.
   std::optional<Vec3> worldPoint(const MeasureEnd& end) const;
@@ -66,7 +114,26 @@ public:
   bool sectionKeepsAnything() const;
 
 private:
+  // The scene's own edits that live beside it, in scene/: colouring
+  // (SceneColoring.h), bakes (GeometryEdit.h), finished builds (MeshBuild.h).
+  friend std::string setColoring(Scene& scene, std::size_t index, const Coloring& coloring);
+  friend void refreshColorField(Scene& scene, std::size_t index);
+  friend GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x,
+                                     const Mat4& bakedAfter);
+  friend void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& before);
+  friend BuildFinish finishMeshBuild(Scene& scene, std::size_t index);
+  SceneObject& editable(std::size_t index) { return *objects_.at(index); }
+  void changed(SceneChange::Kind kind, ObjectId id = kNoObject);
+
+  SceneObject* byId(ObjectId id);
+  std::size_t adopt(std::unique_ptr<SceneObject> object);
+
   std::vector<std::unique_ptr<SceneObject>> objects_;
+  SectionPlane section_;
+  std::vector<Measurement> measurements_;
+  ObjectId nextId_ = 1;
+  std::vector<std::pair<std::size_t, Observer>> observers_;
+  std::size_t nextToken_ = 1;
 };
 
 // An object's local (untransformed) bounds: its mesh's, or its polydata's

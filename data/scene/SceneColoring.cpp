@@ -19,7 +19,7 @@ std::shared_ptr<const FieldArray> distanceField(const Scene& scene, std::size_t 
   std::shared_ptr<FieldArray> out;
   for (std::size_t j = 0; j < scene.size(); ++j) {
     const SceneObject& to = scene.at(j);
-    if (j == index || !to.visible || to.mesh->n_faces() == 0) {
+    if (j == index || !to.visible || !to.mesh || to.mesh->n_faces() == 0) {
       continue;
     }
     FieldArray d =
@@ -84,10 +84,11 @@ std::shared_ptr<const FieldArray> resolveField(const Scene& scene, std::size_t i
 }
 
 std::string setColoring(Scene& scene, std::size_t index, const Coloring& c) {
-  SceneObject& o = scene.at(index);
+  SceneObject& o = scene.editable(index);
   if (!c.active()) {
     o.coloring = c;
     o.colorField.reset();
+    scene.changed(SceneChange::Kind::Coloring, o.id);
     return {};
   }
   if (std::string problem = coloringProblem(c); !problem.empty()) {
@@ -125,16 +126,18 @@ std::string setColoring(Scene& scene, std::size_t index, const Coloring& c) {
     o.coloring.colormap = findColormap(c.colormap)->name; // "gray" is saved as "grey"
   }
   o.colorField = std::move(field);
+  scene.changed(SceneChange::Kind::Coloring, o.id);
   return {};
 }
 
 void refreshColorField(Scene& scene, std::size_t index) {
-  SceneObject& o = scene.at(index);
+  SceneObject& o = scene.editable(index);
   if (!o.coloring.active() || findField(o.fields, o.coloring.array) != nullptr) {
     return;
   }
   std::string problem;
   o.colorField = resolveField(scene, index, o.coloring.array, problem);
+  scene.changed(SceneChange::Kind::Coloring, o.id);
 }
 
 } // namespace qv

@@ -1,6 +1,8 @@
 #pragma once
-// One mesh in the scene: its geometry (OpenMesh), the polydata VTK draws, and
-// its modelling transform.
+// One object in the scene: its id and names, the pieces of geometry it is
+// made of, how it is placed and drawn, and the arrays it carries. Read it
+// anywhere; change it only through Scene's edits (scene/Scene.h), which tell
+// the views.
 #include "fields/Coloring.h"
 #include "math/MathTypes.h"
 #include "mesh/Mesh.h"
@@ -8,6 +10,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,28 +21,56 @@ namespace qv {
 
 class MeshBuild;
 
+// Given by the scene when an object is added, never changed and never given
+// again: what key frames, measurements, colourings and undo steps hold. The
+// name is for people (and may change); 0 is no object.
+using ObjectId = std::uint64_t;
+inline constexpr ObjectId kNoObject = 0;
+
 enum class Representation { Surface, Wireframe, SurfaceWithEdges, Points };
 
+// How an object is drawn (View > Display Style).
+struct DisplayStyle {
+  Representation representation = Representation::Surface;
+  bool flatShading = false;
+  bool showNormals = false;
+  bool showBounds = false;
+  bool operator==(const DisplayStyle& o) const {
+    return representation == o.representation && flatShading == o.flatShading &&
+           showNormals == o.showNormals && showBounds == o.showBounds;
+  }
+  bool operator!=(const DisplayStyle& o) const { return !(*this == o); }
+};
+
+// Where an object's halfedge mesh is: it has none (nothing needed one yet),
+// it is being built behind a first frame drawn from the file's arrays, or it
+// is there.
+enum class MeshState { None, Building, Built };
+
 struct SceneObject {
+  ObjectId id = kNoObject;
   std::string name;
   std::string file; // empty for generated meshes
   std::string format;
+
+  // Geometry, each piece optional. `polyData` is the surface drawn (from
+  // the file's arrays at first, or from the mesh). `mesh` is OpenMesh's
+  // halfedge mesh: null while `build` makes it on a worker thread
+  // (scene/MeshBuild.h), which statistics, computed fields, a bake and a
+  // save wait for. A volume grid and a point set are the next pieces.
   std::shared_ptr<PolyMesh> mesh;
   vtkSmartPointer<vtkPolyData> polyData;
-  // Set while OpenMesh's mesh is built behind a first frame drawn from the
-  // file's arrays (scene/MeshBuild.h): `mesh` is empty and `fields` not yet
-  // known until finishMeshBuild(); polyData is the file's geometry.
   std::shared_ptr<MeshBuild> build;
+  MeshState meshState() const {
+    return build ? MeshState::Building : mesh ? MeshState::Built : MeshState::None;
+  }
+
   Mat4 matrix{1.0}; // world transform (row/column as GLM: column-major)
   bool visible = true;
   Vec3 color = kDefaultSurfaceColor;
   bool normalsFromFile = false;
   bool colorsFromFile = false;
-  // How it is drawn.
-  Representation representation = Representation::Surface;
-  bool flatShading = false;
-  bool showNormals = false;
-  bool showBounds = false;
+  DisplayStyle display;
   bool clipped = true; // the section plane cuts it (Inspect > Cut Current Object)
   // Geometry previewed on the actor before it is baked into the vertices
   // (the transform dock's shear and scale): drawn as matrix * preview.

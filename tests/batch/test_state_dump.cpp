@@ -16,18 +16,16 @@ struct Fixture {
   Fixture() {
     scene.add("cube", "/data/cube.off", "off", qvtest::makeCube());
     const std::size_t b = scene.add("box", "", "generated", qvtest::makeCube());
-    scene.at(b).matrix = qv::translation(qv::Vec3(3, 0, 0));
-    scene.at(b).visible = false;
-    scene.at(b).clipped = false;
+    const qv::ObjectId box = scene.at(b).id;
+    scene.setMatrix(box, qv::translation(qv::Vec3(3, 0, 0)));
+    scene.setVisible(box, false);
+    scene.setClipped(box, false);
     qv::Coloring c;
     c.array = "area";
     c.scalarBar = true;
     EXPECT_EQ(qv::setColoring(scene, 0, c), "");
-    scene.section.enabled = true;
-    scene.section.origin = qv::Vec3(0.5, 0.5, 0.5);
-    scene.section.normal = qv::Vec3(0, 0, 1);
-    scene.measurements.push_back(
-        {"m1", {"cube", qv::Vec3(0, 0, 0)}, {"box", qv::Vec3(0, 0, 0)}, 3.0});
+    scene.setSection(qv::makeSectionPlane(qv::Vec3(0.5, 0.5, 0.5), qv::Vec3(0, 0, 1)));
+    scene.setMeasurements({{"m1", {"cube", qv::Vec3(0, 0, 0)}, {"box", qv::Vec3(0, 0, 0)}, 3.0}});
     snap.camera.zEye = 5.0;
     snap.frame.eye = qv::Vec3(0, 0, 5);
     snap.frame.up = qv::Vec3(0, 1, 0);

@@ -311,10 +311,11 @@ void orbitBare(benchmark::State& state, const qvbench::GridSize& g, vtkPolyData*
 // GPU clipping and the inside colour add to a frame.
 void orbitClipped(benchmark::State& state, const qvbench::GridSize& g, bool lod) {
   View& v = view(g);
-  v.scene.section = qv::makeSectionPlane(v.scene.visibleBounds().center(), qv::Vec3(0.3, 0.2, -1));
+  v.scene.setSection(
+      qv::makeSectionPlane(v.scene.visibleBounds().center(), qv::Vec3(0.3, 0.2, -1)));
   v.sceneRenderer->updateSection(v.scene);
   orbitStyle(state, g, true, lod);
-  v.scene.section = qv::SectionPlane{};
+  v.scene.setSection(qv::SectionPlane{});
   v.sceneRenderer->updateSection(v.scene);
 }
 

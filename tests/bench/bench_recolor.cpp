@@ -14,6 +14,7 @@
 // Sizes are vertices; QUATVIEW_BENCH_SIZES=1M or 5M picks one (default both).
 #include "BenchMesh.h"
 #include "OffscreenView.h"
+#include "SceneMeshes.h"
 #include "ViewController.h"
 #include "scene/SceneColoring.h"
 
@@ -61,8 +62,7 @@ Fixture& fixture(const GridSize& g) {
     wave.values.push_back(std::sin(3.0 * p[0]) * std::cos(2.0 * p[1]));
     ripple.values.push_back(std::cos(5.0 * std::hypot(p[0], p[1])));
   }
-  const std::size_t i = slot->scene.add("grid", "", "generated", std::move(mesh));
-  slot->scene.at(i).fields = {wave, ripple};
+  qvtest::addWithArrays(slot->scene, "grid", std::move(mesh), {wave, ripple});
   slot->view = std::make_unique<qv::OffscreenView>(800, 600);
   slot->view->controller().syncScene(slot->scene);
   slot->view->render();

@@ -3,6 +3,7 @@
 // of the same file loaded the one-step way (loadMesh, Scene::add).
 #include "MeshFiles.h"
 #include "OffscreenView.h"
+#include "SceneMeshes.h"
 #include "TestShapes.h"
 #include "ViewController.h"
 #include "WindowPixels.h"
@@ -21,8 +22,7 @@ constexpr int kW = 320, kH = 240;
 std::vector<unsigned char> oneStepFrame(const std::string& file) {
   qv::Scene scene;
   qv::LoadedMesh m = qv::loadMesh(file);
-  const std::size_t i = scene.add("m", file, m.format, m.mesh);
-  scene.at(i).colorsFromFile = m.colorsFromFile;
+  qvtest::addWithArrays(scene, "m", m.mesh, {}, m.colorsFromFile, file);
   qv::OffscreenView view(kW, kH);
   view.controller().syncScene(scene);
   view.render();

@@ -4,6 +4,7 @@
 // never simplified. In-process, through the real interactor and style.
 #include "LevelOfDetail.h"
 #include "OffscreenView.h"
+#include "SceneMeshes.h"
 #include "SceneRenderer.h"
 #include "SurfaceColoring.h"
 #include "TestShapes.h"
@@ -62,9 +63,9 @@ struct Fixture {
   qv::Scene scene;
   qv::OffscreenView view{kW, kH};
   std::vector<unsigned char> empty;
-  explicit Fixture(qv::PolyMesh mesh) {
+  explicit Fixture(qv::PolyMesh mesh, qv::FieldList fields = {}, bool colorsFromFile = false) {
     empty = grab(view.window()); // the background alone
-    scene.add("big", "", "generated", std::move(mesh));
+    qvtest::addWithArrays(scene, "big", std::move(mesh), std::move(fields), colorsFromFile);
     view.controller().syncScene(scene);
     view.render();
   }
@@ -190,8 +191,7 @@ TEST(LevelOfDetail, AColouredMeshKeepsItsColoursOnTheProxy) {
   for (const auto vh : torus.vertices()) {
     height.values.push_back(torus.point(vh)[0]);
   }
-  Fixture f(std::move(torus));
-  f.scene.at(0).fields = {height};
+  Fixture f(std::move(torus), {height});
   qv::Coloring c;
   c.array = "height";
   c.colormap = "coolwarm";
@@ -232,9 +232,7 @@ TEST(LevelOfDetail, FileColoursComeBackAfterAFieldColouring) {
     torus.set_color(vh, qv::PolyMesh::Color(230, 20, 20));
     x.values.push_back(torus.point(vh)[0]);
   }
-  Fixture f(std::move(torus));
-  f.scene.at(0).colorsFromFile = true;
-  f.scene.at(0).fields = {x};
+  Fixture f(std::move(torus), {x}, true);
   auto reddish = [](const std::vector<unsigned char>& rgb) {
     int n = 0;
     for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {

@@ -3,6 +3,7 @@
 // indices again, and the frame is the one a fresh view draws with that
 // colouring; a change of the cells still rebuilds them.
 #include "OffscreenView.h"
+#include "SceneMeshes.h"
 #include "SceneRenderer.h"
 #include "TestShapes.h"
 #include "ViewController.h"
@@ -47,8 +48,7 @@ struct View {
     for (const auto fh : torus.faces()) {
       band.values.push_back(static_cast<double>(fh.idx() % 7));
     }
-    scene.add("torus", "", "generated", std::move(torus));
-    scene.at(0).fields = {x, ripple, band};
+    qvtest::addWithArrays(scene, "torus", std::move(torus), {x, ripple, band});
     view->controller().syncScene(scene);
   }
   std::vector<unsigned char> draw(const qv::Coloring& c) {

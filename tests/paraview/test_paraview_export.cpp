@@ -12,6 +12,7 @@
 //
 // This file: the script and camera file as text, no ParaView needed.
 #include "ParaViewHarness.h"
+#include "SceneMeshes.h"
 #include "fields/ScaleTicks.h"
 #include "scene/SceneColoring.h"
 
@@ -175,14 +176,13 @@ TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
 // labels were clipped; it now gets quatview's title and tick values.
 TEST(ParaViewExport, TheColourBarGetsQuatviewsTitleAndTicks) {
   qv::Scene scene;
-  const std::size_t i = scene.add("cube", "", "generated", qvtest::makeCube());
   qv::FieldArray disp;
   disp.name = "displacement";
   disp.components = 3;
   for (int v = 0; v < 8; ++v) {
     disp.values.insert(disp.values.end(), {0.0, 0.0, -100.0 + 40.0 * v});
   }
-  scene.at(i).fields.push_back(disp);
+  const std::size_t i = qvtest::addWithArrays(scene, "cube", qvtest::makeCube(), {disp});
   qv::Coloring c;
   c.array = "displacement";
   c.component = 2;

@@ -38,16 +38,16 @@ std::vector<int> faces(const qv::PolyMesh& m) {
 
 TEST(GeometryEdit, UndoOfABakeGivesBackTheVerticesNormalsAndColouringExactly) {
   qv::Scene scene;
-  const std::size_t i = scene.add("torus", "", "generated", qvtest::makeTorus(40, 20, 1.0, 0.3));
-  qv::PolyMesh& mesh = *scene.at(i).mesh;
-  mesh.request_vertex_normals();
-  mesh.request_face_normals();
-  mesh.update_normals();
-  scene.at(i).polyData = qv::toPolyData(mesh);
+  auto torus = std::make_shared<qv::PolyMesh>(qvtest::makeTorus(40, 20, 1.0, 0.3));
+  torus->request_vertex_normals();
+  torus->request_face_normals();
+  torus->update_normals();
+  const std::size_t i = scene.add("torus", "", "generated", torus);
+  const qv::PolyMesh& mesh = *scene.at(i).mesh;
   qv::Coloring c;
   c.array = "mean-curvature";
   ASSERT_EQ(qv::setColoring(scene, i, c), "");
-  scene.measurements.push_back({"m1", {"torus", qv::Vec3(1.3, 0, 0)}, {"torus", qv::Vec3(0)}, 0});
+  scene.setMeasurements({{"m1", {"torus", qv::Vec3(1.3, 0, 0)}, {"torus", qv::Vec3(0)}, 0}});
   const std::vector<float> before = points(mesh);
   const std::vector<double> curvature = scene.at(i).colorField->values;
   const auto normal0 = mesh.normal(qv::PolyMesh::VertexHandle(0));
@@ -58,13 +58,14 @@ TEST(GeometryEdit, UndoOfABakeGivesBackTheVerticesNormalsAndColouringExactly) {
   const qv::GeometryRecord record = qv::bakeGeometry(scene, i, x);
   EXPECT_NE(points(mesh), before);
   EXPECT_NE(scene.at(i).colorField->values, curvature) << "the curvature of the new shape";
-  EXPECT_NE(scene.measurements[0].a.point, qv::Vec3(1.3, 0, 0)) << "the end moved with the vertex";
+  EXPECT_NE(scene.measurements()[0].a.point, qv::Vec3(1.3, 0, 0))
+      << "the end moved with the vertex";
   EXPECT_EQ(scene.at(i).baked, x);
   qv::restoreGeometry(scene, i, record);
   EXPECT_EQ(points(mesh), before) << "the inverse matrix only comes close; undo is exact";
   EXPECT_EQ(mesh.normal(qv::PolyMesh::VertexHandle(0)), normal0);
   EXPECT_EQ(scene.at(i).colorField->values, curvature);
-  EXPECT_EQ(scene.measurements[0].a.point, qv::Vec3(1.3, 0, 0));
+  EXPECT_EQ(scene.measurements()[0].a.point, qv::Vec3(1.3, 0, 0));
   EXPECT_EQ(scene.at(i).baked, qv::Mat4(1.0));
   // The polydata drawn holds the same numbers as the mesh again.
   vtkPoints* drawn = scene.at(i).polyData->GetPoints();

@@ -252,7 +252,7 @@ TEST(ColourLabels, TheInsideOfACutKeepsItsOwnColourWhenAColormapIsOn) {
   plane.enabled = true;
   plane.origin = qv::Vec3(0, 0, 0.5);
   plane.normal = qv::Vec3(0, 0, -1); // the near half goes: the far walls' insides show
-  w.document.scene().section = plane;
+  w.document.scene().setSection(plane);
   qv::RenderView* view = w.window.activeView();
   view->controller().sceneRenderer().updateSection(w.document.scene());
   view->render();
@@ -260,7 +260,7 @@ TEST(ColourLabels, TheInsideOfACutKeepsItsOwnColourWhenAColormapIsOn) {
   const QRgb middle = img.pixel(img.width() / 2, img.height() / 2);
   // The grey map gives r = g = b; the inside is kSectionInsideColor (orange).
   EXPECT_GT(qRed(middle), qBlue(middle) + 60) << std::hex << middle;
-  w.document.scene().section = qv::SectionPlane{};
+  w.document.scene().setSection(qv::SectionPlane{});
 }
 
 // Item 8: the probe's label ran off the view's right edge; the status text
@@ -317,7 +317,7 @@ TEST(ColourLabels, LabelsOfCrossingMeasurementsDoNotOverlap) {
   const std::string name = scene.at(0).name;
   qv::Measurement a{"m1", {name, qv::Vec3(-0.5, 0, 1)}, {name, qv::Vec3(0.5, 1, 1)}, 0.0};
   qv::Measurement b{"m2", {name, qv::Vec3(-0.5, 1, 1)}, {name, qv::Vec3(0.5, 0, 1)}, 0.0};
-  scene.measurements = {a, b};
+  scene.setMeasurements({a, b});
   qv::RenderView* view = w.window.activeView();
   view->controller().sceneRenderer().updateMeasurements(scene);
   view->render();
@@ -327,7 +327,7 @@ TEST(ColourLabels, LabelsOfCrossingMeasurementsDoNotOverlap) {
   const bool overlap = p[0] < q[2] && q[0] < p[2] && p[1] < q[3] && q[1] < p[3];
   EXPECT_FALSE(overlap) << p[0] << "," << p[1] << " " << q[0] << "," << q[1];
   EXPECT_GT(p[2] - p[0], 10.0) << "the label has a size";
-  scene.measurements.clear();
+  scene.setMeasurements({});
 }
 
 // Item 10: the histogram had no axes.

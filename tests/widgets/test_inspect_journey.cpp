@@ -38,8 +38,8 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   ASSERT_TRUE(XDo::moveTo(vtk, c));
   ASSERT_TRUE(XDo::key(QStringLiteral("c")));
   const qv::Scene& scene = w.document.scene();
-  ASSERT_TRUE(waitFor([&] { return scene.section.enabled; }, 3000));
-  EXPECT_NEAR(scene.section.normal.z, -1.0, 1e-12); // the default view looks down -z
+  ASSERT_TRUE(waitFor([&] { return scene.section().enabled; }, 3000));
+  EXPECT_NEAR(scene.section().normal.z, -1.0, 1e-12); // the default view looks down -z
   const QImage cut = viewImage(view);
   EXPECT_GT(differingPixels(before, cut), 2000) << "the cut changed nothing on screen";
   shot(w.window, "inspect-1-plane");
@@ -53,19 +53,19 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   ASSERT_TRUE(
       waitFor([&] { return view->controller().objectMode().sectionPlaneSelected(); }, 3000));
   EXPECT_EQ(w.window.statusMode(), QStringLiteral("Object: section plane"));
-  const qv::Vec3 n0 = scene.section.normal;
+  const qv::Vec3 n0 = scene.section().normal;
   const int steps = w.document.undoStack()->count();
   ASSERT_TRUE(XDo::drag(vtk, c, c + QPoint(160, 0)));
   ASSERT_TRUE(waitFor([&] { return w.document.undoStack()->count() == steps + 1; }, 3000));
-  EXPECT_GT(glm::length(scene.section.normal - n0), 0.1);
+  EXPECT_GT(glm::length(scene.section().normal - n0), 0.1);
   // A horizontal drag turns about the view's y (the pointer and the ball centre
   // may differ by a pixel).
-  EXPECT_NEAR(scene.section.normal.y, 0.0, 1e-3);
+  EXPECT_NEAR(scene.section().normal.y, 0.0, 1e-3);
   shot(w.window, "inspect-2-turned");
   ASSERT_TRUE(XDo::key(QStringLiteral("Escape")));
   ASSERT_TRUE(waitFor([&] { return !view->controller().objectMode().active(); }, 3000));
   w.document.undoStack()->undo();
-  EXPECT_EQ(scene.section.normal, n0);
+  EXPECT_EQ(scene.section().normal, n0);
 
   // Picking the plane made its row current; the trefoil's row, clicked,
   // makes the knot current again. Inspect > Cut Current Object, unticked:
@@ -82,14 +82,14 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   ASSERT_TRUE(waitFor([&] { return scene.at(0).clipped; }, 3000));
 
   // 3. Shift+C flips; unticking the dock row hides the plane.
-  const qv::Vec3 n1 = scene.section.normal;
+  const qv::Vec3 n1 = scene.section().normal;
   ASSERT_TRUE(XDo::moveTo(vtk, c));
   ASSERT_TRUE(XDo::key(QStringLiteral("shift+c")));
-  ASSERT_TRUE(waitFor([&] { return scene.section.normal == -n1; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return scene.section().normal == -n1; }, 3000));
   QListWidgetItem* row = dock->list()->item(dock->sectionRow());
   ASSERT_TRUE(XDo::click(dock->list()->viewport(),
                          dock->list()->visualItemRect(row).topLeft() + QPoint(10, 8)));
-  ASSERT_TRUE(waitFor([&] { return !scene.section.enabled; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return !scene.section().enabled; }, 3000));
   EXPECT_EQ(differingPixels(before, viewImage(view)), 0) << "a hidden plane still cuts";
 
   // 4. m over two points of the trefoil: a measurement, listed in the dock.
@@ -114,8 +114,8 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   ASSERT_TRUE(waitFor([&] { return view->controller().inspection().measuring(); }, 3000));
   ASSERT_TRUE(XDo::moveTo(vtk, onSurface[1]));
   ASSERT_TRUE(XDo::key(QStringLiteral("m")));
-  ASSERT_TRUE(waitFor([&] { return scene.measurements.size() == 1; }, 3000));
-  EXPECT_GT(scene.measurements[0].distance, 0.5);
+  ASSERT_TRUE(waitFor([&] { return scene.measurements().size() == 1; }, 3000));
+  EXPECT_GT(scene.measurements()[0].distance, 0.5);
   ASSERT_TRUE(waitFor([&] { return measurements->table()->rowCount() == 1; }, 3000));
   EXPECT_EQ(measurements->table()->item(0, 0)->text(), QStringLiteral("m1"));
   EXPECT_TRUE(w.window.statusBar()->currentMessage().startsWith(QStringLiteral("m1: ")))
@@ -127,7 +127,7 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   ASSERT_TRUE(XDo::key(QStringLiteral("m")));
   ASSERT_TRUE(
       waitFor([&] { return w.window.statusBar()->currentMessage().contains("no surface"); }, 3000));
-  EXPECT_EQ(scene.measurements.size(), 1u);
+  EXPECT_EQ(scene.measurements().size(), 1u);
   // Rename in place (double-click, type), copy as text, delete.
   QTableWidget* table = measurements->table();
   const QRect cell = table->visualItemRect(table->item(0, 0));
@@ -138,13 +138,13 @@ TEST(WindowJourney, SectionPlaneMeasurementsAndProbeByKeysMouseAndDocks) {
   ASSERT_TRUE(XDo::key(QStringLiteral("ctrl+a")));
   ASSERT_TRUE(XDo::type(QStringLiteral("span")));
   ASSERT_TRUE(XDo::key(QStringLiteral("Return")));
-  ASSERT_TRUE(waitFor([&] { return scene.measurements[0].name == "span"; }, 3000));
+  ASSERT_TRUE(waitFor([&] { return scene.measurements()[0].name == "span"; }, 3000));
   EXPECT_TRUE(measurements->selectionText().startsWith(QStringLiteral("span: ")));
   table->selectRow(0);
   measurements->deleteSelection();
-  EXPECT_TRUE(scene.measurements.empty());
+  EXPECT_TRUE(scene.measurements().empty());
   w.document.undoStack()->undo(); // the delete is undoable
-  EXPECT_EQ(scene.measurements.size(), 1u);
+  EXPECT_EQ(scene.measurements().size(), 1u);
 
   // 5. v: the probe reads the face under the cursor into the status bar.
   ASSERT_TRUE(XDo::moveTo(vtk, onSurface[0]));

@@ -249,7 +249,7 @@ TEST(SessionWindow, SectionPlanesAndMeasurementsSaveReopenAndPlayInEveryView) {
     SessionWindow w;
     ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(mesh)}).isEmpty());
     w.press('c'); // the plane through L facing the camera
-    ASSERT_TRUE(w.document.scene().section.enabled);
+    ASSERT_TRUE(w.document.scene().section().enabled);
     w.press('k');
     w.turn(0.6);
     w.press('C'); // flipped at the second key frame
@@ -268,13 +268,13 @@ TEST(SessionWindow, SectionPlanesAndMeasurementsSaveReopenAndPlayInEveryView) {
   SessionWindow again;
   again.window.viewArea()->setLayoutMode(qv::ViewArea::Layout::Quad);
   ASSERT_TRUE(again.window.sessionActions()->openSession(path));
-  ASSERT_EQ(again.document.scene().measurements.size(), 1u);
-  EXPECT_EQ(again.document.scene().measurements[0], m);
+  ASSERT_EQ(again.document.scene().measurements().size(), 1u);
+  EXPECT_EQ(again.document.scene().measurements()[0], m);
   ASSERT_EQ(again.document.scene().size(), 1u); // the session's scene: the box
   EXPECT_FALSE(again.document.scene().at(0).clipped);
   EXPECT_EQ(file["meshes"][0]["clipped"], false);
   again.window.session()->seek(1.0); // the second key frame: the flipped plane
-  const qv::SectionPlane at1 = again.document.scene().section;
+  const qv::SectionPlane at1 = again.document.scene().section();
   EXPECT_TRUE(at1.enabled);
   const qv::Vec3 n1(file["keyframes"][1]["clip"]["normal"][0].get<double>(),
                     file["keyframes"][1]["clip"]["normal"][1].get<double>(),
@@ -303,21 +303,21 @@ TEST(SessionWindow, MeasurementEndsFollowABakeAndAHiddenPlaneIsNotPicked) {
   w.window.inspectionActions()->edits()->addMeasurement(m);
   const qv::Mat4 scale = qv::scaling(qv::Vec3(2.0, 1.0, 1.0));
   w.document.setPreview(0, scale);
-  const qv::Vec3 shown = *scene.worldPoint(scene.measurements[0].a);
+  const qv::Vec3 shown = *scene.worldPoint(scene.measurements()[0].a);
   EXPECT_NEAR(glm::length(shown - qv::Vec3(2, 0, 0)), 0.0, 1e-12); // drawn through the preview
   w.document.bakePreview(0);
-  EXPECT_NEAR(glm::length(*scene.worldPoint(scene.measurements[0].a) - shown), 0.0, 1e-12);
-  EXPECT_NEAR(glm::length(scene.measurements[0].a.point - qv::Vec3(2, 0, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(*scene.worldPoint(scene.measurements()[0].a) - shown), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(scene.measurements()[0].a.point - qv::Vec3(2, 0, 0)), 0.0, 1e-12);
   w.document.undoStack()->undo();
-  EXPECT_NEAR(glm::length(scene.measurements[0].a.point - qv::Vec3(1, 0, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(scene.measurements()[0].a.point - qv::Vec3(1, 0, 0)), 0.0, 1e-12);
 
   w.press('c');
-  ASSERT_TRUE(scene.section.enabled);
+  ASSERT_TRUE(scene.section().enabled);
   qv::ObjectMode& mode = w.window.activeView()->controller().objectMode();
   mode.selectSectionPlane();
   ASSERT_TRUE(mode.sectionPlaneSelected());
   w.document.undoStack()->undo(); // the Show Section Plane step
-  EXPECT_FALSE(scene.section.enabled);
+  EXPECT_FALSE(scene.section().enabled);
   EXPECT_FALSE(mode.active());
   w.document.undoStack()->setClean();
 }

@@ -419,15 +419,14 @@ TEST(WindowSecondRound, PickingWithPMakesThatObjectCurrentInEveryDock) {
   qv::SectionPlane p;
   p.enabled = true;
   p.normal = qv::Vec3(0, 0, 1);
-  w.document.scene().section = p;
-  emit w.document.inspectionChanged();
+  w.document.scene().setSection(p);
   QTest::qWait(30);
   view->controller().objectMode().selectSectionPlane();
   QTest::qWait(30);
   EXPECT_EQ(w.window.sceneDock()->list()->currentRow(), w.window.sceneDock()->sectionRow());
   EXPECT_EQ(w.window.sceneDock()->currentIndex(), -1);
   view->controller().objectMode().release();
-  w.document.scene().section = qv::SectionPlane{};
+  w.document.scene().setSection(qv::SectionPlane{});
 }
 
 // Item 14: at 700x500 the docks kept their width and the view was 110 px.
@@ -549,7 +548,7 @@ TEST(WindowSecondRound, DisplayStyleShowsTheCurrentObjectsStyle) {
   v->displayAction(QStringLiteral("Flat Shading"))->trigger();
   EXPECT_TRUE(v->displayAction(QStringLiteral("Wireframe"))->isChecked());
   EXPECT_FALSE(v->displayAction(QStringLiteral("Surface"))->isChecked());
-  EXPECT_EQ(w.document.scene().at(1).representation, qv::Representation::Wireframe);
+  EXPECT_EQ(w.document.scene().at(1).display.representation, qv::Representation::Wireframe);
   w.window.sceneDock()->setCurrentIndex(0); // the other object: its own style
   EXPECT_TRUE(v->displayAction(QStringLiteral("Surface"))->isChecked());
   EXPECT_TRUE(v->displayAction(QStringLiteral("Smooth Shading"))->isChecked());
@@ -557,7 +556,7 @@ TEST(WindowSecondRound, DisplayStyleShowsTheCurrentObjectsStyle) {
   EXPECT_TRUE(v->displayAction(QStringLiteral("Flat Shading"))->isChecked());
   v->displayAction(QStringLiteral("Show Normals"))->trigger();
   EXPECT_TRUE(v->displayAction(QStringLiteral("Show Normals"))->isChecked());
-  EXPECT_TRUE(w.document.scene().at(1).showNormals);
+  EXPECT_TRUE(w.document.scene().at(1).display.showNormals);
 }
 
 // Item 18: the Measurements dock appeared beside the view at the second m.
