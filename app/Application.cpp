@@ -19,7 +19,7 @@
 #include "batch/StateDump.h"
 #include "fileio/AtomicFile.h"
 #include "paraview/ParaViewExport.h"
-#include "scene/SceneColoring.h"
+#include "scene/SessionScene.h"
 #include "session/SessionInterpolation.h"
 #include "vtkQuatviewTrackballStyle.h"
 
@@ -121,14 +121,9 @@ int runQuatview(int argc, char** argv) {
     if (options.coloring) {       // every object, as in batch
       document.ensureAllMeshes(); // their arrays and fields: the built meshes'
       QStringList problems;
-      Scene& scene = document.scene();
-      for (std::size_t i = 0; i < scene.size(); ++i) {
-        const std::string problem = setColoring(scene, i, *options.coloring);
-        if (!problem.empty()) {
-          problems << QString::fromStdString(scene.at(i).file + ": " + problem);
-        }
+      for (const std::string& p : colorAsSession(document.scene(), Session{}, options.coloring)) {
+        problems << QString::fromStdString(p);
       }
-      emit document.objectsChanged();
       if (!problems.isEmpty()) {
         QMessageBox::warning(&window, QObject::tr("Could not colour"),
                              problems.join(QLatin1Char('\n')));

@@ -19,7 +19,7 @@
 #include "paraview/ParaViewExport.h"
 #include "scene/MeshBuild.h"
 #include "scene/Scene.h"
-#include "scene/SceneColoring.h"
+#include "scene/SessionScene.h"
 #include "session/OrbitSession.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
@@ -50,41 +50,32 @@ void printWarnings(const std::string& file, const std::vector<std::string>& warn
   }
 }
 
-// The files to open, as a session lists them and then the command line's.
-std::vector<MeshEntry> filesToOpen(const Session& session, const AppOptions& options) {
+// The objects to open: a session's (paths absolute), then the command line's
+// files. The first session.meshes.size() are the session's.
+std::vector<MeshEntry> objectsToOpen(const Session& session, const AppOptions& options) {
   std::vector<MeshEntry> out;
   if (!options.session.isEmpty()) {
     out = resolveMeshPaths(session, options.session.toStdString());
   }
   for (const QString& file : options.files) {
-    out.emplace_back(QFileInfo(file).completeBaseName().toStdString(), file.toStdString());
+    out.emplace_back(objectNameForFile(file.toStdString()), file.toStdString());
   }
   return out;
 }
 
-// Every file read and validated, in order, on a thread of its own: the
-// offscreen view's GL context (a quarter of a second) is made meanwhile
-// (with no thread to spare, when the future is asked). The future throws
-// the first file's MeshLoadError.
-std::future<std::vector<MeshDraft>> readDrafts(std::vector<MeshEntry> entries) {
+// Every object opened, in order, on a thread of its own: the offscreen
+// view's GL context (a quarter of a second) is made meanwhile (with no thread
+// to spare, when the future is asked). The future throws the first file's
+// MeshLoadError.
+std::future<std::vector<OpenedMesh>> openObjects(std::vector<MeshEntry> entries) {
   return std::async(std::launch::async | std::launch::deferred, [entries = std::move(entries)] {
-    std::vector<MeshDraft> drafts;
-    drafts.reserve(entries.size());
+    std::vector<OpenedMesh> opened;
+    opened.reserve(entries.size());
     for (const MeshEntry& m : entries) {
-      drafts.push_back(readMeshDraft(m.path));
+      opened.push_back(openSessionMesh(m));
     }
-    return drafts;
+    return opened;
   });
-}
-
-// A validated file as an object: drawn from its arrays, its OpenMesh mesh
-// built on another thread until finishBuilds() (scene/MeshBuild.h).
-void addMesh(Scene& scene, const MeshEntry& m, MeshDraft draft) {
-  const std::size_t i = addDraft(
-      scene, m.name, QFileInfo(QString::fromStdString(m.path)).absoluteFilePath().toStdString(),
-      std::move(draft));
-  scene.setClipped(scene.at(i).id, m.clipped);
-  printWarnings(m.path, scene.at(i).loadWarnings);
 }
 
 // Waits for every object's mesh; true when some polydata was replaced (the
@@ -98,33 +89,6 @@ bool finishBuilds(Scene& scene, const std::vector<std::string>& files) {
     replaced = replaced || f.polyDataReplaced;
   }
   return replaced;
-}
-
-// Colours every object as its entry says (--color-by overrides a session's),
-// once all are in ("distance" needs the others); throws naming the file of
-// the first that cannot be coloured.
-void colorScene(Scene& scene, const std::vector<MeshEntry>& entries,
-                const std::optional<Coloring>& override) {
-  for (std::size_t i = 0; i < scene.size(); ++i) {
-    const Coloring c = override ? *override : i < entries.size() ? entries[i].coloring : Coloring{};
-    const std::string problem = setColoring(scene, i, c);
-    if (!problem.empty()) {
-      const std::string& file = scene.at(i).file;
-      throw std::runtime_error((file.empty() ? scene.at(i).name : file) + ": " + problem);
-    }
-  }
-}
-
-// The scene's meshes, as a session lists them.
-std::vector<MeshEntry> meshEntries(const Scene& scene) {
-  std::vector<MeshEntry> out;
-  for (std::size_t i = 0; i < scene.size(); ++i) {
-    if (!scene.at(i).file.empty()) {
-      out.push_back(
-          {scene.at(i).name, scene.at(i).file, scene.at(i).clipped, scene.at(i).coloring});
-    }
-  }
-  return out;
 }
 
 // K in a played log: a key frame at the timeline's cursor, which then moves
@@ -151,11 +115,11 @@ int runBatch(const AppOptions& options) {
     if (!options.session.isEmpty()) {
       session = loadSession(options.session.toStdString());
     }
-    entries = filesToOpen(session, options);
+    entries = objectsToOpen(session, options);
   } catch (const std::exception& e) { // SessionError: one line naming the file
     return fail(e.what());
   }
-  std::future<std::vector<MeshDraft>> drafts = readDrafts(entries);
+  std::future<std::vector<OpenedMesh>> opening = openObjects(entries);
   QSize size = options.size;
   if (!options.sizeGiven && session.size) {
     size = QSize(session.size->width, session.size->height);
@@ -163,13 +127,22 @@ int runBatch(const AppOptions& options) {
   OffscreenView view(size.width(), size.height());
   startupMark("offscreen view made (the files read meanwhile)");
   try {
-    std::vector<MeshDraft> read = drafts.get();
+    std::vector<OpenedMesh> opened = opening.get();
+    std::vector<ObjectId> ids;
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      addMesh(scene, entries[i], std::move(read[i]));
-      files.push_back(entries[i].path);
+      const MeshEntry& m = entries[i];
+      const std::string file =
+          m.path.empty()
+              ? ""
+              : QFileInfo(QString::fromStdString(m.path)).absoluteFilePath().toStdString();
+      const std::size_t k = addOpened(scene, m.name, file, std::move(opened[i]));
+      printWarnings(m.path, scene.at(k).loadWarnings);
+      ids.push_back(scene.at(k).id);
+      files.push_back(m.path);
     }
+    bindSession(scene, session, ids); // its key frames and measurements name these objects
     if (scene.empty()) {
-      scene.add("trefoil", "", "generated", makeTrefoilKnot());
+      scene.add("trefoil", "", kGeneratedFormat, makeTrefoilKnot());
     }
     startupMark("files read, validated and drawable");
   } catch (const std::exception& e) { // MeshLoadError: one line naming the file
@@ -189,7 +162,9 @@ int runBatch(const AppOptions& options) {
     if (colored || !firstFrameOnly) {
       finishBuilds(scene, files); // all that follows may use the meshes
     }
-    colorScene(scene, entries, options.coloring);
+    if (const auto problems = colorAsSession(scene, session, options.coloring); !problems.empty()) {
+      return fail(problems.front());
+    }
   } catch (const std::exception& e) {
     return fail(e.what());
   }
@@ -211,7 +186,6 @@ int runBatch(const AppOptions& options) {
   if (options.rotationStep > 0.0) {
     controller.style()->SetRotationStep(options.rotationStep);
   }
-  scene.setMeasurements(session.measurements);
   if (options.clip) {
     scene.setSection(*options.clip);
   }
@@ -298,8 +272,7 @@ int runBatch(const AppOptions& options) {
       exportParaViewCamera(controller.style()->GetCameraState(), options.exportPvcc.toStdString());
     }
     if (!options.saveSession.isEmpty()) {
-      session.meshes = meshEntries(scene);
-      session.measurements = scene.measurements();
+      session = sessionForFile(session, scene);
       saveSession(withRelativeMeshPaths(session, options.saveSession.toStdString()),
                   options.saveSession.toStdString());
     }

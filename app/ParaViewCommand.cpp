@@ -1,9 +1,12 @@
 #include "ParaViewCommand.h"
 
+#include "fileio/FileNames.h"
 #include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
 #include "paraview/ParaViewExport.h"
 #include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
+#include "scene/SessionScene.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
 
@@ -28,7 +31,7 @@ void colorForParaView(const Session& session, const std::string& sessionPath,
   }
   Scene scene;
   for (const MeshEntry& m : meshes) {
-    addOpened(scene, m.name, m.path, OpenedMesh{{}, loadMesh(m.path)});
+    finishMeshBuild(scene, addOpened(scene, m.name, m.path, openSessionMesh(m)));
   }
   std::filesystem::create_directories(dir);
   for (std::size_t i = 0; i < scene.size(); ++i) {
@@ -41,7 +44,22 @@ void colorForParaView(const Session& session, const std::string& sessionPath,
     }
     const std::string file =
         (std::filesystem::path(dir) / ("colouring-" + std::to_string(i) + ".vtp")).string();
-    opts.coloring[scene.at(i).name] = writeParaViewColoring(scene, i, file);
+    opts.coloring[meshes[i].id] = writeParaViewColoring(scene, i, file);
+  }
+}
+
+// ParaView cannot make quatview's shapes: each is saved as a PLY file in
+// `dir` and the session points at it.
+void saveGeneratedMeshes(Session& session, const std::string& dir) {
+  for (MeshEntry& m : session.meshes) {
+    if (!m.generated.empty()) {
+      const std::filesystem::path file =
+          std::filesystem::absolute(dir) / "meshes" / (safeFileStem(m.name) + ".ply");
+      std::filesystem::create_directories(file.parent_path());
+      saveMesh(*makeGeneratedMesh().built->mesh, file.string());
+      m.path = file.string();
+      m.generated.clear();
+    }
   }
 }
 
@@ -52,7 +70,8 @@ int runParaViewExport(const AppOptions& options) {
   const std::string sessionPath = options.session.toStdString();
   const std::string dir = options.exportParaView.toStdString();
   try {
-    const Session session = loadSession(sessionPath);
+    Session session = loadSession(sessionPath);
+    saveGeneratedMeshes(session, dir);
     // ParaView would fail on a missing mesh only when the script runs, far
     // from here: say it now, naming the session and the mesh.
     for (const MeshEntry& m : resolveMeshPaths(session, sessionPath)) {

@@ -2,21 +2,25 @@
 # the folder ("math/Quaternion.h"), with data/ on the include path.
 # May use GLM, OpenMesh and VTK's data model; never Qt, never rendering.
 # The libraries make the layering a compile fact:
+#   quatview_core     core/     the standard library only: the words every layer shares (ObjectId)
 #   quatview_math     math/     GLM only (reference 9.1-9.6)
 #   quatview_fileio   fileio/   the standard library only (atomic writes)
 #   quatview_fields   fields/   the standard library only: arrays on a surface, their
 #                               statistics and their colouring
-#   quatview_inspect  inspect/  math: section planes and measurements as values
-#   quatview_session  session/  math + inspect + fields + fileio + JSON: no OpenMesh, no VTK
+#   quatview_inspect  inspect/  math + core: section planes and measurements as values
+#   quatview_session  session/  core + math + inspect + fields + fileio + JSON: no OpenMesh, no VTK
 #   quatview_mesh     mesh/     OpenMesh, VTK's data model: the mesh and its bridge to VTK
 #   quatview_formats  meshio/formats/  one parser per file format
 #   quatview_meshio   meshio/   loading, writing, statistics
 #   quatview_compute  compute/  fields computed from the geometry
-#   quatview_scene    scene/    the objects on screen and their edits
+#   quatview_scene    scene/    the objects on screen, their edits, a session's objects
 #   quatview_batch    batch/    event logs, the state dump, the info command
 #   quatview_paraview paraview/ the pvbatch hand-off
 #   quatview_data     all of them (an interface library for the layers above)
 find_package(nlohmann_json 3 REQUIRED)
+
+add_library(quatview_core INTERFACE)
+target_include_directories(quatview_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(quatview_math STATIC
   math/Transforms.cpp
@@ -58,7 +62,7 @@ add_library(quatview_inspect STATIC
   inspect/SectionPlane.cpp
   inspect/Measurement.cpp
 )
-target_link_libraries(quatview_inspect PUBLIC quatview_math)
+target_link_libraries(quatview_inspect PUBLIC quatview_core quatview_math)
 quatview_target_options(quatview_inspect)
 
 add_library(quatview_session STATIC
@@ -71,7 +75,7 @@ add_library(quatview_session STATIC
   session/ColoringJson.cpp
   session/OrbitSession.cpp
 )
-target_link_libraries(quatview_session PUBLIC quatview_math quatview_inspect quatview_fields quatview_fileio
+target_link_libraries(quatview_session PUBLIC quatview_core quatview_math quatview_inspect quatview_fields quatview_fileio
   nlohmann_json::nlohmann_json)
 quatview_target_options(quatview_session)
 
@@ -145,9 +149,10 @@ add_library(quatview_scene STATIC
   scene/MeshBuild.cpp
   scene/SceneColoring.cpp
   scene/GeometryEdit.cpp
+  scene/SessionScene.cpp
 )
 target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_compute quatview_inspect
-  quatview_mesh quatview_fields)
+  quatview_session quatview_mesh quatview_fields)
 quatview_target_options(quatview_scene)
 
 add_library(quatview_batch STATIC

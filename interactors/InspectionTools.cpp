@@ -145,12 +145,13 @@ void InspectionTools::measureAt(int x, int y) {
   }
   const MeasureEnd end = scene_->endAt(i, hit->point);
   if (pending_ && !scene_->worldPoint(*pending_)) {
-    pending_.reset(); // its object was removed or renamed since: start over
+    pending_.reset(); // its object was removed since: start over
   }
   if (!pending_) {
     pending_ = end;
     redrawPending();
-    edits_.message("m: first point on " + end.object + "; m over a second point ends it");
+    edits_.message("m: first point on " + scene_->nameOf(end.object) +
+                   "; m over a second point ends it");
     return;
   }
   Measurement m;

@@ -7,9 +7,9 @@
 namespace qv {
 
 void applySessionSample(const SessionSample& sample, ViewController& view, Scene& scene) {
-  for (const auto& [name, matrix] : sample.objects) {
-    if (const auto i = scene.find(name)) {
-      scene.setMatrix(scene.at(*i).id, matrix);
+  for (const auto& [id, matrix] : sample.objects) {
+    if (const auto i = scene.indexOf(id)) {
+      scene.setMatrix(id, matrix);
       view.updateObject(*i);
     }
   }
@@ -28,7 +28,7 @@ Keyframe captureKeyframe(double time, const ViewController& view, const Scene& s
   k.time = time;
   k.camera = view.style()->GetCameraState();
   for (std::size_t i = 0; i < scene.size(); ++i) {
-    k.objects[scene.at(i).name] = scene.at(i).matrix;
+    k.objects[scene.at(i).id] = scene.at(i).matrix;
   }
   if (scene.section() != SectionPlane{}) { // on, or off after it was shown
     k.clip = scene.section();

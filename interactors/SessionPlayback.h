@@ -10,8 +10,8 @@ namespace qv {
 class ViewController;
 
 // Sets the trackball state, the matrices of the objects the sample names
-// (by name; unknown names are ignored) and the section plane when the sample
-// has one, and refreshes the actors (measurements follow their objects).
+// (by id, so a renamed object still plays; ids no object has are ignored) and the section plane
+// when the sample has one, and refreshes the actors (measurements follow their objects).
 void applySessionSample(const SessionSample& sample, ViewController& view, Scene& scene);
 
 // A key frame at `time` holding the camera, every object's world matrix and

@@ -82,8 +82,9 @@ void MeasurementsDock::rebuild() {
     for (int c = 0; c < 3; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-      item->setToolTip(c == 0 ? QString()
-                              : QString::fromStdString(c == 1 ? m.a.object : m.b.object));
+      item->setToolTip(
+          c == 0 ? QString()
+                 : QString::fromStdString(scene.nameOf(c == 1 ? m.a.object : m.b.object)));
       table_->setItem(row, c + 1, item);
     }
   }

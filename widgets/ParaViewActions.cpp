@@ -8,6 +8,7 @@
 #include "SessionPlayback.h"
 #include "ViewArea.h"
 #include "ViewController.h"
+#include "fileio/FileNames.h"
 #include "meshio/MeshWriter.h"
 #include "paraview/ParaViewExport.h"
 #include "vtkQuatviewTrackballStyle.h"
@@ -22,24 +23,11 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
-#include <cctype>
 #include <filesystem>
 #include <tuple>
 
 namespace qv {
-namespace {
 namespace fs = std::filesystem;
-
-// A file name from an object name: letters, digits, '-', '_' and '.'.
-std::string fileStem(const std::string& name) {
-  std::string s;
-  for (const char c : name) {
-    s +=
-        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  }
-  return s.empty() ? std::string("mesh") : s;
-}
-} // namespace
 
 ParaViewActions::ParaViewActions(QWidget* window, SceneDocument* document,
                                  SessionController* session, ViewArea* area)
@@ -96,24 +84,25 @@ bool ParaViewActions::exportScript(const QString& dir) {
       }
       if (!o.file.empty() && paraViewReadsFile(o.file)) {
         s.meshes.push_back({o.name, o.file});
-        opts.geometry[o.name] = o.preview * o.baked; // the file holds neither
+        opts.geometry[o.id] = o.preview * o.baked; // the file holds neither
       } else {
-        const fs::path copy = fs::path(out) / "meshes" / (fileStem(o.name) + ".ply");
+        const fs::path copy = fs::path(out) / "meshes" / (safeFileStem(o.name) + ".ply");
         fs::create_directories(copy.parent_path());
         saveMesh(*o.mesh, copy.string()); // as it is now: baked geometry included
         s.meshes.push_back({o.name, copy.string()});
-        opts.geometry[o.name] = o.preview;
+        opts.geometry[o.id] = o.preview;
       }
+      s.meshes.back().id = o.id; // the key frames name the scene's objects
       if (!o.clipped) {
-        opts.unclipped.insert(o.name); // Inspect > Cut Current Object, unticked
+        opts.unclipped.insert(o.id); // Inspect > Cut Current Object, unticked
       }
       if (o.coloring.active() && o.colorField) {
         // ParaView reads this .vtp instead: the mesh as it is now (baked
         // geometry included) with the values it is coloured by.
-        const fs::path vtp = fs::path(out) / "meshes" / (fileStem(o.name) + "-colouring.vtp");
+        const fs::path vtp = fs::path(out) / "meshes" / (safeFileStem(o.name) + "-colouring.vtp");
         fs::create_directories(vtp.parent_path());
-        opts.coloring[o.name] = writeParaViewColoring(scene, i, vtp.string());
-        opts.geometry[o.name] = o.preview;
+        opts.coloring[o.id] = writeParaViewColoring(scene, i, vtp.string());
+        opts.geometry[o.id] = o.preview;
       }
     }
     // The mesh paths are absolute; the script gets them relative to `out`.

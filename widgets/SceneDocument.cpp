@@ -6,6 +6,7 @@
 #include "meshio/MeshLoadError.h"
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
+#include "scene/SessionScene.h"
 
 #include <QFileInfo>
 #include <QTimer>
@@ -194,10 +195,12 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
   {
     const Batch batch(this);
     for (std::size_t k = 0; k < meshes.size(); ++k) {
-      const QFileInfo info(QString::fromStdString(fileOf(meshes[k])));
-      const std::string name = k < names.size() ? names[k] : info.completeBaseName().toStdString();
-      const std::size_t i =
-          addOpened(scene_, name, info.absoluteFilePath().toStdString(), std::move(meshes[k]));
+      const std::string given = fileOf(meshes[k]);
+      const QFileInfo info(QString::fromStdString(given));
+      const std::string name = k < names.size() ? names[k] : objectNameForFile(given);
+      // A made shape (a session's trefoil) has no file.
+      const std::string file = given.empty() ? "" : info.absoluteFilePath().toStdString();
+      const std::size_t i = addOpened(scene_, name, file, std::move(meshes[k]));
       opened.push_back(scene_.at(i).id);
       for (const auto& w : scene_.at(i).loadWarnings) {
         warned << QStringLiteral("%1: %2").arg(info.fileName(), QString::fromStdString(w));
@@ -242,7 +245,7 @@ void SceneDocument::addLoaded(LoadedMeshList meshes, const std::vector<std::stri
 void SceneDocument::addSample(bool placeholder) {
   auto o = std::make_unique<SceneObject>();
   o->name = "trefoil";
-  o->format = "generated";
+  o->format = kGeneratedFormat;
   o->mesh = std::make_shared<PolyMesh>(makeTrefoilKnot());
   o->placeholder = placeholder;
   scene_.add(std::move(o));

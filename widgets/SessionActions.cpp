@@ -12,7 +12,7 @@
 #include "ViewController.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
-#include "scene/SceneColoring.h"
+#include "scene/SessionScene.h"
 #include "session/CameraJson.h"
 #include "session/SessionJson.h"
 #include "vtkQuatviewTrackballStyle.h"
@@ -194,7 +194,7 @@ bool SessionActions::openSession(const QString& path) {
     LoadedMeshList meshes;
     std::vector<std::string> names;
     for (const MeshEntry& m : resolveMeshPaths(s, path.toStdString())) {
-      meshes.push_back(openMesh(m.path));
+      meshes.push_back(openSessionMesh(m));
       names.push_back(m.name);
     }
     // Only now, with everything read, is the open scene replaced.
@@ -202,26 +202,24 @@ bool SessionActions::openSession(const QString& path) {
       const SceneDocument::Batch batch(document_); // one signal each for the new scene
       document_->clearScene();
       document_->addLoaded(std::move(meshes), names, false); // a new scene, no step
+      Scene& scene = document_->scene();
+      std::vector<ObjectId> ids;
+      for (std::size_t i = 0; i < scene.size(); ++i) {
+        ids.push_back(scene.at(i).id);
+      }
+      bindSession(scene, s, ids); // which objects the plane cuts, the measurements
       if (std::any_of(s.meshes.begin(), s.meshes.end(),
                       [](const MeshEntry& m) { return m.coloring.active(); })) {
         document_->ensureAllMeshes(); // colouring needs the built meshes' arrays
       }
-      // The session's scene: which objects the plane cuts, the measurements.
-      Scene& scene = document_->scene();
-      QStringList problems;
-      for (const MeshEntry& m : s.meshes) {
-        if (const auto i = scene.find(m.name)) {
-          scene.setClipped(scene.at(*i).id, m.clipped);
-          const std::string problem = setColoring(scene, *i, m.coloring);
-          if (!problem.empty()) {
-            problems << QString::fromStdString(m.path + ": " + problem);
-          }
+      const std::vector<std::string> problems = colorAsSession(scene, s, std::nullopt);
+      if (!problems.empty()) {
+        QStringList lines;
+        for (const std::string& p : problems) {
+          lines << QString::fromStdString(p);
         }
+        error(tr("Could not colour"), lines.join(QLatin1Char('\n')));
       }
-      if (!problems.isEmpty()) {
-        error(tr("Could not colour"), problems.join(QLatin1Char('\n')));
-      }
-      scene.setMeasurements(s.measurements);
     }
     session_->setSession(std::move(s));
     path_ = path;
@@ -240,16 +238,7 @@ bool SessionActions::saveSessionAs() {
 }
 
 bool SessionActions::saveSession(const QString& path) {
-  Session s = session_->session();
-  s.meshes.clear();
-  Scene& scene = document_->scene();
-  s.measurements = scene.measurements();
-  for (std::size_t i = 0; i < scene.size(); ++i) {
-    if (!scene.at(i).file.empty()) {
-      s.meshes.push_back(
-          {scene.at(i).name, scene.at(i).file, scene.at(i).clipped, scene.at(i).coloring});
-    }
-  }
+  const Session s = sessionForFile(session_->session(), document_->scene());
   try {
     qv::saveSession(withRelativeMeshPaths(s, path.toStdString()),
                     path.toStdString()); // write, then rename

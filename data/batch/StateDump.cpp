@@ -48,8 +48,8 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
                             {"a", vec3ToJson(*a)},
                             {"b", vec3ToJson(*b)},
                             {"distance", glm::length(*b - *a)},
-                            {"a_object", m.a.object},
-                            {"b_object", m.b.object}});
+                            {"a_object", scene.nameOf(m.a.object)},
+                            {"b_object", scene.nameOf(m.b.object)}});
   }
   nlohmann::json doc = {
       {"camera", camera},

@@ -23,4 +23,17 @@ inline std::string lowerExtension(const std::filesystem::path& path) {
   return lowerAscii(path.extension().string());
 }
 
+// A file name from an object name, for files quatview writes beside an
+// export: letters, digits, '-', '_' and '.' kept, anything else '_'
+// ("mesh" for an empty name).
+inline std::string safeFileStem(std::string_view name) {
+  std::string s;
+  for (const char c : name) {
+    const bool kept = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_' || c == '.';
+    s += kept ? c : '_';
+  }
+  return s.empty() ? std::string("mesh") : s;
+}
+
 } // namespace qv

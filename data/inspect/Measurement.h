@@ -2,6 +2,7 @@
 // A distance measured between two surface points (issue 18). Each end is held
 // in its object's own coordinates, so a measurement follows the object when
 // object mode moves it; the distance is between the ends' world positions.
+#include "core/ObjectId.h"
 #include "math/MathTypes.h"
 
 #include <string>
@@ -10,8 +11,8 @@
 namespace qv {
 
 struct MeasureEnd {
-  std::string object; // the scene object it lies on
-  Vec3 point{0.0};    // in that object's coordinates (before its matrix)
+  ObjectId object = kNoObject; // the scene object it lies on
+  Vec3 point{0.0};             // in that object's coordinates (before its matrix)
 
   bool operator==(const MeasureEnd& o) const { return object == o.object && point == o.point; }
   bool operator!=(const MeasureEnd& o) const { return !(*this == o); }

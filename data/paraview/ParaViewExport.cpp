@@ -1,5 +1,6 @@
 #include "paraview/ParaViewExport.h"
 
+#include "core/ObjectNames.h"
 #include "fields/Colormap.h"
 #include "fields/ScaleTicks.h"
 #include "fileio/AtomicFile.h"
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -99,20 +101,20 @@ void checkOptions(const ParaViewExportOptions& o) {
       }
     }
   }
-  for (const auto& [name, m] : o.geometry) {
+  for (const auto& [id, m] : o.geometry) {
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 4; ++r) {
         if (!std::isfinite(m[c][r])) {
-          throw std::invalid_argument("ParaView export: the geometry matrix of '" + name +
-                                      "' is not finite");
+          throw std::invalid_argument("ParaView export: the geometry matrix of mesh " +
+                                      std::to_string(id) + " is not finite");
         }
       }
     }
   }
 }
 
-// The names a quatview scene gives the session's meshes (Scene::uniqueName):
-// the objects' matrices in key frames are keyed by them.
+// The names a quatview scene gives the session's meshes (Scene::uniqueName),
+// which the script's MESHES show.
 std::vector<std::string> sceneNames(const std::vector<MeshEntry>& meshes) {
   std::vector<std::string> names;
   for (const MeshEntry& m : meshes) {
@@ -164,7 +166,12 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     throw std::invalid_argument("ParaView export: the session has no key frames");
   }
   const std::vector<MeshEntry> meshes = resolveMeshPaths(session, sessionPath);
+  std::set<ObjectId> ids;
   for (const MeshEntry& m : meshes) {
+    if (m.id == kNoObject || !ids.insert(m.id).second) {
+      throw std::invalid_argument("ParaView export: mesh '" + m.name +
+                                  "' has no id of its own (key frames name meshes by id)");
+    }
     if (!paraViewReadsFile(m.path)) {
       const std::string ext = lowerExtension(m.path);
       throw std::invalid_argument(
@@ -202,7 +209,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   const int count = exportFrameCount(session, opts.fps);
   std::vector<Mat4> geometry(meshes.size(), Mat4(1.0));
   for (std::size_t m = 0; m < meshes.size(); ++m) {
-    if (const auto it = opts.geometry.find(names[m]); it != opts.geometry.end()) {
+    if (const auto it = opts.geometry.find(meshes[m].id); it != opts.geometry.end()) {
       geometry[m] = it->second;
     }
   }
@@ -223,7 +230,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
          vec(f.up) + ", " + num(sm.camera.viewAngle) + ", " + (sm.camera.parallel ? "1" : "0") +
          ", " + num(f.parallelScale) + "),\n";
     for (std::size_t m = 0; m < meshes.size(); ++m) {
-      if (const auto it = sm.objects.find(names[m]); it != sm.objects.end()) {
+      if (const auto it = sm.objects.find(meshes[m].id); it != sm.objects.end()) {
         current[m] = it->second * geometry[m];
       }
       if (changes[m].empty() || changes[m].back().second != current[m]) {
@@ -231,7 +238,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
       }
       const std::optional<SectionPlane> plane = sm.clip ? sm.clip : opts.clip;
       std::string clip = "None";
-      if (plane && plane->enabled && meshes[m].clipped && opts.unclipped.count(names[m]) == 0) {
+      if (plane && plane->enabled && meshes[m].clipped && opts.unclipped.count(meshes[m].id) == 0) {
         const SectionPlane local = planeInObjectSpace(*plane, current[m]);
         clip = "(" + vec(local.origin) + ", " + vec(local.normal) + ")";
       }
@@ -268,7 +275,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   s += "# colour bar title or None, the bar's label values and their texts).\n";
   s += "COLORINGS = {\n";
   for (std::size_t m = 0; m < meshes.size(); ++m) {
-    const auto it = opts.coloring.find(names[m]);
+    const auto it = opts.coloring.find(meshes[m].id);
     if (it == opts.coloring.end()) {
       continue;
     }

@@ -50,17 +50,18 @@ struct ParaViewExportOptions {
   // quatview's gradient background (SceneRenderer), RGB in [0, 1].
   Vec3 backgroundBottom = kDefaultBackgroundBottom;
   Vec3 backgroundTop = kDefaultBackgroundTop;
-  // Per object (its scene name): a matrix applied in object space before the
-  // world matrix, for geometry the mesh file does not hold: the window's
-  // baked and previewed shear/scale (preview * baked). Missing: identity.
-  std::map<std::string, Mat4> geometry;
+  // Per object (the session mesh's id): a matrix applied in object space
+  // before the world matrix, for geometry the mesh file does not hold: the
+  // window's baked and previewed shear/scale (preview * baked). Missing:
+  // identity.
+  std::map<ObjectId, Mat4> geometry;
   // The section plane where the session keys none (the view's, or --clip);
   // a session's own planes win (SessionSample::clip).
   std::optional<SectionPlane> clip;
-  // Objects (scene names) the plane does not cut.
-  std::set<std::string> unclipped;
-  // Objects (scene names) coloured by a field.
-  std::map<std::string, ParaViewColoring> coloring;
+  // Objects (mesh ids) the plane does not cut.
+  std::set<ObjectId> unclipped;
+  // Objects (mesh ids) coloured by a field.
+  std::map<ObjectId, ParaViewColoring> coloring;
 };
 
 // Whether ParaView has a reader for the file, by its extension (.ply, .stl,

@@ -54,7 +54,7 @@ GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x,
   o.baked = bakedAfter;
   for (Measurement& m : scene.measurements_) { // ends lie on the vertices: they move too
     for (MeasureEnd* end : {&m.a, &m.b}) {
-      if (end->object == o.name) {
+      if (end->object == o.id) {
         end->point = transformPoint(x, end->point);
       }
     }

@@ -1,5 +1,6 @@
 #include "scene/Scene.h"
 
+#include "core/ObjectNames.h"
 #include "math/Transforms.h"
 #include "mesh/MeshBridge.h"
 
@@ -218,18 +219,12 @@ void Scene::setName(ObjectId id, const std::string& name) {
   if (o == nullptr) {
     return;
   }
-  bool ends = false;
-  for (Measurement& m : measurements_) { // their ends name the object
-    for (MeasureEnd* end : {&m.a, &m.b}) {
-      if (end->object == o->name) {
-        end->object = name;
-        ends = true;
-      }
-    }
-  }
   o->name = name;
   changed(SceneChange::Kind::Look, id);
-  if (ends) {
+  // The ends hold the id and stay on it; the lists that show them by name
+  // (the measurements dock) are told.
+  if (std::any_of(measurements_.begin(), measurements_.end(),
+                  [id](const Measurement& m) { return m.a.object == id || m.b.object == id; })) {
     changed(SceneChange::Kind::Measurements);
   }
 }
@@ -244,14 +239,9 @@ void Scene::setMeasurements(std::vector<Measurement> measurements) {
   changed(SceneChange::Kind::Measurements);
 }
 
-std::string uniqueSceneName(const std::string& base,
-                            const std::function<bool(const std::string&)>& taken) {
-  const std::string stem = base.empty() ? std::string("mesh") : base;
-  std::string name = stem;
-  for (int n = 2; taken(name); ++n) {
-    name = stem + " (" + std::to_string(n) + ")";
-  }
-  return name;
+std::string Scene::nameOf(ObjectId id) const {
+  const auto i = indexOf(id);
+  return i ? at(*i).name : std::string();
 }
 
 std::string Scene::uniqueName(const std::string& base) const {
@@ -284,7 +274,7 @@ Bounds Scene::visibleBounds() const {
 }
 
 std::optional<Vec3> Scene::worldPoint(const MeasureEnd& end) const {
-  const auto i = find(end.object);
+  const auto i = indexOf(end.object);
   if (!i) {
     return std::nullopt;
   }
@@ -294,7 +284,7 @@ std::optional<Vec3> Scene::worldPoint(const MeasureEnd& end) const {
 
 MeasureEnd Scene::endAt(std::size_t i, const Vec3& world) const {
   const SceneObject& o = at(i);
-  return {o.name, transformPoint(inverseAffine(o.matrix * o.preview), world)};
+  return {o.id, transformPoint(inverseAffine(o.matrix * o.preview), world)};
 }
 
 bool Scene::sectionKeepsAnything() const {

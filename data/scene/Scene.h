@@ -80,6 +80,8 @@ public:
   const SceneObject& at(std::size_t i) const { return *objects_.at(i); }
   std::optional<std::size_t> indexOf(ObjectId id) const;
   std::optional<std::size_t> find(const std::string& name) const;
+  // The object's name, or "" for an id no object has.
+  std::string nameOf(ObjectId id) const;
   std::string uniqueName(const std::string& base) const;
 
   // Edits of object `id`; an id no object has changes nothing.
@@ -89,7 +91,7 @@ public:
   void setColor(ObjectId id, const Vec3& color);
   void setDisplay(ObjectId id, const DisplayStyle& style);
   void setClipped(ObjectId id, bool clipped);
-  // Measurement ends on the object follow its new name.
+  // Key frames and measurement ends hold the id: they keep the object.
   void setName(ObjectId id, const std::string& name);
 
   // Looking inside (issue 18). The plane cuts every object; measurements
@@ -104,7 +106,7 @@ public:
   Bounds objectBounds(std::size_t i) const;
   Bounds visibleBounds() const;
   // A measurement end in the world (its object drawn as matrix * preview),
-  // unset when no object of that name is in the scene.
+  // unset when its object is not in the scene.
   std::optional<Vec3> worldPoint(const MeasureEnd& end) const;
   // The end for a world point on object i.
   MeasureEnd endAt(std::size_t i, const Vec3& world) const;

@@ -3,6 +3,7 @@
 // made of, how it is placed and drawn, and the arrays it carries. Read it
 // anywhere; change it only through Scene's edits (scene/Scene.h), which tell
 // the views.
+#include "core/ObjectId.h"
 #include "fields/Coloring.h"
 #include "math/MathTypes.h"
 #include "mesh/Mesh.h"
@@ -21,11 +22,9 @@ namespace qv {
 
 class MeshBuild;
 
-// Given by the scene when an object is added, never changed and never given
-// again: what key frames, measurements, colourings and undo steps hold. The
-// name is for people (and may change); 0 is no object.
-using ObjectId = std::uint64_t;
-inline constexpr ObjectId kNoObject = 0;
+// The format of the shape quatview makes itself (the trefoil knot a start
+// with no file shows): a session file lists such an object as that shape.
+inline constexpr const char* kGeneratedFormat = "generated";
 
 enum class Representation { Surface, Wireframe, SurfaceWithEdges, Points };
 

@@ -29,6 +29,13 @@ void onlyFields(const json& j, const std::string& where, std::initializer_list<c
 }
 } // namespace
 
+ObjectId requireObjectId(const json& j, const std::string& where) {
+  if (!j.is_number_unsigned() || j.get<std::uint64_t>() == 0) {
+    throw JsonFieldError(where + ": expected a mesh id (a whole number from 1), got " + j.dump());
+  }
+  return j.get<std::uint64_t>();
+}
+
 ordered_json sectionPlaneToJson(const SectionPlane& p) {
   ordered_json j;
   j["enabled"] = p.enabled;
@@ -70,10 +77,10 @@ Measurement measurementFromJson(const json& j, const std::string& where) {
   m.a.point = requireVec3(requireField(j, "a", where), where + ".a");
   m.b.point = requireVec3(requireField(j, "b", where), where + ".b");
   m.distance = requireNumber(requireField(j, "distance", where), where + ".distance");
-  m.a.object = requireString(requireField(j, "a_object", where), where + ".a_object");
-  m.b.object = requireString(requireField(j, "b_object", where), where + ".b_object");
-  if (m.name.empty() || m.a.object.empty() || m.b.object.empty()) {
-    throw JsonFieldError(where + ": the name and both objects must not be empty");
+  m.a.object = requireObjectId(requireField(j, "a_object", where), where + ".a_object");
+  m.b.object = requireObjectId(requireField(j, "b_object", where), where + ".b_object");
+  if (m.name.empty()) {
+    throw JsonFieldError(where + ": the name must not be empty");
   }
   if (m.distance < 0.0) {
     throw JsonFieldError(where + ".distance: must not be negative");

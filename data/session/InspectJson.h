@@ -1,11 +1,11 @@
 #pragma once
-// Section planes and measurements <-> JSON, one spelling for session files
-// and --dump-state:
+// Section planes and measurements <-> JSON, as session files spell them:
 //   plane:       {"enabled": true, "origin": [x, y, z], "normal": [x, y, z]}
 //   measurement: {"name": "m1", "a": [x, y, z], "b": [x, y, z], "distance": d,
-//                 "a_object": "box", "b_object": "box"}
-// In a session the points are in their objects' coordinates (they follow the
-// objects); the state dump adds the world points (docs/batch.md).
+//                 "a_object": 1, "b_object": 1}
+// The objects are the session's mesh ids; the points are in their objects'
+// coordinates (they follow the objects). --dump-state spells a plane the
+// same and a measurement with object names and world points (docs/batch.md).
 #include "inspect/Measurement.h"
 #include "inspect/SectionPlane.h"
 #include "session/JsonError.h"
@@ -23,5 +23,8 @@ SectionPlane sectionPlaneFromJson(const nlohmann::json& j, const std::string& wh
 
 nlohmann::ordered_json measurementToJson(const Measurement& m);
 Measurement measurementFromJson(const nlohmann::json& j, const std::string& where);
+
+// A mesh id as a session file writes one: a whole number from 1.
+ObjectId requireObjectId(const nlohmann::json& j, const std::string& where);
 
 } // namespace qv

@@ -110,9 +110,9 @@ void validateSession(const Session& s) {
     if (const char* problem = cameraProblem(k.camera)) {
       throw std::invalid_argument(where + ": the camera has " + problem);
     }
-    for (const auto& [name, m] : k.objects) {
+    for (const auto& [id, m] : k.objects) {
       if (!finiteMatrix(m)) {
-        throw std::invalid_argument(where + ": object " + name +
+        throw std::invalid_argument(where + ": object " + std::to_string(id) +
                                     " has a number that is not finite");
       }
     }
@@ -133,7 +133,7 @@ void validateSession(const Session& s) {
     const auto finite = [](const Vec3& v) {
       return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
     };
-    if (m.name.empty() || m.a.object.empty() || m.b.object.empty()) {
+    if (m.name.empty() || m.a.object == kNoObject || m.b.object == kNoObject) {
       throw std::invalid_argument(where + ": the name and both objects must be given");
     }
     if (!finite(m.a.point) || !finite(m.b.point) || !(m.distance >= 0.0) ||
@@ -150,12 +150,49 @@ void validateSession(const Session& s) {
     }
   }
   for (std::size_t i = 0; i < s.meshes.size(); ++i) {
-    if (s.meshes[i].path.empty()) {
-      throw std::invalid_argument("session: meshes[" + std::to_string(i) + "]: the path is empty");
+    const MeshEntry& m = s.meshes[i];
+    const std::string where = "session: meshes[" + std::to_string(i) + "]";
+    if (m.path.empty() == m.generated.empty()) {
+      throw std::invalid_argument(
+          where + (m.path.empty() ? ": the path is empty" : ": both a path and a shape"));
+    }
+    if (!m.generated.empty() && m.generated != kGeneratedTrefoil) {
+      throw std::invalid_argument(where + ": quatview makes no shape \"" + m.generated +
+                                  "\" (it makes " + kGeneratedTrefoil + ")");
     }
   }
   if (s.size && !(s.size->width > 0 && s.size->height > 0)) {
     throw std::invalid_argument("session: the size hint must be positive");
+  }
+}
+
+void validateSessionReferences(const Session& s) {
+  std::set<ObjectId> ids;
+  for (std::size_t i = 0; i < s.meshes.size(); ++i) {
+    const std::string where = "session: meshes[" + std::to_string(i) + "]";
+    if (s.meshes[i].id == kNoObject) {
+      throw std::invalid_argument(where + ": no id");
+    }
+    if (!ids.insert(s.meshes[i].id).second) {
+      throw std::invalid_argument(where + ": the id " + std::to_string(s.meshes[i].id) +
+                                  " is used twice");
+    }
+  }
+  for (std::size_t i = 0; i < s.keyframes.size(); ++i) {
+    for (const auto& entry : s.keyframes[i].objects) {
+      if (ids.count(entry.first) == 0) {
+        throw std::invalid_argument("session: keyframes[" + std::to_string(i) + "]: object " +
+                                    std::to_string(entry.first) + " is none of the meshes");
+      }
+    }
+  }
+  for (std::size_t i = 0; i < s.measurements.size(); ++i) {
+    for (const ObjectId id : {s.measurements[i].a.object, s.measurements[i].b.object}) {
+      if (ids.count(id) == 0) {
+        throw std::invalid_argument("session: measurements[" + std::to_string(i) + "]: object " +
+                                    std::to_string(id) + " is none of the meshes");
+      }
+    }
   }
 }
 

@@ -2,6 +2,7 @@
 // A camera session (reference section 9.2): key frames of the trackball camera
 // and of object transforms, replayed by interpolation. Plain values; the
 // curves are in SessionInterpolation.h, the file format in SessionJson.h.
+#include "core/ObjectId.h"
 #include "fields/Coloring.h"
 #include "inspect/Measurement.h"
 #include "inspect/SectionPlane.h"
@@ -37,7 +38,7 @@ struct Keyframe {
   CameraState camera;
   Interpolation interpolation = Interpolation::Smooth; // of the segment starting here
   Ease ease = Ease::None;                              // of the segment starting here
-  std::map<std::string, Mat4> objects;                 // object name -> world matrix
+  std::map<ObjectId, Mat4> objects;                    // object -> world matrix
   // The section plane; unset: not keyed (see SessionInterpolation.h).
   std::optional<SectionPlane> clip;
 
@@ -48,22 +49,30 @@ struct Keyframe {
   bool operator!=(const Keyframe& o) const { return !(*this == o); }
 };
 
-// A mesh the session shows. In a file the path is relative to the session
-// file; resolveMeshPaths() (SessionJson.h) makes it absolute.
+// An object the session shows: a mesh file, or a shape quatview makes (the
+// sample a start with no file shows). In a file the path is relative to the
+// session file; resolveMeshPaths() (SessionJson.h) makes it absolute. Key
+// frames and measurements name it by `id`, so a rename keeps them.
 struct MeshEntry {
   MeshEntry() = default;
   MeshEntry(std::string n, std::string p, bool c = true, Coloring col = {})
       : name(std::move(n)), path(std::move(p)), clipped(c), coloring(std::move(col)) {}
+  ObjectId id = kNoObject;
   std::string name;
-  std::string path;
-  bool clipped = true; // the section plane cuts it (false: kept whole)
-  Coloring coloring;   // by a field, when active
+  std::string path;      // empty for a made shape
+  std::string generated; // the shape made when there is no path (kGeneratedShapes)
+  bool clipped = true;   // the section plane cuts it (false: kept whole)
+  Coloring coloring;     // by a field, when active
 
   bool operator==(const MeshEntry& o) const {
-    return name == o.name && path == o.path && clipped == o.clipped && coloring == o.coloring;
+    return id == o.id && name == o.name && path == o.path && generated == o.generated &&
+           clipped == o.clipped && coloring == o.coloring;
   }
   bool operator!=(const MeshEntry& o) const { return !(*this == o); }
 };
+
+// The shapes a session may ask quatview to make (MeshEntry::generated).
+inline constexpr const char* kGeneratedTrefoil = "trefoil";
 
 struct SizeHint {
   int width = 0;
@@ -104,9 +113,16 @@ double closingSegmentDuration(const Session& s);
 // Throws std::invalid_argument naming the first problem: anything the file
 // format would refuse (times not finite or out of order, spacing or fps not
 // positive, closing duration negative, a camera cameraStateFromJson refuses,
-// a matrix not finite, an empty mesh path, a size hint not positive). An
-// empty session is valid.
+// a matrix not finite, a mesh with neither a path nor a shape, a shape
+// quatview does not make, a size hint not positive). An empty session is
+// valid.
 void validateSession(const Session& s);
+
+// What a session file must also hold together (the writer and the reader
+// check it; a session being edited in memory need not): every mesh has an id
+// of its own, not 0, and every object a key frame or a measurement names is
+// one of the meshes. Throws std::invalid_argument naming the first problem.
+void validateSessionReferences(const Session& s);
 
 // Inserts a key frame after any with the same time, so the order holds;
 // returns its index. The new key frame is smooth, not eased, no objects.

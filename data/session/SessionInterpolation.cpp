@@ -194,14 +194,14 @@ Mat4 entrywiseLerp(const Mat4& a, const Mat4& b, double u) {
   return m;
 }
 
-// The object `name` at key k as a rigid track, if k has it rigidly.
+// Object `id` at key k as a rigid track, if k has it rigidly.
 std::optional<Track<3>> objectAt(const Session& s, const std::optional<Span>& span, std::size_t k,
-                                 const std::string& name) {
+                                 ObjectId id) {
   if (!flows(s, span)) {
     return std::nullopt;
   }
   const auto& objects = s.keyframes[k].objects;
-  const auto it = objects.find(name);
+  const auto it = objects.find(id);
   return it == objects.end() ? std::nullopt : rigidTrack(it->second);
 }
 
@@ -232,23 +232,23 @@ SessionSample sampleSpan(const Session& s, const Span& span, double u) {
     out.camera = cameraFromTrack(linearTrack(ca, cb, e), a.camera.parallel);
   }
 
-  for (const auto& [name, ma] : a.objects) {
-    const auto itb = b.objects.find(name);
+  for (const auto& [id, ma] : a.objects) {
+    const auto itb = b.objects.find(id);
     if (itb == b.objects.end()) {
-      out.objects[name] = ma; // not keyed at the segment's end: held
+      out.objects[id] = ma; // not keyed at the segment's end: held
       continue;
     }
     const auto ra = rigidTrack(ma), rb = rigidTrack(itb->second);
     if (!ra || !rb) {
       // Scale or shear: no rotation to slerp, so every entry moves linearly.
-      out.objects[name] = entrywiseLerp(ma, itb->second, e);
+      out.objects[id] = entrywiseLerp(ma, itb->second, e);
     } else if (smooth) {
-      const auto pre = before ? objectAt(s, before, before->from, name) : std::nullopt;
-      const auto post = after ? objectAt(s, after, after->to, name) : std::nullopt;
-      out.objects[name] =
+      const auto pre = before ? objectAt(s, before, before->from, id) : std::nullopt;
+      const auto post = after ? objectAt(s, after, after->to, id) : std::nullopt;
+      out.objects[id] =
           matrixFromTrack(smoothTrack(pre, hBefore, *ra, *rb, post, hAfter, span.duration, e));
     } else {
-      out.objects[name] = matrixFromTrack(linearTrack(*ra, *rb, e));
+      out.objects[id] = matrixFromTrack(linearTrack(*ra, *rb, e));
     }
   }
   return out;
@@ -359,7 +359,7 @@ CameraState sampleCamera(const Session& s, double time) {
   return sample(s, time).camera;
 }
 
-std::map<std::string, Mat4> sampleObjects(const Session& s, double time) {
+std::map<ObjectId, Mat4> sampleObjects(const Session& s, double time) {
   return sample(s, time).objects;
 }
 

@@ -12,7 +12,7 @@ namespace qv {
 
 struct SessionSample {
   CameraState camera;
-  std::map<std::string, Mat4> objects;
+  std::map<ObjectId, Mat4> objects;
   // The section plane, when the session keys one (any key frame has a clip):
   // interpolatePlane() between key frames that both have one; a key frame
   // without one is a disabled plane there. Unset when no key frame has one,
@@ -36,7 +36,7 @@ double localTime(const Session& s, double playbackTime);
 // for an empty session, key frames out of time order, or a time not finite.
 SessionSample sample(const Session& s, double time);
 CameraState sampleCamera(const Session& s, double time);
-std::map<std::string, Mat4> sampleObjects(const Session& s, double time);
+std::map<ObjectId, Mat4> sampleObjects(const Session& s, double time);
 
 // Whether any key frame has a section plane (then the session sets it).
 bool keysSectionPlane(const Session& s);

@@ -1,5 +1,6 @@
 #include "session/SessionJson.h"
 
+#include "core/ObjectNames.h"
 #include "fileio/AtomicFile.h"
 #include "fileio/FileNames.h"
 #include "math/Transforms.h"
@@ -9,12 +10,15 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 namespace qv {
@@ -50,7 +54,12 @@ ordered_json toJson(const Session& s) {
   j["metadata"] = meta;
   j["meshes"] = ordered_json::array();
   for (const MeshEntry& m : s.meshes) {
-    ordered_json mj = {{"name", m.name}, {"path", m.path}};
+    ordered_json mj = {{"id", m.id}, {"name", m.name}};
+    if (m.path.empty()) {
+      mj["generated"] = m.generated;
+    } else {
+      mj["path"] = m.path;
+    }
     if (!m.clipped) {
       mj["clipped"] = false; // written only when it is not the default
     }
@@ -71,9 +80,10 @@ ordered_json toJson(const Session& s) {
     kj["ease"] = std::string(easeName(k.ease));
     kj["camera"] = cameraJson(k.camera);
     kj["objects"] = ordered_json::object();
-    for (const auto& [name, m] : k.objects) {
+    for (const auto& [id, m] : k.objects) {
       const auto rows = toRowMajor(m);
-      kj["objects"][name] = ordered_json(std::vector<double>(rows.begin(), rows.end()));
+      kj["objects"][std::to_string(id)] =
+          ordered_json(std::vector<double>(rows.begin(), rows.end()));
     }
     if (k.clip) {
       kj["clip"] = sectionPlaneToJson(*k.clip);
@@ -182,7 +192,8 @@ int requireSize(const json& j, const std::string& path) {
   return static_cast<int>(j.get<std::int64_t>());
 }
 
-void checkVersion(const json& j) {
+// The version, 1 or kSessionFormatVersion.
+int checkVersion(const json& j) {
   const json& v = member(j, "version", "");
   if (!v.is_number_integer()) {
     throw JsonFieldError("version: expected an integer, got " + v.dump());
@@ -193,9 +204,94 @@ void checkVersion(const json& j) {
     throw JsonFieldError("version " + v.dump() + " is newer than this quatview understands (" +
                          std::to_string(kSessionFormatVersion) + ")");
   }
-  if (v.get<std::int64_t>() != kSessionFormatVersion) {
+  if (v.get<std::int64_t>() < 1) {
     throw JsonFieldError("version " + v.dump() + " is not a quatview session version");
   }
+  return static_cast<int>(v.get<std::int64_t>());
+}
+
+// Version 1 named objects by their scene names, so renaming an object lost
+// its key frames; version 2 names them by the meshes' ids. A version 1
+// document is made a version 2 one before it is read (the strict reader then
+// checks it as any other): mesh i gets id i + 1, each name the id of the mesh
+// the scene gave that name (a second "cube" was "cube (2)"). A name no mesh
+// has was an object not from a file: version 1 moved one only when the
+// session listed no meshes, the trefoil a batch run then shows, so "trefoil"
+// there becomes that shape; any other such key or measurement is dropped
+// (nothing replayed it). Fields of the wrong type are left for the reader to
+// name.
+void migrateVersion1(json& j) {
+  std::map<std::string, std::uint64_t> ids;
+  json* meshes = j.contains("meshes") && j["meshes"].is_array() ? &j["meshes"] : nullptr;
+  if (meshes) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < meshes->size(); ++i) {
+      json& m = (*meshes)[i];
+      if (!m.is_object() || m.contains("id") || !m.contains("name") || !m["name"].is_string()) {
+        continue;
+      }
+      m["id"] = i + 1;
+      names.push_back(uniqueSceneName(m["name"].get<std::string>(), [&](const std::string& n) {
+        return std::find(names.begin(), names.end(), n) != names.end();
+      }));
+      ids.emplace(names.back(), i + 1);
+    }
+  }
+  const bool noMeshes = meshes ? meshes->empty() : !j.contains("meshes");
+  const auto idOf = [&](const std::string& name) -> std::optional<std::uint64_t> {
+    if (const auto it = ids.find(name); it != ids.end()) {
+      return it->second;
+    }
+    if (noMeshes && name == kGeneratedTrefoil) {
+      const std::uint64_t id = ids.size() + 1;
+      j["meshes"].push_back({{"id", id}, {"name", name}, {"generated", kGeneratedTrefoil}});
+      ids.emplace(name, id);
+      return id;
+    }
+    return std::nullopt;
+  };
+  if (j.contains("keyframes") && j["keyframes"].is_array()) {
+    for (json& k : j["keyframes"]) {
+      if (!k.is_object() || !k.contains("objects") || !k["objects"].is_object()) {
+        continue;
+      }
+      json byId = json::object();
+      for (auto it = k["objects"].begin(); it != k["objects"].end(); ++it) {
+        if (const auto id = idOf(it.key())) {
+          byId[std::to_string(*id)] = it.value();
+        }
+      }
+      k["objects"] = std::move(byId);
+    }
+  }
+  if (j.contains("measurements") && j["measurements"].is_array()) {
+    json kept = json::array();
+    for (json& m : j["measurements"]) {
+      bool resolved = m.is_object();
+      for (const char* end : {"a_object", "b_object"}) {
+        if (resolved && m.contains(end) && m[end].is_string()) {
+          const auto id = idOf(m[end].get<std::string>());
+          resolved = id.has_value();
+          m[end] = id.value_or(0);
+        }
+      }
+      if (resolved) {
+        kept.push_back(std::move(m));
+      }
+    }
+    j["measurements"] = std::move(kept);
+  }
+  j["version"] = kSessionFormatVersion;
+}
+
+// A key frame's object: a mesh id written as a JSON key ("3").
+ObjectId objectKey(const std::string& key, const std::string& path) {
+  ObjectId id = 0;
+  const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), id);
+  if (ec != std::errc() || end != key.data() + key.size() || id == kNoObject) {
+    throw JsonFieldError(sub(path, key) + ": expected a mesh id (a whole number from 1)");
+  }
+  return id;
 }
 
 Mat4 readMatrix(const json& j, const std::string& path) {
@@ -222,10 +318,11 @@ Keyframe readKeyframe(const json& j, const std::string& path) {
   k.camera = cameraStateFromJson(member(j, "camera", path), sub(path, "camera"));
   if (const json* objects = optionalMember(j, "objects")) {
     if (!objects->is_object()) {
-      throw JsonFieldError(sub(path, "objects") + ": expected an object of name: matrix");
+      throw JsonFieldError(sub(path, "objects") + ": expected an object of mesh id: matrix");
     }
     for (auto it = objects->begin(); it != objects->end(); ++it) {
-      k.objects[it.key()] = readMatrix(it.value(), sub(sub(path, "objects"), it.key()));
+      k.objects[objectKey(it.key(), sub(path, "objects"))] =
+          readMatrix(it.value(), sub(sub(path, "objects"), it.key()));
     }
   }
   if (const json* clip = optionalMember(j, "clip")) {
@@ -234,7 +331,7 @@ Keyframe readKeyframe(const json& j, const std::string& path) {
   return k;
 }
 
-Session fromJson(const json& j) {
+Session fromJson(json j) {
   if (!j.is_object()) {
     throw JsonFieldError("expected a JSON object at the top level, got " +
                          std::string(j.type_name()));
@@ -245,7 +342,9 @@ Session fromJson(const json& j) {
   if (!format.is_string() || format.get<std::string>() != kFormat) {
     throw JsonFieldError(std::string("format: expected \"") + kFormat + "\", got " + format.dump());
   }
-  checkVersion(j);
+  if (checkVersion(j) == 1) {
+    migrateVersion1(j);
+  }
   requireObject(j, "",
                 {"format", "version", "cycle", "closed", "closing_duration", "keyframe_spacing",
                  "metadata", "meshes", "bookmarks", "keyframes", "measurements"});
@@ -283,16 +382,29 @@ Session fromJson(const json& j) {
     requireArray(*meshes, "meshes");
     for (std::size_t i = 0; i < meshes->size(); ++i) {
       const std::string path = index("meshes", i);
-      requireObject((*meshes)[i], path, {"name", "path", "clipped", "coloring"});
-      MeshEntry m{requireString(member((*meshes)[i], "name", path), sub(path, "name")),
-                  requireString(member((*meshes)[i], "path", path), sub(path, "path"))};
+      requireObject((*meshes)[i], path, {"id", "name", "path", "generated", "clipped", "coloring"});
+      MeshEntry m;
+      m.id = requireObjectId(member((*meshes)[i], "id", path), sub(path, "id"));
+      m.name = requireString(member((*meshes)[i], "name", path), sub(path, "name"));
+      if (const json* generated = optionalMember((*meshes)[i], "generated")) {
+        m.generated = requireString(*generated, sub(path, "generated"));
+        if (m.generated != kGeneratedTrefoil) {
+          throw JsonFieldError(sub(path, "generated") + ": unknown shape \"" + m.generated +
+                               "\" (expected " + kGeneratedTrefoil + ")");
+        }
+        if (optionalMember((*meshes)[i], "path")) {
+          throw JsonFieldError(path + ": a path or a generated shape, not both");
+        }
+      } else {
+        m.path = requireString(member((*meshes)[i], "path", path), sub(path, "path"));
+      }
       if (const json* clipped = optionalMember((*meshes)[i], "clipped")) {
         m.clipped = requireBool(*clipped, sub(path, "clipped"));
       }
       if (const json* coloring = optionalMember((*meshes)[i], "coloring")) {
         m.coloring = coloringFromJson(*coloring, sub(path, "coloring"));
       }
-      if (m.path.empty()) {
+      if (m.path.empty() && m.generated.empty()) {
         throw JsonFieldError(sub(path, "path") + ": must not be empty");
       }
       s.meshes.push_back(std::move(m));
@@ -335,7 +447,10 @@ Session fromJson(const json& j) {
     }
   }
   try {
-    validateSession(s); // what only the whole session shows: a measurement name used twice
+    // What only the whole session shows: a measurement name or a mesh id
+    // used twice, a key frame naming no mesh.
+    validateSession(s);
+    validateSessionReferences(s);
   } catch (const std::invalid_argument& e) {
     throw JsonFieldError(std::string(e.what()).substr(std::string("session: ").size()));
   }
@@ -347,6 +462,7 @@ Session fromJson(const json& j) {
 std::string sessionToJson(const Session& s) {
   try {
     validateSession(s);
+    validateSessionReferences(s);
     if (s.keyframes.size() > kMaxSessionKeyframes) {
       throw std::invalid_argument("session: more than " + std::to_string(kMaxSessionKeyframes) +
                                   " key frames");
@@ -374,7 +490,7 @@ Session sessionFromJson(const std::string& text, const std::string& sourceName) 
     throw SessionError(sourceName + ": not valid JSON: " + e.what());
   }
   try {
-    return fromJson(j);
+    return fromJson(std::move(j));
   } catch (const JsonFieldError& e) {
     throw SessionError(sourceName + ": " + e.what());
   }
@@ -429,8 +545,10 @@ std::vector<MeshEntry> resolveMeshPaths(const Session& s, const std::string& ses
   std::vector<MeshEntry> out;
   for (const MeshEntry& m : s.meshes) {
     const fs::path p(m.path);
-    out.push_back({m.name, (p.is_absolute() ? p : folder / p).lexically_normal().string(),
-                   m.clipped, m.coloring});
+    out.push_back(m);
+    if (!m.path.empty()) {
+      out.back().path = (p.is_absolute() ? p : folder / p).lexically_normal().string();
+    }
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The session file: JSON, {"format": "quatview-session", "version": 1, ...},
-// documented with an example in docs/sessions.md. The reader is strict: a
+// The session file: JSON, {"format": "quatview-session", "version": 2, ...},
+// documented with an example in docs/sessions.md; version 1 files (objects
+// named by name) are migrated as they are read. The reader is strict: a
 // missing or mistyped field, a number that is not finite, an unknown name or
 // version all refuse the file with a message naming the source and the field,
 // e.g. "s.json: keyframes[2].camera.q_rot: expected [x, y, z, w]".
@@ -19,7 +20,7 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-constexpr int kSessionFormatVersion = 1;
+constexpr int kSessionFormatVersion = 2;
 constexpr std::uintmax_t kMaxSessionFileBytes = 64u * 1024u * 1024u;
 constexpr std::size_t kMaxSessionKeyframes = 100000;
 // Each measurement is drawn with a label of its own: thousands, not millions.

@@ -14,7 +14,7 @@ struct Fixture {
   qv::Scene scene;
   qv::StateSnapshot snap;
   Fixture() {
-    scene.add("cube", "/data/cube.off", "off", qvtest::makeCube());
+    const std::size_t cube = scene.add("cube", "/data/cube.off", "off", qvtest::makeCube());
     const std::size_t b = scene.add("box", "", "generated", qvtest::makeCube());
     const qv::ObjectId box = scene.at(b).id;
     scene.setMatrix(box, qv::translation(qv::Vec3(3, 0, 0)));
@@ -25,7 +25,8 @@ struct Fixture {
     c.scalarBar = true;
     EXPECT_EQ(qv::setColoring(scene, 0, c), "");
     scene.setSection(qv::makeSectionPlane(qv::Vec3(0.5, 0.5, 0.5), qv::Vec3(0, 0, 1)));
-    scene.setMeasurements({{"m1", {"cube", qv::Vec3(0, 0, 0)}, {"box", qv::Vec3(0, 0, 0)}, 3.0}});
+    scene.setMeasurements(
+        {{"m1", {scene.at(cube).id, qv::Vec3(0, 0, 0)}, {box, qv::Vec3(0, 0, 0)}, 3.0}});
     snap.camera.zEye = 5.0;
     snap.frame.eye = qv::Vec3(0, 0, 5);
     snap.frame.up = qv::Vec3(0, 1, 0);

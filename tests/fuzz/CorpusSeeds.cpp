@@ -199,6 +199,8 @@ std::vector<std::pair<std::string, qv::Session>> builtSessions() {
   all.fps = 60.0;
   all.size = qv::SizeHint{640, 480};
   all.meshes = {{"cube", "cube.obj"}, {"knot", "../meshes/knot.ply"}};
+  all.meshes[0].id = 1;
+  all.meshes[1].id = 2;
   all.bookmarks["top"] = camera(1.5, 3.0, -1.0, 45.0, true);
   all.bookmarks["side"] = camera(-0.5, 8.0, 2.0);
   const qv::Interpolation modes[] = {qv::Interpolation::Constant, qv::Interpolation::Linear,
@@ -210,9 +212,9 @@ std::vector<std::pair<std::string, qv::Session>> builtSessions() {
     key.camera = camera(0.4 * k, 4.0 + k, -0.5 * k, 20.0 + 5.0 * k, k == 5);
     key.interpolation = modes[k % 3];
     key.ease = eases[k % 4];
-    key.objects["cube"] = translation(k, 0.0, -k);
+    key.objects[1] = translation(k, 0.0, -k);
     if (k % 2 == 0) {
-      key.objects["knot"] = qv::Mat4(2.0); // not rigid: interpolated entry by entry
+      key.objects[2] = qv::Mat4(2.0); // not rigid: interpolated entry by entry
     }
     qv::addKeyframe(all, key);
   }
@@ -256,7 +258,8 @@ std::vector<std::pair<std::string, Mutation>> sessionMutations() {
   };
   using P = ordered_json::json_pointer;
   m.push_back(set("format-state", P("/format"), "quatview-state"));
-  m.push_back(set("version-2", P("/version"), 2));
+  m.push_back(set("version-3", P("/version"), 3));
+  m.push_back(set("edge-version-1", P("/version"), 1)); // migrated (names, not ids)
   m.push_back(set("version-0", P("/version"), 0));
   m.push_back(set("version-string", P("/version"), "1"));
   m.push_back(set("version-real", P("/version"), 1.0));
@@ -295,7 +298,14 @@ std::vector<std::pair<std::string, Mutation>> sessionMutations() {
   m.push_back(set("q-three", P("/keyframes/0/camera/q_rot"), ordered_json::array({0.0, 0.0, 1.0})));
   m.push_back(set("parallel-number", P("/keyframes/0/camera/parallel"), 0));
   m.push_back(set("center-short", P("/keyframes/0/camera/center"), ordered_json::array({0, 0})));
-  m.push_back(set("matrix-15", P("/keyframes/0/objects/bunny"),
+  m.push_back(set("mesh-id-zero", P("/meshes/0/id"), 0));
+  m.push_back(set("mesh-id-string", P("/meshes/0/id"), "1"));
+  m.push_back(set("mesh-shape-unknown", P("/meshes/0/generated"), "teapot"));
+  m.push_back(set("key-names-no-mesh", P("/keyframes/0/objects/9"),
+                  ordered_json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})));
+  m.push_back(set("key-by-name", P("/keyframes/0/objects/bunny"),
+                  ordered_json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1})));
+  m.push_back(set("matrix-15", P("/keyframes/0/objects/1"),
                   ordered_json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0})));
   m.push_back(set("objects-array", P("/keyframes/0/objects"), ordered_json::array()));
   m.push_back(set("camera-null", P("/keyframes/1/camera"), nullptr));

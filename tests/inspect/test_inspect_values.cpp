@@ -80,8 +80,10 @@ TEST(SectionPlane, PlanesAndMeasurementsRoundTripThroughTheFileByteForByte) {
   s.keyframes = {k};
   Measurement m;
   m.name = "m1";
-  m.a = {"bunny", Vec3(0.1, 0.2, 0.3)};
-  m.b = {"bunny", Vec3(-0.4, 1.0 / 3.0, 2.0)};
+  m.a = {1, Vec3(0.1, 0.2, 0.3)};
+  m.b = {1, Vec3(-0.4, 1.0 / 3.0, 2.0)};
+  s.meshes = {{"bunny", "bunny.ply"}};
+  s.meshes[0].id = 1; // the ends' object
   m.distance = 1.2345678901234567;
   s.measurements = {m};
   const std::string text = sessionToJson(s);

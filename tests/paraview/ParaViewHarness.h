@@ -86,12 +86,14 @@ inline Scene makeScene(const TempDir& dir) {
   s.cycle = qv::CycleMode::Once;
   s.fps = kFps;
   s.meshes = {{"torus", dir.file("meshes/torus.ply")}, {"ball", dir.file("meshes/ball.ply")}};
+  s.meshes[0].id = 1;
+  s.meshes[1].id = 2;
 
   qv::Keyframe k0;
   k0.time = 0.0;
   k0.camera.zEye = 5.0;
   k0.camera.viewAngle = 30.0;
-  k0.objects["torus"] = Mat4(1.0);
+  k0.objects[1] = Mat4(1.0);
 
   qv::Keyframe k1;
   k1.time = 1.0;
@@ -100,7 +102,7 @@ inline Scene makeScene(const TempDir& dir) {
   k1.camera.t = Vec3(0.2, -0.1, -0.8);
   k1.camera.viewAngle = 35.0;
   k1.camera.parallel = true; // the segment 1 -> 2 is parallel
-  k1.objects["torus"] = qv::compose(qv::translation(Vec3(0.6, 0.3, -0.2)), qv::rotationX(0.7));
+  k1.objects[1] = qv::compose(qv::translation(Vec3(0.6, 0.3, -0.2)), qv::rotationX(0.7));
 
   qv::Keyframe k2;
   k2.time = 2.0;
@@ -147,7 +149,7 @@ inline std::vector<Expected> expectedFrames(const Scene& scene) {
     const double t = qv::localTime(scene.session, qv::exportFrameTime(i, kFps));
     const qv::SessionSample s = qv::sample(scene.session, t);
     for (std::size_t m = 0; m < scene.names.size(); ++m) {
-      if (auto it = s.objects.find(scene.names[m]); it != s.objects.end()) {
+      if (auto it = s.objects.find(scene.session.meshes[m].id); it != s.objects.end()) {
         current[m] = it->second;
       }
     }

@@ -14,6 +14,7 @@
 #include "ParaViewHarness.h"
 #include "SceneMeshes.h"
 #include "fields/ScaleTicks.h"
+#include "meshio/MeshLoader.h"
 #include "scene/SceneColoring.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +77,7 @@ TEST(ParaViewExport, RefusesWhatParaViewCannotRender) {
   EXPECT_THROW(qv::exportParaViewScript(Session{}, dir.file("s.json"), out, {}),
                std::invalid_argument);
   s.meshes = {{"cow", "cow.off"}};
+  s.meshes[0].id = 1;
   try {
     qv::exportParaViewScript(s, dir.file("s.json"), out, {});
     ADD_FAILURE() << "an OFF mesh was accepted";
@@ -83,6 +85,7 @@ TEST(ParaViewExport, RefusesWhatParaViewCannotRender) {
     EXPECT_NE(std::string(e.what()).find("cow.off"), std::string::npos) << e.what();
   }
   s.meshes = {{"cow", "cow.PLY"}};
+  s.meshes[0].id = 1;
   qv::ParaViewExportOptions o;
   o.width = 0;
   EXPECT_THROW(qv::exportParaViewScript(s, dir.file("s.json"), out, o), std::invalid_argument);
@@ -136,6 +139,26 @@ TEST(ParaViewExport, PvccHasParaViewsLayout) {
             std::string::npos);
 }
 
+// A session of the trefoil quatview makes (a batch run with no file saves
+// one): ParaView cannot make it, so the command writes it as a PLY file
+// beside the script and the script reads that.
+TEST(ParaViewExport, TheMadeShapeIsWrittenBesideTheScript) {
+  TempDir dir;
+  Session s = threeKeys(qv::CycleMode::Once);
+  s.meshes.push_back({"trefoil", ""});
+  s.meshes.back().generated = qv::kGeneratedTrefoil;
+  s.meshes.back().id = 1;
+  qv::saveSession(s, dir.file("s.json"));
+  const std::string out = dir.file("pv");
+  const auto r = qvtest::runQuatview({"--export-paraview", out, dir.file("s.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const std::string ply = out + "/meshes/trefoil.ply";
+  ASSERT_TRUE(fs::is_regular_file(ply)) << r.out;
+  EXPECT_GT(qv::loadMesh(ply).mesh->n_faces(), 1000u);
+  const std::string script = qvtest::readText(out + "/" + qv::kParaViewScriptName);
+  EXPECT_NE(script.find("(b\"trefoil\", b\"meshes/trefoil.ply\")"), std::string::npos);
+}
+
 // ---- ParaView runs --------------------------------------------------------
 
 TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
@@ -161,6 +184,7 @@ TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
   EXPECT_FALSE(fs::exists(dir.file("bad") + "/" + qv::kParaViewScriptName));
   Session noMesh = scene.session;
   noMesh.meshes.push_back({"gone", dir.file("meshes/gone.ply")});
+  noMesh.meshes.back().id = 3;
   qv::saveSession(noMesh, dir.file("session/gone.json"));
   const auto gone =
       qvtest::runQuatview({"--export-paraview", dir.file("bad"), dir.file("session/gone.json")});

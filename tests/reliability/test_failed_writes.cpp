@@ -44,9 +44,11 @@ qv::Session bigSession() {
     qv::Keyframe k;
     k.time = 0.5 * i;
     k.camera = c;
-    k.objects["cube"] = qv::Mat4(1.0);
+    k.objects[1] = qv::Mat4(1.0);
     qv::addKeyframe(s, k);
   }
+  s.meshes.push_back({"cube", "cube.obj"});
+  s.meshes.back().id = 1;
   return s;
 }
 
@@ -54,6 +56,7 @@ qv::Session smallSession() {
   qv::Session s;
   qv::addKeyframe(s, 0.0, qv::CameraState{});
   s.meshes.push_back({"cube", "cube.obj"});
+  s.meshes.back().id = 1;
   return s;
 }
 

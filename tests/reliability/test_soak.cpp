@@ -217,10 +217,10 @@ qv::Session twentyKeyframes() {
     k.ease = eases[(i / 4) % 4];
     qv::Mat4 rigid = glm::mat4_cast(qv::quatFromAxisAngle(qv::Vec3(0, 0, 1), 0.3 * i));
     rigid[3] = qv::Vec4(unit(rng), unit(rng), unit(rng), 1.0);
-    k.objects["knot"] = rigid;
-    k.objects["scaled"] = qv::Mat4(1.0 + 0.1 * i);
+    k.objects[1] = rigid;
+    k.objects[2] = qv::Mat4(1.0 + 0.1 * i);
     if (i % 3 == 0) {
-      k.objects["sometimes"] = qv::Mat4(1.0);
+      k.objects[3] = qv::Mat4(1.0);
     }
     qv::addKeyframe(s, k);
   }

@@ -1,5 +1,5 @@
 # The scene and its edits (data/scene), without a window or a view.
 quatview_add_gtest(test_scene
-  SOURCES test_geometry_edit.cpp
+  SOURCES test_geometry_edit.cpp test_session_scene.cpp
   LIBS quatview_scene quatview_test_shapes
   LABELS unit scene)

@@ -47,7 +47,8 @@ TEST(GeometryEdit, UndoOfABakeGivesBackTheVerticesNormalsAndColouringExactly) {
   qv::Coloring c;
   c.array = "mean-curvature";
   ASSERT_EQ(qv::setColoring(scene, i, c), "");
-  scene.setMeasurements({{"m1", {"torus", qv::Vec3(1.3, 0, 0)}, {"torus", qv::Vec3(0)}, 0}});
+  const qv::ObjectId id = scene.at(i).id;
+  scene.setMeasurements({{"m1", {id, qv::Vec3(1.3, 0, 0)}, {id, qv::Vec3(0)}, 0}});
   const std::vector<float> before = points(mesh);
   const std::vector<double> curvature = scene.at(i).colorField->values;
   const auto normal0 = mesh.normal(qv::PolyMesh::VertexHandle(0));

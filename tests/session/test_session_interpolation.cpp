@@ -281,42 +281,40 @@ TEST(SessionSample, UnsortedKeyframesAreRefused) {
 
 TEST(SessionObjects, RigidMatricesSlerpTheRotationAndLerpTheTranslation) {
   Session s = sessionAt({0.0, 2.0}, Interpolation::Linear);
-  s.keyframes[0].objects["bunny"] = translation(Vec3(0, 0, 0));
-  s.keyframes[1].objects["bunny"] = compose(translation(Vec3(2, 4, 0)), rotationZ(kPi / 2));
-  s.keyframes[0].objects["held"] = translation(Vec3(1, 1, 1));
-  s.keyframes[0].objects["sheared"] = scaling(Vec3(1, 1, 1));
-  s.keyframes[1].objects["sheared"] = compose(scaling(Vec3(3, 1, 1)), shearing(ShearPair::XY, 2));
-  s.keyframes[1].objects["late"] = translation(Vec3(5, 5, 5));
+  s.keyframes[0].objects[1] = translation(Vec3(0, 0, 0));
+  s.keyframes[1].objects[1] = compose(translation(Vec3(2, 4, 0)), rotationZ(kPi / 2));
+  s.keyframes[0].objects[2] = translation(Vec3(1, 1, 1));
+  s.keyframes[0].objects[3] = scaling(Vec3(1, 1, 1));
+  s.keyframes[1].objects[3] = compose(scaling(Vec3(3, 1, 1)), shearing(ShearPair::XY, 2));
+  s.keyframes[1].objects[4] = translation(Vec3(5, 5, 5));
   const auto mid = sampleObjects(s, 1.0);
-  EXPECT_LT(
-      maxAbsDifference(mid.at("bunny"), compose(translation(Vec3(1, 2, 0)), rotationZ(kPi / 4))),
-      1e-14);
-  EXPECT_EQ(mid.at("held"), translation(Vec3(1, 1, 1))); // not keyed at the end: held
+  EXPECT_LT(maxAbsDifference(mid.at(1), compose(translation(Vec3(1, 2, 0)), rotationZ(kPi / 4))),
+            1e-14);
+  EXPECT_EQ(mid.at(2), translation(Vec3(1, 1, 1))); // not keyed at the end: held
   // Not rigid: every entry moves linearly.
   const Mat4 expected =
       0.5 * (scaling(Vec3(1, 1, 1)) + compose(scaling(Vec3(3, 1, 1)), shearing(ShearPair::XY, 2)));
-  EXPECT_LT(maxAbsDifference(mid.at("sheared"), expected), 1e-15);
-  EXPECT_EQ(mid.count("late"), 0u); // appears at its first key frame
-  EXPECT_EQ(sampleObjects(s, 2.0).at("late"), translation(Vec3(5, 5, 5)));
+  EXPECT_LT(maxAbsDifference(mid.at(3), expected), 1e-15);
+  EXPECT_EQ(mid.count(4), 0u); // appears at its first key frame
+  EXPECT_EQ(sampleObjects(s, 2.0).at(4), translation(Vec3(5, 5, 5)));
 }
 
 TEST(SessionObjects, SmoothObjectMotionIsC1) {
   Session s = sessionAt({0.0, 0.5, 2.0, 3.0}, Interpolation::Smooth);
   for (std::size_t i = 0; i < s.keyframes.size(); ++i) {
     const double k = static_cast<double>(i);
-    s.keyframes[i].objects["box"] =
+    s.keyframes[i].objects[5] =
         compose(translation(Vec3(k * k, std::sin(k), 0.5 * k)), rotationY(0.8 * k));
   }
   const auto origin = [&s](double t) {
-    return transformPoint(sampleObjects(s, t).at("box"), Vec3(0.0));
+    return transformPoint(sampleObjects(s, t).at(5), Vec3(0.0));
   };
   const auto axis = [&s](double t) {
-    return transformVector(sampleObjects(s, t).at("box"), Vec3(1, 0, 0));
+    return transformVector(sampleObjects(s, t).at(5), Vec3(1, 0, 0));
   };
   for (double t : {0.5, 2.0}) {
     EXPECT_TRUE(near(velocity(origin, t, -1e-4), velocity(origin, t, 1e-4), 1e-6)) << t;
     EXPECT_TRUE(near(velocity(axis, t, -1e-4), velocity(axis, t, 1e-4), 1e-6)) << t;
   }
-  EXPECT_LT(maxAbsDifference(sampleObjects(s, 2.0).at("box"), s.keyframes[2].objects.at("box")),
-            1e-12);
+  EXPECT_LT(maxAbsDifference(sampleObjects(s, 2.0).at(5), s.keyframes[2].objects.at(5)), 1e-12);
 }

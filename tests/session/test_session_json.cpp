@@ -21,6 +21,10 @@ using nlohmann::json;
 
 namespace {
 
+// Mesh ids as a scene might have them after other objects came and went.
+constexpr ObjectId kBunny = 3;
+constexpr ObjectId kCow = 7;
+
 // A session using every field, with doubles that need all 17 digits.
 Session richSession() {
   Session s;
@@ -31,6 +35,8 @@ Session richSession() {
   s.fps = 59.94;
   s.size = SizeHint{1280, 720};
   s.meshes = {{"bunny", "meshes/bunny.ply"}, {"cow", "../shared/cow.obj"}};
+  s.meshes[0].id = kBunny;
+  s.meshes[1].id = kCow;
   s.bookmarks["front"] = camera(axisAngle(Vec3(0, 1, 0), 0.1), Vec3(1e-300, -0.0, 3), 2.5,
                                 Vec3(0.1, 0.2, -0.3), 45.0, true);
   s.bookmarks["top view"] = camera(axisAngle(Vec3(1, 0, 0), -kPi / 2), Vec3(0.0), 7.0, Vec3(0.0));
@@ -45,10 +51,10 @@ Session richSession() {
     k.interpolation = modes[i % 3];
     k.ease = eases[i % 4];
     if (i != 2) {
-      k.objects["bunny"] = compose(translation(Vec3(i, 0.1, 2.0 / 3.0)), rotationX(0.2 * i));
+      k.objects[kBunny] = compose(translation(Vec3(i, 0.1, 2.0 / 3.0)), rotationX(0.2 * i));
     }
     if (i == 3) {
-      k.objects["cow"] = compose(scaling(Vec3(1.5, 1, 1)), shearing(ShearPair::YZ, 0.25));
+      k.objects[kCow] = compose(scaling(Vec3(1.5, 1, 1)), shearing(ShearPair::YZ, 0.25));
     }
     s.keyframes.push_back(k);
   }
@@ -111,7 +117,7 @@ TEST(SessionJson, RoundTripIsByteIdenticalAndKeepsEveryField) {
   // Spot checks that operator== itself covers these.
   EXPECT_EQ(back.closingDuration, 1.0 / 3.0);
   EXPECT_EQ(back.size, (SizeHint{1280, 720}));
-  EXPECT_EQ(back.keyframes[3].objects.at("cow"), s.keyframes[3].objects.at("cow"));
+  EXPECT_EQ(back.keyframes[3].objects.at(kCow), s.keyframes[3].objects.at(kCow));
   EXPECT_EQ(back.keyframes[4].ease, Ease::None);
   EXPECT_EQ(back.bookmarks.at("top view"), s.bookmarks.at("top view"));
 }
@@ -128,11 +134,11 @@ TEST(SessionJson, SaveLoadSaveIsByteIdentical) {
 
 TEST(SessionJson, TextIsReadableAndStartsWithTheFormat) {
   const std::string text = sessionToJson(richSession());
-  EXPECT_EQ(text.rfind("{\n  \"format\": \"quatview-session\",\n  \"version\": 1,\n", 0), 0u)
+  EXPECT_EQ(text.rfind("{\n  \"format\": \"quatview-session\",\n  \"version\": 2,\n", 0), 0u)
       << text.substr(0, 80);
   // Vectors and matrices stay on one line.
   EXPECT_NE(text.find("\"size\": [1280, 720]"), std::string::npos);
-  EXPECT_NE(text.find("\"bunny\": [1.0, 0.0, 0.0, 0.0, 0.0, 1.0,"), std::string::npos);
+  EXPECT_NE(text.find("\"3\": [1.0, 0.0, 0.0, 0.0, 0.0, 1.0,"), std::string::npos);
   EXPECT_EQ(text.back(), '\n');
 }
 
@@ -168,8 +174,8 @@ TEST(SessionJson, MalformedFilesAreRefusedNamingTheField) {
       {"wrong format", mutated([](json& j) { j["format"] = "quatview-state"; }),
        "s.json: format: expected \"quatview-session\""},
       {"missing format", mutated([](json& j) { j.erase("format"); }), "s.json: format: missing"},
-      {"newer version", mutated([](json& j) { j["version"] = 2; }),
-       "s.json: version 2 is newer than this quatview understands (1)"},
+      {"newer version", mutated([](json& j) { j["version"] = 3; }),
+       "s.json: version 3 is newer than this quatview understands (2)"},
       {"unknown version", mutated([](json& j) { j["version"] = 0; }),
        "s.json: version 0 is not a quatview session version"},
       {"version as text", mutated([](json& j) { j["version"] = "1"; }),
@@ -207,10 +213,10 @@ TEST(SessionJson, MalformedFilesAreRefusedNamingTheField) {
        "s.json: keyframes[2].camera.q_rot: expected [x, y, z, w]"},
       {"eye behind L", mutated([](json& j) { j["bookmarks"]["front"]["z_eye"] = -2; }),
        "s.json: bookmarks.front.z_eye: must be positive"},
-      {"short matrix", mutated([](json& j) { j["keyframes"][0]["objects"]["bunny"].erase(15); }),
-       "s.json: keyframes[0].objects.bunny: expected 16 numbers"},
-      {"matrix entry", mutated([](json& j) { j["keyframes"][0]["objects"]["bunny"][3] = nullptr; }),
-       "s.json: keyframes[0].objects.bunny[3]: expected a number, got null"},
+      {"short matrix", mutated([](json& j) { j["keyframes"][0]["objects"]["3"].erase(15); }),
+       "s.json: keyframes[0].objects.3: expected 16 numbers"},
+      {"matrix entry", mutated([](json& j) { j["keyframes"][0]["objects"]["3"][3] = nullptr; }),
+       "s.json: keyframes[0].objects.3[3]: expected a number, got null"},
       {"misspelt field", mutated([](json& j) { j["keyframes"][0]["eas"] = "in"; }),
        "s.json: keyframes[0].eas: unknown field"},
       {"keyframes not an array", mutated([](json& j) { j["keyframes"] = json::object(); }),
@@ -219,6 +225,27 @@ TEST(SessionJson, MalformedFilesAreRefusedNamingTheField) {
        "s.json: keyframes[4]: expected an object, got number"},
       {"mesh without path", mutated([](json& j) { j["meshes"][1].erase("path"); }),
        "s.json: meshes[1].path: missing"},
+      {"mesh without id", mutated([](json& j) { j["meshes"][1].erase("id"); }),
+       "s.json: meshes[1].id: missing"},
+      {"mesh id zero", mutated([](json& j) { j["meshes"][0]["id"] = 0; }),
+       "s.json: meshes[0].id: expected a mesh id (a whole number from 1), got 0"},
+      {"mesh id twice", mutated([](json& j) { j["meshes"][1]["id"] = kBunny; }),
+       "s.json: meshes[1]: the id 3 is used twice"},
+      {"key naming no mesh", mutated([](json& j) {
+         j["keyframes"][0]["objects"]["12"] = j["keyframes"][0]["objects"]["3"];
+       }),
+       "s.json: keyframes[0]: object 12 is none of the meshes"},
+      {"key by name", mutated([](json& j) {
+         j["keyframes"][0]["objects"]["bunny"] = j["keyframes"][0]["objects"]["3"];
+       }),
+       "s.json: keyframes[0].objects.bunny: expected a mesh id (a whole number from 1)"},
+      {"path and shape", mutated([](json& j) { j["meshes"][0]["generated"] = "trefoil"; }),
+       "s.json: meshes[0]: a path or a generated shape, not both"},
+      {"unknown shape", mutated([](json& j) {
+         j["meshes"][0].erase("path");
+         j["meshes"][0]["generated"] = "teapot";
+       }),
+       "s.json: meshes[0].generated: unknown shape \"teapot\" (expected trefoil)"},
       {"zero size", mutated([](json& j) {
          j["metadata"]["size"] = {0, 720};
        }),
@@ -272,7 +299,7 @@ TEST(SessionJson, LoadErrorsNameTheFile) {
     FAIL();
   } catch (const SessionError& e) {
     EXPECT_EQ(std::string(e.what()),
-              path + ": version 3 is newer than this quatview understands (1)");
+              path + ": version 3 is newer than this quatview understands (2)");
   }
   fs::remove_all(dir);
 }
@@ -285,6 +312,9 @@ TEST(SessionJson, MeshPathsAreWrittenRelativeToTheSessionFile) {
   s.meshes = {{"bunny", dir + "/sessions/meshes/bunny.ply"},
               {"cow", dir + "/shared/cow.obj"},
               {"kept", "already/relative.off"}};
+  s.meshes[0].id = kBunny;
+  s.meshes[1].id = kCow;
+  s.meshes[2].id = 9;
   saveSession(s, path);
   const Session back = loadSession(path);
   ASSERT_EQ(back.meshes.size(), 3u);
@@ -309,4 +339,65 @@ TEST(SessionJson, InvalidSessionsAreNotWritten) {
   s.keyframes[0].camera.center.x = std::nan("");
   EXPECT_THROW(sessionToJson(s), SessionError);
   fs::remove_all(dir);
+}
+
+// Version 1 named objects by the names the scene gave them; reading one
+// migrates it to ids (SessionJson.cpp: migrateVersion1), and what it becomes
+// is an ordinary version 2 session.
+TEST(SessionJson, VersionOneFilesAreMigratedToMeshIds) {
+  const json identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  json moved = identity;
+  moved[3] = 2.5; // x translation
+  const json key = {{"time", 0},
+                    {"interpolation", "linear"},
+                    {"camera",
+                     {{"q_rot", {0, 0, 0, 1}},
+                      {"center", {0, 0, 0}},
+                      {"z_eye", 4},
+                      {"t", {0, 0, 0}},
+                      {"view_angle", 30},
+                      {"parallel", false}}}};
+  json v1 = {
+      {"format", "quatview-session"}, {"version", 1},      {"cycle", "once"}, {"closed", false},
+      {"keyframe_spacing", 1},        {"keyframes", {key}}};
+  // Two files of one name: the scene called the second "cube (2)".
+  v1["meshes"] = {{{"name", "cube"}, {"path", "a/cube.off"}},
+                  {{"name", "cube"}, {"path", "b/cube.off"}},
+                  {{"name", "knot"}, {"path", "knot.ply"}}};
+  v1["keyframes"][0]["objects"] = {{"cube", identity}, {"cube (2)", moved}, {"ghost", moved}};
+  const auto measurement = [](const char* name, const char* a, const char* b) {
+    return json{{"name", name},    {"a", {0, 0, 0}}, {"b", {1, 0, 0}},
+                {"distance", 1.0}, {"a_object", a},  {"b_object", b}};
+  };
+  v1["measurements"] = {measurement("m1", "cube (2)", "knot"), measurement("m2", "ghost", "knot")};
+  const Session s = sessionFromJson(v1.dump(), "old.json");
+  ASSERT_EQ(s.meshes.size(), 3u);
+  EXPECT_EQ(s.meshes[0].id, 1u);
+  EXPECT_EQ(s.meshes[1].id, 2u);
+  EXPECT_EQ(s.meshes[2].id, 3u);
+  EXPECT_EQ(s.meshes[1].path, "b/cube.off");
+  const auto& objects = s.keyframes[0].objects;
+  ASSERT_EQ(objects.size(), 2u) << "\"ghost\" named no mesh: nothing replayed it";
+  EXPECT_EQ(objects.at(1), Mat4(1.0));
+  EXPECT_EQ(objects.at(2)[3].x, 2.5) << "the second cube keeps its own key";
+  ASSERT_EQ(s.measurements.size(), 1u) << "the measurement on no mesh is dropped";
+  EXPECT_EQ(s.measurements[0].a.object, 2u);
+  EXPECT_EQ(s.measurements[0].b.object, 3u);
+  // Written again it is version 2, and reads back as it was.
+  const std::string text = sessionToJson(s);
+  EXPECT_NE(text.find("\"version\": 2"), std::string::npos);
+  EXPECT_EQ(sessionFromJson(text, "new.json"), s);
+
+  // A version 1 session of the trefoil a start with no file shows: the
+  // shape is listed, so replaying the file shows and moves it again.
+  json trefoil = v1;
+  trefoil.erase("meshes");
+  trefoil.erase("measurements");
+  trefoil["keyframes"][0]["objects"] = {{"trefoil", moved}};
+  const Session t = sessionFromJson(trefoil.dump(), "trefoil.json");
+  ASSERT_EQ(t.meshes.size(), 1u);
+  EXPECT_EQ(t.meshes[0].generated, kGeneratedTrefoil);
+  EXPECT_TRUE(t.meshes[0].path.empty());
+  EXPECT_EQ(t.keyframes[0].objects.at(t.meshes[0].id)[3].x, 2.5);
+  EXPECT_EQ(sessionFromJson(sessionToJson(t), "t.json"), t);
 }

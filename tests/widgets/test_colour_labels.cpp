@@ -314,9 +314,9 @@ TEST(ColourLabels, LabelsOfCrossingMeasurementsDoNotOverlap) {
   TestWindow w;
   ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(cube)}).isEmpty());
   qv::Scene& scene = w.document.scene();
-  const std::string name = scene.at(0).name;
-  qv::Measurement a{"m1", {name, qv::Vec3(-0.5, 0, 1)}, {name, qv::Vec3(0.5, 1, 1)}, 0.0};
-  qv::Measurement b{"m2", {name, qv::Vec3(-0.5, 1, 1)}, {name, qv::Vec3(0.5, 0, 1)}, 0.0};
+  const qv::ObjectId id = scene.at(0).id;
+  qv::Measurement a{"m1", {id, qv::Vec3(-0.5, 0, 1)}, {id, qv::Vec3(0.5, 1, 1)}, 0.0};
+  qv::Measurement b{"m2", {id, qv::Vec3(-0.5, 1, 1)}, {id, qv::Vec3(0.5, 0, 1)}, 0.0};
   scene.setMeasurements({a, b});
   qv::RenderView* view = w.window.activeView();
   view->controller().sceneRenderer().updateMeasurements(scene);

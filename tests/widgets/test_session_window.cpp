@@ -242,12 +242,13 @@ TEST(SessionWindow, SectionPlanesAndMeasurementsSaveReopenAndPlayInEveryView) {
   const QString path = QString::fromStdString(dir.file("cut.json"));
   qv::Measurement m;
   m.name = "edge";
-  m.a = {"box", qv::Vec3(0, 0, 1)};
-  m.b = {"box", qv::Vec3(1, 0, 1)};
+  m.a.point = qv::Vec3(0, 0, 1);
+  m.b.point = qv::Vec3(1, 0, 1);
   m.distance = 1.0;
   {
     SessionWindow w;
     ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(mesh)}).isEmpty());
+    m.a.object = m.b.object = w.document.scene().at(*w.document.scene().find("box")).id;
     w.press('c'); // the plane through L facing the camera
     ASSERT_TRUE(w.document.scene().section().enabled);
     w.press('k');
@@ -269,8 +270,9 @@ TEST(SessionWindow, SectionPlanesAndMeasurementsSaveReopenAndPlayInEveryView) {
   again.window.viewArea()->setLayoutMode(qv::ViewArea::Layout::Quad);
   ASSERT_TRUE(again.window.sessionActions()->openSession(path));
   ASSERT_EQ(again.document.scene().measurements().size(), 1u);
+  ASSERT_EQ(again.document.scene().size(), 1u);              // the session's scene: the box
+  m.a.object = m.b.object = again.document.scene().at(0).id; // its id in this scene
   EXPECT_EQ(again.document.scene().measurements()[0], m);
-  ASSERT_EQ(again.document.scene().size(), 1u); // the session's scene: the box
   EXPECT_FALSE(again.document.scene().at(0).clipped);
   EXPECT_EQ(file["meshes"][0]["clipped"], false);
   again.window.session()->seek(1.0); // the second key frame: the flipped plane
@@ -298,8 +300,8 @@ TEST(SessionWindow, MeasurementEndsFollowABakeAndAHiddenPlaneIsNotPicked) {
   qv::Scene& scene = w.document.scene();
   qv::Measurement m;
   m.name = "m1";
-  m.a = {"trefoil", qv::Vec3(1, 0, 0)};
-  m.b = {"trefoil", qv::Vec3(0, 2, 0)};
+  m.a = {scene.at(0).id, qv::Vec3(1, 0, 0)};
+  m.b = {scene.at(0).id, qv::Vec3(0, 2, 0)};
   w.window.inspectionActions()->edits()->addMeasurement(m);
   const qv::Mat4 scale = qv::scaling(qv::Vec3(2.0, 1.0, 1.0));
   w.document.setPreview(0, scale);
@@ -320,4 +322,42 @@ TEST(SessionWindow, MeasurementEndsFollowABakeAndAHiddenPlaneIsNotPicked) {
   EXPECT_FALSE(scene.section().enabled);
   EXPECT_FALSE(mode.active());
   w.document.undoStack()->setClean();
+}
+
+// Issue 28: key frames name objects by id. Renaming an object after keying
+// it (the scene dock's rename) keeps it in the playback, and the saved file
+// plays it in a new window under its new name.
+TEST(SessionWindow, RenamingAnObjectAfterKeyingItKeepsItInThePlayback) {
+  TempDir dir;
+  const std::string mesh = dir.file("box.off");
+  writeText(mesh, kUnitBoxOff);
+  const QString path = QString::fromStdString(dir.file("renamed.json"));
+  const qv::Mat4 there = qv::translation(qv::Vec3(1.5, -0.5, 0.25));
+  {
+    SessionWindow w;
+    ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(mesh)}).isEmpty());
+    const std::size_t box = *w.document.scene().find("box");
+    w.press('k');
+    w.document.setMatrix(box, qv::Mat4(1.0), there, QStringLiteral("Move"));
+    w.press('k');
+    w.document.rename(box, QStringLiteral("lid"));
+    w.window.session()->seek(0.0);
+    EXPECT_EQ(w.document.scene().at(box).matrix, qv::Mat4(1.0)) << "played back to the start";
+    w.window.session()->seek(1.0);
+    EXPECT_EQ(w.document.scene().at(box).matrix, there) << "the renamed object still plays";
+    ASSERT_TRUE(w.window.sessionActions()->saveSession(path));
+    w.document.undoStack()->setClean();
+  }
+  const auto file = readJson(path.toStdString());
+  ASSERT_EQ(file["meshes"].size(), 1u) << file.dump();
+  EXPECT_EQ(file["meshes"][0]["name"], "lid");
+  const std::string id = std::to_string(file["meshes"][0]["id"].get<int>());
+  EXPECT_TRUE(file["keyframes"][1]["objects"].contains(id)) << file.dump();
+
+  SessionWindow again;
+  ASSERT_TRUE(again.window.sessionActions()->openSession(path));
+  ASSERT_EQ(again.document.scene().size(), 1u);
+  EXPECT_EQ(again.document.scene().at(0).name, "lid");
+  again.window.session()->seek(1.0);
+  EXPECT_EQ(again.document.scene().at(0).matrix, there);
 }

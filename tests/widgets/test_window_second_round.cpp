@@ -570,7 +570,8 @@ TEST(WindowSecondRound, TheFirstMeasurementRaisesItsTabWithoutResizingTheView) {
       w.window.tabifiedDockWidgets(dock).contains(static_cast<QDockWidget*>(w.window.sceneDock())))
       << "a tab of the column from the start";
   const QSize before = w.window.viewArea()->size();
-  qv::Measurement m{"m1", {"trefoil", qv::Vec3(0)}, {"trefoil", qv::Vec3(1, 0, 0)}, 1.0};
+  const qv::ObjectId trefoil = w.document.scene().at(0).id;
+  qv::Measurement m{"m1", {trefoil, qv::Vec3(0)}, {trefoil, qv::Vec3(1, 0, 0)}, 1.0};
   w.window.inspectionActions()->edits()->addMeasurement(m);
   // As the view's m key does: the list comes up.
   dock->show();
