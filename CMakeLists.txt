@@ -36,6 +36,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(data)
+add_subdirectory(rendering)
 add_subdirectory(interactors)
 add_subdirectory(widgets)
 add_subdirectory(app)

@@ -139,7 +139,7 @@ void InspectionTools::measureAt(int x, int y) {
     return;
   }
   const auto i = static_cast<std::size_t>(index);
-  if (i >= scene_->size() || actors_.drawn(i) != scene_->at(i).polyData.Get()) {
+  if (i >= scene_->size() || !actors_.drawsSurface(i)) {
     edits_.message("m: the view is still moving (a spin draws a proxy); try again when it stops");
     return;
   }

@@ -33,8 +33,9 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
     return std::nullopt;
   }
   const auto i = static_cast<std::size_t>(index);
-  vtkPolyData* poly = scene.at(i).polyData;
-  if (!poly || actors.drawn(i) != poly || hit->cell >= poly->GetNumberOfCells()) {
+  // The view's copy of the surface: the scene's points and cells.
+  vtkPolyData* poly = actors.surface(i);
+  if (!poly || !actors.drawsSurface(i) || hit->cell >= poly->GetNumberOfCells()) {
     return std::nullopt; // a proxy is drawn (a spin): its cells are not the mesh's
   }
   ProbeReading r;

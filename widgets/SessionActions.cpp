@@ -305,10 +305,7 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
     scene.setMatrix(scene.at(i).id, matrices[i]); // the export played the objects too
   }
   scene.setSection(section);
-  quiet.reset();
-  // The export's offscreen view coloured the same polydata as the window's
-  // views: they take their colourings again.
-  emit document_->objectsChanged();
+  quiet.reset(); // the views hear once that the objects are back where they were
   if (!failure.isEmpty()) {
     error(tr("Export failed"), failure);
     return false;

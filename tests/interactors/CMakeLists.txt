@@ -5,14 +5,6 @@ quatview_add_gtest(test_key_bindings
   LABELS unit interactors
   RENDERS)
 
-# The level-of-detail proxy while dragging.
-quatview_add_gtest(test_level_of_detail
-  SOURCES test_level_of_detail.cpp
-  LIBS quatview_interactors quatview_test_shapes
-  LABELS interactors lod
-  RENDERS)
-vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)
-
 # Spin speed per second, whatever the timer's rate.
 quatview_add_gtest(test_spin_timing
   SOURCES test_spin_timing.cpp
@@ -20,14 +12,6 @@ quatview_add_gtest(test_spin_timing
   LABELS interactors trackball
   RENDERS)
 vtk_module_autoinit(TARGETS test_spin_timing MODULES VTK::RenderingOpenGL2)
-
-# The surface mapper builds its triangle indices only when the cells change.
-quatview_add_gtest(test_surface_mapper
-  SOURCES test_surface_mapper.cpp
-  LIBS quatview_interactors quatview_test_shapes
-  LABELS interactors fields
-  RENDERS)
-vtk_module_autoinit(TARGETS test_surface_mapper MODULES VTK::RenderingOpenGL2)
 
 # A file's first frame from its arrays is the frame of its built mesh.
 quatview_add_gtest(test_first_frame

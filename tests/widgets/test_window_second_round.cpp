@@ -316,7 +316,9 @@ TEST(WindowSecondRound, UndoOfApplyShearScaleGivesBackExactlyTheStateBeforeAndRe
   qv::SceneRenderer& r = w.window.activeView()->controller().sceneRenderer();
   const qv::Bounds b = w.document.scene().objectBounds(0);
   EXPECT_NEAR(b.max.x - b.min.x, 2.7, 1e-3) << "the torus's own width again";
-  EXPECT_EQ(r.drawn(0), w.document.scene().at(0).polyData.Get());
+  // The view draws its copy of the scene's surface as it is now.
+  EXPECT_TRUE(r.drawsSurface(0));
+  EXPECT_EQ(r.surface(0)->GetPoints(), w.document.scene().at(0).polyData->GetPoints());
 }
 
 TEST(WindowSecondRound, UndoOfApplyWithACurvatureColouringGivesBackTheSameColours) {

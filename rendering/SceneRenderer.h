@@ -1,13 +1,17 @@
 #pragma once
-// Keeps one vtkActor per scene object in a renderer, with quatview's look:
-// lit surfaces, a headlight, a soft gradient background. It also draws each
-// object's optional normals and bounding box.
+// One view's drawing of the scene: an ObjectView per object (its
+// representations: surface, level-of-detail stand-ins, guides), the section
+// plane's clipping and outline, the measurements, the colour bar, the ground
+// grid and the background, with quatview's look (lit surfaces, a headlight,
+// a soft gradient). Each view and each export has its own; none writes into
+// the scene.
+#include "ObjectView.h"
+#include "VtkMatrix.h" // toVtkMatrix, for those who place actors
 #include "scene/Scene.h"
 
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
-#include <future>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -15,8 +19,6 @@
 
 class vtkActor;
 class vtkCallbackCommand;
-class vtkMapper;
-class vtkPolyDataMapper;
 class vtkPlane;
 class vtkPlaneCollection;
 class vtkPolyData;
@@ -27,9 +29,10 @@ class vtkRenderer;
 namespace qv {
 
 class ColorBar;
+class GroundGrid;
 class MeasurementActors;
+class ObjectView;
 class SectionPlaneOutline;
-class SurfaceColoring;
 
 class SceneRenderer {
 public:
@@ -86,14 +89,21 @@ public:
   void setBackgroundProxies(bool on);
   // A proxy being made for object `index` (for tests).
   bool proxyPending(std::size_t index) const;
-  // What the object's mapper draws now: its polydata or its proxy.
+  // What the object's mapper draws now: this view's copy of its surface
+  // (surface()), its proxy or a point sample.
   vtkPolyData* drawn(std::size_t index) const;
+  // This view's copy of object `index`'s surface: the scene's points and
+  // cells, this view's arrays (its colouring's values).
+  vtkPolyData* surface(std::size_t index) const;
+  // The full surface is drawn (no proxy or sample: picks hit the mesh's
+  // own cells).
+  bool drawsSurface(std::size_t index) const;
 
   // A ground grid under the visible objects: their world bounds' footprint
   // in the plane y = lowest y, 20 cells a side. It follows the objects on
   // sync() and counts for neither framing nor picking.
   void setGridVisible(bool on);
-  bool gridVisible() const { return gridVisible_; }
+  bool gridVisible() const;
 
   // The background: a vertical gradient from `bottom` to `top`, or one colour
   // when they are equal. quatview's default is kDefaultBackgroundBottom/Top
@@ -103,43 +113,12 @@ public:
   std::pair<Vec3, Vec3> background() const;
 
 private:
-  struct Entry {
-    ObjectId id = kNoObject;               // the object drawn (kNoObject: gone, or taken by a sync)
-    vtkSmartPointer<vtkPolyData> polyData; // its surface as of its last update
-    vtkSmartPointer<vtkActor> surface;
-    vtkSmartPointer<vtkActor> normals; // made on first use
-    vtkSmartPointer<vtkActor> bounds;
-    vtkSmartPointer<vtkPolyData> proxy;
-    vtkSmartPointer<vtkMapper> fullMapper;
-    vtkSmartPointer<vtkPolyDataMapper> proxyMapper;
-    vtkMTimeType proxyOf = 0; // the polydata's MTime the proxy was made from
-    // Drawn by a drag while the proxy is still being made (makePointSample).
-    vtkSmartPointer<vtkPolyDataMapper> sampleMapper;
-    vtkMTimeType sampleOf = 0;
-    // A proxy being made in the background, of the polydata at proxyBuildOf.
-    std::shared_ptr<std::future<vtkSmartPointer<vtkPolyData>>> proxyBuild;
-    vtkMTimeType proxyBuildOf = 0;
-    bool clipped = true;       // the object's flag as of its last updateObject()
-    bool insideShader = false; // back faces take the inside colour in the shader
-    std::shared_ptr<SurfaceColoring> coloring;
-  };
-  Entry makeEntry(const SceneObject& o);
-  void removeEntry(Entry& e);
-
-  void showProxy(Entry& e, bool on);
-  bool wantsProxy(const Entry& e) const;
-  void startProxyBuild(Entry& e);
-  void prepareProxy(Entry& e);
-  void prepareProxies();
-  void applyClip(Entry& e);
-  void updateGrid();
+  LodSettings lod() const;
   void updateScalarBar(const Scene& scene);
 
   vtkRenderer* renderer_;
-  std::vector<Entry> entries_;
+  std::vector<std::unique_ptr<ObjectView>> objects_;
   bool interacting_ = false;
-  bool gridVisible_ = false;
-  vtkSmartPointer<vtkActor> grid_;
   vtkIdType lodThreshold_ = kDefaultLodThreshold;
   vtkIdType lodBudget_ = kDefaultLodBudget;
   vtkSmartPointer<vtkCallbackCommand> afterRender_; // set while proxies are made in the background
@@ -152,9 +131,7 @@ private:
   std::unique_ptr<MeasurementActors> measurements_;
   std::optional<MeasureEnd> pending_;
   std::unique_ptr<ColorBar> colorBar_;
+  std::unique_ptr<GroundGrid> grid_;
 };
-
-// Copies a GLM matrix into VTK's row-major vtkMatrix4x4 layout.
-void toVtkMatrix(const Mat4& m, double out[16]);
 
 } // namespace qv

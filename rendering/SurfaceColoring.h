@@ -1,6 +1,8 @@
 #pragma once
-// Draws one object coloured by its field: the chosen number of each tuple as
-// a float array on the object's polydata, mapped through a colour transfer
+// Draws one object coloured by its field in one view: the chosen number of
+// each tuple as a float array on the view's own copy of the object's surface
+// (ObjectView: the points and cells are shared, the arrays are the view's, so
+// views and exports never write into the scene's data), mapped through a colour transfer
 // function built from the colormap's control points over the colouring's
 // scale (log or linear, NaN colour, ends clamped). Point fields are
 // interpolated across faces before mapping (a texture, as ParaView does), so
@@ -30,9 +32,12 @@ public:
   SurfaceColoring(const SurfaceColoring&) = delete;
   SurfaceColoring& operator=(const SurfaceColoring&) = delete;
 
-  // Colours `mapper` (which draws o.polyData) by o.coloring, or gives it
-  // back its plain look when the colouring is off.
-  void apply(const SceneObject& o, vtkMapper* mapper);
+  // Colours `mapper`, which draws `drawn` (the view's copy of o.polyData),
+  // by o.coloring, or gives it back its plain look when the colouring is off.
+  void apply(const SceneObject& o, vtkPolyData* drawn, vtkMapper* mapper);
+  // `drawn` was copied afresh from the object (its arrays replaced): the
+  // values are added again on the next apply().
+  void forget();
   bool active() const { return active_; }
   vtkColorTransferFunction* transferFunction() const;
   // The scale the values are mapped over (colorScale() of the colouring).
@@ -53,7 +58,7 @@ private:
   void removeValues();
   vtkSmartPointer<vtkColorTransferFunction> lut_;
   vtkSmartPointer<vtkFloatArray> values_;
-  vtkPolyData* on_ = nullptr; // the polydata the values were added to
+  vtkSmartPointer<vtkPolyData> on_; // the polydata the values were added to
   // What they were made from, held so its address cannot be reused by
   // another field while this one is compared against it.
   std::shared_ptr<const FieldArray> field_;

@@ -88,7 +88,7 @@ void SurfaceColoring::applyToProxy(vtkMapper* proxyMapper) const {
 }
 
 void SurfaceColoring::removeValues() {
-  if (on_ != nullptr) {
+  if (on_) {
     on_->GetPointData()->RemoveArray(kArrayName);
     on_->GetCellData()->RemoveArray(kArrayName);
   }
@@ -97,7 +97,13 @@ void SurfaceColoring::removeValues() {
   values_ = nullptr;
 }
 
-void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
+void SurfaceColoring::forget() {
+  on_ = nullptr;
+  field_ = nullptr;
+  values_ = nullptr;
+}
+
+void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn, vtkMapper* mapper) {
   const FieldArray* f = o.colorField.get();
   const bool point = f != nullptr && f->association == FieldAssociation::Point;
   const std::size_t expected = f == nullptr ? 0 : point ? o.mesh->n_vertices() : o.mesh->n_faces();
@@ -110,12 +116,12 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
     mapper->InterpolateScalarsBeforeMappingOff();
     return;
   }
-  if (f == field_.get() && on_ == o.polyData.Get() && o.coloring == applied_ &&
+  if (f == field_.get() && on_.Get() == drawn && o.coloring == applied_ &&
       mapper->GetLookupTable() == lut_.Get()) {
     return; // as drawn: a move of the object changes none of this
   }
   applied_ = o.coloring;
-  if (f != field_.get() || o.coloring.component != component_ || on_ != o.polyData.Get()) {
+  if (f != field_.get() || o.coloring.component != component_ || on_.Get() != drawn) {
     removeValues();
     values_ = vtkSmartPointer<vtkFloatArray>::New();
     values_->SetName(kArrayName);
@@ -126,9 +132,9 @@ void SurfaceColoring::apply(const SceneObject& o, vtkMapper* mapper) {
       out[i] = static_cast<float>(fieldValue(*f, i, o.coloring.component));
       nonFinite_ = nonFinite_ || !std::isfinite(out[i]);
     }
-    (point ? static_cast<vtkFieldData*>(o.polyData->GetPointData()) : o.polyData->GetCellData())
+    (point ? static_cast<vtkFieldData*>(drawn->GetPointData()) : drawn->GetCellData())
         ->AddArray(values_);
-    on_ = o.polyData.Get();
+    on_ = drawn;
     field_ = o.colorField;
     component_ = o.coloring.component;
   }

@@ -81,7 +81,7 @@ TEST(LevelOfDetail, ABigMeshIsDrawnWithItsProxyWhileDraggingAndInFullAfter) {
   // A drag that ends at rest: a release right after a move would spin (the
   // spin's own frames are the next test).
   f.view.controller().style()->SetSpinEnabled(false);
-  vtkPolyData* full = f.scene.at(0).polyData;
+  vtkPolyData* full = f.renderer().surface(0); // the view's copy of the surface
   ASSERT_GT(qv::drawnTriangles(full), qv::SceneRenderer::kDefaultLodThreshold);
   EXPECT_EQ(f.renderer().drawn(0), full);
 
@@ -120,7 +120,7 @@ TEST(LevelOfDetail, ASpinDrawsTheProxyAndItsStillFrameIsFull) {
   vtkQuatviewTrackballStyle* style = f.view.controller().style();
   double now = 10.0; // the style's clock: the release is surely "while moving"
   style->SetClock([&now] { return now; });
-  vtkPolyData* full = f.scene.at(0).polyData;
+  vtkPolyData* full = f.renderer().surface(0); // the view's copy of the surface
   f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
   now += 0.01;
   f.send(vtkCommand::MouseMoveEvent, 230, 160);
@@ -147,13 +147,13 @@ TEST(LevelOfDetail, ASpinDrawsTheProxyAndItsStillFrameIsFull) {
 TEST(LevelOfDetail, SmallMeshesAndLevelOfDetailOffAreNeverSimplified) {
   Fixture small(qvtest::makeTorus(120, 60, 1.0, 0.35));
   small.send(vtkCommand::LeftButtonPressEvent, 200, 150);
-  EXPECT_EQ(small.renderer().drawn(0), small.scene.at(0).polyData.Get());
+  EXPECT_EQ(small.renderer().drawn(0), small.renderer().surface(0));
   small.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
 
   Fixture big(qvtest::makeTorus(900, 300, 1.0, 0.35));
   big.renderer().setLodThreshold(0);
   big.send(vtkCommand::RightButtonPressEvent, 200, 150);
-  EXPECT_EQ(big.renderer().drawn(0), big.scene.at(0).polyData.Get());
+  EXPECT_EQ(big.renderer().drawn(0), big.renderer().surface(0));
   big.send(vtkCommand::RightButtonReleaseEvent, 200, 150);
 }
 
@@ -164,15 +164,15 @@ TEST(LevelOfDetail, ChangedGeometryGetsANewProxy) {
   f.renderer().drawn(0)->GetBounds(before);
   f.send(vtkCommand::LeftButtonReleaseEvent, 200, 150);
   // What a bake does: new vertex positions in the same polydata.
-  vtkPolyData* full = f.scene.at(0).polyData;
-  vtkPoints* pts = full->GetPoints();
+  vtkPolyData* scenePoly = f.scene.at(0).polyData;
+  vtkPoints* pts = scenePoly->GetPoints();
   for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i) {
     double p[3];
     pts->GetPoint(i, p);
     pts->SetPoint(i, 2.0 * p[0], p[1], p[2]);
   }
   pts->Modified();
-  full->Modified();
+  scenePoly->Modified();
   f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
   double after[6];
   f.renderer().drawn(0)->GetBounds(after);
@@ -211,7 +211,7 @@ TEST(LevelOfDetail, AColouredMeshKeepsItsColoursOnTheProxy) {
   const auto still = colourful(grab(f.view.window()));
   f.send(vtkCommand::LeftButtonPressEvent, 200, 150);
   vtkPolyData* proxy = f.renderer().drawn(0);
-  ASSERT_NE(proxy, f.scene.at(0).polyData);
+  ASSERT_NE(proxy, f.renderer().surface(0));
   EXPECT_NE(proxy->GetCellData()->GetArray(qv::SurfaceColoring::kArrayName), nullptr);
   f.send(vtkCommand::MouseMoveEvent, 201, 150);
   const auto moving = colourful(grab(f.view.window()));
@@ -274,7 +274,7 @@ void expectPointSample(vtkPolyData* drawn, vtkPolyData* full) {
 TEST(LevelOfDetail, InTheBackgroundTheFirstDragDoesNotWaitForTheProxy) {
   Fixture f(qvtest::makeTorus(900, 300, 1.0, 0.35));
   f.view.controller().style()->SetSpinEnabled(false);
-  vtkPolyData* full = f.scene.at(0).polyData;
+  vtkPolyData* full = f.renderer().surface(0); // the view's copy of the surface
   f.renderer().setBackgroundProxies(true);
   EXPECT_FALSE(f.renderer().proxyPending(0));
   f.view.render(); // the frame after which the proxy is made

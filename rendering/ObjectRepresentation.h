@@ -1,0 +1,39 @@
+#pragma once
+// One way of drawing a scene object in one view. A view keeps, per object, an
+// ObjectView holding a list of these: the surface, the stand-ins a drag draws
+// instead of a big surface (the level-of-detail proxy, the point sample) and
+// the guides (normals, bounding box). The next kinds (the points of a point
+// cloud, the cut face of a volume) are further ObjectRepresentations: the
+// ObjectView makes them, and SceneRenderer needs no change to draw them.
+// (Not DisplayStyle's Representation, the style a user picks for a surface.)
+#include "scene/SceneObject.h"
+
+class vtkMatrix4x4;
+class vtkPlaneCollection;
+class vtkPolyData;
+
+namespace qv {
+
+// What a representation is told of its object when the object changes.
+struct DrawState {
+  const SceneObject& object;
+  vtkPolyData* surface;    // this view's copy of the object's surface (ObjectView)
+  vtkMatrix4x4* placement; // its world matrix times its preview
+};
+
+class ObjectRepresentation {
+public:
+  ObjectRepresentation() = default;
+  virtual ~ObjectRepresentation() = default;
+  ObjectRepresentation(const ObjectRepresentation&) = delete;
+  ObjectRepresentation& operator=(const ObjectRepresentation&) = delete;
+
+  // Follows the object: makes its props on first need, places, shows or
+  // hides them and takes the object's look.
+  virtual void update(const DrawState& state) = 0;
+  // The section plane's planes, or null when the plane is off or does not
+  // cut this object.
+  virtual void setClipping(vtkPlaneCollection* planes) = 0;
+};
+
+} // namespace qv

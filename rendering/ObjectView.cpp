@@ -1,0 +1,136 @@
+#include "ObjectView.h"
+
+#include "GuideRepresentation.h"
+#include "LevelOfDetail.h"
+#include "LodProxyRepresentation.h"
+#include "PointSampleRepresentation.h"
+#include "SurfaceColoring.h"
+#include "SurfaceRepresentation.h"
+#include "VtkMatrix.h"
+
+#include <vtkActor.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+
+#include <algorithm>
+
+namespace qv {
+
+ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty* inside)
+    : id_(o.id), source_(o.polyData), surface_(vtkSmartPointer<vtkPolyData>::New()) {
+  surface_->ShallowCopy(source_);
+  copiedAt_ = source_->GetMTime();
+  auto surface =
+      std::make_unique<SurfaceRepresentation>(renderer, surface_, o.colorsFromFile, inside);
+  auto proxy = std::make_unique<LodProxyRepresentation>();
+  auto sample = std::make_unique<PointSampleRepresentation>();
+  surfaceRep_ = surface.get();
+  proxy_ = proxy.get();
+  sample_ = sample.get();
+  representations_.push_back(std::move(surface));
+  representations_.push_back(std::move(proxy));
+  representations_.push_back(std::move(sample));
+  representations_.push_back(
+      std::make_unique<GuideRepresentation>(renderer, GuideRepresentation::Kind::Normals));
+  representations_.push_back(
+      std::make_unique<GuideRepresentation>(renderer, GuideRepresentation::Kind::Bounds));
+}
+
+ObjectView::~ObjectView() = default;
+
+void ObjectView::update(const SceneObject& o) {
+  if (source_->GetMTime() != copiedAt_) {
+    // The scene changed the surface (a bake moved its points and replaced
+    // its normals): the copy takes its arrays again, the colouring its values.
+    surface_->ShallowCopy(source_);
+    copiedAt_ = source_->GetMTime();
+    surfaceRep_->forgetColoring();
+  }
+  double m[16];
+  toVtkMatrix(o.matrix * o.preview, m);
+  auto placement = vtkSmartPointer<vtkMatrix4x4>::New();
+  placement->DeepCopy(m);
+  clipped_ = o.clipped;
+  const DrawState state{o, surface_, placement};
+  for (auto& r : representations_) {
+    r->update(state);
+  }
+  applyClipping();
+}
+
+void ObjectView::setClipping(vtkPlaneCollection* planes) {
+  planes_ = planes;
+  applyClipping();
+}
+
+void ObjectView::applyClipping() {
+  vtkPlaneCollection* planes = clipped_ ? planes_ : nullptr;
+  for (auto& r : representations_) {
+    r->setClipping(planes);
+  }
+}
+
+bool ObjectView::wantsProxy(const LodSettings& lod) const {
+  return lod.threshold > 0 && visible() && drawnTriangles(surface_) > lod.threshold;
+}
+
+void ObjectView::prepareProxy(const LodSettings& lod) {
+  if (wantsProxy(lod)) {
+    proxy_->prepare(surface_, surfaceRep_->coloring(), lod.budget);
+  }
+}
+
+bool ObjectView::proxyPending() const {
+  return proxy_->pending();
+}
+
+void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
+  bool on = dragging && wantsProxy(lod);
+  bool sample = false; // the point sample, while the proxy is made
+  if (on && !proxy_->freshFor(surface_) && proxy_->buildingFor(surface_)) {
+    // Made in the background: taken when ready; until then this drag draws
+    // a point sample rather than wait (or draw full frames).
+    if (!proxy_->takeIfReady()) {
+      on = false;
+      sample = true;
+    }
+  } else if (on && !proxy_->freshFor(surface_) && lod.background) {
+    proxy_->prepare(surface_, surfaceRep_->coloring(), lod.budget); // used from a later drag
+    on = false;
+    sample = true;
+  }
+  if (on && !proxy_->freshFor(surface_)) {
+    proxy_->make(surface_, surfaceRep_->coloring(), lod.budget);
+  }
+  // A quarter of the proxy's budget: llvmpipe draws a point as a quad.
+  vtkMapper* sampleMapper = sample ? sample_->mapperFor(surface_, lod.budget / 4) : nullptr;
+  vtkMapper* proxyMapper = proxy_->mapper(surfaceRep_->coloring());
+  // The mappers (full, proxy, point sample) are swapped on the actor: each
+  // keeps its uploaded buffers, so the frame after a release does not upload
+  // the full mesh again.
+  applyClipping();
+  surfaceRep_->show(on ? proxyMapper : sample ? sampleMapper : surfaceRep_->fullMapper());
+}
+
+vtkActor* ObjectView::actor() const {
+  return surfaceRep_->actor();
+}
+
+vtkPolyData* ObjectView::drawn() const {
+  return vtkPolyData::SafeDownCast(surfaceRep_->actor()->GetMapper()->GetInput());
+}
+
+bool ObjectView::visible() const {
+  return surfaceRep_->actor()->GetVisibility() != 0;
+}
+
+const SurfaceColoring& ObjectView::coloring() const {
+  return surfaceRep_->coloring();
+}
+
+bool ObjectView::colorBarMayHaveChanged() const {
+  return surfaceRep_->colorBarMayHaveChanged();
+}
+
+} // namespace qv

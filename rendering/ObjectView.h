@@ -1,0 +1,85 @@
+#pragma once
+// One scene object as one view draws it: the view's own copy of the object's
+// surface (points and cells shared with the scene, arrays its own, so a
+// view's colouring never writes into the scene's data or another view's) and
+// the list of representations drawn from it (ObjectRepresentation.h).
+// SceneRenderer keeps one per object; which stand-in a drag draws is decided
+// here.
+#include "ObjectRepresentation.h"
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <memory>
+#include <vector>
+
+class vtkActor;
+class vtkProperty;
+class vtkRenderer;
+
+namespace qv {
+
+class LodProxyRepresentation;
+class PointSampleRepresentation;
+class SurfaceColoring;
+class SurfaceRepresentation;
+
+// How a view draws big surfaces while dragging (SceneRenderer's settings).
+struct LodSettings {
+  vtkIdType threshold = 0; // triangles above which a proxy is drawn; 0: never
+  vtkIdType budget = 0;    // the proxy's triangles, about
+  bool background = false; // proxies are made on a worker after a frame (the window's views)
+};
+
+class ObjectView {
+public:
+  ObjectView(vtkRenderer* renderer, const SceneObject& object, vtkProperty* inside);
+  ~ObjectView();
+  ObjectView(const ObjectView&) = delete;
+  ObjectView& operator=(const ObjectView&) = delete;
+
+  ObjectId id() const { return id_; }
+  // The scene's polydata this view draws a copy of.
+  vtkPolyData* source() const { return source_; }
+  // This view's copy of it: what the full surface draws.
+  vtkPolyData* surface() const { return surface_; }
+
+  // Follows the object (placement, look, colouring, guides); its polydata
+  // must be source().
+  void update(const SceneObject& object);
+  // The section plane's planes (null: off); the object's own flag (as of
+  // its last update) says whether they cut it.
+  void setClipping(vtkPlaneCollection* planes);
+  // While `dragging`, a surface above the threshold draws its proxy, or its
+  // point sample until a proxy being made is ready.
+  void setDragging(bool dragging, const LodSettings& lod);
+  // Starts the proxy's worker if the surface wants a proxy and has none.
+  void prepareProxy(const LodSettings& lod);
+  bool proxyPending() const;
+
+  vtkActor* actor() const;
+  // What the actor's mapper draws now: the surface, its proxy or a sample.
+  vtkPolyData* drawn() const;
+  bool visible() const;
+  const SurfaceColoring& coloring() const;
+  // The last update may have changed what a colour bar shows.
+  bool colorBarMayHaveChanged() const;
+
+private:
+  bool wantsProxy(const LodSettings& lod) const;
+  void applyClipping();
+
+  ObjectId id_;
+  vtkSmartPointer<vtkPolyData> source_;
+  vtkSmartPointer<vtkPolyData> surface_;
+  vtkMTimeType copiedAt_ = 0; // the source's MTime surface_ was copied at
+  bool clipped_ = true;
+  vtkPlaneCollection* planes_ = nullptr;
+  std::vector<std::unique_ptr<ObjectRepresentation>> representations_;
+  SurfaceRepresentation* surfaceRep_;
+  LodProxyRepresentation* proxy_;
+  PointSampleRepresentation* sample_;
+};
+
+} // namespace qv

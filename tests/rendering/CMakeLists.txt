@@ -1,0 +1,25 @@
+# How a view draws the scene (rendering/), in offscreen views.
+# The level-of-detail proxy while dragging.
+quatview_add_gtest(test_level_of_detail
+  SOURCES test_level_of_detail.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS rendering lod
+  RENDERS)
+vtk_module_autoinit(TARGETS test_level_of_detail MODULES VTK::RenderingOpenGL2)
+
+# The surface mapper builds its triangle indices only when the cells change.
+quatview_add_gtest(test_surface_mapper
+  SOURCES test_surface_mapper.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS rendering fields
+  RENDERS)
+vtk_module_autoinit(TARGETS test_surface_mapper MODULES VTK::RenderingOpenGL2)
+
+# Each view colours its own copy of a surface: the scene's data and the
+# other views are untouched.
+quatview_add_gtest(test_view_coloring
+  SOURCES test_view_coloring.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS rendering fields
+  RENDERS)
+vtk_module_autoinit(TARGETS test_view_coloring MODULES VTK::RenderingOpenGL2)
