@@ -109,6 +109,25 @@ void parseColoring(const QCommandLineParser& parser, const QCommandLineOption& c
 
 } // namespace
 
+ViewOptions AppOptions::viewOptions(ViewOptions base) const {
+  if (grid) {
+    base.grid = true;
+  }
+  if (background) {
+    base.background = *background;
+  }
+  if (parallel) {
+    base.parallel = *parallel;
+  }
+  if (rotation) {
+    base.rotation = *rotation;
+  }
+  if (rotationStep > 0.0) {
+    base.rotationStep = rotationStep;
+  }
+  return base;
+}
+
 AppOptions parseCommandLine(const QStringList& arguments) {
   AppOptions o;
   QCommandLineParser parser;
@@ -182,6 +201,17 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption rotationStep(QStringLiteral("rotation-step"),
                                         QStringLiteral("Degrees an arrow key turns (default 15)."),
                                         QStringLiteral("DEG"));
+  const QCommandLineOption grid(QStringLiteral("grid"),
+                                QStringLiteral("Show the ground grid under the objects."));
+  const QCommandLineOption background(
+      QStringLiteral("background"),
+      QStringLiteral("The background: gradient (quatview's), dark, black, white, #rrggbb\n"
+                     "or R,G,B with components from 0 to 1."),
+      QStringLiteral("NAME"));
+  const QCommandLineOption projection(
+      QStringLiteral("projection"),
+      QStringLiteral("The projection the view starts in: perspective (default) or parallel."),
+      QStringLiteral("KIND"));
   const QCommandLineOption orbit(
       QStringLiteral("orbit"),
       QStringLiteral("Make a closed session that turns the camera 360 degrees about the\n"
@@ -228,11 +258,12 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("log"), QStringLiteral("A logarithmic colour scale (positive values)."));
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
-  for (const auto* opt : {&help,         &version,  &info,        &batch,      &size,     &record,
-                          &play,         &shot,     &dump,        &session,    &frames,   &video,
-                          &fps,          &time,     &saveSession, &paraview,   &pvcc,     &rotation,
-                          &rotationStep, &orbit,    &orbitAxis,   &orbitTurns, &clip,     &colorBy,
-                          &component,    &colormap, &range,       &logScale,   &scalarBar}) {
+  for (const auto* opt :
+       {&help,        &version,  &info,      &batch,      &size,         &record,  &play,
+        &shot,        &dump,     &session,   &frames,     &video,        &fps,     &time,
+        &saveSession, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,    &background,
+        &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy, &component,
+        &colormap,    &range,    &logScale,  &scalarBar}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -320,6 +351,23 @@ AppOptions parseCommandLine(const QStringList& arguments) {
     if (!o.rotation && o.error.isEmpty()) {
       o.error = QStringLiteral("--rotation wants incremental, anchored or turntable, got '%1'")
                     .arg(parser.value(rotation));
+    }
+  }
+  o.grid = parser.isSet(grid);
+  if (parser.isSet(background)) {
+    o.background = parseBackground(parser.value(background).toStdString());
+    if (!o.background && o.error.isEmpty()) {
+      o.error = QStringLiteral("--background wants gradient, dark, black, white, #rrggbb or "
+                               "R,G,B from 0 to 1, got '%1'")
+                    .arg(parser.value(background));
+    }
+  }
+  if (parser.isSet(projection)) {
+    const QString kind = parser.value(projection);
+    if (kind == QLatin1String("parallel") || kind == QLatin1String("perspective")) {
+      o.parallel = kind == QLatin1String("parallel");
+    } else if (o.error.isEmpty()) {
+      o.error = QStringLiteral("--projection wants perspective or parallel, got '%1'").arg(kind);
     }
   }
   if (parser.isSet(orbitAxis)) {

@@ -5,6 +5,7 @@
 #include "inspect/SectionPlane.h"
 #include "math/NavigationMath.h"
 #include "session/OrbitSession.h"
+#include "view/ViewOptions.h"
 
 #include <QSize>
 #include <QString>
@@ -35,17 +36,25 @@ struct AppOptions {
   std::optional<RotationMode>
       rotation;              // --rotation incremental|anchored|turntable (unset: as saved)
   double rotationStep = 0.0; // --rotation-step DEG (0: as saved, 15 by default)
-  double orbit = 0.0;        // --orbit SECONDS: a closed orbit session (0: none)
-  OrbitAxis orbitAxis = OrbitAxis::Up; // --orbit-axis up|x|y|z
-  int orbitTurns = 1;                  // --orbit-turns N
-  double fps = 0.0;                    // --fps N (0: the session's own)
-  double time = -1.0;                  // --time T (negative: not given)
-  std::optional<SectionPlane> clip;    // --clip X,Y,Z,NX,NY,NZ
+  bool grid = false;         // --grid: the ground grid (unset: as saved)
+  std::optional<Background> background; // --background NAME
+  std::optional<bool> parallel;         // --projection parallel|perspective
+  double orbit = 0.0;                   // --orbit SECONDS: a closed orbit session (0: none)
+  OrbitAxis orbitAxis = OrbitAxis::Up;  // --orbit-axis up|x|y|z
+  int orbitTurns = 1;                   // --orbit-turns N
+  double fps = 0.0;                     // --fps N (0: the session's own)
+  double time = -1.0;                   // --time T (negative: not given)
+  std::optional<SectionPlane> clip;     // --clip X,Y,Z,NX,NY,NZ
   // --color-by NAME with --component, --colormap, --range, --log and
   // --scalar-bar: every mesh opened from the command line is coloured so.
   std::optional<Coloring> coloring;
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
+
+  // `base` (the saved view options, or the defaults in batch) with what the
+  // command line says: --grid, --background, --projection, --rotation and
+  // --rotation-step win.
+  ViewOptions viewOptions(ViewOptions base) const;
 
   bool wantsOutputs() const {
     return !screenshot.isEmpty() || !dumpState.isEmpty() || !exportPvcc.isEmpty();

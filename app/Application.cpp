@@ -92,12 +92,7 @@ int runQuatview(int argc, char** argv) {
     window.resize(options.size);
   }
   // The command line wins over the saved settings, for this run and after.
-  if (options.rotation) {
-    window.viewActions()->setRotationMode(*options.rotation);
-  }
-  if (options.rotationStep > 0.0) {
-    window.viewActions()->setRotationStep(options.rotationStep);
-  }
+  window.viewActions()->setOptions(options.viewOptions(window.viewActions()->options()));
   window.show();
   std::unique_ptr<EventRecorder> recorder;
   if (!options.recordEvents.isEmpty()) {

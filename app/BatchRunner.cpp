@@ -180,12 +180,7 @@ int runBatch(const AppOptions& options) {
 
   ViewController& controller = view.controller();
   controller.style()->SetPlaybackMode(true);
-  if (options.rotation) {
-    controller.style()->SetRotationMode(*options.rotation);
-  }
-  if (options.rotationStep > 0.0) {
-    controller.style()->SetRotationStep(options.rotationStep);
-  }
+  controller.applyViewOptions(options.viewOptions(ViewOptions{}), true);
   if (options.clip) {
     scene.setSection(*options.clip);
   }

@@ -14,6 +14,7 @@
 #   quatview_meshio   meshio/   loading, writing, statistics
 #   quatview_compute  compute/  fields computed from the geometry
 #   quatview_scene    scene/    the objects on screen, their edits, a session's objects
+#   quatview_view     view/     how a view shows the scene, as a value (ViewOptions)
 #   quatview_batch    batch/    event logs, the state dump, the info command
 #   quatview_paraview paraview/ the pvbatch hand-off
 #   quatview_data     all of them (an interface library for the layers above)
@@ -155,6 +156,12 @@ target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_compute qua
   quatview_session quatview_mesh quatview_fields)
 quatview_target_options(quatview_scene)
 
+add_library(quatview_view STATIC
+  view/ViewOptions.cpp
+)
+target_link_libraries(quatview_view PUBLIC quatview_math quatview_scene)
+quatview_target_options(quatview_view)
+
 add_library(quatview_batch STATIC
   batch/EventLog.cpp
   batch/StateDump.cpp
@@ -171,7 +178,7 @@ quatview_target_options(quatview_paraview)
 
 # Everything below the rendering, for the layers above.
 add_library(quatview_data INTERFACE)
-target_link_libraries(quatview_data INTERFACE quatview_batch quatview_paraview quatview_scene
+target_link_libraries(quatview_data INTERFACE quatview_batch quatview_paraview quatview_view quatview_scene
   quatview_meshio quatview_compute quatview_formats quatview_mesh)
 
 # The pvbatch script is a Python file of its own (tools can read and check

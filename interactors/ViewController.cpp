@@ -137,6 +137,21 @@ void ViewController::updateObject(std::size_t index) {
   }
 }
 
+void ViewController::applyViewOptions(const ViewOptions& o, bool projectionToo) {
+  viewOptions_ = o;
+  style_->SetSpinEnabled(o.spin);
+  if (style_->GetRotationMode() != o.rotation) {
+    style_->SetRotationMode(o.rotation); // the turntable takes the view's up as its axis now
+  }
+  style_->SetRotationStep(o.rotationStep);
+  sceneRenderer_->setLodThreshold(o.levelOfDetail ? SceneRenderer::kDefaultLodThreshold : 0);
+  sceneRenderer_->setGridVisible(o.grid);
+  sceneRenderer_->setBackground(o.background.bottom, o.background.top);
+  if (projectionToo && style_->GetCameraState().parallel != o.parallel) {
+    style_->SetParallelProjection(o.parallel);
+  }
+}
+
 void ViewController::resetView() {
   style_->SetCurrentRenderer(renderer_);
   style_->ResetView();

@@ -9,6 +9,7 @@
 #include "ObjectManipulator.h"
 #include "batch/StateDump.h"
 #include "scene/Scene.h"
+#include "view/ViewOptions.h"
 
 #include <vtkSmartPointer.h>
 #include <vtkWeakPointer.h>
@@ -54,6 +55,13 @@ public:
   // Camera (as the VTK camera holds it), view size, mode and selection.
   StateSnapshot snapshot() const;
 
+  // The grid, background, rotation mode and step, spin and level of detail
+  // (the axes are the window's: RenderView). The projection is set only
+  // with `projectionToo` (a view's start: o changes each view's own after).
+  void applyViewOptions(const ViewOptions& options, bool projectionToo = false);
+  // The options as last applied (an export takes its view's).
+  const ViewOptions& viewOptions() const { return viewOptions_; }
+
   vtkRenderer* renderer() const;
   SceneRenderer& sceneRenderer() const { return *sceneRenderer_; }
   vtkQuatviewTrackballStyle* style() const;
@@ -73,6 +81,7 @@ private:
   Scene* scene_ = nullptr;
   std::optional<CameraState> autoFramed_; // the camera after the last automatic framing
   bool wasEmpty_ = true;
+  ViewOptions viewOptions_;
 };
 
 } // namespace qv

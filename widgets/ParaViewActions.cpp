@@ -24,7 +24,6 @@
 #include <QStatusBar>
 
 #include <filesystem>
-#include <tuple>
 
 namespace qv {
 namespace fs = std::filesystem;
@@ -66,8 +65,9 @@ bool ParaViewActions::exportScript(const QString& dir) {
   opts.width = size[0];
   opts.height = size[1];
   // As the view shows it.
-  std::tie(opts.backgroundBottom, opts.backgroundTop) =
-      area_->activeView()->controller().sceneRenderer().background();
+  const Background& background = area_->activeView()->controller().viewOptions().background;
+  opts.backgroundBottom = background.bottom;
+  opts.backgroundTop = background.top;
   s.meshes.clear();
   if (document_->scene().section() != SectionPlane{}) {
     opts.clip = document_->scene().section(); // as the view shows it, where the session keys none

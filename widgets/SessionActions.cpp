@@ -283,11 +283,7 @@ bool SessionActions::exportReplay(const QString& target, bool isVideo, double fp
     view.controller().syncScene(scene);
     view.controller().style()->SetCameraState(active->controller().style()->GetCameraState());
     // The export looks like the view: its background and grid.
-    const SceneRenderer& from = active->controller().sceneRenderer();
-    SceneRenderer& to = view.controller().sceneRenderer();
-    const auto [bottom, top] = from.background();
-    to.setBackground(bottom, top);
-    to.setGridVisible(from.gridVisible());
+    view.controller().applyViewOptions(active->controller().viewOptions());
     auto onFrame = [&](int done, int total) {
       progress.setMaximum(total);
       progress.setValue(done);

@@ -15,6 +15,7 @@
 #include <QInputDialog>
 #include <QMenu>
 #include <QSettings>
+#include <QSignalBlocker>
 
 #include <algorithm>
 
@@ -122,7 +123,7 @@ void ViewActions::populate(QMenu* menu) {
   for (const auto& [label, mode] : modes) {
     QAction* a = rotation->addAction(tr(label));
     a->setCheckable(true);
-    a->setChecked(mode == rotationMode_);
+    a->setChecked(mode == options_.rotation);
     a->setData(static_cast<int>(mode));
     a->setObjectName(QStringLiteral("actionRotation") +
                      QString::fromStdString(rotationModeName(mode)));
@@ -135,53 +136,65 @@ void ViewActions::populate(QMenu* menu) {
     bool ok = false;
     const double step =
         QInputDialog::getDouble(nullptr, tr("Arrow Key Step"), tr("Degrees per arrow key press:"),
-                                rotationStep_, 0.01, 180.0, 2, &ok);
+                                options_.rotationStep, 0.01, 180.0, 2, &ok);
     if (ok) {
       setRotationStep(step);
     }
   });
   spin_ = menu->addAction(tr("&Spin After Release"));
   spin_->setCheckable(true);
-  spin_->setChecked(true);
-  connect(spin_, &QAction::toggled, this, [this] { applyToViews(); });
+  spin_->setChecked(options_.spin);
+  connect(spin_, &QAction::toggled, this, [this](bool on) {
+    options_.spin = on;
+    applyToViews();
+  });
   lod_ = menu->addAction(tr("Simplify Big Meshes While &Dragging"));
   lod_->setCheckable(true);
-  lod_->setChecked(true);
+  lod_->setChecked(options_.levelOfDetail);
   lod_->setToolTip(tr("Meshes of more than 400k triangles are drawn with a 200k-triangle proxy "
                       "while the mouse drags; full resolution when it stops"));
-  connect(lod_, &QAction::toggled, this, [this] { applyToViews(); });
+  connect(lod_, &QAction::toggled, this, [this](bool on) {
+    options_.levelOfDetail = on;
+    applyToViews();
+  });
   grid_ = menu->addAction(tr("Ground &Grid"));
   grid_->setCheckable(true);
-  connect(grid_, &QAction::toggled, this, [this] { applyToViews(); });
+  grid_->setChecked(options_.grid);
+  connect(grid_, &QAction::toggled, this, [this](bool on) {
+    options_.grid = on;
+    applyToViews();
+  });
   QMenu* background = menu->addMenu(tr("Back&ground"));
   backgrounds_ = new QActionGroup(this);
-  const std::pair<const char*, const char*> kinds2[] = {{"&Gradient", "gradient"},
-                                                        {"&Dark", "#202226"},
-                                                        {"&Black", "#000000"},
-                                                        {"&White", "#ffffff"}};
+  // The names parseBackground() knows (--background takes them too).
+  const std::pair<const char*, const char*> kinds2[] = {
+      {"&Gradient", "gradient"}, {"&Dark", "dark"}, {"&Black", "black"}, {"&White", "white"}};
   for (const auto& [label, name] : kinds2) {
     QAction* a = background->addAction(tr(label));
     a->setCheckable(true);
-    a->setData(QString::fromLatin1(name));
+    a->setData(QString::fromStdString(backgroundName(*parseBackground(name))));
     backgrounds_->addAction(a);
     const QString n = QString::fromLatin1(name);
     connect(a, &QAction::triggered, this, [this, n] { setBackground(n); });
   }
   background->addAction(tr("&Colour..."), this, [this] {
-    const QColor c = QColorDialog::getColor(QColor(background_), nullptr, tr("Background"));
+    const QColor c = QColorDialog::getColor(QColor(this->background()), nullptr, tr("Background"));
     if (c.isValid()) {
       setBackground(c.name());
     }
   });
   axes_ = menu->addAction(tr("Orientation &Axes"));
   axes_->setCheckable(true);
-  axes_->setChecked(true);
-  connect(axes_, &QAction::toggled, this, [this] { applyToViews(); });
+  axes_->setChecked(options_.axes);
+  connect(axes_, &QAction::toggled, this, [this](bool on) {
+    options_.axes = on;
+    applyToViews();
+  });
   menu->addSeparator();
 }
 
 void ViewActions::setRotationMode(RotationMode mode) {
-  rotationMode_ = mode;
+  options_.rotation = mode;
   if (QAction* a = rotationModeAction(mode)) {
     a->setChecked(true);
   }
@@ -201,32 +214,49 @@ QAction* ViewActions::rotationModeAction(RotationMode mode) const {
 }
 
 void ViewActions::setRotationStep(double degrees) {
-  rotationStep_ = std::clamp(degrees, 0.01, 180.0);
+  options_.rotationStep = std::clamp(degrees, 0.01, 180.0);
   applyToViews();
 }
 
-void ViewActions::applyToViews() {
+void ViewActions::applyToViews(bool projectionToo) {
   for (int i = 0; i < area_->viewCount(); ++i) {
     RenderView* v = area_->view(i);
-    vtkQuatviewTrackballStyle* style = v->controller().style();
-    style->SetSpinEnabled(spin_->isChecked());
-    if (style->GetRotationMode() != rotationMode_) {
-      style->SetRotationMode(rotationMode_); // the turntable takes the view's up as its axis now
-    }
-    style->SetRotationStep(rotationStep_);
-    SceneRenderer& scene = v->controller().sceneRenderer();
-    scene.setLodThreshold(lod_->isChecked() ? SceneRenderer::kDefaultLodThreshold : 0);
-    scene.setGridVisible(grid_->isChecked());
-    if (background_ == QLatin1String("gradient")) {
-      scene.setBackground(kDefaultBackgroundBottom, kDefaultBackgroundTop);
-    } else {
-      const QColor c(background_);
-      const Vec3 v(c.redF(), c.greenF(), c.blueF());
-      scene.setBackground(v, v);
-    }
-    v->setOrientationMarkerVisible(axes_->isChecked());
+    v->controller().applyViewOptions(options_, projectionToo);
+    v->setOrientationMarkerVisible(options_.axes);
   }
   area_->renderAll();
+}
+
+void ViewActions::setOptions(const ViewOptions& options) {
+  options_ = options;
+  // The menu shows them; its signals would apply them one by one.
+  for (auto [action, on] : {std::pair{spin_, options.spin},
+                            {lod_, options.levelOfDetail},
+                            {grid_, options.grid},
+                            {axes_, options.axes}}) {
+    if (action) {
+      const QSignalBlocker block(action);
+      action->setChecked(on);
+    }
+  }
+  if (QAction* a = rotationModeAction(options.rotation)) {
+    a->setChecked(true);
+  }
+  syncBackground();
+  applyToViews(true); // and the projection
+}
+
+QString ViewActions::background() const {
+  return QString::fromStdString(backgroundName(options_.background));
+}
+
+void ViewActions::syncBackground() {
+  if (!backgrounds_) {
+    return;
+  }
+  for (QAction* a : backgrounds_->actions()) {
+    a->setChecked(a->data().toString() == background());
+  }
 }
 
 void ViewActions::syncFromView() {
@@ -243,12 +273,9 @@ void ViewActions::syncFromView() {
 }
 
 void ViewActions::setBackground(const QString& name) {
-  background_ = (name == QLatin1String("gradient") || QColor(name).isValid())
-                    ? name
-                    : QStringLiteral("gradient"); // an unreadable setting
-  for (QAction* a : backgrounds_->actions()) {
-    a->setChecked(a->data().toString() == background_);
-  }
+  // An unreadable setting: quatview's gradient.
+  options_.background = parseBackground(name.toStdString()).value_or(Background{});
+  syncBackground();
   applyToViews();
 }
 
@@ -302,27 +329,32 @@ QAction* ViewActions::displayAction(const QString& text) const {
 }
 
 void ViewActions::readSettings(const QSettings& settings) {
-  spinAction()->setChecked(settings.value(QStringLiteral("view/spin"), true).toBool());
-  lodAction()->setChecked(settings.value(QStringLiteral("view/levelOfDetail"), true).toBool());
-  gridAction()->setChecked(settings.value(QStringLiteral("view/grid"), false).toBool());
-  setBackground(
-      settings.value(QStringLiteral("view/background"), QStringLiteral("gradient")).toString());
+  ViewOptions o;
+  o.spin = settings.value(QStringLiteral("view/spin"), true).toBool();
+  o.levelOfDetail = settings.value(QStringLiteral("view/levelOfDetail"), true).toBool();
+  o.grid = settings.value(QStringLiteral("view/grid"), false).toBool();
+  o.background =
+      parseBackground(settings.value(QStringLiteral("view/background")).toString().toStdString())
+          .value_or(Background{}); // unset or unreadable: the gradient
+  o.rotation = rotationModeFromName(
+                   settings.value(QStringLiteral("view/rotationMode")).toString().toStdString())
+                   .value_or(RotationMode::Incremental);
+  o.rotationStep =
+      std::clamp(settings.value(QStringLiteral("view/rotationStep"), 15.0).toDouble(), 0.01, 180.0);
+  o.axes = options_.axes; // not kept between runs
   linkAction()->setChecked(settings.value(QStringLiteral("view/linked"), true).toBool());
-  const auto mode = rotationModeFromName(
-      settings.value(QStringLiteral("view/rotationMode")).toString().toStdString());
-  setRotationMode(mode.value_or(RotationMode::Incremental));
-  setRotationStep(settings.value(QStringLiteral("view/rotationStep"), 15.0).toDouble());
+  setOptions(o);
 }
 
 void ViewActions::writeSettings(QSettings& settings) const {
-  settings.setValue(QStringLiteral("view/spin"), spinAction()->isChecked());
-  settings.setValue(QStringLiteral("view/levelOfDetail"), lodAction()->isChecked());
-  settings.setValue(QStringLiteral("view/grid"), gridAction()->isChecked());
+  settings.setValue(QStringLiteral("view/spin"), options_.spin);
+  settings.setValue(QStringLiteral("view/levelOfDetail"), options_.levelOfDetail);
+  settings.setValue(QStringLiteral("view/grid"), options_.grid);
   settings.setValue(QStringLiteral("view/background"), background());
   settings.setValue(QStringLiteral("view/linked"), linkAction()->isChecked());
   settings.setValue(QStringLiteral("view/rotationMode"),
-                    QString::fromStdString(rotationModeName(rotationMode())));
-  settings.setValue(QStringLiteral("view/rotationStep"), rotationStep());
+                    QString::fromStdString(rotationModeName(options_.rotation)));
+  settings.setValue(QStringLiteral("view/rotationStep"), options_.rotationStep);
 }
 
 } // namespace qv

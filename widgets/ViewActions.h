@@ -4,6 +4,7 @@
 // background, orientation axes. Acts on the
 // active view (and the current object for display styles).
 #include "math/NavigationMath.h"
+#include "view/ViewOptions.h"
 
 #include <QObject>
 #include <QString>
@@ -37,18 +38,25 @@ public:
   QAction* parallelAction() const { return parallel_; }
   QAction* layoutAction(int i) const;
 
-  // Reapplies spin and projection to every view (after a layout change).
-  void applyToViews();
+  // Applies the options to every view (after a layout change: to the new
+  // ones), the projection too when asked.
+  void applyToViews(bool projectionToo = false);
   // Ticks the checkable actions after the active view's state (projection,
   // axes, layout) changed some other way.
   void syncFromView();
   QAction* axesAction() const { return axes_; }
 
+  // What the menu's options say, as one value (view/ViewOptions.h), applied
+  // to every view; setOptions() also sets each view's projection (at start:
+  // the settings, then the command line).
+  const ViewOptions& options() const { return options_; }
+  void setOptions(const ViewOptions& options);
+
   // View > Rotation Mode (every view) and the arrow keys' step in degrees.
-  RotationMode rotationMode() const { return rotationMode_; }
+  RotationMode rotationMode() const { return options_.rotation; }
   void setRotationMode(RotationMode mode);
   QAction* rotationModeAction(RotationMode mode) const;
-  double rotationStep() const { return rotationStep_; }
+  double rotationStep() const { return options_.rotationStep; }
   void setRotationStep(double degrees);
 
   // Ticks Display Style after the current object (its representation,
@@ -61,12 +69,14 @@ public:
   void readSettings(const QSettings& settings);
   void writeSettings(QSettings& settings) const;
 
-  // "gradient" (quatview's), or a colour as "#rrggbb"; for QSettings.
-  QString background() const { return background_; }
+  // "gradient" (quatview's), or a colour as "#rrggbb" (backgroundName());
+  // set by any name parseBackground() reads.
+  QString background() const;
   void setBackground(const QString& name);
 
 private:
   void setDisplay(const std::function<void(struct DisplayStyle&)>& edit);
+  void syncBackground();
 
   ViewArea* area_;
   SceneDocument* document_;
@@ -79,7 +89,6 @@ private:
   QAction* parallel_ = nullptr;
   QAction* axes_ = nullptr;
   QActionGroup* backgrounds_ = nullptr;
-  QString background_ = QStringLiteral("gradient");
   QActionGroup* layouts_ = nullptr;
   QActionGroup* representations_ = nullptr;
   QActionGroup* shading_ = nullptr;
@@ -88,8 +97,7 @@ private:
   QAction* normals_ = nullptr;
   QAction* bounds_ = nullptr;
   QActionGroup* rotationModes_ = nullptr;
-  RotationMode rotationMode_ = RotationMode::Incremental;
-  double rotationStep_ = 15.0;
+  ViewOptions options_;
 };
 
 } // namespace qv

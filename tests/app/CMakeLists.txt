@@ -55,3 +55,10 @@ quatview_add_gtest(test_e2e_fields
   LABELS e2e fields
   RENDERS)
 add_dependencies(test_e2e_fields quatview)
+
+# --grid, --background and --projection in batch renders.
+quatview_add_gtest(test_e2e_view_options
+  SOURCES test_batch_view_options.cpp
+  LIBS nlohmann_json::nlohmann_json VTK::IOImage
+  LABELS e2e
+  RENDERS)

@@ -41,22 +41,6 @@ const char* kPyramid = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
 const char* kBox = "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
                    "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
 
-// Starts the window (not batch) with `args`, waits until it has written
-// --dump-state, then closes it. The settings stay in the test's folder.
-RunResult runWindowUntilDumped(const TempDir& dir, const std::vector<std::string>& args,
-                               const std::string& state) {
-  std::string cmd =
-      "cd " + shellQuote(dir.path().string()) + " && HOME=" + shellQuote(dir.path().string()) +
-      " XDG_CONFIG_HOME=" + shellQuote(dir.file("config")) + " " + shellQuote(QUATVIEW_EXECUTABLE);
-  for (const std::string& a : args) {
-    cmd += " " + shellQuote(a);
-  }
-  cmd += " --dump-state " + shellQuote(state) + " & pid=$!; for i in $(seq 300); do [ -s " +
-         shellQuote(state) + " ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.1; done; " +
-         "kill $pid 2>/dev/null; wait $pid; exit 0";
-  return runShell(cmd);
-}
-
 } // namespace
 
 TEST(DesktopLaunch, ExecLineOpensTheMeshesAndTheSessionAFileManagerHandsOver) {

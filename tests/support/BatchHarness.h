@@ -150,6 +150,22 @@ private:
   std::string text_;
 };
 
+// Starts the window (not batch) with `args`, waits until it has written
+// --dump-state, then closes it. The settings stay in the test's folder.
+inline RunResult runWindowUntilDumped(const TempDir& dir, const std::vector<std::string>& args,
+                                      const std::string& state) {
+  std::string cmd =
+      "cd " + shellQuote(dir.path().string()) + " && HOME=" + shellQuote(dir.path().string()) +
+      " XDG_CONFIG_HOME=" + shellQuote(dir.file("config")) + " " + shellQuote(QUATVIEW_EXECUTABLE);
+  for (const std::string& a : args) {
+    cmd += " " + shellQuote(a);
+  }
+  cmd += " --dump-state " + shellQuote(state) + " & pid=$!; for i in $(seq 300); do [ -s " +
+         shellQuote(state) + " ] && break; kill -0 $pid 2>/dev/null || break; sleep 0.1; done; " +
+         "kill $pid 2>/dev/null; wait $pid; exit 0";
+  return runShell(cmd);
+}
+
 // Plays `log` in an 800x600 batch view (with `extra` options) and returns
 // the dumped state; the log and the state are kept in `dir` under `tag`.
 inline nlohmann::json playAndDump(const TempDir& dir, const EventLogBuilder& log,

@@ -3,8 +3,11 @@
 // without hanging, and real X input through xdotool (XTest), the way a
 // person's mouse and keyboard reach the window.
 #include "MainWindow.h"
+#include "RenderView.h"
 #include "SceneDocument.h"
 #include "SessionController.h"
+
+#include <QVTKOpenGLNativeWidget.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -151,6 +154,18 @@ public:
     return run({QStringLiteral("type"), QStringLiteral("--delay"), QStringLiteral("15"), text});
   }
 };
+
+// A key press as Qt delivers it to the focused view: through the shortcut
+// map first (QTest does as the event loop does), then the widget.
+inline void keyInView(TestWindow& w, Qt::Key key, Qt::KeyboardModifiers mods) {
+  // Window shortcuts act in the active window only.
+  w.window.activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(&w.window));
+  QWidget* vtk = w.window.activeView()->vtkWidget();
+  vtk->setFocus(Qt::OtherFocusReason);
+  QTest::keyClick(vtk, key, mods);
+  QTest::qWait(50);
+}
 
 inline TestWindow::~TestWindow() {
   document.undoStack()->setClean(); // no "quit anyway?" question

@@ -1,0 +1,52 @@
+#pragma once
+// How a view shows the scene, as one plain value: the grid, the background,
+// the projection views start in, the trackball's rotation mode and step,
+// spin, level of detail and the orientation axes. The window's View menu
+// edits one (widgets/ViewActions) and applies it to every view; batch mode
+// makes one from the command line (--grid, --background, --rotation, ...);
+// an export takes the value of the view it exports. Applied by
+// ViewController::applyViewOptions.
+#include "math/MathTypes.h"
+#include "math/NavigationMath.h"
+#include "scene/SceneLook.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace qv {
+
+// A vertical gradient from bottom to top, or one colour when they are equal.
+struct Background {
+  Vec3 bottom = kDefaultBackgroundBottom;
+  Vec3 top = kDefaultBackgroundTop;
+  bool operator==(const Background& o) const { return bottom == o.bottom && top == o.top; }
+  bool operator!=(const Background& o) const { return !(*this == o); }
+};
+
+struct ViewOptions {
+  bool grid = false;
+  Background background;
+  bool parallel = false; // the projection a view starts in (o toggles a view's own)
+  RotationMode rotation = RotationMode::Incremental;
+  double rotationStep = 15.0; // degrees an arrow key turns
+  bool spin = true;           // a drag released while moving keeps turning
+  bool levelOfDetail = true;  // big meshes are drawn with a proxy while dragging
+  bool axes = true;           // the orientation axes in a corner (the window's views)
+
+  bool operator==(const ViewOptions& o) const {
+    return grid == o.grid && background == o.background && parallel == o.parallel &&
+           rotation == o.rotation && rotationStep == o.rotationStep && spin == o.spin &&
+           levelOfDetail == o.levelOfDetail && axes == o.axes;
+  }
+  bool operator!=(const ViewOptions& o) const { return !(*this == o); }
+};
+
+// A background by name: "gradient" (quatview's), "dark", "black", "white",
+// "#rrggbb", or "r,g,b" with components in [0, 1]. Unset for anything else.
+std::optional<Background> parseBackground(std::string_view text);
+// "gradient" for quatview's, else "#rrggbb" of the bottom colour (as the
+// settings and --background spell it).
+std::string backgroundName(const Background& b);
+
+} // namespace qv

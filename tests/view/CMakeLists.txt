@@ -1,0 +1,5 @@
+# View options as values (data/view).
+quatview_add_gtest(test_view
+  SOURCES test_view_options.cpp
+  LIBS quatview_view
+  LABELS unit)
