@@ -5,7 +5,6 @@
 #include "FrameExporter.h"
 #include "InspectionTools.h"
 #include "OffscreenView.h"
-#include "QuatviewEvents.h"
 #include "SceneRenderer.h"
 #include "Screenshot.h"
 #include "SessionPlayback.h"
@@ -25,7 +24,6 @@
 #include "session/SessionJson.h"
 #include "vtkQuatviewTrackballStyle.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
 
 #include <QFileInfo>
@@ -93,17 +91,6 @@ bool finishBuilds(Scene& scene, const std::vector<std::string>& files) {
 
 // K in a played log: a key frame at the timeline's cursor, which then moves
 // on by the session's spacing.
-struct KeyframeCollector {
-  Session* session;
-  const ViewController* view;
-  const Scene* scene;
-  double cursor;
-  static void onRequest(vtkObject*, unsigned long, void* clientData, void*) {
-    auto* self = static_cast<KeyframeCollector*>(clientData);
-    addKeyframe(*self->session, captureKeyframe(self->cursor, *self->view, *self->scene));
-    self->cursor += self->session->keyframeSpacing;
-  }
-};
 } // namespace
 
 int runBatch(const AppOptions& options) {
@@ -212,11 +199,14 @@ int runBatch(const AppOptions& options) {
   };
   controller.inspection().setEdits(std::move(edits));
 
-  KeyframeCollector collector{&session, &controller, &scene, nextKeyframeTime(session)};
-  auto onKey = vtkSmartPointer<vtkCallbackCommand>::New();
-  onKey->SetClientData(&collector);
-  onKey->SetCallback(&KeyframeCollector::onRequest);
-  controller.style()->AddObserver(AddKeyframeRequestEvent, onKey);
+  // k in a played log adds a key frame, spaced as the window's; h has no
+  // overlay to show in a batch picture.
+  double keyTime = nextKeyframeTime(session);
+  controller.style()->GetCommands().add("add_keyframe", [&] {
+    addKeyframe(session, captureKeyframe(keyTime, controller, scene));
+    keyTime += session.keyframeSpacing;
+  });
+  controller.style()->GetCommands().add("toggle_help", [] {});
 
   std::unique_ptr<EventRecorder> recorder;
   if (!options.recordEvents.isEmpty()) {

@@ -10,6 +10,9 @@ function(quatview_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
     # GCC 12 reports maybe-uninitialized inside OpenMesh's property templates
     # once they are inlined into our code (a known false positive there).
-    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
+    # __FILE__ (VTK's warning macros name it) relative to the tree: the
+    # package names no build machine's path, and builds are reproducible.
+    -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
   target_compile_definitions(${target} PRIVATE QUATVIEW_VERSION="${PROJECT_VERSION}")
 endfunction()

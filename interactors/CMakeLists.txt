@@ -8,6 +8,8 @@ add_library(quatview_interactors STATIC
   SurfaceProbe.cpp
   InspectionTools.cpp
   KeyBindings.cpp
+  CommandRegistry.cpp
+  CameraCommands.cpp
   EventRecorder.cpp
   EventPlayer.cpp
   ViewController.cpp

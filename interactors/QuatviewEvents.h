@@ -1,6 +1,7 @@
 #pragma once
 // App-level events the interaction style re-emits instead of doing app work
-// itself (f3d's pattern). Observers in widgets/ and app/ act on them.
+// itself (f3d's pattern). Observers in widgets/ and app/ act on them. Keys
+// run named commands (CommandRegistry.h) instead of events of their own.
 #include <vtkCommand.h>
 
 namespace qv {
@@ -10,14 +11,6 @@ enum QuatviewEvent : unsigned long {
   InteractionEndedEvent,                            // a drag finished (one undo step)
   ObjectChangedEvent,                               // the selected object's matrix changed
   PickModeChangedEvent,                             // camera <-> object mode
-  AddKeyframeRequestEvent,                          // K
-  HelpToggleRequestEvent,                           // h or ?
-  PickToggleRequestEvent,                           // P
-  ReleasePickRequestEvent,                          // Esc
-  SectionToggleRequestEvent,                        // c
-  SectionFlipRequestEvent,                          // Shift+C
-  MeasureRequestEvent,                              // m
-  ProbeToggleRequestEvent,                          // v
 };
 
 } // namespace qv

@@ -23,11 +23,7 @@ ViewController::ViewController(vtkRenderer* renderer)
   inspection_ = std::make_unique<InspectionTools>(renderer_, *sceneRenderer_, *objectMode_, style_);
   styleObserver_->SetClientData(this);
   styleObserver_->SetCallback(&ViewController::onStyleEvent);
-  for (unsigned long e :
-       {PickToggleRequestEvent, ReleasePickRequestEvent, SectionToggleRequestEvent,
-        SectionFlipRequestEvent, MeasureRequestEvent, ProbeToggleRequestEvent}) {
-    style_->AddObserver(e, styleObserver_);
-  }
+  addCommands();
   // The probe reads what is under a cursor that moves with no button down.
   hoverObserver_->SetClientData(this);
   hoverObserver_->SetCallback([](vtkObject*, unsigned long, void* clientData, void*) {
@@ -46,6 +42,10 @@ ViewController::ViewController(vtkRenderer* renderer)
 
 ViewController::~ViewController() {
   style_->RemoveObserver(styleObserver_);
+  for (const char* name :
+       {"pick", "release", "toggle_section", "flip_section", "measure", "toggle_probe"}) {
+    style_->GetCommands().remove(name); // the style may outlive this (its interactor holds it)
+  }
   if (interactor_) {
     interactor_->RemoveObserver(hoverObserver_);
   }
@@ -67,36 +67,48 @@ void ViewController::setStepCallback(ObjectManipulator::StepCallback cb) {
 
 void ViewController::onStyleEvent(vtkObject*, unsigned long eventId, void* clientData, void*) {
   auto* self = static_cast<ViewController*>(clientData);
-  vtkRenderWindowInteractor* iren = self->style_->GetInteractor();
   if (eventId == vtkCommand::StartInteractionEvent || eventId == vtkCommand::EndInteractionEvent) {
     self->sceneRenderer_->setInteracting(eventId == vtkCommand::StartInteractionEvent);
-  } else if (eventId == PickToggleRequestEvent && iren) {
-    const int* pos = iren->GetEventPosition();
-    if (self->objectMode_->togglePick(pos[0], pos[1])) {
-      iren->Render();
-    }
-  } else if (eventId == ReleasePickRequestEvent) {
-    self->inspection_->cancelMeasurement();
-    if (self->objectMode_->active()) {
-      self->objectMode_->release();
-      if (iren) {
+  }
+}
+
+void ViewController::addCommands() {
+  CommandRegistry& commands = style_->GetCommands();
+  // At the cursor: where the key was pressed.
+  auto cursor = [this](auto act) {
+    return [this, act] {
+      if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
+        const int* pos = iren->GetEventPosition();
+        act(iren, pos[0], pos[1]);
+      }
+    };
+  };
+  commands.add("pick", cursor([this](vtkRenderWindowInteractor* iren, int x, int y) {
+                 if (objectMode_->togglePick(x, y)) {
+                   iren->Render();
+                 }
+               }));
+  commands.add("release", [this] {
+    inspection_->cancelMeasurement();
+    if (objectMode_->active()) {
+      objectMode_->release();
+      if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
         iren->Render();
       }
     }
-  } else if (eventId == SectionToggleRequestEvent) {
-    self->inspection_->toggleSection();
-  } else if (eventId == SectionFlipRequestEvent) {
-    self->inspection_->flipSection();
-  } else if (eventId == MeasureRequestEvent && iren) {
-    const int* pos = iren->GetEventPosition();
-    self->inspection_->measureAt(pos[0], pos[1]);
-  } else if (eventId == ProbeToggleRequestEvent) {
-    self->inspection_->setProbe(!self->inspection_->probing());
-    if (iren) {
+  });
+  commands.add("toggle_section", [this] { inspection_->toggleSection(); });
+  commands.add("flip_section", [this] { inspection_->flipSection(); });
+  commands.add("measure", cursor([this](vtkRenderWindowInteractor*, int x, int y) {
+                 inspection_->measureAt(x, y);
+               }));
+  commands.add("toggle_probe", [this] {
+    inspection_->setProbe(!inspection_->probing());
+    if (vtkRenderWindowInteractor* iren = style_->GetInteractor()) {
       const int* pos = iren->GetEventPosition();
-      self->inspection_->hover(pos[0], pos[1]);
+      inspection_->hover(pos[0], pos[1]);
     }
-  }
+  });
 }
 
 void ViewController::attach(vtkRenderWindowInteractor* interactor) {

@@ -67,6 +67,8 @@ public:
   vtkQuatviewTrackballStyle* style() const;
 
 private:
+  // The inspection and object-mode commands of the keys (CommandRegistry.h).
+  void addCommands();
   static void onStyleEvent(vtkObject* caller, unsigned long eventId, void* clientData,
                            void* callData);
 

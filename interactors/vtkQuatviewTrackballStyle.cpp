@@ -1,6 +1,6 @@
 #include "vtkQuatviewTrackballStyle.h"
 
-#include "KeyBindings.h"
+#include "CameraCommands.h"
 #include "QuatviewEvents.h"
 #include "SurfacePick.h"
 #include "TrackballTarget.h"
@@ -39,6 +39,7 @@ constexpr double kWheelFactor = 0.9;
 
 vtkQuatviewTrackballStyle::vtkQuatviewTrackballStyle() {
   this->UseTimers = 0;
+  qv::addCameraCommands(this->Commands, *this);
 }
 
 vtkQuatviewTrackballStyle::~vtkQuatviewTrackballStyle() = default;
@@ -315,16 +316,28 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDown() {
     this->OnLeftButtonDoubleClick(); // Qt's adapter reports a double click as a repeat
     return;
   }
-  if (this->Interactor->GetShiftKey()) {
-    this->StartGesture(VTKIS_PAN);
-  } else if (this->Interactor->GetControlKey()) {
-    this->StartGesture(VTKIS_DOLLY);
-  } else if (this->Interactor->GetAltKey() &&
-             this->Rotation.mode() != qv::RotationMode::Turntable) {
-    this->StartGesture(VTKIS_SPIN); // a roll would tilt the turntable's up axis
-  } else {
-    this->StartGesture(VTKIS_ROTATE);
+  this->StartGestureOf(qv::MouseButton::Left);
+}
+
+const qv::GestureBinding* vtkQuatviewTrackballStyle::GestureOf(qv::MouseButton button) const {
+  return qv::findGestureBinding(button, this->Interactor->GetShiftKey() != 0,
+                                this->Interactor->GetControlKey() != 0,
+                                this->Interactor->GetAltKey() != 0);
+}
+
+void vtkQuatviewTrackballStyle::StartGestureOf(qv::MouseButton button) {
+  const qv::GestureBinding* g = this->Interactor ? this->GestureOf(button) : nullptr;
+  if (!g || g->gesture == qv::Gesture::Orbit) {
+    return; // a click, not a drag
   }
+  using G = qv::Gesture;
+  // A roll would tilt the turntable's up axis: there the drag rotates.
+  const bool roll = g->gesture == G::Roll && this->Rotation.mode() != qv::RotationMode::Turntable;
+  const bool zoom = g->gesture == G::Zoom || g->gesture == G::ZoomToCursor;
+  this->StartGesture(roll                   ? VTKIS_SPIN
+                     : g->gesture == G::Pan ? VTKIS_PAN
+                     : zoom                 ? VTKIS_DOLLY
+                                            : VTKIS_ROTATE);
 }
 
 void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
@@ -352,13 +365,13 @@ void vtkQuatviewTrackballStyle::OnLeftButtonUp() {
 }
 
 void vtkQuatviewTrackballStyle::OnMiddleButtonDown() {
-  this->StartGesture(VTKIS_DOLLY);
+  this->StartGestureOf(qv::MouseButton::Middle);
 }
 void vtkQuatviewTrackballStyle::OnMiddleButtonUp() {
   this->EndGesture();
 }
 void vtkQuatviewTrackballStyle::OnRightButtonDown() {
-  this->StartGesture(VTKIS_PAN);
+  this->StartGestureOf(qv::MouseButton::Right);
 }
 void vtkQuatviewTrackballStyle::OnRightButtonUp() {
   this->EndGesture();
@@ -376,8 +389,9 @@ void vtkQuatviewTrackballStyle::WheelStep(double factor) {
   this->StopAnimation(false); // the step draws the next frame
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
+  const qv::GestureBinding* g = this->GestureOf(qv::MouseButton::Wheel);
   int w = 0, h = 0;
-  if (this->Interactor->GetControlKey() && !this->Target && this->ViewSize(w, h)) {
+  if (g && g->gesture == qv::Gesture::ZoomToCursor && !this->Target && this->ViewSize(w, h)) {
     // Towards the cursor: the point at L's depth under it stays there.
     const int* origin = this->CurrentRenderer->GetOrigin();
     this->State_ = qv::zoomTowards(this->State_, factor, pos[0] - origin[0] - w / 2.0,
@@ -400,7 +414,11 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDoubleClick() {
   this->StopAnimation(false); // the focus transition draws
   const int* pos = this->Interactor->GetEventPosition();
   this->FindPokedRenderer(pos[0], pos[1]);
-  if (const auto hit = this->Target ? std::nullopt : qv::pickSurface(this->Ren(), pos[0], pos[1])) {
+  const qv::GestureBinding* g = this->GestureOf(qv::MouseButton::DoubleClick);
+  if (!g || g->gesture != qv::Gesture::Orbit || this->Target) {
+    return; // object mode: the camera is frozen
+  }
+  if (const auto hit = qv::pickSurface(this->Ren(), pos[0], pos[1])) {
     this->FocusOn(hit->point);
   }
 }
@@ -513,25 +531,18 @@ void vtkQuatviewTrackballStyle::OnKeyPress() {
   // Any key stops a spin or a focus transition.
   this->StopAnimation();
   const char* sym = this->Interactor ? this->Interactor->GetKeySym() : nullptr;
-  if (!sym) {
-    return;
-  }
-  if (std::string(sym) == "Escape") {
-    this->InvokeEvent(qv::ReleasePickRequestEvent);
-    return;
-  }
   // A key with Ctrl or Alt is the window's (Ctrl+Shift+Z is redo, not the
   // view from -Z): no binding of the view acts on it.
-  if (this->ModifiedKey()) {
+  if (!sym || this->ModifiedKey()) {
     return;
   }
-  // Keys without a character (arrows) come from the binding table too.
+  // Keys without a character (arrows, Esc) come from the binding table too.
   const qv::KeySymBinding* binding =
       qv::findKeySymBinding(sym, this->Interactor->GetShiftKey() != 0);
   if (binding && (!this->Target || binding->inObjectMode)) {
     const int* pos = this->Interactor->GetEventPosition();
     this->FindPokedRenderer(pos[0], pos[1]);
-    this->RunKeyAction(binding->action);
+    this->RunCommand(binding->command);
   }
 }
 
@@ -548,7 +559,7 @@ void vtkQuatviewTrackballStyle::OnChar() {
   if (!binding || (this->Target && !binding->inObjectMode)) {
     return; // object mode: the camera is frozen, keys included
   }
-  this->RunKeyAction(binding->action);
+  this->RunCommand(binding->command);
 }
 
 bool vtkQuatviewTrackballStyle::ModifiedKey() const {
@@ -556,39 +567,31 @@ bool vtkQuatviewTrackballStyle::ModifiedKey() const {
          (this->Interactor->GetControlKey() != 0 || this->Interactor->GetAltKey() != 0);
 }
 
-void vtkQuatviewTrackballStyle::RunKeyAction(qv::KeyAction action) {
-  using qv::KeyAction;
-  if (const auto preset = qv::presetForAction(action)) {
-    this->ApplyPreset(*preset);
-    return;
+bool vtkQuatviewTrackballStyle::RunCommand(const std::string& command) {
+  if (this->Commands.run(command)) {
+    return true;
   }
-  if (const auto turn = qv::turnForAction(action)) {
-    this->TurnByStep(*turn);
-    return;
-  }
-  if (const auto event = qv::requestEventForAction(action)) {
-    this->InvokeEvent(*event); // app work: observers carry it out
-  } else if (action == KeyAction::ResetView) {
-    this->ResetView();
-  } else if (action == KeyAction::ToggleProjection) {
-    this->SetParallelProjection(!this->State_.parallel);
-  }
+  vtkWarningMacro(<< "no command '" << command << "' in this view");
+  return false;
 }
 
-void vtkQuatviewTrackballStyle::TurnByStep(const qv::TurnStep& step) {
+void vtkQuatviewTrackballStyle::TurnByStep(double dx, double dy) {
   const double angle = this->RotationStep * qv::kPi / 180.0;
   qv::Quat inc;
-  if (step.roll) {
-    if (this->Rotation.mode() == qv::RotationMode::Turntable) {
-      return; // the turntable keeps its up axis vertical: no roll (as Alt+drag)
-    }
-    inc = qv::rollIncrement(step.sign * angle);
-  } else if (this->Target) {
-    inc = qv::screenTurnIncrement(step.dx, step.dy, angle); // an object turns in view space
+  if (this->Target) {
+    inc = qv::screenTurnIncrement(dx, dy, angle); // an object turns in view space
   } else {
     this->Rotation.followView(this->State_.qRot);
-    inc = this->Rotation.turn(this->State_.qRot, step.dx, step.dy, angle);
+    inc = this->Rotation.turn(this->State_.qRot, dx, dy, angle);
   }
   this->ApplyRotation(inc);
   this->EndWheelStep(); // each key press is one manipulation
+}
+
+void vtkQuatviewTrackballStyle::RollByStep(double sign) {
+  if (this->Rotation.mode() == qv::RotationMode::Turntable) {
+    return; // the turntable keeps its up axis vertical: no roll (as Alt+drag)
+  }
+  this->ApplyRotation(qv::rollIncrement(sign * this->RotationStep * qv::kPi / 180.0));
+  this->EndWheelStep();
 }

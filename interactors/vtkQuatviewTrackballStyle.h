@@ -2,6 +2,8 @@
 // quatview's camera navigation: the quaternion virtual trackball of reference
 // section 9.3. Its state is a qv::CameraState; the VTK camera is derived from
 // it after every change, never read back.
+#include "CommandRegistry.h"
+#include "KeyBindings.h"
 #include "RotationGesture.h"
 #include "math/CameraState.h"
 #include "math/ViewPreset.h"
@@ -12,8 +14,6 @@
 
 namespace qv {
 class TrackballTarget;
-enum class KeyAction;
-struct TurnStep;
 } // namespace qv
 
 class vtkQuatviewTrackballStyle : public vtkInteractorStyle {
@@ -64,6 +64,11 @@ public:
   void ResetView();
   void ApplyPreset(qv::ViewPreset preset);
   void SetParallelProjection(bool parallel);
+  // An arrow key: turn by the rotation step as a drag in screen direction
+  // (dx, dy) would, or roll by it (sign +1 counter-clockwise; none in
+  // turntable mode). Each is one manipulation.
+  void TurnByStep(double dx, double dy);
+  void RollByStep(double sign);
   // Move L to a world point with a short eased transition (timer driven).
   void FocusOn(const qv::Vec3& point);
 
@@ -85,8 +90,13 @@ public:
   void Pan() override;
   void Dolly() override;
   void Spin() override; // VTK's name for turning about the view axis: our roll
-  // What a key of the binding table does (also for menus that mirror keys).
-  void RunKeyAction(qv::KeyAction action);
+  // The view's commands by name (CommandRegistry.h): the style registers its
+  // camera commands (reset_camera, view, toggle_projection, turn, roll);
+  // ViewController, the window and batch register the rest. Keys run them
+  // through the binding table.
+  qv::CommandRegistry& GetCommands() { return this->Commands; }
+  // Runs "name word ..."; a command nobody registered is a warning.
+  bool RunCommand(const std::string& command);
   // Ctrl or Alt held: the key belongs to the window's shortcuts, not to a binding.
   bool ModifiedKey() const;
 
@@ -101,7 +111,9 @@ protected:
   ~vtkQuatviewTrackballStyle() override;
 
 private:
-  void StartGesture(int vtkState); // VTKIS_ROTATE, VTKIS_PAN, VTKIS_DOLLY or VTKIS_SPIN
+  const qv::GestureBinding* GestureOf(qv::MouseButton button) const; // with the modifiers held
+  void StartGestureOf(qv::MouseButton button); // the gesture the binding table gives
+  void StartGesture(int vtkState);             // VTKIS_ROTATE, VTKIS_PAN, VTKIS_DOLLY or VTKIS_SPIN
   void EndGesture();
   void StopAnimation(bool drawStill = true);
   void StartAnimationTimer();
@@ -109,7 +121,6 @@ private:
   void ApplyZoom(double factor);
   void WheelStep(double factor);
   void EndWheelStep();
-  void TurnByStep(const qv::TurnStep& step);
   double Now() const;
   void ApplyRotation(const qv::Quat& qInc);
   void Changed(); // camera or target moved: update, render, notify
@@ -136,6 +147,7 @@ private:
   // Eased focus transition.
   int FocusTick = 0;
   qv::FocusTransition Focus;
+  qv::CommandRegistry Commands;
 
   vtkQuatviewTrackballStyle(const vtkQuatviewTrackballStyle&) = delete;
   void operator=(const vtkQuatviewTrackballStyle&) = delete;

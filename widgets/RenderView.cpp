@@ -48,10 +48,16 @@ RenderView::RenderView(QWidget* parent)
 
   observer_->SetClientData(this);
   observer_->SetCallback(&RenderView::onStyleEvent);
-  for (unsigned long e : {CameraChangedEvent, ObjectChangedEvent, InteractionEndedEvent,
-                          PickModeChangedEvent, AddKeyframeRequestEvent, HelpToggleRequestEvent}) {
+  for (unsigned long e :
+       {CameraChangedEvent, ObjectChangedEvent, InteractionEndedEvent, PickModeChangedEvent}) {
     controller_->style()->AddObserver(e, observer_);
   }
+  CommandRegistry& commands = controller_->style()->GetCommands();
+  commands.add("add_keyframe", [this] { emit keyframeRequested(); });
+  commands.add("toggle_help", [this] {
+    setHelpVisible(!helpVisible());
+    render();
+  });
 
   // Axes in the lower-left corner, like ParaView's and f3d's.
   marker_ = vtkSmartPointer<vtkOrientationMarkerWidget>::New();
@@ -81,6 +87,8 @@ RenderView::RenderView(QWidget* parent)
 
 RenderView::~RenderView() {
   controller_->style()->RemoveObserver(observer_);
+  controller_->style()->GetCommands().remove("add_keyframe");
+  controller_->style()->GetCommands().remove("toggle_help");
   marker_->SetEnabled(0);
 }
 
@@ -100,13 +108,6 @@ void RenderView::onStyleEvent(vtkObject*, unsigned long eventId, void* clientDat
     break;
   case PickModeChangedEvent:
     emit self->pickModeChanged();
-    break;
-  case AddKeyframeRequestEvent:
-    emit self->keyframeRequested();
-    break;
-  case HelpToggleRequestEvent:
-    self->setHelpVisible(!self->helpVisible());
-    self->render();
     break;
   default:
     break;

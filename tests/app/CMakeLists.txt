@@ -2,7 +2,7 @@
 # object mode, sessions.
 quatview_add_gtest(test_e2e_trackball
   SOURCES test_batch_trackball.cpp
-  LIBS glm::glm nlohmann_json::nlohmann_json
+  LIBS glm::glm nlohmann_json::nlohmann_json quatview_interactors
   LABELS e2e trackball
   RENDERS)
 add_dependencies(test_e2e_trackball quatview)

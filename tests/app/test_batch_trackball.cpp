@@ -2,6 +2,7 @@
 // through the dumped state. These drive the real executable, VTK included.
 #include "BatchHarness.h"
 #include "CameraCheck.h"
+#include "KeyBindings.h"
 
 using namespace qvtest;
 
@@ -216,6 +217,30 @@ TEST(BatchTrackball, VtkQuitKeysAreNotInherited) {
       {"--batch", "--size", "800x600", "--play-events", recorded, "--dump-state", replayState});
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(readJson(replayState)["camera"], s["camera"]);
+}
+
+// Every bound key reaches a command in batch too (batch registers the window's
+// add_keyframe and toggle_help itself): no key warns "no command".
+TEST(BatchTrackball, EveryBoundKeyRunsACommand) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  EventLogBuilder log;
+  for (const auto& b : qv::keyBindings()) {
+    for (char c : b.keys) {
+      log.key(c, 400, 300);
+    }
+    log.key('p', 400, 300); // out of object mode again when p picked
+  }
+  for (const auto& b : qv::keySymBindings()) {
+    log.event("KeyPressEvent", 400, 300, b.shift ? 1 : 0, 0, b.keysym);
+  }
+  writeText(dir.file("keys.log"), log.text());
+  const RunResult r =
+      runQuatview({"--batch", "--size", "800x600", "--play-events", dir.file("keys.log"),
+                   "--save-session", dir.file("keys.json"), "--dump-state", dir.file("s.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(r.out.find("no command"), std::string::npos) << r.out;
+  EXPECT_EQ(readJson(dir.file("keys.json"))["keyframes"].size(), 2u) << "k and K";
 }
 
 TEST(BatchTrackball, DoubleClickOnTheSurfaceMovesTheCentreThere) {

@@ -20,3 +20,11 @@ quatview_add_gtest(test_first_frame
   LABELS interactors mesh
   RENDERS)
 vtk_module_autoinit(TARGETS test_first_frame MODULES VTK::RenderingOpenGL2)
+
+# Each row of the gesture table performed on the style: the camera changes as
+# the row's gesture says.
+quatview_add_gtest(test_gestures
+  SOURCES test_gestures.cpp
+  LIBS quatview_interactors
+  LABELS unit interactors trackball
+  RENDERS)

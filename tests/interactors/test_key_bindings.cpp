@@ -2,18 +2,19 @@
 // view's keys: the style dispatches through it, the help overlay is made
 // from it, and the README's key table must say the same.
 #include "BatchHarness.h"
+#include "CommandRegistry.h"
 #include "KeyBindings.h"
-#include "QuatviewEvents.h"
+#include "ViewController.h"
 #include "math/ViewPreset.h"
 #include "vtkQuatviewTrackballStyle.h"
 
-#include <vtkCallbackCommand.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 #include <gtest/gtest.h>
+#include <memory>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -92,7 +93,11 @@ TEST(KeyBindings, TheReadmeKeyTableMatchesTheBindingTable) {
 TEST(KeyBindings, TheReadmeListsEveryGestureAndArrowKeyAsTheTableDoes) {
   const std::string readme = qvtest::readText(std::string(QUATVIEW_SOURCE_DIR) + "/README.md");
   for (const auto& g : qv::gestureBindings()) {
-    const std::string row = "| " + g.gesture + " | " + g.help + " |";
+    const std::string row = "| " + g.label + " | " + g.help + " |";
+    EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row " << row;
+  }
+  for (const auto& r : qv::windowKeyRows()) {
+    const std::string row = "| " + r.label + " | " + r.help + " |";
     EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row " << row;
   }
   for (const auto& k : qv::keySymBindings()) {
@@ -113,54 +118,125 @@ TEST(KeyBindings, TheHelpShowsEveryBindingAndGesture) {
     EXPECT_EQ(qv::findKeySymBinding(b.keysym, b.shift), &b);
   }
   for (const auto& g : qv::gestureBindings()) {
-    EXPECT_NE(text.find(g.gesture), std::string::npos) << g.gesture;
+    EXPECT_NE(text.find(g.label), std::string::npos) << g.label;
+    EXPECT_EQ(qv::findGestureBinding(g.button, g.modifier == qv::KeyModifier::Shift,
+                                     g.modifier == qv::KeyModifier::Ctrl,
+                                     g.modifier == qv::KeyModifier::Alt),
+              &g)
+        << g.label;
+  }
+  for (const auto& r : qv::windowKeyRows()) {
+    EXPECT_NE(text.find(r.label), std::string::npos) << r.label;
   }
 }
 
-// Each character reaches the style's action: presets turn the camera to
-// their orientation, the request events fire.
-TEST(KeyBindings, TheStyleDispatchesEveryBoundCharacter) {
+namespace {
+
+// An offscreen view with the style attached, as ViewController makes one.
+struct StyledView {
   vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(200, 150);
   vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
   vtkNew<vtkRenderWindowInteractor> iren;
-  iren->SetRenderWindow(window);
-  vtkNew<vtkQuatviewTrackballStyle> style;
-  style->SetDefaultRenderer(renderer);
-  iren->SetInteractorStyle(style);
-  std::vector<unsigned long> fired;
-  vtkNew<vtkCallbackCommand> spy;
-  spy->SetClientData(&fired);
-  spy->SetCallback([](vtkObject*, unsigned long id, void* data, void*) {
-    static_cast<std::vector<unsigned long>*>(data)->push_back(id);
+  std::unique_ptr<qv::ViewController> controller;
+  StyledView() {
+    window->SetOffScreenRendering(1);
+    window->SetSize(200, 150);
+    window->AddRenderer(renderer);
+    iren->SetRenderWindow(window);
+    controller = std::make_unique<qv::ViewController>(renderer);
+    controller->attach(iren);
+  }
+  vtkQuatviewTrackballStyle* style() const { return controller->style(); }
+  void type(char c) {
+    iren->SetEventInformation(10, 10, 0, 0, c, 0, nullptr);
+    iren->InvokeEvent(vtkCommand::CharEvent, nullptr);
+  }
+};
+
+// The commands only a window or a batch run can carry out (RenderView and
+// BatchRunner register them; tests/widgets checks the window's).
+const std::set<std::string> kAppCommands = {"add_keyframe", "toggle_help"};
+
+} // namespace
+
+// Adding a key is one binding and one command: a binding whose command no
+// one registers would be a key that does nothing.
+TEST(KeyBindings, EveryBindingNamesACommandTheViewRegistersWithWordsItAccepts) {
+  StyledView v;
+  std::vector<std::string> commands;
+  for (const auto& b : qv::keyBindings()) {
+    commands.push_back(b.command);
+  }
+  for (const auto& b : qv::keySymBindings()) {
+    commands.push_back(b.command);
+  }
+  qv::CommandRegistry& registry = v.style()->GetCommands();
+  for (const std::string& command : commands) {
+    const std::string name = qv::splitCommand(command).front();
+    if (kAppCommands.count(name)) {
+      EXPECT_FALSE(registry.has(name)) << name << " is the window's, not the view's";
+      continue;
+    }
+    ASSERT_TRUE(registry.has(name)) << "no command '" << name << "' for the binding " << command;
+    EXPECT_TRUE(registry.run(command)) << command << " refused its words";
+  }
+  EXPECT_FALSE(registry.run("view sideways"));
+  EXPECT_FALSE(registry.run("turn"));
+  EXPECT_FALSE(registry.run("reset_camera now"));
+  EXPECT_FALSE(registry.run("no_such_command"));
+  // A controller's commands leave with it; the style's own stay.
+  vtkSmartPointer<vtkQuatviewTrackballStyle> style = v.style();
+  v.controller.reset();
+  EXPECT_FALSE(style->GetCommands().has("pick"));
+  EXPECT_TRUE(style->GetCommands().has("reset_camera"));
+}
+
+TEST(CommandRegistry, SplitsWordsRunsByNameAndReplaces) {
+  EXPECT_EQ(qv::splitCommand("  view   +x "), (std::vector<std::string>{"view", "+x"}));
+  EXPECT_TRUE(qv::splitCommand("").empty());
+  qv::CommandRegistry r;
+  std::vector<std::string> got;
+  r.add("say", [&got](const std::vector<std::string>& args) {
+    got = args;
+    return !args.empty();
   });
-  for (unsigned long e :
-       {qv::PickToggleRequestEvent, qv::AddKeyframeRequestEvent, qv::HelpToggleRequestEvent}) {
-    style->AddObserver(e, spy);
+  EXPECT_TRUE(r.run("say a b"));
+  EXPECT_EQ(got, (std::vector<std::string>{"a", "b"}));
+  EXPECT_FALSE(r.run("say"));
+  EXPECT_FALSE(r.run(""));
+  int n = 0;
+  r.add("say", [&n] { ++n; }); // replaces
+  EXPECT_TRUE(r.run("say"));
+  EXPECT_FALSE(r.run("say loudly"));
+  EXPECT_EQ(n, 1);
+  EXPECT_EQ(r.names(), (std::vector<std::string>{"say"}));
+  r.remove("say");
+  EXPECT_FALSE(r.has("say"));
+}
+
+// Each character reaches its command: presets turn the camera to their
+// orientation, o switches the projection, p, k and h run the commands their
+// owners registered.
+TEST(KeyBindings, TheStyleDispatchesEveryBoundCharacter) {
+  StyledView v;
+  std::vector<std::string> ran;
+  for (const char* name : {"pick", "add_keyframe", "toggle_help"}) {
+    v.style()->GetCommands().add(name, [&ran, name] { ran.push_back(name); });
   }
   const std::pair<char, qv::ViewPreset> presets[] = {
       {'x', qv::ViewPreset::PlusX},    {'X', qv::ViewPreset::MinusX}, {'y', qv::ViewPreset::PlusY},
       {'Y', qv::ViewPreset::MinusY},   {'z', qv::ViewPreset::PlusZ},  {'Z', qv::ViewPreset::MinusZ},
       {'i', qv::ViewPreset::Isometric}};
-  auto type = [&](char c) {
-    iren->SetEventInformation(10, 10, 0, 0, c, 0, nullptr);
-    iren->InvokeEvent(vtkCommand::CharEvent, nullptr);
-  };
   for (const auto& [c, preset] : presets) {
-    type(c);
-    const qv::Quat q = style->GetCameraState().qRot;
+    v.type(c);
+    const qv::Quat q = v.style()->GetCameraState().qRot;
     EXPECT_NEAR(std::abs(glm::dot(q, qv::presetOrientation(preset))), 1.0, 1e-12) << c;
   }
-  const bool parallel = style->GetCameraState().parallel;
-  type('o');
-  EXPECT_NE(style->GetCameraState().parallel, parallel);
-  fired.clear();
+  const bool parallel = v.style()->GetCameraState().parallel;
+  v.type('o');
+  EXPECT_NE(v.style()->GetCameraState().parallel, parallel);
   for (char c : std::string("pkh?")) {
-    type(c);
+    v.type(c);
   }
-  EXPECT_EQ(fired,
-            (std::vector<unsigned long>{qv::PickToggleRequestEvent, qv::AddKeyframeRequestEvent,
-                                        qv::HelpToggleRequestEvent, qv::HelpToggleRequestEvent}));
+  EXPECT_EQ(ran, (std::vector<std::string>{"pick", "add_keyframe", "toggle_help", "toggle_help"}));
 }
