@@ -9,6 +9,7 @@
 #include "scene/SessionScene.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
+#include "view/ViewOptions.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -90,6 +91,9 @@ int runParaViewExport(const AppOptions& options) {
       opts.fps = options.fps;
     }
     opts.clip = options.clip;
+    const Background background = options.viewOptions(ViewOptions{}).background; // --background
+    opts.backgroundBottom = background.bottom;
+    opts.backgroundTop = background.top;
     colorForParaView(session, sessionPath, dir, options.coloring, opts);
     exportParaViewScript(session, sessionPath, dir, opts);
     const std::string pvcc = (fs::path(dir) / "start.pvcc").string();

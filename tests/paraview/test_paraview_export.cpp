@@ -159,6 +159,22 @@ TEST(ParaViewExport, TheMadeShapeIsWrittenBesideTheScript) {
   EXPECT_NE(script.find("(b\"trefoil\", b\"meshes/trefoil.ply\")"), std::string::npos);
 }
 
+// --background reaches the script as it reaches a batch render.
+TEST(ParaViewExport, TheCommandLinesBackgroundIsTheScripts) {
+  TempDir dir;
+  Session s = threeKeys(qv::CycleMode::Once);
+  s.meshes.push_back({"trefoil", ""});
+  s.meshes.back().generated = qv::kGeneratedTrefoil;
+  s.meshes.back().id = 1;
+  qv::saveSession(s, dir.file("s.json"));
+  const auto r = qvtest::runQuatview(
+      {"--export-paraview", dir.file("pv"), dir.file("s.json"), "--background", "white"});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const std::string script = qvtest::readText(dir.file("pv/") + qv::kParaViewScriptName);
+  EXPECT_NE(script.find("BACKGROUND_BOTTOM = [1, 1, 1]"), std::string::npos) << script;
+  EXPECT_NE(script.find("BACKGROUND_TOP = [1, 1, 1]"), std::string::npos);
+}
+
 // ---- ParaView runs --------------------------------------------------------
 
 TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
