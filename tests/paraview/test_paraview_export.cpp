@@ -139,16 +139,23 @@ TEST(ParaViewExport, PvccHasParaViewsLayout) {
             std::string::npos);
 }
 
+namespace {
+// Three key frames of the generated trefoil alone (no file), saved at `path`.
+void writeTrefoilSession(const std::string& path) {
+  Session s = threeKeys(qv::CycleMode::Once);
+  s.meshes.push_back({"trefoil", ""});
+  s.meshes.back().generated = qv::kGeneratedTrefoil;
+  s.meshes.back().id = 1;
+  qv::saveSession(s, path);
+}
+} // namespace
+
 // A session of the trefoil quatview makes (a batch run with no file saves
 // one): ParaView cannot make it, so the command writes it as a PLY file
 // beside the script and the script reads that.
 TEST(ParaViewExport, TheMadeShapeIsWrittenBesideTheScript) {
   TempDir dir;
-  Session s = threeKeys(qv::CycleMode::Once);
-  s.meshes.push_back({"trefoil", ""});
-  s.meshes.back().generated = qv::kGeneratedTrefoil;
-  s.meshes.back().id = 1;
-  qv::saveSession(s, dir.file("s.json"));
+  writeTrefoilSession(dir.file("s.json"));
   const std::string out = dir.file("pv");
   const auto r = qvtest::runQuatview({"--export-paraview", out, dir.file("s.json")});
   ASSERT_EQ(r.exitCode, 0) << r.out;
@@ -162,11 +169,7 @@ TEST(ParaViewExport, TheMadeShapeIsWrittenBesideTheScript) {
 // --background reaches the script as it reaches a batch render.
 TEST(ParaViewExport, TheCommandLinesBackgroundIsTheScripts) {
   TempDir dir;
-  Session s = threeKeys(qv::CycleMode::Once);
-  s.meshes.push_back({"trefoil", ""});
-  s.meshes.back().generated = qv::kGeneratedTrefoil;
-  s.meshes.back().id = 1;
-  qv::saveSession(s, dir.file("s.json"));
+  writeTrefoilSession(dir.file("s.json"));
   const auto r = qvtest::runQuatview(
       {"--export-paraview", dir.file("pv"), dir.file("s.json"), "--background", "white"});
   ASSERT_EQ(r.exitCode, 0) << r.out;
