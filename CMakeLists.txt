@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.16)
 # Debian's VTK needs the C language and MPI found before VTK (its VTK::mpi target).
 project(quatview VERSION 0.1.0 LANGUAGES C CXX)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # quatview's one entry point for a fresh Debian 12 machine.
 #   ./dev.sh run [FILE...]     install what is missing, build, open quatview
 #   ./dev.sh test [--sanitize] install what is missing, build, run every test
@@ -16,6 +17,7 @@ PACKAGES=(
   xvfb xauth xdotool x11-apps libgl1-mesa-dri mesa-utils imagemagick clang-format
   clang libclang-rt-14-dev time python3
   help2man librsvg2-bin desktop-file-utils shared-mime-info man-db dpkg-dev file binutils
+  gzip appstream lintian
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

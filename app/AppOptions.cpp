@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "AppOptions.h"
 
 #include "meshio/MeshLoader.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the command line asked for. Parsed under a QCoreApplication, before
 // any display is needed, so --help, --version and --info work without one.

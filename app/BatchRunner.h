@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // --batch: the same scene, view controller, trackball and event player as the
 // window, on an offscreen render window.

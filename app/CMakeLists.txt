@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # app: command line, batch mode and the quatview executable.
 add_library(quatview_app STATIC
   AppOptions.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quatview's global operator new: the C++ runtime's, but a block of 4 MiB or
 // more is advised onto transparent huge pages before anything touches it.
 //

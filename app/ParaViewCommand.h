@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // --export-paraview DIR: the session handed to ParaView (docs/scaling.md).
 // Needs no display: the script is text, ParaView renders it later.

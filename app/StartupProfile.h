@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Where a run's time goes before its picture (issue 16): with the
 // environment variable QUATVIEW_STARTUP_PROFILE=1, each mark prints

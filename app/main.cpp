@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "Application.h"
 #include "MallocArenas.h"
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # cmake -DIN=file -DOUT=header -DNAME=identifier -P EmbedText.cmake
 # Writes a header holding the text of IN as `inline constexpr char NAME[]`,
 # so a file that is edited as itself (a Python script) ships inside the binary.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Compile options shared by every target of our own code.
 if(QUATVIEW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -14,5 +15,11 @@ function(quatview_target_options target)
     # __FILE__ (VTK's warning macros name it) relative to the tree: the
     # package names no build machine's path, and builds are reproducible.
     -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
-  target_compile_definitions(${target} PRIVATE QUATVIEW_VERSION="${PROJECT_VERSION}")
+  target_compile_definitions(${target} PRIVATE QUATVIEW_VERSION="${PROJECT_VERSION}"
+    # Debian's hardening: checked string and memory calls where the size is
+    # known (needs optimisation, so not in Debug).
+    $<$<NOT:$<CONFIG:Debug>>:_FORTIFY_SOURCE=2>)
+  target_compile_options(${target} PRIVATE -fstack-protector-strong)
+  # Read-only relocations, bound at start (lintian's hardening-no-bindnow).
+  target_link_options(${target} PRIVATE -Wl,-z,relro -Wl,-z,now)
 endfunction()

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # data: everything below the rendering, one folder per concern. Includes name
 # the folder ("math/Quaternion.h"), with data/ on the include path.
 # May use GLM, OpenMesh and VTK's data model; never Qt, never rendering.

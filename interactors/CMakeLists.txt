@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # interactors: VTK interaction on top of rendering/ (the trackball style, object
 # mode, picking and probing, key bindings, event logs, offscreen views and
 # exports). No Qt.

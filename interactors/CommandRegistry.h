@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Commands by name, as f3d's interactor registers them once and binds keys to
 // them: a key binding (KeyBindings.h) names a command and its words

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Plays a parsed event log on an interactor, the way vtkInteractorEventRecorder
 // does: set the event information, then invoke the event.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Records the interactor's events to a log in vtkInteractorEventRecorder's
 // format. Unlike the stock recorder it does not stop at 'e' or 'q', and it

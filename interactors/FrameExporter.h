@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Renders a session's replay to PNG frames or an Ogg/Theora video at a fixed
 // frame rate (frame i at playback time i / fps, see SessionFrames.h), through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "InspectionTools.h"
 
 #include "ObjectMode.h"

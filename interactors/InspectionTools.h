@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The view's inspection keys (issue 18), shared by the window and batch:
 // c shows or hides the section plane (through L, facing the camera), Shift+C

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Every key and mouse gesture of a view, in one table, as f3d's interactor
 // keeps its bindings: the trackball style dispatches keys and buttons through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Object mode's trackball target: the camera's gestures move one scene
 // object, or the section plane, in view space by (9.5) and (9.6), composed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Press P over an object: it is selected and highlighted, the camera freezes,
 // and the trackball's gestures move the object instead (ObjectManipulator).

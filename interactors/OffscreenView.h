@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A render view without a window: an offscreen render window, a generic
 // interactor (no event loop), and the same ViewController the window uses.

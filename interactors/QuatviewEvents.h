@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // App-level events the interaction style re-emits instead of doing app work
 // itself (f3d's pattern). Observers in widgets/ and app/ act on them. Keys

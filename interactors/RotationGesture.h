@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a rotating drag composes, in each rotation mode (NavigationMath.h),
 // and how the motion it ends with keeps going as a spin. The style owns one

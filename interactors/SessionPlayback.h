@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Between a camera session and a view: apply a sample (camera and object
 // matrices) or capture the current state as a key frame.

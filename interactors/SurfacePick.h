@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The surface point under a display pixel, by a cell picker: snaps to a
 // face, never to the background (double-click focus; probes and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What lies under the cursor (v, the probe): the object, the face and its
 // nearest vertex, the point in world and object coordinates, and every array

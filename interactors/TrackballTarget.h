@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the trackball's gestures move when it is not the camera: object mode
 // implements this. Increments are in view space, as the camera's are.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One render view's logic, shared by the window (RenderView), batch mode and
 // exports (OffscreenView): the scene's actors, the trackball style, object

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // quatview's camera navigation: the quaternion virtual trackball of reference
 // section 9.3. Its state is a qv::CameraState; the VTK camera is derived from

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # rendering: how a view draws the scene, on top of data/: per object an
 # ObjectView and its representations (surface, level-of-detail stand-ins,
 # guides), the section plane's clipping and outline, measurements, the colour

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The colour bar of a view, drawn as 2-D actors laid out in pixels before
 // every frame (a resize, an export's size): the ramp of the colormap over its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A ground grid under the visible objects (View > Grid): their world bounds'
 // footprint in the plane y = lowest y, 20 cells a side. It counts for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A guide drawn over an object in lines: its vertex normals (View > Show
 // Normals) or its bounding box (View > Show Bounding Box), in the object's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The level-of-detail proxy a big mesh is drawn with while the mouse drags
 // (as ParaView does): the full mesh again as soon as the motion stops.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // An unlit, unpickable line actor of one colour, for guides drawn with the
 // scene (the grid, normals, bounding boxes).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A big surface's level-of-detail proxy (LevelOfDetail.h), drawn by the
 // surface's actor while a drag moves it. It is made from the view's copy of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How a view draws the scene's measurements: a line between the two ends,
 // a dot at each, and a label at the middle with the name and the distance,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One way of drawing a scene object in one view. A view keeps, per object, an
 // ObjectView holding a list of these: the surface, the stand-ins a drag draws

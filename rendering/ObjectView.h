@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One scene object as one view draws it: the view's own copy of the object's
 // surface (points and cells shared with the scene, arrays its own, so a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A sample of a big surface's points, drawn by the surface's actor for the
 // drags that come before its level-of-detail proxy is ready (a fraction of a

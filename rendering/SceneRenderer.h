@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One view's drawing of the scene: an ObjectView per object (its
 // representations: surface, level-of-detail stand-ins, guides), the section

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How a view shows the section plane: a square outline through its origin
 // with a short stroke along the normal (the side that is kept), yellow while

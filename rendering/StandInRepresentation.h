@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a drag draws instead of a big surface (LodProxyRepresentation,
 // PointSampleRepresentation): a mapper of its own that the surface's actor

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Draws one object coloured by its field in one view: the chosen number of
 // each tuple as a float array on the view's own copy of the object's surface

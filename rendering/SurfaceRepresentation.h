@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // An object's surface in one view: one actor, lit as quatview lights
 // surfaces, coloured by the object's colour or, through this view's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // GLM matrices (column-major) into VTK's row-major vtkMatrix4x4 layout.
 #include "math/MathTypes.h"

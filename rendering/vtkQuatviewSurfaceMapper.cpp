@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkQuatviewSurfaceMapper.h"
 
 #include <vtkObjectFactory.h>

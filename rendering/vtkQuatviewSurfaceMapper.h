@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The mapper every quatview surface is drawn with: VTK's OpenGL polydata
 // mapper with its index buffers rebuilt only when the cells change.

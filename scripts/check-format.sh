@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Fails when any of our C++ files is not formatted by the root .clang-format.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # How long the view keeps changing on screen after a click stops a spin, as
 # another X client sees it (xwd grabs of a private Xvfb). A slow renderer
 # shows the problem best: a big mesh with level of detail off.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzes quatview's three parsers with libFuzzer (docs/fuzzing.md):
 #   scripts/run-fuzzers.sh [SECONDS_PER_TARGET]      (default 60)
 # 1. configures (once) and builds build-fuzz with clang-14, quatview_data

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up what the ParaView export (docs/scaling.md) needs on Debian 12:
 #   - pvbatch (package paraview), mpiexec (openmpi-bin), xvfb-run (xvfb, xauth),
 #     installed with apt-get when missing;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -68,3 +69,10 @@ if(QUATVIEW_BUILD_BENCH)
 endif()
 add_subdirectory(paraview)
 add_subdirectory(install)
+
+# Every source file carries the licence's SPDX line (LICENSE).
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME lint.spdx COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-spdx.sh)
+  set_tests_properties(lint.spdx PROPERTIES LABELS "unit;lint")
+endif()

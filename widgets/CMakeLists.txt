@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # widgets: the Qt user interface on top of interactors/.
 set(CMAKE_AUTOMOC ON)
 add_library(quatview_widgets STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Colour dock: how the current object is coloured. An array chooser
 // (the file's point and cell arrays, then the computed fields) with the

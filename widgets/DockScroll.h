@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A dock's controls inside a scroll area, so the dock can be narrower and
 // lower than its controls: in a small window the view keeps its half and a

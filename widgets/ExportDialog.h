@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The settings of Export Frames / Export Video: frames per second and the
 // image size. Sizes are even (video encoders reject odd ones) and start at

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The histogram in the Colour dock: one bar per bin of the colour scale,
 // each painted in the colormap's colour there, so the dock shows at a glance

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Inspect menu and what the views' inspection keys do in the window: the
 // section plane (c, Shift+C, Pick), the probe (v) and measurements (m, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The undoable edits of what looks inside the scene (issue 18): the section
 // plane and the measurements. The views' c, Shift+C and m keys, the Scene

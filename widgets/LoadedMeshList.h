@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Files as the loaders hand them to the document: drawable drafts (drawn at
 // once, built behind their first frame) or meshes built already.

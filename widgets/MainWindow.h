@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The main window: menus, docks, status bar and the view area. It wires
 // actions to the document, the docks and the views; loading, math and

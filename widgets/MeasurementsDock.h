@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Measurements dock: every distance measured with m, by name, with its
 // length and ends in world coordinates. Rename in place, delete, copy as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Mesh info dock: counts, bounds, area, volume and topology of the
 // current object, and what loading warned about. Lines too long for the dock

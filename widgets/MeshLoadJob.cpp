@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "MeshLoadJob.h"
 
 #include "meshio/MeshLoadError.h"

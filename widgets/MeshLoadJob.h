@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Loads mesh files on a worker thread, so the window stays responsive. A
 // progress dialog offers Cancel: the reader cannot be interrupted mid-file,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Object menu: pick or release the object under the cursor (as p),
 // select the current object for moving, reset its transform.

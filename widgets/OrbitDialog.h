@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Session > New Orbit: how long one turn takes, about which axis, how many
 // turns (the window's --orbit, --orbit-axis and --orbit-turns).

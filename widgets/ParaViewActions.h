@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // File > Export to ParaView: the session as a pvbatch script, and the active
 // view's camera as a .pvcc file (docs/scaling.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the window asks before it closes: only when something the user
 // would lose has changed (key frames or bookmarks not in a session file,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // File > Open Recent: the last files opened (QSettings), newest first, and
 // the folder the Open dialog starts in.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One VTK render view in the window: a QVTKOpenGLNativeWidget driving a
 // ViewController (the same one batch mode uses offscreen), inside a frame that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Scene dock: every object with its visibility, colour and name; rename
 // in place, remove, pick a colour. Selecting a row makes it the current

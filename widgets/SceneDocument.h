@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The open scene as a Qt object: it owns qv::Scene and the undo stack, adds
 // loaded meshes, and wraps the scene's edits (scene/Scene.h) in undo steps.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One undoable edit of the scene, given as a pair of actions. Every edit the
 // document offers (matrix, visibility, colour, name, removal) is one of these.

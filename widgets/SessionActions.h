@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Session commands of the window: File > Open/Save Session, Export Frames and
 // Video; the Session menu; Edit > Copy/Paste View; View > Bookmarks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The session being built and played in the window: key frames, the timeline
 // cursor, clock-driven playback (right speed whatever the frame rate) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Session dock: the timeline of key frames (time, interpolation, ease),
 // transport (play, pause, stop, speed), cycle mode, recording, scrubbing.

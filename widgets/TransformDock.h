@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Transform dock: per-axis and uniform scale and the six shears of the
 // current object (reference 9.1), previewed live on the actor's matrix;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The View menu: layout, camera linking, reset and presets, projection,
 // display style of the current object, spin, level of detail, grid,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The central area: one to four render views in a layout, one of them active
 // (framed). Cameras are linked (every view follows a change in one) or not.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Single-key shortcuts (r, x, p, k, h, ...) are the views' own keys, handled
 // by the trackball style. Qt sends a key to the focus widget, so after a

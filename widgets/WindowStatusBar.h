@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The main window's status bar as a part of its own: the mode (camera or
 // the picked object), the last frame's time, the triangles drawn, a busy

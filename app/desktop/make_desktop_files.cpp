@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes quatview's desktop entry and MIME definitions from their templates
 // and the format table (meshio/MeshFormats.h), so the types the desktop
 // offers quatview are the formats it reads:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Interaction logs in vtkInteractorEventRecorder's text format:
 //   # StreamVersion 1.1

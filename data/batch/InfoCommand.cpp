@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "batch/InfoCommand.h"
 
 #include "meshio/MeshInfoJson.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // quatview --info: statistics of each file as JSON, and with --color-by the
 // field a colouring names and the colour range it uses. A batch command: the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The --dump-state document: camera, view size, mode, each object's world
 // matrix, the section plane and the measurements (in world coordinates).

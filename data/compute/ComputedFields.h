@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Fields computed from a mesh's geometry (issue 15), for --color-by and the
 // field panel: curvature at the vertices, quality and area of the faces, and

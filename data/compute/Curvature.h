@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Discrete curvature at the vertices (issue 15): the cotangent Laplace-Beltrami
 // operator and the angle defect over mixed Voronoi areas (Meyer, Desbrun,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // computeDistance (issue 15): each vertex of one mesh to the closest point of
 // another mesh's surface, both placed in the world by their matrices.
 #include "compute/DistanceField.h"

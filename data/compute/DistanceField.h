@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The distance field of computeDistance with the thread count chosen by the
 // caller (the tests compare counts). Internal to compute/.

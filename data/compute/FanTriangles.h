@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A polygonal mesh's faces as triangle fans (issue 15): how the computed
 // fields split a polygon, the same way everywhere (curvature, quality, area,

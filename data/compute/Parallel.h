@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Splitting a loop over a few std::threads, for the computed fields (issue 15).
 // Internal to compute/: the callers decide who writes what, so that results

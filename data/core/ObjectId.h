@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Which scene object a key frame, a measurement end, a colouring or an undo
 // step means. The scene gives each object an id when it is added and never

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How quatview names objects, for every layer: the scene when it adds one,
 // a version 1 session being read (it named objects so), the ParaView script.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The interval a colouring maps values over, and what the colour bar needs
 // to know of it: how it was chosen, whether values lie beyond its ends, and

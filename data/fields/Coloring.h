@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How one object is coloured by a field: a plain value, saved per object in
 // sessions and read from --color-by, --component, --colormap, --range, --log

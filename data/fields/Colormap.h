@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Colormaps by name and the colour at a position: linear interpolation in
 // RGB between the published control points (ColormapData), as ParaView's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The colormaps' control points as published (scripts/gen-colormaps.py
 // writes ColormapData.cpp from matplotlib's data).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // An array of values on a mesh's surface (issue 15): one tuple per vertex
 // (point data, interpolated across faces when drawn) or per face (cell data,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How a field's values spread over its colour scale: equal bins across the
 // scale (equal in log10 on a log scale), so each bin is one stretch of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a field holds, summarised: the range and mean of its finite values
 // (NaN and inf are counted apart, never folded into a range), for one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Where a colour scale is labelled (the colour bar of a view, the Colour
 // dock's histogram): "nice" values at 1, 2 or 5 times a power of ten on a

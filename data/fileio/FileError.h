@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A file that could not be read or written. what() is one line,
 // "FILE: problem"; file() and problem() give the two parts. The loaders and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Case-blind names: extensions (".PLY" is a PLY file) and keywords in files
 // ("SOLID"). ASCII only, so the C locale the Qt application sets from the

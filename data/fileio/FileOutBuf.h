@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A std::streambuf that writes straight to a file and remembers the first
 // write error. OpenMesh's writers report success whatever their stream's

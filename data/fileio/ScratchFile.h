@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A uniquely named file created exclusively (mkstemps) and removed again when
 // it goes out of scope, unless released. The suffix is kept because OpenMesh

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A distance measured between two surface points (issue 18). Each end is held
 // in its object's own coordinates, so a measurement follows the object when

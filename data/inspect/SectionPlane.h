@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The section plane (issue 18): a plane that cuts every object, keeping the
 // geometry on the side its normal points into. A plain value, as the camera

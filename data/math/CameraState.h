@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The trackball camera of reference section 9.3 as a plain value: everything
 // the VTK camera is derived from. Polyscope-style: copy it, compare it, save it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Value types of the math core. Double precision throughout: the tests hold the
 // formulas to 1e-12, and a camera multiplied for hours must not drift.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Navigation beyond the reference's incremental trackball: path-independent
 // (anchored) rotation, a turntable, roll, fixed-angle key turns and zoom

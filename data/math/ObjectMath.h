@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // View-space object control: reference section 9.3, equations (9.5) and (9.6).
 // Pure functions; interactors/ObjectManipulator feeds them mouse gestures.

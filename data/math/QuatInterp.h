@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Quaternion curves for key frame animation (reference section 9.2, Shoemake
 // [5]): slerp, squad, and squad's control points for non-uniform key times.

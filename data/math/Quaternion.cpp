@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "math/Quaternion.h"
 
 #include <algorithm>

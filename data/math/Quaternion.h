@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Quaternion algebra of reference section 9.1, written out from the reference's
 // (q_v, q_w) formulas rather than delegated to GLM, so tests can check one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The transform dock's parameters as a matrix (reference 9.1 scaling and
 // shearing), about a centre so the object stays where it is.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The pure math of the virtual trackball (reference section 9.3). No VTK, no
 // Qt: interactors/ turns mouse events into these calls.

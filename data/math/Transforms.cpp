@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "math/Transforms.h"
 
 #include <glm/gtc/matrix_inverse.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Affine transforms of reference section 9.1. Free functions on GLM types;
 // matrices act on column vectors, so X = T * R applies R first.

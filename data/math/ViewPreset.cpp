@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "math/ViewPreset.h"
 
 #include "math/TrackballMath.h"

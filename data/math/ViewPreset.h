@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Standard view directions (View menu and keys), as trackball orientations.
 #include "math/MathTypes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The faces of a file as its parser saw them, kept only as edges: enough to
 // count edges shared by more than two faces, which OpenMesh cannot represent

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Normals over flat arrays (points and face corners as a file lists them),
 // with no halfedge structure: what the first frame of a file is drawn with,

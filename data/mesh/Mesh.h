@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The mesh type quatview holds its geometry in: a polygonal OpenMesh mesh, so
 // quads and larger faces stay what the file says they are.

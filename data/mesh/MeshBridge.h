@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The vtkPolyData VTK draws, made from OpenMesh's mesh or, before that mesh
 // exists, from a file's flat arrays (a first frame drawn while the halfedge

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Baking a modelling transform into a mesh's geometry.
 #include "math/MathTypes.h"

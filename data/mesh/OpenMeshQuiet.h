@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Held around every OpenMesh read or write. It serialises them: OpenMesh's
 // readers and writers are singletons that keep per-file state in members

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Numbers points by exact bit pattern in order of first appearance, as STL
 // corners are merged into shared vertices (OpenMesh's STL reader numbers them

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "mesh/Primitives.h"
 
 #include "math/MathTypes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Meshes made by code: the bundled sample. The tests' shapes, whose
 // properties are known by construction, are in tests/support/TestShapes.h.

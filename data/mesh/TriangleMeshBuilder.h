@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Builds OpenMesh's halfedge structure for a triangle mesh in O(n), instead
 // of add_face per triangle (whose per-face searches cost as much as VTK's

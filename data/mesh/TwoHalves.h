@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Two halves of one loop at once, for the mesh's own passes (flat normals, the
 // bridge's connectivity): fixed halves, so a result never depends on the core

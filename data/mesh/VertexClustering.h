@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A mesh simplified for drawing while the view moves (the level-of-detail
 // proxy, interactors/LevelOfDetail.h): vertices snapped into the cells of a

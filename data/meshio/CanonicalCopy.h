@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The bytes OpenMesh's reader gets when the direct build does not apply
 // (polygons, degenerate or non-manifold faces): in the one layout of each

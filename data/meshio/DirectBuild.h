@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The fast way from a validated file to an OpenMesh mesh: the arrays a PLY or
 // STL parser read (once) go to buildTriangleMesh, instead of OpenMesh's

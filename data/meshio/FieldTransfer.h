@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Carries a file's arrays onto the mesh OpenMesh built from it: point values
 // to their vertices (and to the copies OpenMesh makes of non-manifold ones),

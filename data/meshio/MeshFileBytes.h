@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A mesh file's bytes, read for its parser: whole, or, for a binary STL,
 // in chunks the parser takes as they come.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Every mesh format quatview reads, in one table: its extension, its parser,
 // whether saveMesh writes it and ParaView reads it, and its MIME type. The

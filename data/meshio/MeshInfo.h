@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Statistics of a mesh: counts, face sizes, bounds, area, volume and the
 // topology checks quatview's "info" reports.

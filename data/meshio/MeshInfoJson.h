@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // JSON for quatview's "info" command: one object per file.
 #include "meshio/MeshInfo.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reads mesh files into OpenMesh's halfedge mesh. Every file is parsed and
 // checked first by its format's parser (MeshFormats.h, meshio/formats), into

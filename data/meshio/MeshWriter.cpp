@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/MeshWriter.h"
 
 #include "fileio/FileOutBuf.h"

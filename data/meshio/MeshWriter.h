@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Saves meshes through OpenMesh's writers, atomically: the mesh is written to
 // a temporary file next to the target (".NAME.tmp-XXXXXX.EXT", keeping the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Hands a scene and its camera session to ParaView (docs/scaling.md): a
 // self-contained pvbatch script that renders every frame of the session with

@@ -1,4 +1,5 @@
 #!/usr/bin/env pvbatch
+# SPDX-License-Identifier: BSD-3-Clause
 # render_session.py: a quatview camera session rendered with ParaView.
 #
 # Written by quatview (exportParaViewScript); self-contained. The camera and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Baking a matrix into an object's vertices (the Transform dock's Apply and
 // Reset), and taking it back exactly. Undo restores the very numbers the bake

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Opening a file in two steps (issue 16): the first frame is drawn from the
 // validated file's flat arrays, while OpenMesh's halfedge mesh is built from

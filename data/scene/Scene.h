@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The scene: its objects in the order they were opened, the section plane
 // and the measurements. Every change goes through the edits below (and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // An object's colouring made real: the field its name means (the file's
 // array of that name, else a computed field), checked against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // quatview's look, in one place: the views (SceneRenderer), the scene's
 // objects, the frame exports and the ParaView script all take it from here.

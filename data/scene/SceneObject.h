@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One object in the scene: its id and names, the pieces of geometry it is
 // made of, how it is placed and drawn, and the arrays it carries. Read it

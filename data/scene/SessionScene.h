@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Between a session and the scene, one piece of code for batch and the
 // window: which objects a session opens, how its file ids become the scene's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "session/CameraJson.h"
 
 #include "math/Quaternion.h"

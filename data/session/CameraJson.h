@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // CameraState <-> JSON, the one spelling used by --dump-state, session files
 // and copy/paste of views:

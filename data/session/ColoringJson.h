@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A mesh's colouring <-> JSON, for session files and --dump-state:
 //   {"array": "temperature", "component": "magnitude" | 0 | 1 | ...,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "session/InspectJson.h"
 
 #include "session/CameraJson.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Section planes and measurements <-> JSON, as session files spell them:
 //   plane:       {"enabled": true, "origin": [x, y, z], "normal": [x, y, z]}

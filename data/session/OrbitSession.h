@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A whole orbit in one command (`--orbit SECONDS`, Session > New Orbit): a
 // closed session that turns the camera about an axis through L at constant

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A camera session (reference section 9.2): key frames of the trackball camera
 // and of object transforms, replayed by interpolation. Plain values; the

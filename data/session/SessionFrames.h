@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Which frames an export of a session renders: frame i shows playback time
 // i / fps, for i = 0 .. floor(length * fps), where length is one cycle (the

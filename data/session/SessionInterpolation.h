@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Replaying a session (reference section 9.2): the camera and the object
 // matrices at a time, and the cycles that map playback time onto the session.

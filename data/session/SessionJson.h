@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The session file: JSON, {"format": "quatview-session", "version": 2, ...},
 // documented with an example in docs/sessions.md; version 1 files (objects

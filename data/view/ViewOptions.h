@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How a view shows the scene, as one plain value: the grid, the background,
 // the projection views start in, the trackball's rotation mode and step,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The quatview binary run as a user runs it in batch: trackball, images,
 # object mode, sessions.
 quatview_add_gtest(test_e2e_trackball

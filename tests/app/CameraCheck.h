@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading the camera back from a --dump-state document, and projecting world
 // points to display pixels with GLM (independently of VTK and of quatview).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end (issue 15): a mesh coloured by a field through the real
 // executable: --color-by with its options, the colours the frame shows at the
 // field's ends, flat cell colours, NaN, fixed and log ranges, the errors a

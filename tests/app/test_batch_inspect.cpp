@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end (issue 18): the section plane (--clip, c, Shift+C, a picked
 // plane dragged as an object by (9.5)/(9.6), a keyframed sweep) and
 // measurements (m), through recorded logs and batch runs.

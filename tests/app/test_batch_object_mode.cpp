@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end: object mode (P) from recorded logs, reference (9.5)/(9.6).
 #include "BatchHarness.h"
 #include "CameraCheck.h"

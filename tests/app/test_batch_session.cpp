@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end: a camera session built headless from a recorded log (K adds a
 // key frame), replayed in batch, exported to frames and video.
 #include "BatchHarness.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end: recorded interaction logs played by `quatview --batch`, checked
 // through the dumped state. These drive the real executable, VTK included.
 #include "BatchHarness.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The view options on the command line (view/ViewOptions.h, issue 28):
 // --background, --grid and --projection reach a batch render, and a bad
 // value is refused naming the option.

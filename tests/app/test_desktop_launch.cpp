@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The window as the desktop starts it: the entry's `Exec=quatview %F` with a
 // file manager's selection (meshes and a session file together).
 #include "BatchHarness.h"

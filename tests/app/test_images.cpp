@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Image tests: renders of a few interactions against baselines in the repo.
 #include "BatchHarness.h"
 #include "ImageCompare.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // End to end: the navigation modes (anchored, turntable, roll, key turns,
 // zoom to the cursor, orbit sessions) from recorded logs played by
 // `quatview --batch`, checked through the dumped state.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quatview --info as a function (batch/InfoCommand.h): one JSON object per
 // file, nothing on stdout when any file fails, and the colour scale of the
 // field a colouring names.

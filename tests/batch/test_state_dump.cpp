@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The state a --dump-state writes (batch/StateDump.h), from a scene and a
 // view's snapshot made here: every key, with the values given.
 #include "TestShapes.h"

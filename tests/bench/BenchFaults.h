@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Page faults per iteration as a Google Benchmark counter. On some virtual
 // machines a first touch of a fresh page costs tens of microseconds, so how

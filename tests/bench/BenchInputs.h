@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The benchmark inputs: a noisy height field on a regular grid, split into
 // triangles, in three sizes. make_inputs writes it in every format; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Meshes the benchmark programs share: a loaded input (cached per process)
 // and the grid built straight into OpenMesh.

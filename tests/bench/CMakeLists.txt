@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks against the peers (issue 8): Google Benchmark programs, the input
 # generator and the helpers run_benchmarks.sh uses. Not CTest tests.
 find_package(benchmark REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // OpenMesh -> vtkPolyData (qv::toPolyData) and normals (qv::computeNormals),
 // reported per vertex, against a plain memcpy of the same bytes and, for the
 // normals, vtkPolyDataNormals.

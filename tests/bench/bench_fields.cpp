@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The computed fields of issue 15 against VTK's vtkCurvatures, on a smooth
 // height field z = 0.1 sin(3x) cos(3y) over [-1, 1]^2 (a regular grid, each
 // cell split into two triangles), of 1 000 000 and 5 000 000 vertices:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Loading a file: qv::loadMesh (validation, canonical copy, OpenMesh, normals)
 // against VTK's reader for the same file and against only reading its bytes.
 //   load/<format>/<size>/{ours,vtk,bytes}

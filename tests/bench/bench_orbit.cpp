@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Frame time while orbiting: an offscreen 800x600 vtkRenderWindow (no MSAA,
 // as batch mode) showing the PLY input with quatview's look (SceneRenderer),
 // and one recorded drag played through the interactor, once through

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A tiny load program for peak-memory measurement under /usr/bin/time -v:
 // loads FILE the way quatview does (qv::loadMesh, then Scene::add, which
 // makes the vtkPolyData), and prints what that result needs at least:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Colouring by a field, as a user changes it: an offscreen 800x600 view
 // (quatview's SceneRenderer, as batch mode) of a grid of 1M or 5M vertices
 // with two point fields, timed from the change to the finished frame

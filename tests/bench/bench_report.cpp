@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Turns one benchmark run into ONE markdown table of medians and ratios.
 //   bench_report DIR
 // DIR holds what run_benchmarks.sh wrote:

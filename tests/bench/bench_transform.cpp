@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // qv::applyTransform (baking a shear or a scale into the vertices) on a mesh
 // of 5 000 000 vertices with vertex and face normals, against a plain memcpy
 // of the bytes it reads and writes (points, vertex normals, face normals).

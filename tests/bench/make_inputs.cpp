@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes the benchmark inputs: the noisy height field of BenchInputs.h at
 // 100k, 1M and 5M triangles as binary PLY, binary STL, OBJ and OFF.
 //   make_inputs [--out DIR] [--sizes 100k,1M,5M] [--force]

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark table of issue 8: quatview against its peers on this machine.
 #   tests/bench/run_benchmarks.sh BUILD_DIR      (./dev.sh bench calls it)
 # Generates the inputs once (BUILD_DIR/bench-inputs), runs every case next to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fields computed from the geometry (issue 15): curvature against shapes whose
 // curvature is known (spheres, a cylinder, a plane, a torus), quality and
 // area against hand-computed triangles, distance between concentric spheres.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A colouring's scale (fields/Coloring.h): the robust automatic range, the
 // clipped ends, categories, and the bar's title (issue 27).
 #include "fields/Coloring.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where a colour scale is labelled (fields/ScaleTicks.h): the colour bar's
 // and the histogram's ticks and their words (issue 27).
 #include "fields/ScaleTicks.h"

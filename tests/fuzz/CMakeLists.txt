@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Fuzzing (docs/fuzzing.md).
 # Always built: test_fuzz_regressions (label fuzz-regression), which replays
 # tests/fuzz/regressions/<target>/* and the seed corpora through the fuzz

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Seed inputs for the fuzz targets, made by code: the mesh cases of
 // tests/meshio (hostile and accepted files, the hand-written binaries, and what

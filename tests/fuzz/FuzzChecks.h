@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Checks shared by the fuzz entry points (FuzzEntryPoints.cpp and
 // FuzzSessionEntry.cpp): the promises every parser's result must keep.

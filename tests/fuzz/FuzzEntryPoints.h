@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The three fuzzed entry points as plain functions, shared by the libFuzzer
 // targets (fuzz_*.cpp) and by test_fuzz_regressions, which replays the kept

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The session parser's fuzz entry point, apart from the others so that
 // fuzz_session_parser links quatview_session only: no OpenMesh, no VTK.
 #include "FuzzChecks.h"

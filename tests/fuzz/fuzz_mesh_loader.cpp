@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: qv::loadMesh on a scratch file whose extension the first byte picks.
 // See docs/fuzzing.md; scripts/run-fuzzers.sh builds and runs it.
 #include "FuzzEntryPoints.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: qv::sessionFromJson, and the write-back of what it accepts.
 // See docs/fuzzing.md; scripts/run-fuzzers.sh builds and runs it.
 #include "FuzzEntryPoints.h"

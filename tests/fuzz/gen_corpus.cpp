@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes the seed corpora of the fuzz targets (CorpusSeeds.h):
 //   gen_corpus OUT_DIR [SESSIONS_DOC]
 // makes OUT_DIR/fuzz_mesh_loader, OUT_DIR/fuzz_session_parser and

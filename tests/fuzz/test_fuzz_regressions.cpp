@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Replays, without libFuzzer, every input kept in tests/fuzz/regressions/<target>/
 // through the fuzz targets' entry points (FuzzEntryPoints.h), and the seed
 // corpora too, so a fixed crash stays fixed in every CI run. Under the

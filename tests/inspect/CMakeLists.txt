@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Section planes and measurements as values (data/inspect), and their place
 # in sessions (interpolation, the file).
 quatview_add_gtest(test_inspect

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Section planes and measurements as values (issue 18): the plane math, its
 // interpolation between key frames, and their place in the session file.
 #include "inspect/SectionPlane.h"

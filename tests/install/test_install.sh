@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed quatview, as a user or a package would have it (issue: a real
 # install). Each check is its own CTest entry:
 #   test_install.sh CHECK BUILD_DIR SOURCE_DIR
-# CHECK: layout | runs-anywhere | desktop-entry | mime | man-page | deb
+# CHECK: layout | runs-anywhere | desktop-entry | mime | man-page | appstream
+#        | deb | lintian
 # Exit 77 (CTest's skip code) when a display is needed and none is there.
 set -euo pipefail
 check=$1
@@ -109,13 +111,53 @@ PY
   echo "$bin: $version, --info and a batch screenshot work from $work/elsewhere"
 }
 
+# gzip_n FILE: a gzip file as `gzip -9n` writes it: valid, no file name and
+# no time stamp in its header (the same bytes on every build).
+gzip_n() {
+  gzip -t "$1" || fail "$1 is not a valid gzip file"
+  python3 - "$1" <<'PY' || fail "$1 was not compressed with gzip -n (a name or a time stamp in its header)"
+import sys
+h = open(sys.argv[1], "rb").read(10)
+assert h[3] & 0x08 == 0, "FNAME set"
+assert h[4:8] == b"\0\0\0\0", "MTIME set"
+PY
+}
+# The project version CMake configured (the one place it is set).
+project_version() {
+  sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt"
+}
+# make_deb: the .deb cpack makes of the build, as $deb.
+make_deb() {
+  out=$work/deb
+  mkdir -p "$out"
+  (cd "$build" && cpack -G DEB -B "$out" >"$work/cpack.log" 2>&1) || {
+    cat "$work/cpack.log" >&2
+    fail "cpack -G DEB failed"
+  }
+  deb=$out/quatview_$(project_version)_$(dpkg --print-architecture).deb
+  [ -f "$deb" ] || fail "no $deb (cpack made: $(ls "$out"))"
+}
+# The copyright file is Debian's machine-readable format and names every
+# licence the issue lists.
+check_copyright() {
+  local f=$1
+  head -n 1 "$f" | grep -qx 'Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' ||
+    fail "$f is not in the machine-readable copyright format"
+  for l in 'License: BSD-3-Clause' 'License: CC0-1.0' 'VTK.*BSD-3-Clause' 'Qt.*LGPL-3' \
+    'OpenMesh.*BSD-3-Clause' 'GLM: MIT' 'nlohmann-json: MIT' 'Moreland'; do
+    grep -q "$l" "$f" || fail "$f does not name '$l'"
+  done
+}
+
 case "$check" in
   layout)
     p=$work/prefix
     install_to "$p"
     for f in bin/quatview share/applications/quatview.desktop share/mime/packages/quatview.xml \
-      share/icons/hicolor/scalable/apps/quatview.svg share/man/man1/quatview.1 \
-      share/doc/quatview/README.md share/doc/quatview/docs/architecture.md; do
+      share/icons/hicolor/scalable/apps/quatview.svg share/man/man1/quatview.1.gz \
+      share/doc/quatview/README.md share/doc/quatview/docs/architecture.md \
+      share/doc/quatview/copyright share/doc/quatview/changelog.gz \
+      share/metainfo/io.github.quatview.metainfo.xml share/lintian/overrides/quatview; do
       [ -f "$p/$f" ] || fail "cmake --install did not lay out $f"
     done
     for px in 16 24 32 48 64 128 256; do
@@ -177,7 +219,8 @@ case "$check" in
     ;;
   man-page)
     install_to "$work/prefix"
-    page=$work/prefix/share/man/man1/quatview.1
+    page=$work/prefix/share/man/man1/quatview.1.gz
+    gzip_n "$page"
     text=$(MANWIDTH=200 man -l "$page" 2>/dev/null) || fail "man cannot read $page"
     options=$(run_clean "$work/prefix/bin/quatview" --help | grep -oE -- '--[a-z][a-z-]*' | sort -u)
     [ -n "$options" ] || fail "--help lists no options"
@@ -186,16 +229,40 @@ case "$check" in
     done
     echo "man page mentions all $(wc -w <<<"$options") options of --help"
     ;;
+  appstream)
+    install_to "$work/prefix"
+    meta=$work/prefix/share/metainfo/io.github.quatview.metainfo.xml
+    out=$(appstreamcli validate --no-net --explain "$meta" 2>&1) || fail "appstreamcli validate: $out"
+    # No warnings either (infos and pedantic hints may stay).
+    if grep -E '^(E|W): ' <<<"$out" >"$work/validate"; then fail "appstreamcli validate: $out"; fi
+    version=$(project_version)
+    grep -q "<release version=\"$version\"" "$meta" || fail "the metainfo has no release $version"
+    grep -q "quatview-$version.png</image>" "$meta" || fail "the screenshot is not this version's"
+    entry=$work/prefix/share/applications/quatview.desktop
+    for t in $(sed -n 's/^MimeType=//p' "$entry" | tr ';' ' '); do
+      grep -qF "<mediatype>$t</mediatype>" "$meta" || fail "the metainfo does not provide $t"
+    done
+    grep -qF '<launchable type="desktop-id">quatview.desktop</launchable>' "$meta" ||
+      fail "the launchable is not the desktop entry"
+    shot=$work/prefix/share/quatview/screenshots/quatview-$version.png
+    png_is "$shot" 1248 702 varied || fail "$shot is not a 1248x702 picture of the sample"
+    [ "$(run_clean "$work/prefix/bin/quatview" --version)" = "quatview $version" ] ||
+      fail "--version is not the project version $version"
+    zcat "$work/prefix/share/doc/quatview/changelog.gz" | head -n 1 |
+      grep -qx "quatview ($version) unstable; urgency=medium" || fail "the changelog's newest entry is not $version"
+    # One place for the version: a changelog whose newest release is not the
+    # project's version stops the build.
+    mkdir -p "$work/wrong"
+    if python3 "$source/app/desktop/make_release_files.py" "$source/CHANGELOG.md" 9.9.9 "$entry" \
+      "$source/app/desktop/io.github.quatview.metainfo.xml.in" "$work/wrong" 1 1 2>"$work/wrong.err"; then
+      fail "make_release_files.py accepted version 9.9.9 against CHANGELOG.md's $version"
+    fi
+    grep -q "newest release is $version, but CMakeLists.txt's project version is 9.9.9" "$work/wrong.err" ||
+      fail "the version mismatch is not explained: $(cat "$work/wrong.err")"
+    echo "metainfo valid ($(grep -c '<mediatype>' "$meta") media types, release $version)${out:+: $out}"
+    ;;
   deb)
-    out=$work/deb
-    mkdir -p "$out"
-    (cd "$build" && cpack -G DEB -B "$out" >"$work/cpack.log" 2>&1) || {
-      cat "$work/cpack.log" >&2
-      fail "cpack -G DEB failed"
-    }
-    version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")
-    deb=$out/quatview_${version}_$(dpkg --print-architecture).deb
-    [ -f "$deb" ] || fail "no $deb (cpack made: $(ls "$out"))"
+    make_deb
     depends=$(dpkg-deb -f "$deb" Depends)
     for lib in libvtk9 libqt5widgets5 libopenmesh1 libc6; do
       grep -q "$lib" <<<"$depends" || fail "Depends does not name $lib: $depends"
@@ -203,12 +270,18 @@ case "$check" in
     for field in Package Version Architecture Maintainer Section Description; do
       [ -n "$(dpkg-deb -f "$deb" "$field")" ] || fail "the package has no $field"
     done
+    [ "$(dpkg-deb -f "$deb" Version)" = "$(project_version)" ] || fail "the package's version"
     dpkg-deb -c "$deb" >"$work/contents"
     for f in ./usr/bin/quatview ./usr/share/applications/quatview.desktop \
-      ./usr/share/man/man1/quatview.1 ./usr/share/mime/packages/quatview.xml; do
+      ./usr/share/man/man1/quatview.1.gz ./usr/share/mime/packages/quatview.xml \
+      ./usr/share/doc/quatview/copyright ./usr/share/doc/quatview/changelog.gz \
+      ./usr/share/metainfo/io.github.quatview.metainfo.xml; do
       grep -qF " $f" "$work/contents" || fail "the package lacks $f"
     done
     dpkg-deb -x "$deb" "$work/root"
+    check_copyright "$work/root/usr/share/doc/quatview/copyright"
+    gzip_n "$work/root/usr/share/doc/quatview/changelog.gz"
+    gzip_n "$work/root/usr/share/man/man1/quatview.1.gz"
     bin=$work/root/usr/bin/quatview
     no_tree_paths "$bin"
     strings "$bin" >"$work/strings"
@@ -217,6 +290,37 @@ case "$check" in
     fi
     echo "$(basename "$deb"): $(du -h "$deb" | cut -f1), Depends: $depends"
     works "$bin"
+    # Installed as a user installs it, `man quatview` finds the page. Only as
+    # root, and only where no quatview is installed already (it is removed
+    # again after).
+    if [ "$(id -u)" -ne 0 ] || dpkg -s quatview >/dev/null 2>&1; then
+      echo "SKIP part: apt-get install needs root and no installed quatview" >&2
+    else
+      trap 'DEBIAN_FRONTEND=noninteractive apt-get purge -y -q quatview >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+      DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$deb" >"$work/apt.log" 2>&1 || {
+        cat "$work/apt.log" >&2
+        fail "apt-get install $deb failed"
+      }
+      [ "$(man -w quatview)" = /usr/share/man/man1/quatview.1.gz ] ||
+        fail "man -w quatview finds '$(man -w quatview 2>&1)'"
+      MANWIDTH=100 man quatview 2>/dev/null | grep -q -- '--batch' || fail "man quatview does not show the page"
+      [ "$(quatview --version)" = "quatview $(project_version)" ] || fail "the installed quatview's version"
+      echo "apt-get install: man quatview finds /usr/share/man/man1/quatview.1.gz"
+    fi
+    ;;
+  lintian)
+    command -v lintian >/dev/null || {
+      echo "SKIP: lintian is not installed (apt-get install lintian; dev.sh does)" >&2
+      exit 77
+    }
+    make_deb
+    # lintian warns that it runs as root on stderr; the tags go to stdout.
+    lintian --display-info --pedantic --show-overrides "$deb" >"$work/lintian" 2>"$work/lintian.err" || true
+    if grep -E '^(E|W): ' "$work/lintian" >"$work/bad"; then
+      fail "lintian: $(cat "$work/bad")"
+    fi
+    grep -q '^E\|^W' "$work/lintian.err" && fail "lintian: $(cat "$work/lintian.err")"
+    echo "lintian: no errors, no warnings; left: $(grep -E '^(I|O|P): ' "$work/lintian" | tr '\n' ';')"
     ;;
   *)
     fail "unknown check '$check'"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The first frame of a file, drawn from its flat arrays while OpenMesh's
 // mesh is built behind it (scene/MeshBuild.h), is pixel for pixel the frame
 // of the same file loaded the one-step way (loadMesh, Scene::add).

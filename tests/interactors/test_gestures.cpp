@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The mouse's gestures do what their rows in the binding table say
 // (KeyBindings.h): each row is performed on a real style in an offscreen
 // view and the camera's change is checked against the row's gesture. A row

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The binding table (interactors/KeyBindings.h) is the one source of the
 // view's keys: the style dispatches through it, the help overlay is made
 // from it, and the README's key table must say the same.

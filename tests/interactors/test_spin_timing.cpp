@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A spin keeps the release speed per second, not per timer tick (issue:
 // navigation): whatever rate the timer fires at, a second of spin turns by
 // the same angle. In-process through the real interactor and style; only the

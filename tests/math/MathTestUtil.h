@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared helpers of the math-core tests: a seeded random source, conversions
 // from VTK's row-major matrices and [w,x,y,z] quaternions, and comparisons

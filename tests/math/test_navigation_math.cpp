@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Navigation beyond the reference (data/math/NavigationMath.h): anchored
 // rotation, the turntable, roll, key turns and zoom towards the cursor,
 // checked against GLM's own rotations and projections.

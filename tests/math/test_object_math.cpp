@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // (9.5) and (9.6): view-space object control, against direct computations
 // with general inverses and GLM's own matrices.
 #include "MathTestUtil.h"

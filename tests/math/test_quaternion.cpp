@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the quaternion algebra of reference section 9.1 (data/math/Quaternion.h):
 // the product, (9.2) rotation, (9.3) matrix and (9.4) rotation between two
 // directions, against GLM's quaternions and vtkMath over seeded random inputs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the virtual trackball of reference section 9.3 (data/math/TrackballMath.h):
 // the ball projection, the increment and its grab feel, the camera formulas
 // (E, L-hat, v_up), the view matrix, pan, zoom and framing. Projections are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the affine transforms of reference section 9.1 (data/math/Transforms.h),
 // each checked against GLM's and VTK's own implementations over seeded random
 // inputs, plus the properties the reference states.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Files OpenMesh 9.0 alone mishandles that quatview loads, with the counts
 // and warnings expected (the second table of docs/reliability.md).
 #include "HostileCases.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Hand-written mesh files, hostile-input cases and VTK comparisons, shared by
 # the tests and by the program that prints docs/reliability.md's table.
 add_library(quatview_mesh_testsupport STATIC MeshFiles.cpp HostileCases.cpp AcceptedCases.cpp

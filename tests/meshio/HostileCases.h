@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Malformed and hostile mesh files, each with the phrase quatview's message
 // must contain. Shared by test_mesh_hostile.cpp and the program that prints

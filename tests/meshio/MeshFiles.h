@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers for the mesh tests: a scratch directory, and byte builders to write
 // binary PLY/STL/OM files by hand, byte by byte.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The public meshes beside the checkout (../shared/meshes: OBJ and PLY from
 // public sources), each saved as binary PLY and as STL: the formats a file

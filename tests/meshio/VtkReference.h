@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Counts, bounds and area of a mesh file as VTK's own readers see it, to
 // compare quatview's loader against an independent implementation.

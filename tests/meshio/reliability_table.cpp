@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Prints the Markdown table of docs/reliability.md: every hostile case and
 // the exact message quatview's loader gives for it (file names shortened to
 // the case's name, since the scratch directory differs per run).

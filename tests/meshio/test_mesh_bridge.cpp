@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // qv::toPolyData(PolyMesh): its connectivity against OpenMesh's own face
 // circulator, for the two-halves triangle path and the polygon path it falls
 // back to (a quad in either half, a deleted face), and the copied attributes.

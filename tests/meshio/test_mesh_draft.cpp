@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Opening a file in two steps (issue 16): the draft's flat arrays draw what
 // the OpenMesh mesh built from them draws, value for value, on generated
 // meshes and on every public mesh saved as PLY and STL; a mesh the direct

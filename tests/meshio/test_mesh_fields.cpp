@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A file's arrays survive loading with their values (issue 15): PLY extra
 // properties, VTK point and cell data in .vtp, legacy .vtk and .vtu files
 // written by VTK's own writers, and quatview's .vtp writer read back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // scanMeshFile reads a binary STL a chunk at a time (meshio/MeshFileBytes.h):
 // the scan must be the one parseMeshBytes gives for the whole file, across
 // chunk boundaries, and a problem must name the same triangle.

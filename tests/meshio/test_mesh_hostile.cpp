@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every malformed or hostile file must fail with MeshLoadError: one line,
 // "FILE: problem", with a specific phrase; no crash, no hang, bounded memory.
 #include "HostileCases.h"

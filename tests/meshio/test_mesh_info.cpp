@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Statistics with known answers, their JSON form, and the info command.
 #include "MeshFiles.h"
 #include "TestShapes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What --info reports of a file read the fast way (the common PLY layout or
 // the chunked STL merge, then the direct halfedge build) equals what it
 // reports of the mesh OpenMesh's own reader makes of the same file, on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Each format loads from small hand-written files; counts, bounds and area
 // agree with VTK's own readers on the same bytes.
 #include "MeshFiles.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The public meshes of /work/shared/meshes (when present): quatview's loader
 // against VTK's readers on files nobody on this project wrote.
 #include "VtkReference.h"

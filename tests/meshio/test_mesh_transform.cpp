@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Baking a 4x4 matrix into a mesh: points by the matrix, normals by the
 // inverse transpose.
 #include "MeshFiles.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // saveMesh in every format, and its atomicity: the old file survives any
 // failure, and no temporary file is left behind.
 #include "MeshFiles.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The common binary PLY layout (meshio/formats/PlyCommonLayout.h) is read by
 // plain loads; every other layout by the general reader. The same mesh
 // written both ways must give the same scan, and a file either reader refuses

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // buildTriangleMesh (the O(n) halfedge build the loader uses for plain
 // triangle meshes) against OpenMesh's add_face on the same input: the same
 // vertices, faces in the same order with the same corners, the same edges,

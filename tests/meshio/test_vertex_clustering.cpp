@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // clusterVertices (mesh/VertexClustering.h), the level-of-detail proxy's
 // simplification: one point per occupied cell at its vertices' mean, each
 // triangle over three cells once, in the input's winding.

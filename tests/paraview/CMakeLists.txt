@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView hand-off (data/paraview/ParaViewExport.h, docs/scaling.md): the
 # generated pvbatch script against quatview's cameras and silhouettes. The
 # pvbatch tests skip without ParaView (scripts/setup-paraview.sh installs it);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The ParaView hand-off tests' harness: the scene, quatview's expected
 // cameras and silhouettes, and running pvbatch (test_paraview_*.cpp).

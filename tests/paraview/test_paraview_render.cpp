@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The ParaView hand-off (docs/scaling.md): the generated pvbatch script run
 // serially, under 'mpiexec pvbatch' (one parallel server) and under
 // 'mpiexec pvbatch --no-mpi' (frames split across processes). ParaView's

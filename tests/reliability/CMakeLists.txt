@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Reliability under failure and over time.
 # Failed writes (label reliability): a full disk (a tiny tmpfs), a read-only
 # folder and RLIMIT_FSIZE must leave the old file intact and name the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Folders where writing fails, for the failed-write tests: a tiny tmpfs that
 // is filled up (a full disk) or remounted read-only, and a child process with

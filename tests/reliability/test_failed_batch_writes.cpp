@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The real executable's outputs: `quatview --batch --screenshot X
 // --dump-state Y` into a full or read-only folder must exit 1 with a
 // `quatview: ...` line naming the file, and leave the old file byte for byte.

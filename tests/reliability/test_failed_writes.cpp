@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every file quatview writes goes through write-then-rename: a failed write
 // (full disk, read-only folder, file size limit) must leave the old file byte
 // for byte and throw an error that names the file. Meshes (qv::saveMesh) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Soak tests: long runs of what a session does all day must neither grow
 // memory nor drift numerically.
 //   - 20 meshes opened one after another (load, convert to VTK, drop);

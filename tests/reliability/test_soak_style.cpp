@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Soak test of the real camera style: 10^6 random mouse and key events
 // through vtkQuatviewTrackballStyle on a view with a mesh, as a long day of
 // use gives them (drags with every button and modifier, the wheel, double

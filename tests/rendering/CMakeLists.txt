@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # How a view draws the scene (rendering/), in offscreen views.
 # The level-of-detail proxy while dragging.
 quatview_add_gtest(test_level_of_detail

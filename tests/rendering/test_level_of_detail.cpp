@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Level of detail while dragging (issue: interaction stays fluid on big
 // meshes): during a drag a big mesh is drawn with its proxy, the frame after
 // the release is the full mesh again, pixel for pixel, and small meshes are

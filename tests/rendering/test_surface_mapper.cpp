@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The surface mapper's index-buffer cache (vtkQuatviewSurfaceMapper.h):
 // another colormap, range or field is drawn without building the triangle
 // indices again, and the frame is the one a fresh view draws with that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Each view colours its own copy of an object's surface (rendering/ObjectView.h,
 // issue 28): the scene's polydata never takes a colouring's values, views and
 // exports of one scene do not share them, and a view that goes away (an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A bake and its undo (scene/GeometryEdit.h, issue 27): the undo gives back
 // the very numbers the bake replaced, for stretches, shears and mirrors.
 #include "TestShapes.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A session and the scene (scene/SessionScene.h): key frames and
 // measurements hold object ids, so renaming an object after keying it keeps
 // its playback, in memory and through a saved file opened into a new scene.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The camera-session model: key frames, interpolation, cycles, the file format.
 # VTK::CommonMath provides vtkQuaternionInterpolator, the independent reference.
 quatview_add_gtest(test_session

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers of the session tests: cameras and sessions to test with, numerical
 // derivatives of sampled curves, and comparisons that print both sides.

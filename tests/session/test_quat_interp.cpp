@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the quaternion curves (data/math/QuatInterp.h): slerp and squad against
 // VTK's independent vtkQuaternion / vtkQuaternionInterpolator, analytic
 // rotations, constant speed, the antipodal cases, and the non-uniform squad

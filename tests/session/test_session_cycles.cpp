@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of cycles (once, repeat, pingpong; closed loops) and of the editing
 // helpers that keep a session's key frames in time order.
 #include "SessionTestUtil.h"

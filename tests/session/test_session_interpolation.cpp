@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of session replay (data/session/SessionInterpolation.h): exact key frames,
 // linear and smooth curves, C1 continuity at inner keys and across the seam
 // of a closed loop, easing, objects, and the degenerate sessions.

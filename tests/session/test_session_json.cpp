@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tests of the session file (data/session/SessionJson.h): byte-identical round trips,
 // every field surviving, strict refusal of malformed files with messages that
 // name the field, bounded loading, and mesh paths relative to the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs the real quatview executable the way a user (or a script) would, and
 // reads back what it wrote. Header-only, shared by the end-to-end tests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Compares a rendered PNG with a baseline in tests/baselines using VTK's
 // vtkImageDifference (thresholded, tolerant of a pixel's shift). A failing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A PNG read back through VTK's reader, for the end-to-end image checks.
 // Header-only; link VTK::IOImage.

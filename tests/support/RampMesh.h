@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The test square for colouring (issue 15): [-1,1]^2 in z = 0, facing the
 // default camera, as ASCII PLY with a point property t = (x + 1) / 2 (0 on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Meshes put into a scene as a loader puts a file's: with their arrays and
 // the file's colours flag (Scene's objects change only through its edits).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "TestShapes.h"
 
 #include "math/MathTypes.h"

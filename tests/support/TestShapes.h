@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shapes whose properties are known by construction (counts, area, volume,
 // Euler characteristic), for the tests only; the production library keeps

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The pixels a render window last drew, RGB, bottom row first (as VTK
 // reads them back), for tests that compare frames or count colours.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Background names (view/ViewOptions.h): what the settings, the View menu and
 // --background read and write.
 #include "view/ViewOptions.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(test_gui gui_main.cpp test_main_window.cpp test_session_window.cpp
   test_window_defects.cpp test_window_journeys.cpp test_navigation_journey.cpp
   test_inspect_journey.cpp test_color_journey.cpp test_first_frame_window.cpp

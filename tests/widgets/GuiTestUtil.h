@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared pieces of the GUI tests: a shown main window, answering dialogs
 // without hanging, and real X input through xdotool (XTest), the way a

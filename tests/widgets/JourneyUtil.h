@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the xdotool journeys share: screenshots kept under build/tests/journey/
 // to look at, a view's picture, and menus opened by clicking them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // GoogleTest main for the GUI tests: a real QApplication on the X display
 // (Xvfb in CI), with VTK's surface format set first as quatview does.
 #include <QVTKOpenGLNativeWidget.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Colouring by a field in the window (issue 15), driven by real X input
 // (xdotool): a PLY with a property opens, the Colour dock's chooser colours
 // it by that property (the view shows the map's ends at the field's ends),

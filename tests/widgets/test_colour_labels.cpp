@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Colour and labels in the window (issue 27, items 3-10): the colour bar's
 // log ticks, titles and categories, the Colour dock's range fields, the
 // robust automatic range, the inside of a cut, the probe's label, crossing

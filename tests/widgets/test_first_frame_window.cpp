@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Opening a big PLY in the window (issue 16): the mesh is on screen before
 // OpenMesh's halfedge mesh exists, the Mesh Info dock says its statistics
 // are being computed and shows them once built, the frame does not change

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Looking inside in the window, driven by real X input (xdotool): c over the
 // view shows the section plane, P over its outline picks it and a drag turns
 // it, Shift+C flips it, the Scene dock lists it; m twice measures and the

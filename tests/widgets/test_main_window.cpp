@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // GUI tests: the real main window, driven with QTest under Xvfb.
 #include "BatchHarness.h"
 #include "GuiTestUtil.h"

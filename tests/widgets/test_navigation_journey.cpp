@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The navigation modes in the window, driven by real X input (xdotool):
 // View > Rotation Mode by clicking the menus, drags and arrow keys over the
 // view, Ctrl+wheel towards the cursor, Session > New Orbit through its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Issue 27's defects driven as a person meets them: real X mouse and key
 // events (xdotool), screenshots kept under build/tests/journey/round2-*.png.
 // Items 1 (undo of Apply), 2 (Ctrl+Shift+Z, the start-up files), 11 (the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // GUI tests of camera sessions in the window: K in the view, the session dock,
 // save and reopen, copy/paste of views, export with progress.
 #include "BatchHarness.h"

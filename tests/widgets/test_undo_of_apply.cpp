@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Undo of Apply Shear/Scale (issue 27, through the scene API of issue 28):
 // the undo gives back exactly the state before (picture, dump, vertices,
 // matrices, colourings) and redo the state after.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every key of the binding table names a command the window's views
 // register (KeyBindings.h, CommandRegistry.h): a key bound to nothing fails
 // here instead of doing nothing for a user.

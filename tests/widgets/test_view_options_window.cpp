@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The window's view options as one value (view/ViewOptions.h, issue 28):
 // the View menu shows and edits it, every view takes it, the settings keep
 // it, and an export's view takes the active view's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The window defects found by driving quatview as a new user (issue: "the
 // window as a person drives it"). Each test goes through the real widgets,
 // actions and key events, and failed before its fix.

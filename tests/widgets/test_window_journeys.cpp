@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The window driven as a person drives it: real X mouse and key events
 // (xdotool through the X server), menus opened by clicking them, dialogs
 // answered by typing. Each step asserts on the window's state and keeps a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The window, second round (issue 27): defects found by trying quatview as a
 // new user would. Each test drives the real window (its widgets, actions and
 // key events) and failed before its fix; the real X input journeys for the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the loader needs to know of the faces a parser read into
 // MeshArrays (PLY, STL, VTK), counted from the arrays themselves. Nothing is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Little-endian integers in file bytes (binary STL, PLY, OM and the canonical
 // copies), read and written byte by byte, so no host byte order or alignment

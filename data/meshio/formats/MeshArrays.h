@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A mesh as flat arrays, the way a format reader parses it once: what the
 // direct triangle build, and the canonical copy for OpenMesh's reader when

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a format parser learned about a mesh file before OpenMesh reads it.
 // OpenMesh 9.0's readers misbehave on malformed input (heap writes, hangs,

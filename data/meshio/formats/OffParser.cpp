@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/formats/OffParser.h"
 
 #include "mesh/FaceList.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/formats/OmTopologyCheck.h"
 
 #include "meshio/formats/MeshFileScan.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The binary PLY layout nearly every writer uses (MeshLab, Blender, Open3D,
 // VTK, trimesh): little-endian, a vertex element of float x y z [nx ny nz]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The header of a PLY file, parsed with a bound: OpenMesh 9.0 loops forever on
 // a header without end_header.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reads the values of a PLY body one at a time, ASCII or binary (either byte
 // order), never past the end of the data.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/formats/TextScan.h"
 
 #include "meshio/formats/MeshFileScan.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Small, locale-independent text helpers shared by the text-format parsers.
 // std::from_chars/to_chars are used because Qt calls setlocale(LC_ALL, ""),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Legacy VTK files (.vtk), read by quatview rather than vtkDataReader: VTK
 // 9.1's legacy reader dereferences a null stream on a file that ends inside

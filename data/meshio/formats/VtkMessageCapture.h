@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Held around a VTK read on one thread: what VTK would print there (errors,
 // warnings) is kept instead, so a hostile file makes one clear message, not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // VTK files (.vtp XML polydata, .vtk legacy, .vtu XML unstructured grids),
 // read by VTK's own readers from the bytes already in memory, after their

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Bounds checked before VTK's XML readers see a file: they allocate from
 // NumberOfPoints and friends before reading a value, so a 100-byte file

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A VTK dataset's surface as flat arrays (MeshArrays) and fields: polygons
 // kept, strips cut into triangles, vertices and lines left out with a
