@@ -115,6 +115,7 @@ add_library(quatview_formats STATIC
   meshio/formats/VtkMessageCapture.cpp
   meshio/formats/VtkLegacyReader.cpp
   meshio/formats/VtkPrecheck.cpp
+  meshio/formats/VtkPolyhedronCheck.cpp
   meshio/formats/VtkSurface.cpp
   meshio/formats/VtkParser.cpp
 )

@@ -84,6 +84,18 @@ std::vector<AcceptedCase> acceptedCases() {
        "SCALARS t float 1\nLOOKUP_TABLE default\n1 2 3\nCELL_DATA 2\nSCALARS c int 1\n"
        "LOOKUP_TABLE default\n7 8\n",
        3, 1, "1 line was left out: quatview shows surfaces"},
+      {"vtk-fixed-width-types.vtk",
+       "legacy 5.1 as meshio 7 writes it: `vtktypeint64` offsets, a `vtktypeint32` FIELD array",
+       "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 vtktypefloat64\n"
+       "0 0 0 1 0 0 0 1 0\nPOLYGONS 2 3\nOFFSETS vtktypeint64\n0 3\n"
+       "CONNECTIVITY vtktypeint64\n0 1 2\nCELL_DATA 1\nFIELD FieldData 1\n"
+       "material 1 1 vtktypeint32\n7\n",
+       3, 1, ""},
+      {"vtk-bit-array.vtk", "legacy polydata with a point array of type `bit` and one of float",
+       "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+       "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\nPOINT_DATA 3\nSCALARS flags bit 1\n"
+       "LOOKUP_TABLE default\n1 0 1\nSCALARS t float 1\nLOOKUP_TABLE default\n1 2 3\n",
+       3, 1, "'flags' is not read (its data type 'bit' is not one quatview reads)"},
       {"vtk-strip.vtk", "legacy polydata: one triangle strip of 4 points",
        "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 4 float\n"
        "0 0 0 1 0 0 0 1 0 1 1 0\nTRIANGLE_STRIPS 1 5\n4 0 1 2 3\n",

@@ -13,6 +13,7 @@ quatview_add_gtest(test_mesh
           test_mesh_writer.cpp test_mesh_transform.cpp test_triangle_builder.cpp
           test_mesh_fields.cpp test_mesh_draft.cpp test_mesh_bridge.cpp test_ply_layouts.cpp
           test_mesh_file_bytes.cpp test_vertex_clustering.cpp test_mesh_info_paths.cpp
+          test_vtk_legacy_types.cpp test_vtu_polyhedra.cpp
   LIBS quatview_mesh_testsupport quatview_data VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOXML
   LABELS unit mesh)
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HostileCases.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -317,6 +318,31 @@ std::vector<HostileCase> omCases() {
 
 } // namespace
 
+std::string repeated(const std::string& s, int n) {
+  std::string out;
+  for (int i = 0; i < n; ++i) {
+    out += s;
+  }
+  return out;
+}
+
+// An ASCII .vtu of the 4 points of a unit tetrahedron's corners with the
+// given cells (and more cell arrays, such as a polyhedron's faces).
+std::string vtuCells(const std::string& connectivity, const std::string& offsets,
+                     const std::string& types, const std::string& more) {
+  const int cells = static_cast<int>(std::count(types.begin(), types.end(), ' ')) + 1;
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+         "<UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"" +
+         std::to_string(cells) +
+         "\">\n<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+         "0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n<Cells>\n<DataArray type=\"Int64\" "
+         "Name=\"connectivity\" format=\"ascii\">" +
+         connectivity +
+         "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">" + offsets +
+         "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">" + types +
+         "</DataArray>\n" + more + "</Cells></Piece></UnstructuredGrid></VTKFile>\n";
+}
+
 // VTK files: bounded before VTK's readers allocate, checked before anything
 // walks their cells (formats/VtkPrecheck.h, VtkParser.h).
 std::vector<HostileCase> vtkCases() {
@@ -333,6 +359,17 @@ std::vector<HostileCase> vtkCases() {
        "legacy VTK POLYGONS has an invalid count '-1'"},
       {"vtk-index-out-of-range.vtk", "legacy polygon refers to point 7 of 3",
        head + tri + "POLYGONS 1 4\n3 0 1 7\n", "refers to point 7 but there are 3 points"},
+      {"vtk-index-equal-to-count.vtk", "legacy polygon refers to point 3 of 3 (one past the last)",
+       head + tri + "POLYGONS 1 4\n3 0 1 3\n", "refers to point 3 but there are 3 points"},
+      {"vtk-one-cell-too-many.vtk", "legacy `POLYGONS 2 4` holding one polygon",
+       head + tri + "POLYGONS 2 4\n3 0 1 2\n", "POLYGONS lists fewer than its 2 cells"},
+      {"vtk-offset-past-the-end.vtk", "legacy 5.1, an offset one past its connectivity",
+       "# vtk DataFile Version 5.1\nhostile\nASCII\nDATASET POLYDATA\n" + tri +
+           "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 2\n",
+       "POLYGONS OFFSETS has an invalid count or offset 4"},
+      {"vtk-polyhedron.vtk", "legacy grid with a polyhedron cell (type 42)",
+       grid + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n42\n",
+       "cell 0 is a polyhedron (42), which quatview reads from .vtu files"},
       {"vtk-no-cells.vtk", "legacy polydata with points and no cells", head + tri,
        "has no cells (3 points and nothing joining them)"},
       {"vtk-lines-only.vtk", "legacy polydata with lines only", head + tri + "LINES 1 3\n2 0 1\n",
@@ -384,6 +421,26 @@ std::vector<HostileCase> vtkCases() {
        "NumberOfComponents=\"3\" format=\"binary\">/////wAAAAAAAAAA</DataArray></Points></Piece>"
        "</PolyData></VTKFile>",
        "a compressed DataArray's header lists 4294967295 blocks, more than the file can hold"},
+      {"vtu-index-equal-to-count.vtu", "XML grid, a triangle refers to point 4 of 4",
+       vtuCells("0 1 4", "3", "5", ""), "refers to point 4 but there are 4 points"},
+      {"vtu-polyhedron-two-billion-faces.vtu",
+       "XML polyhedron whose faces stream declares 2,000,000,000 faces (VTK 9.1 crashes)",
+       vtuCells(
+           "0 1 2 3", "4", "42",
+           "<DataArray type=\"Int64\" Name=\"faces\" format=\"ascii\">2000000000 3 0 1 2 3 0 1 "
+           "3 3 0 2 3 3 1 2 3</DataArray><DataArray type=\"Int64\" Name=\"faceoffsets\" "
+           "format=\"ascii\">17</DataArray>"),
+       "polyhedron cell 0 declares 2000000000 faces, more than its 16 values"},
+      {"vtu-polyhedron-point-past-the-end.vtu", "XML polyhedron face refers to point 4 of 4",
+       vtuCells("0 1 2 3", "4", "42",
+                "<DataArray type=\"Int64\" Name=\"faces\" format=\"ascii\">4 3 0 1 2 3 0 1 3 3 0 2 "
+                "3 3 1 2 4</DataArray><DataArray type=\"Int64\" Name=\"faceoffsets\" "
+                "format=\"ascii\">17</DataArray>"),
+       "face 3 refers to point 4 of 4"},
+      {"vtu-deep-nesting.vtu", "XML of 200,000 nested elements (VTK 9.1 overflows its stack)",
+       "<VTKFile type=\"UnstructuredGrid\">" + repeated("<a>", 200000) + repeated("</a>", 200000) +
+           "</VTKFile>\n",
+       "its elements nest more than 256 deep"},
       {"vtp-no-cells.vtp", "XML polydata with points and no cells",
        xml + "<PolyData><Piece NumberOfPoints=\"3\"><Points><DataArray type=\"Float32\" "
              "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>"

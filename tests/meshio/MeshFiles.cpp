@@ -2,6 +2,8 @@
 #include "MeshFiles.h"
 
 #include "TestShapes.h"
+#include "meshio/MeshLoadError.h"
+#include "meshio/MeshLoader.h"
 
 #include <atomic>
 #include <cstring>
@@ -10,6 +12,15 @@
 #include <unistd.h>
 
 namespace qvtest {
+
+std::string loadError(const std::string& path) {
+  try {
+    qv::loadMesh(path);
+  } catch (const qv::MeshLoadError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
 namespace fs = std::filesystem;
 
 TempDir::TempDir() {

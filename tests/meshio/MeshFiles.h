@@ -26,6 +26,9 @@ private:
   std::filesystem::path path_;
 };
 
+// The message loading `path` fails with ("(loaded)" when it loads).
+std::string loadError(const std::string& path);
+
 // Appends little- or big-endian binary values.
 class Bytes {
 public:

@@ -28,6 +28,7 @@
 
 namespace {
 using qv::FieldAssociation;
+using qvtest::loadError;
 using qvtest::TempDir;
 
 const qv::FieldArray& field(const qv::LoadedMesh& m, const std::string& name) {
@@ -45,15 +46,6 @@ bool hasWarning(const qv::LoadedMesh& m, const std::string& phrase) {
     }
   }
   return false;
-}
-
-std::string loadError(const std::string& path) {
-  try {
-    qv::loadMesh(path);
-  } catch (const qv::MeshLoadError& e) {
-    return e.what();
-  }
-  return "(loaded)";
 }
 
 // Two quads side by side, a triangle strip of two triangles and a line: 8

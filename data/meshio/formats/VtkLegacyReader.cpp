@@ -3,9 +3,11 @@
 
 #include "meshio/formats/MeshFormatError.h"
 #include "meshio/formats/TextScan.h"
+#include "meshio/formats/VtkLegacyCursor.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkPointData.h>
@@ -26,174 +28,6 @@
 namespace qv {
 namespace {
 
-bool isSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
-
-std::string upper(std::string_view s) {
-  std::string u(s);
-  for (char& c : u) {
-    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  }
-  return u;
-}
-
-// Bytes of one binary value; 0 for a type quatview does not read.
-std::size_t typeSize(const std::string& t) {
-  if (t == "unsigned_char" || t == "char") {
-    return 1;
-  }
-  if (t == "unsigned_short" || t == "short") {
-    return 2;
-  }
-  if (t == "unsigned_int" || t == "int" || t == "float") {
-    return 4;
-  }
-  if (t == "unsigned_long" || t == "long" || t == "double" || t == "vtkidtype" ||
-      t == "vtktypeint64" || t == "vtktypeuint64") {
-    return 8;
-  }
-  return 0;
-}
-
-class Cursor {
-public:
-  explicit Cursor(std::string_view s) : s_(s) {}
-  void setBinary(bool binary) { binary_ = binary; }
-
-  bool atEnd() {
-    skipSpace();
-    return pos_ >= s_.size();
-  }
-  std::string_view token() {
-    skipSpace();
-    const std::size_t start = pos_;
-    while (pos_ < s_.size() && !isSpace(s_[pos_])) {
-      ++pos_;
-    }
-    return s_.substr(start, pos_ - start);
-  }
-  std::string_view peek() {
-    const std::size_t keep = pos_;
-    const std::string_view t = token();
-    pos_ = keep;
-    return t;
-  }
-  // The rest of the current line (for names, titles, METADATA lines).
-  std::string_view line() {
-    const std::size_t start = pos_;
-    while (pos_ < s_.size() && s_[pos_] != '\n') {
-      ++pos_;
-    }
-    std::string_view l = s_.substr(start, pos_ - start);
-    if (pos_ < s_.size()) {
-      ++pos_;
-    }
-    if (!l.empty() && l.back() == '\r') {
-      l.remove_suffix(1);
-    }
-    return l;
-  }
-  long long count(const std::string& what) {
-    const std::string_view t = token();
-    long long n = 0;
-    if (!parseInteger(t, n) || n < 0) {
-      throw MeshFormatError("legacy VTK " + what + " has an invalid count " + qv::quoted(t));
-    }
-    // Nothing counted can take less than a byte: this also keeps every
-    // product of counts (values = tuples x components) far from overflow.
-    if (static_cast<std::uint64_t>(n) > s_.size()) {
-      throw MeshFormatError("legacy VTK " + what + " declares " + std::to_string(n) +
-                            ", more than its " + std::to_string(s_.size()) + " bytes can hold");
-    }
-    return n;
-  }
-  // n values of `type`, each checked to fit the data left (before anything
-  // is reserved: a 100-byte file cannot ask for gigabytes).
-  void values(const std::string& typeName, long long n, const std::string& what,
-              std::vector<double>& out) {
-    std::string type(typeName);
-    for (char& ch : type) {
-      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    }
-    const std::size_t size = typeSize(type);
-    if (size == 0) {
-      throw MeshFormatError("legacy VTK " + what + " has data type " + qv::quoted(type) +
-                            ", which quatview does not read");
-    }
-    const std::uint64_t room = binary_ ? (s_.size() - std::min(s_.size(), dataStart())) / size
-                                       : (s_.size() - pos_ + 1) / 2;
-    if (static_cast<std::uint64_t>(n) > room) {
-      throw MeshFormatError("legacy VTK " + what + " declares " + std::to_string(n) +
-                            " values but the file can hold at most " + std::to_string(room));
-    }
-    out.resize(static_cast<std::size_t>(n));
-    if (binary_) {
-      readBinary(type, size, out, what);
-      return;
-    }
-    for (auto& v : out) {
-      const std::string_view t = token();
-      if (t.empty()) {
-        throw MeshFormatError("legacy VTK " + what + " ends after " +
-                              std::to_string(&v - out.data()) + " of its " + std::to_string(n) +
-                              " values");
-      }
-      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-      if (r.ec != std::errc() || r.ptr != t.data() + t.size()) {
-        throw MeshFormatError("legacy VTK " + what + " has an invalid value " + qv::quoted(t));
-      }
-    }
-  }
-
-private:
-  void skipSpace() {
-    while (pos_ < s_.size() && isSpace(s_[pos_])) {
-      ++pos_;
-    }
-  }
-  // Binary data starts after the end of the keyword's line.
-  std::size_t dataStart() {
-    std::size_t p = pos_;
-    while (p < s_.size() && s_[p] != '\n') {
-      ++p;
-    }
-    return p + 1;
-  }
-  void readBinary(const std::string& type, std::size_t size, std::vector<double>& out,
-                  const std::string& what) {
-    pos_ = dataStart();
-    if (pos_ + out.size() * size > s_.size()) {
-      throw MeshFormatError("legacy VTK " + what + " ends inside its binary data");
-    }
-    for (auto& v : out) {
-      std::uint64_t bits = 0;
-      for (std::size_t i = 0; i < size; ++i) { // big-endian
-        bits = (bits << 8) | static_cast<unsigned char>(s_[pos_ + i]);
-      }
-      pos_ += size;
-      if (type == "float") {
-        float f;
-        const auto b32 = static_cast<std::uint32_t>(bits);
-        std::memcpy(&f, &b32, 4);
-        v = f;
-      } else if (type == "double") {
-        std::memcpy(&v, &bits, 8);
-      } else if (type == "char" || type == "short" || type == "int" || type == "long" ||
-                 type == "vtkidtype" || type == "vtktypeint64") {
-        const int shift = static_cast<int>(64 - 8 * size);
-        v = static_cast<double>(static_cast<std::int64_t>(bits << shift) >> shift);
-      } else {
-        v = static_cast<double>(bits);
-      }
-    }
-  }
-
-  std::string_view s_;
-  bool binary_ = false;
-  std::size_t pos_ = 0;
-};
-
 // A count or offset that must be a whole number in [0, limit).
 vtkIdType cellIndex(double v, long long limit, const std::string& what) {
   if (!(v >= 0.0) || v >= static_cast<double>(limit) || v != std::floor(v)) {
@@ -211,16 +45,26 @@ vtkIdType pointId(double v) {
 }
 
 // METADATA (component names, information keys): text lines up to an empty one.
-void skipMetadata(Cursor& c) {
+void skipMetadata(VtkLegacyCursor& c) {
   c.line(); // the rest of the METADATA line
   while (!c.atEnd() && !c.line().empty()) {
   }
 }
 
+// The integer type of an OFFSETS or CONNECTIVITY section (any width).
+std::string integerType(VtkLegacyCursor& c, const std::string& what) {
+  const std::string type = VtkLegacyCursor::known(c.token(), what);
+  if (!isIntegerType(type)) {
+    throw MeshFormatError("legacy VTK " + what + " has data type " + qv::quoted(type) +
+                          ": offsets and point ids are integers");
+  }
+  return type;
+}
+
 // A cell section: "n size" then the cells as "k i1 .. ik" (before 5.0), or
 // "OFFSETS type" + n values and "CONNECTIVITY type" + size values (5.0 on,
 // where n counts offsets). Point ids are checked later against the points.
-vtkSmartPointer<vtkCellArray> readCells(Cursor& c, const std::string& what) {
+vtkSmartPointer<vtkCellArray> readCells(VtkLegacyCursor& c, const std::string& what) {
   const long long n = c.count(what), size = c.count(what);
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   std::vector<double> v;
@@ -228,7 +72,7 @@ vtkSmartPointer<vtkCellArray> readCells(Cursor& c, const std::string& what) {
   auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
   if (upper(c.peek()) == "OFFSETS") {
     c.token();
-    c.values(upper(c.token()) == "VTKTYPEINT64" ? "vtktypeint64" : "int", n, what + " OFFSETS", v);
+    c.values(integerType(c, what + " OFFSETS"), n, what + " OFFSETS", v);
     offsets->SetNumberOfValues(static_cast<vtkIdType>(n));
     for (long long i = 0; i < n; ++i) {
       offsets->SetValue(static_cast<vtkIdType>(i),
@@ -237,8 +81,7 @@ vtkSmartPointer<vtkCellArray> readCells(Cursor& c, const std::string& what) {
     if (upper(c.token()) != "CONNECTIVITY") {
       throw MeshFormatError("legacy VTK " + what + ": CONNECTIVITY must follow OFFSETS");
     }
-    c.values(upper(c.token()) == "VTKTYPEINT64" ? "vtktypeint64" : "int", size,
-             what + " CONNECTIVITY", v);
+    c.values(integerType(c, what + " CONNECTIVITY"), size, what + " CONNECTIVITY", v);
     connectivity->SetNumberOfValues(static_cast<vtkIdType>(size));
     for (long long i = 0; i < size; ++i) {
       connectivity->SetValue(static_cast<vtkIdType>(i), pointId(v[static_cast<std::size_t>(i)]));
@@ -293,14 +136,57 @@ vtkSmartPointer<vtkDoubleArray> makeArray(const std::string& name, int component
   return a;
 }
 
-// POINT_DATA n or CELL_DATA n: attributes until the next section.
-void readAttributes(Cursor& c, vtkDataSetAttributes* data, long long n, const std::string& where,
-                    bool binary) {
+// Steps over an array quatview does not take (a type it does not read, a
+// shape it does not draw), with a warning that names it and why, as
+// ParaView drops such an array and keeps the rest. False when the rest of
+// the file cannot be found (a binary array of a type whose size is unknown).
+bool skipArray(VtkLegacyCursor& c, const std::string& label, const std::string& why,
+               std::string_view typeName, long long count, std::vector<std::string>& warnings) {
+  std::string type;
+  try {
+    type = VtkLegacyCursor::known(typeName, label);
+  } catch (const MeshFormatError&) {
+  }
+  if (!c.skipValues(count, type.empty() ? 0 : typeSize(type), label)) {
+    warnings.push_back(label + " is not read (" + why +
+                       "), nor is anything after it: its binary size is unknown");
+    return false;
+  }
+  warnings.push_back(label + " is not read (" + why + "); the rest of the file is");
+  return true;
+}
+
+// Why an array's type is not read, or "" when it is.
+std::string unreadType(std::string_view typeName) {
+  try {
+    VtkLegacyCursor::known(typeName, "");
+    return "";
+  } catch (const MeshFormatError&) {
+    std::string t(typeName);
+    for (char& ch : t) {
+      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    }
+    return "its data type " + qv::quoted(t) + " is not one quatview reads";
+  }
+}
+
+// comps x tuples values, refused when the product could overflow.
+long long valueCount(long long comps, long long tuples, const std::string& what) {
+  if (comps > 0 && tuples > std::numeric_limits<long long>::max() / comps) {
+    throw MeshFormatError("legacy VTK " + what + " is too large");
+  }
+  return comps * tuples;
+}
+
+// POINT_DATA n or CELL_DATA n: attributes until the next section. False
+// when an array that cannot be stepped over ends the reading.
+bool readAttributes(VtkLegacyCursor& c, vtkDataSetAttributes* data, long long n,
+                    const std::string& where, bool binary, std::vector<std::string>& warnings) {
   std::vector<double> v;
   while (!c.atEnd()) {
     const std::string key = upper(c.peek());
     if (key == "POINT_DATA" || key == "CELL_DATA") {
-      return;
+      return true;
     }
     c.token();
     if (key == "METADATA") {
@@ -315,13 +201,20 @@ void readAttributes(Cursor& c, vtkDataSetAttributes* data, long long n, const st
       if (std::isdigit(static_cast<unsigned char>(c.peek().empty() ? 'x' : c.peek()[0]))) {
         comps = c.count(what);
       }
-      if (comps < 1 || comps > 16) {
-        throw MeshFormatError("legacy VTK " + what + " has " + std::to_string(comps) +
-                              " components (1 to 16 are read)");
-      }
       if (upper(c.peek()) == "LOOKUP_TABLE") {
         c.token();
         c.token(); // the table's name; the values follow
+      }
+      const std::string label = "legacy VTK " + what + " " + qv::quoted(name);
+      std::string why = unreadType(type);
+      if (why.empty() && (comps < 1 || comps > 16)) {
+        why = std::to_string(comps) + " components (1 to 16 are read)";
+      }
+      if (!why.empty()) {
+        if (!skipArray(c, label, why, type, valueCount(comps, n, what), warnings)) {
+          return false;
+        }
+        continue;
       }
       c.values(type, n * comps, what + " " + qv::quoted(name), v);
       data->AddArray(makeArray(name, static_cast<int>(comps), v));
@@ -350,20 +243,27 @@ void readAttributes(Cursor& c, vtkDataSetAttributes* data, long long n, const st
     } else if (key == "VECTORS" || key == "NORMALS" || key == "TENSORS" || key == "TENSORS6" ||
                key == "GLOBAL_IDS" || key == "PEDIGREE_IDS" || key == "TEXTURE_COORDINATES") {
       const std::string name(c.token());
-      int comps = key == "TENSORS"                                 ? 9
-                  : key == "TENSORS6"                              ? 6
-                  : (key == "GLOBAL_IDS" || key == "PEDIGREE_IDS") ? 1
-                                                                   : 3;
+      long long comps = key == "TENSORS"                                 ? 9
+                        : key == "TENSORS6"                              ? 6
+                        : (key == "GLOBAL_IDS" || key == "PEDIGREE_IDS") ? 1
+                                                                         : 3;
       if (key == "TEXTURE_COORDINATES") {
-        const long long dim = c.count(what);
-        if (dim < 1 || dim > 3) {
-          throw MeshFormatError("legacy VTK " + what + " has dimension " + std::to_string(dim));
-        }
-        comps = static_cast<int>(dim);
+        comps = c.count(what);
       }
       const std::string type(c.token());
+      const std::string label = "legacy VTK " + what + " " + qv::quoted(name);
+      std::string why = unreadType(type);
+      if (why.empty() && (comps < 1 || comps > 3) && key == "TEXTURE_COORDINATES") {
+        why = "dimension " + std::to_string(comps) + " (1 to 3 are read)";
+      }
+      if (!why.empty()) {
+        if (!skipArray(c, label, why, type, valueCount(comps, n, what), warnings)) {
+          return false;
+        }
+        continue;
+      }
       c.values(type, n * comps, what + " " + qv::quoted(name), v);
-      auto a = makeArray(name, comps, v);
+      auto a = makeArray(name, static_cast<int>(comps), v);
       data->AddArray(a);
       if (key == "NORMALS") {
         data->SetNormals(a);
@@ -379,10 +279,17 @@ void readAttributes(Cursor& c, vtkDataSetAttributes* data, long long n, const st
         const long long comps = c.count(what + " " + qv::quoted(name));
         const long long tuples = c.count(what + " " + qv::quoted(name));
         const std::string type(c.token());
-        if (comps < 1 || comps > 1024 || tuples != n) {
-          throw MeshFormatError("legacy VTK " + what + " array " + qv::quoted(name) + " has " +
-                                std::to_string(tuples) + " tuples of " + std::to_string(comps) +
-                                " for " + std::to_string(n));
+        const std::string label = "legacy VTK " + what + " array " + qv::quoted(name);
+        std::string why = unreadType(type);
+        if (why.empty() && (comps < 1 || comps > 1024 || tuples != n)) {
+          why = std::to_string(tuples) + " tuples of " + std::to_string(comps) + " for " +
+                std::to_string(n) + (where == "POINT_DATA" ? " points" : " cells");
+        }
+        if (!why.empty()) {
+          if (!skipArray(c, label, why, type, valueCount(comps, tuples, what), warnings)) {
+            return false;
+          }
+          continue;
         }
         c.values(type, tuples * comps, what + " " + qv::quoted(name), v);
         data->AddArray(makeArray(name, static_cast<int>(comps), v));
@@ -391,12 +298,14 @@ void readAttributes(Cursor& c, vtkDataSetAttributes* data, long long n, const st
       throw MeshFormatError("legacy VTK " + where + " has an unknown section " + qv::quoted(key));
     }
   }
+  return true;
 }
 
 } // namespace
 
-vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary) {
-  Cursor c(bytes);
+vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
+                                          std::vector<std::string>& warnings) {
+  VtkLegacyCursor c(bytes);
   if (c.line().substr(0, 22) != "# vtk DataFile Version") {
     throw MeshFormatError("is not a legacy VTK file: it does not start with "
                           "'# vtk DataFile Version'");
@@ -471,16 +380,23 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary) 
       types->SetNumberOfValues(static_cast<vtkIdType>(n));
       for (long long i = 0; i < n; ++i) {
         const double t = v[static_cast<std::size_t>(i)];
+        if (t == VTK_POLYHEDRON) { // its faces come in a layout of their own
+          throw MeshFormatError("legacy VTK CELL_TYPES: cell " + std::to_string(i) +
+                                " is a polyhedron (42), which quatview reads from .vtu files");
+        }
         types->SetValue(static_cast<vtkIdType>(i),
                         static_cast<unsigned char>(t >= 0 && t <= 255 ? t : 0));
       }
       grid->SetCells(types, cells);
     } else if (key == "POINT_DATA" || key == "CELL_DATA") {
       const long long n = c.count(key);
-      readAttributes(c,
-                     key == "POINT_DATA" ? static_cast<vtkDataSetAttributes*>(out->GetPointData())
-                                         : out->GetCellData(),
-                     n, key, binary);
+      if (!readAttributes(c,
+                          key == "POINT_DATA"
+                              ? static_cast<vtkDataSetAttributes*>(out->GetPointData())
+                              : out->GetCellData(),
+                          n, key, binary, warnings)) {
+        break; // the geometry and the arrays before are kept
+      }
     } else if (key == "FIELD") {
       // Field data of the dataset itself (times, cycles): read to be skipped.
       c.token();
@@ -492,10 +408,14 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary) 
         }
         const long long comps = c.count(key), tuples = c.count(key);
         const std::string t(c.token());
-        if (comps > 0 && tuples > std::numeric_limits<long long>::max() / comps) {
-          throw MeshFormatError("legacy VTK FIELD array " + qv::quoted(name) + " is too large");
+        const std::string label = "legacy VTK FIELD array " + qv::quoted(name);
+        if (!c.skipValues(valueCount(comps, tuples, label),
+                          unreadType(t).empty() ? typeSize(VtkLegacyCursor::known(t, label)) : 0,
+                          label)) {
+          warnings.push_back(label + " has the data type " + std::string(t) +
+                             ", whose binary size is unknown: nothing after it is read");
+          return out;
         }
-        c.values(t, comps * tuples, "FIELD " + qv::quoted(name), v);
       }
     } else if (key == "METADATA") {
       skipMetadata(c);

@@ -46,6 +46,9 @@ int pointsOfType(int type, int& minimum) {
   case VTK_POLYGON:
     minimum = 3;
     return -1;
+  case VTK_POLYHEDRON: // its faces stream is checked before VTK reads it (VtkPrecheck.h)
+    minimum = 4;
+    return -1;
   case VTK_PIXEL:
     return 4;
   case VTK_QUAD:
@@ -112,6 +115,11 @@ void checkGrid(vtkUnstructuredGrid* grid) {
       throw MeshFormatError("cell " + std::to_string(c) + " has VTK cell type " +
                             std::to_string(type) + ", which quatview does not read");
     }
+    if (type == VTK_POLYHEDRON && grid->GetFaces() == nullptr) {
+      throw MeshFormatError("cell " + std::to_string(c) +
+                            " is a polyhedron without its faces stream (quatview reads "
+                            "polyhedra from .vtu files)");
+    }
     if ((expected > 0 && n != expected) || (expected < 0 && n < minimum)) {
       throw MeshFormatError("cell " + std::to_string(c) + " of type " + std::to_string(type) +
                             " has " + counted(static_cast<std::size_t>(n), "point", "points"));
@@ -154,9 +162,9 @@ vtkSmartPointer<vtkDataObject> readXml(std::string_view bytes, const std::string
 // ParaView's Extract Surface). VTK 9.1 leaks one byte per call here, the
 // helper vtkGeometryFilter characterises the grid with (found by fuzzing;
 // vtkGeometryFilter itself does the same): tests/sanitizer/lsan.supp.
-vtkSmartPointer<vtkPolyData> outerSurface(vtkDataSet* data) {
+vtkSmartPointer<vtkPolyData> outerSurface(vtkUnstructuredGrid* grid) {
   auto filter = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
-  filter->SetInputData(data);
+  filter->SetInputData(grid);
   VtkMessageCapture messages;
   filter->Update();
   if (messages.failed()) {
@@ -172,7 +180,7 @@ MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
   MeshFileScan scan;
   if (ext == "vtk") {
     bool binary = false;
-    data = readLegacyVtk(bytes, binary);
+    data = readLegacyVtk(bytes, binary, scan.warnings);
     scan.detail = binary ? "binary legacy VTK" : "ASCII legacy VTK";
   } else if (ext == "vtp") {
     data = readXml<vtkXMLPolyDataReader>(bytes, ext);

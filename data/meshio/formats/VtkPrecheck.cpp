@@ -4,6 +4,8 @@
 #include "meshio/formats/MeshFormatError.h"
 #include "meshio/formats/TextScan.h"
 #include "meshio/formats/VtkMessageCapture.h"
+#include "meshio/formats/VtkPolyhedronCheck.h"
+#include "meshio/formats/VtkXmlElements.h"
 
 #include <vtkSmartPointer.h>
 #include <vtkXMLDataElement.h>
@@ -13,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -56,14 +59,6 @@ void checkXmlVtkCounts(std::string_view bytes) {
 }
 
 namespace {
-
-[[noreturn]] void broken(const std::string& what) {
-  throw MeshFormatError("VTK XML structure: " + what);
-}
-
-bool named(vtkXMLDataElement* e, const char* name) {
-  return e != nullptr && e->GetName() != nullptr && std::strcmp(e->GetName(), name) == 0;
-}
 
 void checkDataArray(vtkXMLDataElement* a, const std::string& where) {
   static constexpr std::array<const char*, 11> kTypes = {"Int8",    "UInt8",   "Int16", "UInt16",
@@ -111,17 +106,6 @@ int countArrays(vtkXMLDataElement* e) {
     n += named(c, "DataArray") ? 1 : (c != nullptr ? countArrays(c) : 0);
   }
   return n;
-}
-
-vtkXMLDataElement* arrayNamed(vtkXMLDataElement* section, const char* name) {
-  for (int i = 0; i < section->GetNumberOfNestedElements(); ++i) {
-    vtkXMLDataElement* c = section->GetNestedElement(i);
-    const char* n = named(c, "DataArray") ? c->GetAttribute("Name") : nullptr;
-    if (n != nullptr && std::strcmp(n, name) == 0) {
-      return c;
-    }
-  }
-  return nullptr;
 }
 
 long long countAttribute(vtkXMLDataElement* e, const char* name) {
@@ -290,9 +274,50 @@ void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::in
   }
 }
 
+// VTK 9.1 frees a parsed element tree recursively, so 200,000 nested
+// elements overflow the stack (libFuzzer); VTK's files nest a handful deep.
+// Counted on the text before VTK's parser runs, up to the appended data
+// (raw bytes may hold any '<').
+void checkNesting(std::string_view xml) {
+  constexpr int kMaxDepth = 256;
+  int depth = 0;
+  for (std::size_t p = xml.find('<'); p != std::string_view::npos; p = xml.find('<', p)) {
+    const std::string_view at = xml.substr(p);
+    std::size_t end = std::string_view::npos;
+    if (at.substr(0, 13) == "<AppendedData") {
+      return;
+    } else if (at.substr(0, 4) == "<!--") {
+      end = xml.find("-->", p + 4);
+    } else if (at.substr(0, 9) == "<![CDATA[") {
+      end = xml.find("]]>", p + 9);
+    } else if (at.size() > 1 && (at[1] == '?' || at[1] == '!' || at[1] == '/')) {
+      depth -= at[1] == '/' ? 1 : 0;
+      end = xml.find('>', p);
+    } else {
+      char quote = 0; // a start tag ends at the first '>' outside a quoted value
+      for (std::size_t q = p + 1; q < xml.size() && end == std::string_view::npos; ++q) {
+        const char c = xml[q];
+        quote = quote ? (c == quote ? 0 : quote) : (c == '"' || c == '\'' ? c : 0);
+        if (!quote && c == '>') {
+          end = q;
+        }
+      }
+      if (end != std::string_view::npos && xml[end - 1] != '/' && ++depth > kMaxDepth) {
+        broken("its elements nest more than " + std::to_string(kMaxDepth) +
+               " deep (VTK's reader would run out of stack)");
+      }
+    }
+    if (end == std::string_view::npos) {
+      return; // unterminated: the parser refuses it
+    }
+    p = end + 1;
+  }
+}
+
 } // namespace
 
 void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
+  checkNesting(bytes);
   VtkMessageCapture messages; // the parser's complaints become the message
   auto parser = vtkSmartPointer<vtkXMLDataParser>::New();
   messages.watch(parser);
@@ -364,6 +389,28 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
     checkCompressedHeaders(root, h, appended,
                            encoding == nullptr || std::strcmp(encoding, "raw") != 0, inlineAt,
                            arrayIndex);
+  }
+  if (ext == "vtu") {
+    // With the compressed headers bounded, VTK's parser reads the cell types
+    // and any polyhedron faces for the check.
+    parser->SetCompressor(compressorNamed(compressor));
+    const bool compressed = compressor != nullptr && compressor[0] != '\0';
+    const std::uint64_t limit =
+        (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096;
+    int index = 0;
+    for (int i = 0; i < data->GetNumberOfNestedElements(); ++i) {
+      vtkXMLDataElement* piece = data->GetNestedElement(i);
+      if (!named(piece, "Piece")) {
+        continue;
+      }
+      const long long cells = countAttribute(piece, "NumberOfCells");
+      if (cells > 0) {
+        checkPolyhedronFaces(parser, piece->FindNestedElementWithName("Cells"),
+                             countAttribute(piece, "NumberOfPoints"), cells, limit,
+                             "Piece " + std::to_string(index));
+      }
+      ++index;
+    }
   }
 }
 
