@@ -38,6 +38,14 @@ const std::vector<MeshFormat>& meshFormats() {
       // quatview draws (as PLY), so both show the same surface.
       {"vtu", "VTK XML unstructured grid", parseVtk, false, false,
        "application/x-vtk-unstructured-grid", true, "<VTKFile", "0:256", "application/xml"},
+      // The structured kinds likewise: the hand-off gives ParaView their
+      // outer surface, as quatview draws it.
+      {"vti", "VTK XML image data", parseVtk, false, false, "application/x-vtk-image-data", true,
+       "<VTKFile", "0:256", "application/xml"},
+      {"vts", "VTK XML structured grid", parseVtk, false, false,
+       "application/x-vtk-structured-grid", true, "<VTKFile", "0:256", "application/xml"},
+      {"vtr", "VTK XML rectilinear grid", parseVtk, false, false,
+       "application/x-vtk-rectilinear-grid", true, "<VTKFile", "0:256", "application/xml"},
   };
   return table;
 }

@@ -5,6 +5,7 @@
 // sanitizer build (./dev.sh test --sanitize) memory errors show here as well.
 #include "CorpusSeeds.h"
 #include "FuzzEntryPoints.h"
+#include "meshio/MeshLoader.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -125,10 +126,12 @@ TEST(FuzzSeeds, SessionDocExampleIsASeed) {
 
 // The first byte picks the extension, as the seeds assume.
 TEST(FuzzSeeds, MeshExtensionByte) {
-  for (const std::string ext : {"obj", "off", "ply", "stl", "om", "vtp", "vtk", "vtu"}) {
+  const std::vector<std::string> all = qv::supportedMeshExtensions();
+  ASSERT_EQ(all.size(), 11u) << "every format of the table has a byte";
+  for (const std::string& ext : all) {
     EXPECT_EQ(qvfuzz::meshExtensionForByte(qvfuzz::byteForMeshExtension(ext)), ext);
     EXPECT_EQ(qvfuzz::meshExtensionForByte(
-                  static_cast<std::uint8_t>(qvfuzz::byteForMeshExtension(ext) + 8)),
+                  static_cast<std::uint8_t>(qvfuzz::byteForMeshExtension(ext) + all.size())),
               ext);
   }
   // The kept inputs' first bytes (0-4) still pick the formats they were found with.

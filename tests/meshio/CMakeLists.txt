@@ -14,6 +14,7 @@ quatview_add_gtest(test_mesh
           test_mesh_fields.cpp test_mesh_draft.cpp test_mesh_bridge.cpp test_ply_layouts.cpp
           test_mesh_file_bytes.cpp test_vertex_clustering.cpp test_mesh_info_paths.cpp
           test_vtk_legacy_types.cpp test_vtu_polyhedra.cpp
+          test_structured_datasets.cpp
   LIBS quatview_mesh_testsupport quatview_data VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOXML
   LABELS unit mesh)
 

@@ -40,8 +40,8 @@ std::vector<HostileCase> pathCases() {
       {"folder.ply", "a directory named like a mesh", "", "is a directory", K::Directory},
       {"empty.off", "an empty file", "", "is empty"},
       {"mesh.xyz", "an unknown extension", "v 0 0 0\n",
-       "has an unknown extension '.xyz'; quatview reads .obj, .off, .ply, .stl, .om, .vtp, .vtk "
-       "and .vtu files"},
+       "has an unknown extension '.xyz'; quatview reads .obj, .off, .ply, .stl, .om, .vtp, .vtk, "
+       ".vtu, .vti, .vts and .vtr files"},
       {"noextension", "no extension at all", "v 0 0 0\n", "has no extension"},
   };
 }
@@ -388,10 +388,39 @@ std::vector<HostileCase> vtkCases() {
        "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\nPOINTS 3 float\n" +
            std::string(20, '\0'),
        "legacy VTK POINTS declares 9 values but the file can hold at most 5"},
-      {"vtk-structured-points.vtk", "legacy structured points 100000^3 (not a surface)",
+      {"vtk-structured-points.vtk", "legacy structured points 100000^3 and no data",
        "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET STRUCTURED_POINTS\n"
        "DIMENSIONS 100000 100000 100000\nSPACING 1 1 1\nORIGIN 0 0 0\n",
-       "legacy VTK dataset 'STRUCTURED_POINTS': quatview reads POLYDATA and UNSTRUCTURED_GRID"},
+       "holds no data, and its outer surface alone would be 60000000000 faces"},
+      {"vtk-structured-short-data.vtk", "legacy structured points 2^3 with POINT_DATA 7",
+       "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET STRUCTURED_POINTS\n"
+       "DIMENSIONS 2 2 2\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 7\n",
+       "POINT_DATA 7 does not match its DIMENSIONS (8 points, 1 cells)"},
+      {"vtk-structured-grid-points.vtk", "legacy structured grid 2x2x1 with 3 points",
+       "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET STRUCTURED_GRID\nDIMENSIONS 2 2 1\n"
+       "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n",
+       "POINTS lists 3 points for DIMENSIONS of 4"},
+      {"vtk-rectilinear-coordinates.vtk",
+       "legacy rectilinear grid, 3 x values for a dimension of 2",
+       "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 2 2 1\n"
+       "X_COORDINATES 3 float\n0 1 2\n",
+       "X_COORDINATES lists 3 values for a dimension of 2"},
+      {"vti-huge-extent.vti", "XML image 100000^3 with one value",
+       "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 99999 0 99999 0 99999\" "
+       "Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 99999 0 99999 0 99999\"><PointData>"
+       "<DataArray type=\"Float32\" Name=\"t\" format=\"ascii\">1</DataArray></PointData>"
+       "</Piece></ImageData></VTKFile>",
+       "makes 1000000000000000 points, more than the file can hold"},
+      {"vts-no-points.vts", "XML structured grid without its <Points>",
+       "<VTKFile type=\"StructuredGrid\"><StructuredGrid WholeExtent=\"0 1 0 1 0 0\">"
+       "<Piece Extent=\"0 1 0 1 0 0\"></Piece></StructuredGrid></VTKFile>",
+       "its <Points> must hold one DataArray with NumberOfComponents=\"3\""},
+      {"vtr-two-coordinates.vtr", "XML rectilinear grid with two coordinate arrays",
+       "<VTKFile type=\"RectilinearGrid\"><RectilinearGrid WholeExtent=\"0 1 0 1 0 0\">"
+       "<Piece Extent=\"0 1 0 1 0 0\"><Coordinates><DataArray type=\"Float32\" format=\"ascii\">"
+       "0 1</DataArray><DataArray type=\"Float32\" format=\"ascii\">0 1</DataArray></Coordinates>"
+       "</Piece></RectilinearGrid></VTKFile>",
+       "its <Coordinates> must hold three DataArrays"},
       {"vtk-not-vtk.vtk", "not a legacy VTK file", "solid x\nendsolid x\n",
        "is not a legacy VTK file"},
       {"vtk-bad-cell-type.vtk", "legacy grid with cell type 99",

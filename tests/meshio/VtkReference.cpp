@@ -43,6 +43,10 @@ MeshSummary readWithVtk(const std::string& path) {
   } else {
     throw std::invalid_argument("no VTK reader for " + path);
   }
+  return summaryOf(pd);
+}
+
+MeshSummary summaryOf(vtkPolyData* pd) {
   MeshSummary s;
   s.points = static_cast<std::size_t>(pd->GetNumberOfPoints());
   s.polygons = static_cast<std::size_t>(pd->GetNumberOfPolys());

@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <string>
 
+class vtkPolyData;
+
 namespace qvtest {
 
 struct MeshSummary {
@@ -19,6 +21,8 @@ struct MeshSummary {
 
 // Reads with vtkPLYReader, vtkSTLReader or vtkOBJReader (by extension).
 MeshSummary readWithVtk(const std::string& path);
+// The numbers of polydata VTK made (a reader's output, a surface filter's).
+MeshSummary summaryOf(vtkPolyData* pd);
 // The same numbers for a mesh quatview loaded.
 MeshSummary summarize(const qv::LoadedMesh& loaded);
 

@@ -266,8 +266,9 @@ TEST(MeshLoading, UppercaseExtensionAndSupportedList) {
   EXPECT_EQ(qv::loadMesh(dir.write("CUBE.OBJ", qvtest::kCubeObj)).format, "obj");
   EXPECT_TRUE(qv::isSupportedMeshExtension("om"));
   EXPECT_FALSE(qv::isSupportedMeshExtension("xyz"));
-  EXPECT_EQ(qv::meshFileFilter(), "*.obj *.off *.ply *.stl *.om *.vtp *.vtk *.vtu");
-  EXPECT_EQ(qv::supportedMeshExtensions().size(), 8u);
+  EXPECT_EQ(qv::meshFileFilter(),
+            "*.obj *.off *.ply *.stl *.om *.vtp *.vtk *.vtu *.vti *.vts *.vtr");
+  EXPECT_EQ(qv::supportedMeshExtensions().size(), 11u);
   // Written: all but the legacy .vtk and the unstructured grid .vtu.
   EXPECT_EQ(qv::writableMeshFileFilter(), "*.obj *.off *.ply *.stl *.om *.vtp");
   EXPECT_TRUE(qv::isWritableMeshExtension("vtp"));

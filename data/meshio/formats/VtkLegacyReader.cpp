@@ -10,9 +10,12 @@
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkStructuredGrid.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -301,6 +304,76 @@ bool readAttributes(VtkLegacyCursor& c, vtkDataSetAttributes* data, long long n,
   return true;
 }
 
+// A number of a header line (SPACING, ORIGIN): text in ASCII and binary files.
+double number(VtkLegacyCursor& c, const std::string& what) {
+  const std::string_view t = c.token();
+  double x = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(x)) {
+    throw MeshFormatError("legacy VTK " + what + " has an invalid number " + qv::quoted(t));
+  }
+  return x;
+}
+
+// The DIMENSIONS of a structured dataset, held to what the file can back:
+// its arrays are checked against the file's bytes as they are read, and a
+// grid without any (whose outer surface VTK would still make) may not
+// outgrow 16 faces per byte (DIMENSIONS 100000 100000 100000 in a header
+// alone is refused, not allocated).
+struct StructuredShape {
+  int dims[3] = {0, 0, 0};
+  long long points = 0, cells = 0;
+  bool known = false, backed = false;
+
+  void read(VtkLegacyCursor& c) {
+    for (int& d : dims) {
+      // Not bounded by the bytes as a count is: a dimension needs no data
+      // of its own (the arrays and the surface are bounded below).
+      const std::string_view t = c.token();
+      long long n = 0;
+      if (!parseInteger(t, n) || n < 1 || n > std::numeric_limits<int>::max()) {
+        throw MeshFormatError("legacy VTK DIMENSIONS has an invalid size " + qv::quoted(t));
+      }
+      d = static_cast<int>(n);
+    }
+    const double p = static_cast<double>(dims[0]) * dims[1] * dims[2];
+    if (p > 9.0e15) {
+      throw MeshFormatError("legacy VTK DIMENSIONS " + shapeText() + " is too large");
+    }
+    points = static_cast<long long>(p);
+    cells = 1;
+    for (int d : dims) {
+      cells *= std::max(d - 1, 1);
+    }
+    known = true;
+  }
+  std::string shapeText() const {
+    return std::to_string(dims[0]) + " " + std::to_string(dims[1]) + " " + std::to_string(dims[2]);
+  }
+  void finish(const std::string& type, std::size_t bytes, bool hasPoints, bool hasCoordinates) {
+    if (!known) {
+      throw MeshFormatError("legacy VTK " + type + " has no DIMENSIONS");
+    }
+    if (type == "STRUCTURED_GRID" && !hasPoints) {
+      throw MeshFormatError("legacy VTK STRUCTURED_GRID has no POINTS");
+    }
+    if (!hasCoordinates) {
+      throw MeshFormatError("legacy VTK RECTILINEAR_GRID lacks X_, Y_ or Z_COORDINATES");
+    }
+    const double faces =
+        2.0 * (static_cast<double>(dims[0]) * dims[1] + static_cast<double>(dims[1]) * dims[2] +
+               static_cast<double>(dims[0]) * dims[2]);
+    const double room = 16.0 * (static_cast<double>(bytes) + 4096.0);
+    if (!backed && type == "STRUCTURED_POINTS" && faces > room) {
+      throw MeshFormatError("legacy VTK STRUCTURED_POINTS of DIMENSIONS " + shapeText() +
+                            " holds no data, and its outer surface alone would be " +
+                            std::to_string(static_cast<long long>(faces)) +
+                            " faces, more than its " + std::to_string(bytes) +
+                            " bytes can stand for");
+    }
+  }
+};
+
 } // namespace
 
 vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
@@ -328,19 +401,62 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
   vtkSmartPointer<vtkDataSet> out;
   vtkSmartPointer<vtkPolyData> poly;
   vtkSmartPointer<vtkUnstructuredGrid> grid;
+  vtkSmartPointer<vtkImageData> image;
+  vtkSmartPointer<vtkStructuredGrid> structured;
+  vtkSmartPointer<vtkRectilinearGrid> rectilinear;
   if (type == "POLYDATA") {
     out = poly = vtkSmartPointer<vtkPolyData>::New();
   } else if (type == "UNSTRUCTURED_GRID") {
     out = grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  } else if (type == "STRUCTURED_POINTS") {
+    out = image = vtkSmartPointer<vtkImageData>::New();
+  } else if (type == "STRUCTURED_GRID") {
+    out = structured = vtkSmartPointer<vtkStructuredGrid>::New();
+  } else if (type == "RECTILINEAR_GRID") {
+    out = rectilinear = vtkSmartPointer<vtkRectilinearGrid>::New();
   } else {
     throw MeshFormatError("legacy VTK dataset " + qv::quoted(type) +
-                          ": quatview reads POLYDATA and UNSTRUCTURED_GRID");
+                          ": quatview reads POLYDATA, UNSTRUCTURED_GRID, STRUCTURED_POINTS, "
+                          "STRUCTURED_GRID and RECTILINEAR_GRID");
   }
+  const bool lattice = image || structured || rectilinear;
+  StructuredShape shape;
   std::vector<double> v;
   vtkSmartPointer<vtkCellArray> cells;
   while (!c.atEnd()) {
     const std::string key = upper(c.token());
-    if (key == "POINTS") {
+    if (lattice && key == "DIMENSIONS") {
+      shape.read(c);
+      if (image) {
+        image->SetDimensions(shape.dims);
+      } else if (structured) {
+        structured->SetDimensions(shape.dims);
+      } else {
+        rectilinear->SetDimensions(shape.dims);
+      }
+    } else if (image && (key == "SPACING" || key == "ASPECT_RATIO" || key == "ORIGIN")) {
+      double x[3];
+      for (double& xi : x) {
+        xi = number(c, key);
+      }
+      key == "ORIGIN" ? image->SetOrigin(x) : image->SetSpacing(x);
+    } else if (rectilinear &&
+               (key == "X_COORDINATES" || key == "Y_COORDINATES" || key == "Z_COORDINATES")) {
+      const int axis = key[0] - 'X';
+      const long long n = c.count(key);
+      if (!shape.known || n != shape.dims[axis]) {
+        throw MeshFormatError("legacy VTK " + key + " lists " + std::to_string(n) +
+                              " values for a dimension of " +
+                              std::to_string(shape.known ? shape.dims[axis] : 0));
+      }
+      c.values(std::string(c.token()), n, key, v);
+      auto coords = vtkSmartPointer<vtkDoubleArray>::New();
+      coords->SetNumberOfValues(static_cast<vtkIdType>(n));
+      std::copy(v.begin(), v.end(), coords->GetPointer(0));
+      axis == 0   ? rectilinear->SetXCoordinates(coords)
+      : axis == 1 ? rectilinear->SetYCoordinates(coords)
+                  : rectilinear->SetZCoordinates(coords);
+    } else if (key == "POINTS") {
       const long long n = c.count(key);
       const std::string t(c.token());
       c.values(t, 3 * n, "POINTS", v);
@@ -352,8 +468,13 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
       }
       if (poly) {
         poly->SetPoints(points);
-      } else {
+      } else if (grid) {
         grid->SetPoints(points);
+      } else if (structured && shape.known && n == shape.points) {
+        structured->SetPoints(points);
+      } else {
+        throw MeshFormatError("legacy VTK " + type + " POINTS lists " + std::to_string(n) +
+                              " points for DIMENSIONS of " + std::to_string(shape.points));
       }
     } else if (poly && (key == "VERTICES" || key == "LINES" || key == "POLYGONS" ||
                         key == "TRIANGLE_STRIPS")) {
@@ -390,6 +511,12 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
       grid->SetCells(types, cells);
     } else if (key == "POINT_DATA" || key == "CELL_DATA") {
       const long long n = c.count(key);
+      if (lattice && n != (key == "POINT_DATA" ? shape.points : shape.cells)) {
+        throw MeshFormatError("legacy VTK " + type + " " + key + " " + std::to_string(n) +
+                              " does not match its DIMENSIONS (" + std::to_string(shape.points) +
+                              " points, " + std::to_string(shape.cells) + " cells)");
+      }
+      shape.backed = shape.backed || lattice;
       if (!readAttributes(c,
                           key == "POINT_DATA"
                               ? static_cast<vtkDataSetAttributes*>(out->GetPointData())
@@ -425,6 +552,12 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
   }
   if (grid && grid->GetNumberOfCells() == 0 && cells && cells->GetNumberOfCells() > 0) {
     throw MeshFormatError("legacy VTK CELLS without CELL_TYPES");
+  }
+  if (lattice) {
+    shape.finish(type, bytes.size(), structured != nullptr && structured->GetPoints() != nullptr,
+                 rectilinear == nullptr ||
+                     (rectilinear->GetXCoordinates() && rectilinear->GetYCoordinates() &&
+                      rectilinear->GetZCoordinates()));
   }
   return out;
 }

@@ -11,11 +11,17 @@
 #include <vtkCellTypes.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkErrorCode.h>
+#include <vtkImageData.h>
 #include <vtkPolyData.h>
+#include <vtkRectilinearGrid.h>
 #include <vtkSmartPointer.h>
+#include <vtkStructuredGrid.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLRectilinearGridReader.h>
+#include <vtkXMLStructuredGridReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <string>
@@ -162,7 +168,7 @@ vtkSmartPointer<vtkDataObject> readXml(std::string_view bytes, const std::string
 // ParaView's Extract Surface). VTK 9.1 leaks one byte per call here, the
 // helper vtkGeometryFilter characterises the grid with (found by fuzzing;
 // vtkGeometryFilter itself does the same): tests/sanitizer/lsan.supp.
-vtkSmartPointer<vtkPolyData> outerSurface(vtkUnstructuredGrid* grid) {
+vtkSmartPointer<vtkPolyData> outerSurface(vtkDataSet* grid) {
   auto filter = vtkSmartPointer<vtkDataSetSurfaceFilter>::New();
   filter->SetInputData(grid);
   VtkMessageCapture messages;
@@ -171,6 +177,20 @@ vtkSmartPointer<vtkPolyData> outerSurface(vtkUnstructuredGrid* grid) {
     throw MeshFormatError("VTK could not take its outer surface: " + messages.error());
   }
   return filter->GetOutput();
+}
+
+// The structured kinds by the name the legacy format gives them, or nullptr.
+const char* latticeName(vtkDataObject* data) {
+  if (vtkImageData::SafeDownCast(data) != nullptr) {
+    return "structured points";
+  }
+  if (vtkStructuredGrid::SafeDownCast(data) != nullptr) {
+    return "structured grid";
+  }
+  if (vtkRectilinearGrid::SafeDownCast(data) != nullptr) {
+    return "rectilinear grid";
+  }
+  return nullptr;
 }
 
 } // namespace
@@ -185,6 +205,15 @@ MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
   } else if (ext == "vtp") {
     data = readXml<vtkXMLPolyDataReader>(bytes, ext);
     scan.detail = "VTK XML polydata";
+  } else if (ext == "vti") {
+    data = readXml<vtkXMLImageDataReader>(bytes, ext);
+    scan.detail = "VTK XML image data";
+  } else if (ext == "vts") {
+    data = readXml<vtkXMLStructuredGridReader>(bytes, ext);
+    scan.detail = "VTK XML structured grid";
+  } else if (ext == "vtr") {
+    data = readXml<vtkXMLRectilinearGridReader>(bytes, ext);
+    scan.detail = "VTK XML rectilinear grid";
   } else {
     data = readXml<vtkXMLUnstructuredGridReader>(bytes, ext);
     scan.detail = "VTK XML unstructured grid";
@@ -201,9 +230,15 @@ MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
     }
     scan.detail += ", its outer surface";
     surface = outerSurface(grid);
+  } else if (const char* kind = latticeName(data)) {
+    if (ext == "vtk") {
+      scan.detail += std::string(" ") + kind;
+    }
+    scan.detail += ", its outer surface";
+    surface = outerSurface(vtkDataSet::SafeDownCast(data));
   } else {
     throw MeshFormatError(std::string("holds a ") + data->GetClassName() +
-                          ", not polydata or an unstructured grid");
+                          ", not a dataset quatview reads");
   }
   checkPolyDataCells(surface);
   scanPolyData(surface, scan);

@@ -314,6 +314,99 @@ void checkNesting(std::string_view xml) {
   }
 }
 
+// An Extent or WholeExtent: "x0 x1 y0 y1 z0 z1", each pair in order.
+std::array<long long, 6> extentOf(vtkXMLDataElement* e, const char* name,
+                                  const std::string& where) {
+  const char* text = e->GetAttribute(name);
+  if (text == nullptr) {
+    broken(where + " has no " + name);
+  }
+  std::array<long long, 6> x{};
+  std::istringstream in(text);
+  for (long long& v : x) {
+    std::string word;
+    if (!(in >> word) || !parseInteger(word, v) || v < -(1LL << 31) || v > (1LL << 31)) {
+      broken(where + " " + name + "=" + quoted(text) + " is not six whole numbers");
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (x[2 * a] > x[2 * a + 1]) {
+      broken(where + " " + name + "=" + quoted(text) + " runs backwards");
+    }
+  }
+  return x;
+}
+
+bool holdsArrays(vtkXMLDataElement* e, const char* section) {
+  for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* c = e->GetNestedElement(i);
+    if (named(c, section) && countArrays(c) > 0) {
+      return true;
+    }
+    if (c != nullptr && !named(c, "DataArray") && holdsArrays(c, section)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// ImageData, StructuredGrid, RectilinearGrid: VTK's readers allocate every
+// point and cell array over the WholeExtent before reading a value, so the
+// extent is held to what the file's arrays can fill (a byte a value, zlib's
+// 1032 compressed); a grid without arrays (VTK still makes its outer
+// surface) to 16 faces per byte. Pieces lie inside the whole extent, and
+// their points (structured) or coordinates (rectilinear) are there.
+int checkLattice(vtkXMLDataElement* data, const std::string& ext, std::uint64_t limit) {
+  const std::array<long long, 6> whole =
+      extentOf(data, "WholeExtent", std::string("<") + data->GetName() + ">");
+  double points = 1, cells = 1, faces = 0;
+  double n[3];
+  for (int a = 0; a < 3; ++a) {
+    n[a] = static_cast<double>(whole[2 * a + 1] - whole[2 * a] + 1);
+    points *= n[a];
+    cells *= std::max(n[a] - 1, 1.0);
+  }
+  faces = 2 * (n[0] * n[1] + n[1] * n[2] + n[0] * n[2]);
+  const double room = static_cast<double>(limit);
+  const bool pointArrays = holdsArrays(data, "PointData") || ext == "vts";
+  if ((pointArrays && points > room) || (holdsArrays(data, "CellData") && cells > room) ||
+      faces > 16 * room) {
+    broken(std::string("WholeExtent=") + quoted(data->GetAttribute("WholeExtent")) + " makes " +
+           std::to_string(static_cast<long long>(points)) +
+           " points, more than the file can hold (at most " + std::to_string(limit) + ")");
+  }
+  int pieces = 0;
+  for (int i = 0; i < data->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* piece = data->GetNestedElement(i);
+    if (!named(piece, "Piece")) {
+      continue;
+    }
+    const std::string where = "Piece " + std::to_string(pieces++);
+    checkArrays(piece, where);
+    const std::array<long long, 6> x = extentOf(piece, "Extent", where);
+    for (int a = 0; a < 3; ++a) {
+      if (x[2 * a] < whole[2 * a] || x[2 * a + 1] > whole[2 * a + 1]) {
+        broken(where + " Extent=" + quoted(piece->GetAttribute("Extent")) +
+               " lies outside the WholeExtent");
+      }
+    }
+    if (ext == "vts") {
+      vtkXMLDataElement* p = piece->FindNestedElementWithName("Points");
+      vtkXMLDataElement* array = p != nullptr ? p->FindNestedElementWithName("DataArray") : nullptr;
+      const char* comps = array != nullptr ? array->GetAttribute("NumberOfComponents") : nullptr;
+      if (comps == nullptr || std::strcmp(comps, "3") != 0) {
+        broken(where + ": its <Points> must hold one DataArray with NumberOfComponents=\"3\"");
+      }
+    } else if (ext == "vtr") {
+      vtkXMLDataElement* coords = piece->FindNestedElementWithName("Coordinates");
+      if (coords == nullptr || countArrays(coords) != 3) {
+        broken(where + ": its <Coordinates> must hold three DataArrays (x, y and z)");
+      }
+    }
+  }
+  return pieces;
+}
+
 } // namespace
 
 void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
@@ -327,7 +420,12 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
     broken("the XML does not parse" + (messages.failed() ? ": " + messages.error() : ""));
   }
   vtkXMLDataElement* root = parser->GetRootElement();
-  const char* type = ext == "vtp" ? "PolyData" : "UnstructuredGrid";
+  const bool lattice = ext == "vti" || ext == "vts" || ext == "vtr";
+  const char* type = ext == "vtp"   ? "PolyData"
+                     : ext == "vti" ? "ImageData"
+                     : ext == "vts" ? "StructuredGrid"
+                     : ext == "vtr" ? "RectilinearGrid"
+                                    : "UnstructuredGrid";
   const char* declared = root->GetAttribute("type");
   if (!named(root, "VTKFile") || declared == nullptr || std::strcmp(declared, type) != 0) {
     broken(std::string("the root must be <VTKFile type=\"") + type + "\"> in a ." + ext + " file");
@@ -337,7 +435,14 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
     broken(std::string("<VTKFile> holds no <") + type + ">");
   }
   int pieces = 0;
-  for (int i = 0; i < data->GetNumberOfNestedElements(); ++i) {
+  if (lattice) {
+    const char* compressorName = root->GetAttribute("compressor");
+    const bool compressed = compressorName != nullptr && compressorName[0] != '\0';
+    pieces = checkLattice(
+        data, ext,
+        (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096);
+  }
+  for (int i = 0; i < data->GetNumberOfNestedElements() && !lattice; ++i) {
     vtkXMLDataElement* piece = data->GetNestedElement(i);
     if (!named(piece, "Piece")) {
       continue;
