@@ -405,6 +405,21 @@ std::vector<HostileCase> vtkCases() {
        "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET RECTILINEAR_GRID\nDIMENSIONS 2 2 1\n"
        "X_COORDINATES 3 float\n0 1 2\n",
        "X_COORDINATES lists 3 values for a dimension of 2"},
+      {"vtk-rectilinear-huge.vtk", "legacy rectilinear grid 20000^3 given by its coordinates alone",
+       "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET RECTILINEAR_GRID\n"
+       "DIMENSIONS 20000 20000 20000\n" +
+           [] {
+             std::string s;
+             for (const char* axis : {"X", "Y", "Z"}) {
+               s += std::string(axis) + "_COORDINATES 20000 float\n";
+               for (int i = 0; i < 20000; ++i) {
+                 s += std::to_string(i) + " ";
+               }
+               s += "\n";
+             }
+             return s;
+           }(),
+       "holds no data, and its outer surface alone would be 2400000000 faces"},
       {"vti-huge-extent.vti", "XML image 100000^3 with one value",
        "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 99999 0 99999 0 99999\" "
        "Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 99999 0 99999 0 99999\"><PointData>"

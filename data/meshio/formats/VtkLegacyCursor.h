@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-namespace qv {
+namespace qv::vtklegacy {
 
 inline bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
@@ -247,4 +247,4 @@ private:
   std::size_t pos_ = 0;
 };
 
-} // namespace qv
+} // namespace qv::vtklegacy

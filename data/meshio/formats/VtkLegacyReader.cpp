@@ -31,6 +31,8 @@
 namespace qv {
 namespace {
 
+using namespace vtklegacy;
+
 // A count or offset that must be a whole number in [0, limit).
 vtkIdType cellIndex(double v, long long limit, const std::string& what) {
   if (!(v >= 0.0) || v >= static_cast<double>(limit) || v != std::floor(v)) {
@@ -364,8 +366,10 @@ struct StructuredShape {
         2.0 * (static_cast<double>(dims[0]) * dims[1] + static_cast<double>(dims[1]) * dims[2] +
                static_cast<double>(dims[0]) * dims[2]);
     const double room = 16.0 * (static_cast<double>(bytes) + 4096.0);
-    if (!backed && type == "STRUCTURED_POINTS" && faces > room) {
-      throw MeshFormatError("legacy VTK STRUCTURED_POINTS of DIMENSIONS " + shapeText() +
+    // A structured grid's points are in the file; an image's and a
+    // rectilinear grid's are implied by a few numbers.
+    if (!backed && type != "STRUCTURED_GRID" && faces > room) {
+      throw MeshFormatError("legacy VTK " + type + " of DIMENSIONS " + shapeText() +
                             " holds no data, and its outer surface alone would be " +
                             std::to_string(static_cast<long long>(faces)) +
                             " faces, more than its " + std::to_string(bytes) +
