@@ -184,6 +184,13 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("save-session"),
       QStringLiteral("Save the session at the end (k in --play-events adds key frames)."),
       QStringLiteral("SESSION.json"));
+  const QCommandLineOption saveMeshOpt(
+      QStringLiteral("save-mesh"),
+      QStringLiteral("With --batch, save the meshes as they are at the end (after --play-events,\n"
+                     "object moves and bakes): FILE.vtp, .ply, .obj, .off, .stl or .om for\n"
+                     "one mesh, or DIR/ for one NAME.vtp each. .vtp keeps every array and\n"
+                     "the computed field --color-by names; the others keep the geometry."),
+      QStringLiteral("FILE|DIR/"));
   const QCommandLineOption paraview(
       QStringLiteral("export-paraview"),
       QStringLiteral("Write DIR/render_session.py, a pvbatch script that renders the session\n"
@@ -260,11 +267,11 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
   for (const auto* opt :
-       {&help,        &version,  &info,      &batch,      &size,         &record,  &play,
-        &shot,        &dump,     &session,   &frames,     &video,        &fps,     &time,
-        &saveSession, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,    &background,
-        &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy, &component,
-        &colormap,    &range,    &logScale,  &scalarBar}) {
+       {&help,        &version,     &info,     &batch,     &size,       &record,       &play,
+        &shot,        &dump,        &session,  &frames,    &video,      &fps,          &time,
+        &saveSession, &saveMeshOpt, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,
+        &background,  &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy,
+        &component,   &colormap,    &range,    &logScale,  &scalarBar}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -290,6 +297,7 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   o.exportFrames = parser.value(frames);
   o.exportVideo = parser.value(video);
   o.saveSession = parser.value(saveSession);
+  o.saveMesh = parser.value(saveMeshOpt);
   o.exportParaView = parser.value(paraview);
   o.exportPvcc = parser.value(pvcc);
   // A session may come positionally (`quatview SESSION.json`, or the
@@ -402,10 +410,10 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   }
   // The window shows a session; rendering or writing one is batch work.
   if ((!o.exportFrames.isEmpty() || !o.exportVideo.isEmpty() || o.time >= 0.0 ||
-       !o.saveSession.isEmpty()) &&
+       !o.saveSession.isEmpty() || !o.saveMesh.isEmpty()) &&
       !o.batch && o.error.isEmpty()) {
-    o.error = QStringLiteral(
-        "--export-frames, --export-video, --time and --save-session work with --batch");
+    o.error = QStringLiteral("--export-frames, --export-video, --time, --save-session and "
+                             "--save-mesh work with --batch");
   }
   if (!o.exportParaView.isEmpty() && o.session.isEmpty() && o.error.isEmpty()) {
     o.error = QStringLiteral("--export-paraview needs --session");

@@ -32,6 +32,7 @@ struct AppOptions {
   QString exportFrames;   // --export-frames DIR
   QString exportVideo;    // --export-video FILE.ogv
   QString saveSession;    // --save-session S.json (K in a played log adds key frames)
+  QString saveMesh;       // --save-mesh FILE or DIR/ (scene/SceneMeshSave.h)
   QString exportParaView; // --export-paraview DIR (with --session)
   QString exportPvcc;     // --export-pvcc FILE.pvcc: the final camera for ParaView
   std::optional<RotationMode>

@@ -19,6 +19,7 @@
 #include "paraview/ParaViewExport.h"
 #include "scene/MeshBuild.h"
 #include "scene/Scene.h"
+#include "scene/SceneMeshSave.h"
 #include "scene/SessionScene.h"
 #include "session/OrbitSession.h"
 #include "session/SessionInterpolation.h"
@@ -256,6 +257,13 @@ int runBatch(const AppOptions& options) {
     }
     if (!options.exportPvcc.isEmpty()) {
       exportParaViewCamera(controller.style()->GetCameraState(), options.exportPvcc.toStdString());
+    }
+    if (!options.saveMesh.isEmpty()) {
+      std::vector<std::string> kept;
+      saveSceneMeshes(scene, options.saveMesh.toStdString(), kept);
+      for (const std::string& w : kept) {
+        std::fprintf(stderr, "quatview: warning: %s\n", w.c_str());
+      }
     }
     if (!options.saveSession.isEmpty()) {
       session = sessionForFile(session, scene);

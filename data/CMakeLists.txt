@@ -153,6 +153,7 @@ add_library(quatview_scene STATIC
   scene/SceneColoring.cpp
   scene/GeometryEdit.cpp
   scene/SessionScene.cpp
+  scene/SceneMeshSave.cpp
 )
 target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_compute quatview_inspect
   quatview_session quatview_mesh quatview_fields)

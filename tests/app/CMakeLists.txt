@@ -63,3 +63,11 @@ quatview_add_gtest(test_e2e_view_options
   LIBS nlohmann_json::nlohmann_json VTK::IOImage
   LABELS e2e
   RENDERS)
+
+# --save-mesh: the scene's meshes as they are at the end of a batch run.
+quatview_add_gtest(test_e2e_save_mesh
+  SOURCES test_batch_save_mesh.cpp
+  LIBS glm::glm nlohmann_json::nlohmann_json VTK::IOXML VTK::CommonDataModel
+  LABELS e2e mesh
+  RENDERS)
+add_dependencies(test_e2e_save_mesh quatview)

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "scene/SceneMeshSave.h"
+
+#include "fileio/FileNames.h"
+#include "mesh/MeshTransform.h"
+#include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
+#include "scene/MeshBuild.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace qv {
+namespace {
+
+// The arrays an object is saved with: its file's, then the field it is
+// coloured by when that is computed (a file's array is there already).
+FieldList arraysOf(const SceneObject& o) {
+  FieldList fields = o.fields;
+  if (o.colorField && !findField(fields, o.colorField->name)) {
+    fields.push_back(*o.colorField);
+  }
+  return fields;
+}
+
+} // namespace
+
+std::vector<std::string> saveSceneMeshes(Scene& scene, const std::string& target,
+                                         std::vector<std::string>& warnings) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const bool folder = (!target.empty() && target.back() == '/') || fs::is_directory(target, ec);
+  if (!folder && scene.size() != 1) {
+    throw std::invalid_argument("--save-mesh " + target + " names one file for " +
+                                std::to_string(scene.size()) +
+                                " meshes: give a folder (DIR/) for one file each");
+  }
+  if (folder) {
+    fs::create_directories(target, ec); // a failure is the save's error, naming the file
+  }
+  std::vector<std::string> written;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    finishMeshBuild(scene, i);
+    const SceneObject& o = scene.at(i);
+    if (!o.mesh) {
+      throw std::invalid_argument(o.name + " has no mesh to save");
+    }
+    const std::string path =
+        folder ? (fs::path(target) / (safeFileStem(o.name) + ".vtp")).string() : target;
+    PolyMesh mesh = *o.mesh;
+    applyTransform(mesh, o.matrix);
+    const FieldList fields = arraysOf(o);
+    if (meshExtension(path) != "vtp" && !fields.empty()) {
+      std::string names;
+      for (const FieldArray& f : fields) {
+        names += (names.empty() ? "" : ", ") + f.name;
+      }
+      warnings.push_back(path + " keeps the geometry only, not its arrays (" + names +
+                         "): .vtp keeps them");
+    }
+    saveMesh(mesh, path, SaveOptions{}, fields);
+    written.push_back(path);
+  }
+  return written;
+}
+
+} // namespace qv
