@@ -17,8 +17,8 @@ function(quatview_target_options target)
     -fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
   target_compile_definitions(${target} PRIVATE QUATVIEW_VERSION="${PROJECT_VERSION}"
     # Debian's hardening: checked string and memory calls where the size is
-    # known (needs optimisation, so not in Debug).
-    $<$<NOT:$<CONFIG:Debug>>:_FORTIFY_SOURCE=2>)
+    # known (glibc wants optimisation for it: the optimised build types only).
+    $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>,$<CONFIG:MinSizeRel>>:_FORTIFY_SOURCE=2>)
   target_compile_options(${target} PRIVATE -fstack-protector-strong)
   # Read-only relocations, bound at start (lintian's hardening-no-bindnow).
   target_link_options(${target} PRIVATE -Wl,-z,relro -Wl,-z,now)
