@@ -420,6 +420,17 @@ std::vector<HostileCase> vtkCases() {
              return s;
            }(),
        "holds no data, and its outer surface alone would be 2400000000 faces"},
+      {"vtp-appended-size-past-the-end.vtp",
+       "XML, appended raw data whose size word claims 4 GB (VTK allocates from it)",
+       "<VTKFile type=\"PolyData\" byte_order=\"LittleEndian\"><PolyData><Piece "
+       "NumberOfPoints=\"3\" NumberOfPolys=\"1\"><Points><DataArray type=\"Float32\" "
+       "NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points><Polys>"
+       "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>"
+       "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Polys>"
+       "</Piece></PolyData><AppendedData encoding=\"raw\">_" +
+           std::string("\xF0\xFF\xFF\xFF", 4) + std::string(36, '\0') +
+           "</AppendedData></VTKFile>\n",
+       "a binary DataArray claims 4294967280 bytes, more than the file's"},
       {"vti-huge-extent.vti", "XML image 100000^3 with one value",
        "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 99999 0 99999 0 99999\" "
        "Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 99999 0 99999 0 99999\"><PointData>"

@@ -216,14 +216,14 @@ std::vector<std::size_t> inlineStarts(std::string_view xml) {
 
 void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::int64_t appended,
                             bool appendedBase64, const std::vector<std::size_t>& inlineAt,
-                            std::size_t& arrayIndex) {
+                            std::size_t& arrayIndex, bool compressed) {
   for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
     vtkXMLDataElement* c = e->GetNestedElement(i);
     if (c == nullptr) {
       continue;
     }
     if (!named(c, "DataArray")) {
-      checkCompressedHeaders(c, h, appended, appendedBase64, inlineAt, arrayIndex);
+      checkCompressedHeaders(c, h, appended, appendedBase64, inlineAt, arrayIndex, compressed);
       continue;
     }
     const std::size_t k = arrayIndex++;
@@ -244,9 +244,21 @@ void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::in
     if (pos < 0) {
       continue; // ascii: no header
     }
+    std::vector<std::uint64_t> head;
+    if (!compressed) {
+      // One word: the data's size in bytes, which the file must hold.
+      if (static_cast<std::uint64_t>(pos) > src.size() ||
+          !h.words(src, static_cast<std::size_t>(pos), base64, 1, head)) {
+        broken("a binary DataArray's size lies past the end of the file");
+      }
+      if (head[0] > src.size()) {
+        broken("a binary DataArray claims " + std::to_string(head[0]) +
+               " bytes, more than the file's " + std::to_string(src.size()));
+      }
+      continue;
+    }
     // The header: blocks, block size, last block's size, then each block's
     // compressed size. VTK allocates from every one of them before reading.
-    std::vector<std::uint64_t> head;
     if (static_cast<std::uint64_t>(pos) > src.size() ||
         !h.words(src, static_cast<std::size_t>(pos), base64, 3, head)) {
       broken("a compressed DataArray's header lies past the end of the file");
@@ -471,8 +483,10 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
   if (pieces == 0) {
     broken(std::string("<") + type + "> holds no <Piece>");
   }
+  // Every binary or appended DataArray's header, compressed or not, is held
+  // to what the file holds before VTK reads and allocates from it.
   const char* compressor = root->GetAttribute("compressor");
-  if (compressor != nullptr && compressor[0] != '\0') {
+  {
     HeaderReader h;
     h.bytes = bytes;
     const char* header = root->GetAttribute("header_type");
@@ -493,7 +507,7 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
     std::size_t arrayIndex = 0;
     checkCompressedHeaders(root, h, appended,
                            encoding == nullptr || std::strcmp(encoding, "raw") != 0, inlineAt,
-                           arrayIndex);
+                           arrayIndex, compressor != nullptr && compressor[0] != '\0');
   }
   if (ext == "vtu") {
     // With the compressed headers bounded, VTK's parser reads the cell types
