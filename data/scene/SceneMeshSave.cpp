@@ -8,6 +8,7 @@
 #include "scene/MeshBuild.h"
 
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 namespace qv {
@@ -39,14 +40,18 @@ std::vector<std::string> saveSceneMeshes(Scene& scene, const std::string& target
     fs::create_directories(target, ec); // a failure is the save's error, naming the file
   }
   std::vector<std::string> written;
+  std::set<std::string> stems; // distinct names may share a safe stem: never overwrite
   for (std::size_t i = 0; i < scene.size(); ++i) {
     finishMeshBuild(scene, i);
     const SceneObject& o = scene.at(i);
     if (!o.mesh) {
       throw std::invalid_argument(o.name + " has no mesh to save");
     }
-    const std::string path =
-        folder ? (fs::path(target) / (safeFileStem(o.name) + ".vtp")).string() : target;
+    std::string stem = safeFileStem(o.name);
+    for (int k = 2; folder && !stems.insert(stem).second; ++k) {
+      stem = safeFileStem(o.name) + "-" + std::to_string(k);
+    }
+    const std::string path = folder ? (fs::path(target) / (stem + ".vtp")).string() : target;
     PolyMesh mesh = *o.mesh;
     applyTransform(mesh, o.matrix);
     const FieldList fields = arraysOf(o);

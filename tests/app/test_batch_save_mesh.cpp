@@ -112,6 +112,14 @@ TEST(BatchSaveMesh, SeveralMeshesGoToAFolderOneFileEach) {
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(info(dir.file("out/a.vtp"))["faces"], 6);
   EXPECT_EQ(info(dir.file("out/b.vtp"))["faces"], 6);
+  // Names that make the same file name still get a file each.
+  writeText(dir.file("a b.off"), kBox);
+  writeText(dir.file("a_b.off"), kBox);
+  const RunResult same = runQuatview(
+      {"--batch", dir.file("a b.off"), dir.file("a_b.off"), "--save-mesh", dir.file("same") + "/"});
+  ASSERT_EQ(same.exitCode, 0) << same.out;
+  EXPECT_EQ(info(dir.file("same/a_b.vtp"))["faces"], 6);
+  EXPECT_EQ(info(dir.file("same/a_b-2.vtp"))["faces"], 6);
   const RunResult one = runQuatview(
       {"--batch", dir.file("a.off"), dir.file("b.off"), "--save-mesh", dir.file("one.vtp")});
   EXPECT_EQ(one.exitCode, 1);

@@ -248,8 +248,9 @@ case "$check" in
     png_is "$shot" 1248 702 varied || fail "$shot is not a 1248x702 picture of the sample"
     [ "$(run_clean "$work/prefix/bin/quatview" --version)" = "quatview $version" ] ||
       fail "--version is not the project version $version"
-    zcat "$work/prefix/share/doc/quatview/changelog.gz" | head -n 1 |
-      grep -qx "quatview ($version) unstable; urgency=medium" || fail "the changelog's newest entry is not $version"
+    zcat "$work/prefix/share/doc/quatview/changelog.gz" >"$work/changelog"
+    [ "$(head -n 1 "$work/changelog")" = "quatview ($version) unstable; urgency=medium" ] ||
+      fail "the changelog's newest entry is not $version"
     # One place for the version: a changelog whose newest release is not the
     # project's version stops the build.
     mkdir -p "$work/wrong"
@@ -295,6 +296,8 @@ case "$check" in
     # again after).
     if [ "$(id -u)" -ne 0 ] || dpkg -s quatview >/dev/null 2>&1; then
       echo "SKIP part: apt-get install needs root and no installed quatview" >&2
+    elif grep -rqs 'path-exclude=/usr/share/man' /etc/dpkg/dpkg.cfg.d/; then
+      echo "SKIP part: this system's dpkg leaves man pages out (path-exclude)" >&2
     else
       trap 'DEBIAN_FRONTEND=noninteractive apt-get purge -y -q quatview >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
       DEBIAN_FRONTEND=noninteractive apt-get install -y -q "$deb" >"$work/apt.log" 2>&1 || {
@@ -303,7 +306,8 @@ case "$check" in
       }
       [ "$(man -w quatview)" = /usr/share/man/man1/quatview.1.gz ] ||
         fail "man -w quatview finds '$(man -w quatview 2>&1)'"
-      MANWIDTH=100 man quatview 2>/dev/null | grep -q -- '--batch' || fail "man quatview does not show the page"
+      MANWIDTH=100 man quatview >"$work/man.txt" 2>/dev/null || fail "man quatview failed"
+      grep -q -- '--batch' "$work/man.txt" || fail "man quatview does not show the page"
       [ "$(quatview --version)" = "quatview $(project_version)" ] || fail "the installed quatview's version"
       echo "apt-get install: man quatview finds /usr/share/man/man1/quatview.1.gz"
     fi

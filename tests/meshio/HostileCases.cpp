@@ -392,6 +392,11 @@ std::vector<HostileCase> vtkCases() {
        "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET STRUCTURED_POINTS\n"
        "DIMENSIONS 100000 100000 100000\nSPACING 1 1 1\nORIGIN 0 0 0\n",
        "holds no data, and its outer surface alone would be 60000000000 faces"},
+      {"vtk-structured-after-a-field.vtk",
+       "binary structured points 100000^3 behind a FIELD array of unknown size",
+       "# vtk DataFile Version 3.0\nhostile\nBINARY\nDATASET STRUCTURED_POINTS\n"
+       "DIMENSIONS 100000 100000 100000\nFIELD f 1\nlabel 1 1 string\nabc\n",
+       "holds no data, and its outer surface alone would be 60000000000 faces"},
       {"vtk-structured-short-data.vtk", "legacy structured points 2^3 with POINT_DATA 7",
        "# vtk DataFile Version 3.0\nhostile\nASCII\nDATASET STRUCTURED_POINTS\n"
        "DIMENSIONS 2 2 2\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 7\n",
@@ -421,7 +426,7 @@ std::vector<HostileCase> vtkCases() {
            }(),
        "holds no data, and its outer surface alone would be 2400000000 faces"},
       {"vtp-appended-size-past-the-end.vtp",
-       "XML, appended raw data whose size word claims 4 GB (VTK allocates from it)",
+       "XML, appended raw data whose size word claims 4 GB in a 500-byte file",
        "<VTKFile type=\"PolyData\" byte_order=\"LittleEndian\"><PolyData><Piece "
        "NumberOfPoints=\"3\" NumberOfPolys=\"1\"><Points><DataArray type=\"Float32\" "
        "NumberOfComponents=\"3\" format=\"appended\" offset=\"0\"/></Points><Polys>"
@@ -431,12 +436,21 @@ std::vector<HostileCase> vtkCases() {
            std::string("\xF0\xFF\xFF\xFF", 4) + std::string(36, '\0') +
            "</AppendedData></VTKFile>\n",
        "a binary DataArray claims 4294967280 bytes, more than the file's"},
+      {"vtu-entities.vtu", "XML declaring entities (they expand into elements no count sees)",
+       "<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY e \"<a>&e;</a>\">]>\n"
+       "<VTKFile type=\"UnstructuredGrid\">&e;</VTKFile>\n",
+       "it declares a DOCTYPE or entities, which VTK files do not"},
+      {"vti-compressed-empty.vti", "XML image 13001^3 with no arrays, naming a compressor",
+       "<VTKFile type=\"ImageData\" compressor=\"vtkZLibDataCompressor\"><ImageData "
+       "WholeExtent=\"0 13000 0 13000 0 13000\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece "
+       "Extent=\"0 13000 0 13000 0 13000\"></Piece></ImageData></VTKFile>",
+       "outer surface alone would be 1014156006 faces"},
       {"vti-huge-extent.vti", "XML image 100000^3 with one value",
        "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 99999 0 99999 0 99999\" "
        "Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 99999 0 99999 0 99999\"><PointData>"
        "<DataArray type=\"Float32\" Name=\"t\" format=\"ascii\">1</DataArray></PointData>"
        "</Piece></ImageData></VTKFile>",
-       "makes 1000000000000000 points, more than the file can hold"},
+       "makes 1000000000000000 points whose arrays need 1000000000000000 values"},
       {"vts-no-points.vts", "XML structured grid without its <Points>",
        "<VTKFile type=\"StructuredGrid\"><StructuredGrid WholeExtent=\"0 1 0 1 0 0\">"
        "<Piece Extent=\"0 1 0 1 0 0\"></Piece></StructuredGrid></VTKFile>",

@@ -427,6 +427,7 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
   StructuredShape shape;
   std::vector<double> v;
   vtkSmartPointer<vtkCellArray> cells;
+  bool stopped = false; // an array whose end cannot be found ended the reading
   while (!c.atEnd()) {
     const std::string key = upper(c.token());
     if (lattice && key == "DIMENSIONS") {
@@ -545,8 +546,12 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
                           label)) {
           warnings.push_back(label + " has the data type " + std::string(t) +
                              ", whose binary size is unknown: nothing after it is read");
-          return out;
+          stopped = true; // the checks below still run
+          break;
         }
+      }
+      if (stopped) {
+        break;
       }
     } else if (key == "METADATA") {
       skipMetadata(c);

@@ -235,7 +235,8 @@ void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::in
       pos = static_cast<std::int64_t>(inlineAt[k]);
     } else if (format != nullptr && std::strcmp(format, "appended") == 0) {
       long long offset = 0;
-      if (appended < 0 || !parseInteger(c->GetAttribute("offset"), offset) || offset < 0) {
+      if (appended < 0 || !parseInteger(c->GetAttribute("offset"), offset) || offset < 0 ||
+          offset > static_cast<long long>(src.size())) {
         broken("an appended DataArray has no appended data at its offset");
       }
       pos = appended + offset;
@@ -298,6 +299,10 @@ void checkNesting(std::string_view xml) {
     std::size_t end = std::string_view::npos;
     if (at.substr(0, 13) == "<AppendedData") {
       return;
+    } else if (at.substr(0, 9) == "<!DOCTYPE" || at.substr(0, 8) == "<!ENTITY") {
+      // Declared entities expand into elements this count never sees; no
+      // VTK file declares any.
+      broken("it declares a DOCTYPE or entities, which VTK files do not");
     } else if (at.substr(0, 4) == "<!--") {
       end = xml.find("-->", p + 4);
     } else if (at.substr(0, 9) == "<![CDATA[") {
@@ -349,17 +354,24 @@ std::array<long long, 6> extentOf(vtkXMLDataElement* e, const char* name,
   return x;
 }
 
-bool holdsArrays(vtkXMLDataElement* e, const char* section) {
+// The components of every DataArray in the `section`s below `e` (PointData,
+// CellData), summed: what VTK allocates per point or cell.
+double componentsIn(vtkXMLDataElement* e, const char* section, bool inside = false) {
+  double total = 0;
   for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
     vtkXMLDataElement* c = e->GetNestedElement(i);
-    if (named(c, section) && countArrays(c) > 0) {
-      return true;
+    if (c == nullptr) {
+      continue;
     }
-    if (c != nullptr && !named(c, "DataArray") && holdsArrays(c, section)) {
-      return true;
+    if (named(c, "DataArray")) {
+      long long k = 1;
+      const char* comps = c->GetAttribute("NumberOfComponents");
+      total += inside ? static_cast<double>(comps && parseInteger(comps, k) && k > 0 ? k : 1) : 0;
+    } else {
+      total += componentsIn(c, section, inside || named(c, section));
     }
   }
-  return false;
+  return total;
 }
 
 // ImageData, StructuredGrid, RectilinearGrid: VTK's readers allocate every
@@ -368,24 +380,36 @@ bool holdsArrays(vtkXMLDataElement* e, const char* section) {
 // 1032 compressed); a grid without arrays (VTK still makes its outer
 // surface) to 16 faces per byte. Pieces lie inside the whole extent, and
 // their points (structured) or coordinates (rectilinear) are there.
-int checkLattice(vtkXMLDataElement* data, const std::string& ext, std::uint64_t limit) {
+int checkLattice(vtkXMLDataElement* data, const std::string& ext, std::uint64_t limit,
+                 std::size_t fileBytes) {
   const std::array<long long, 6> whole =
       extentOf(data, "WholeExtent", std::string("<") + data->GetName() + ">");
-  double points = 1, cells = 1, faces = 0;
+  double points = 1, cells = 1;
   double n[3];
   for (int a = 0; a < 3; ++a) {
     n[a] = static_cast<double>(whole[2 * a + 1] - whole[2 * a] + 1);
     points *= n[a];
     cells *= std::max(n[a] - 1, 1.0);
   }
-  faces = 2 * (n[0] * n[1] + n[1] * n[2] + n[0] * n[2]);
-  const double room = static_cast<double>(limit);
-  const bool pointArrays = holdsArrays(data, "PointData") || ext == "vts";
-  if ((pointArrays && points > room) || (holdsArrays(data, "CellData") && cells > room) ||
-      faces > 16 * room) {
-    broken(std::string("WholeExtent=") + quoted(data->GetAttribute("WholeExtent")) + " makes " +
-           std::to_string(static_cast<long long>(points)) +
-           " points, more than the file can hold (at most " + std::to_string(limit) + ")");
+  const double faces = 2 * (n[0] * n[1] + n[1] * n[2] + n[0] * n[2]);
+  // Values: every component of every point and cell array (a structured
+  // grid's points too), each at least a byte of the (expanded) file.
+  const double values = points * (componentsIn(data, "PointData") + (ext == "vts" ? 3 : 0)) +
+                        cells * componentsIn(data, "CellData");
+  const std::string extent =
+      std::string("WholeExtent=") + quoted(data->GetAttribute("WholeExtent"));
+  if (values > static_cast<double>(limit)) {
+    broken(extent + " makes " + std::to_string(static_cast<long long>(points)) +
+           " points whose arrays need " + std::to_string(static_cast<long long>(values)) +
+           " values, more than the file can hold (at most " + std::to_string(limit) + ")");
+  }
+  // The surface VTK makes even of a grid with no arrays: 16 faces a byte of
+  // the file as it is (there is nothing to decompress).
+  const double room = 16.0 * (static_cast<double>(fileBytes) + 4096.0);
+  if (faces > room) {
+    broken(extent + "'s outer surface alone would be " +
+           std::to_string(static_cast<long long>(faces)) + " faces, more than its " +
+           std::to_string(fileBytes) + " bytes can stand for");
   }
   int pieces = 0;
   for (int i = 0; i < data->GetNumberOfNestedElements(); ++i) {
@@ -452,7 +476,8 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
     const bool compressed = compressorName != nullptr && compressorName[0] != '\0';
     pieces = checkLattice(
         data, ext,
-        (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096);
+        (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096,
+        bytes.size());
   }
   for (int i = 0; i < data->GetNumberOfNestedElements() && !lattice; ++i) {
     vtkXMLDataElement* piece = data->GetNestedElement(i);
