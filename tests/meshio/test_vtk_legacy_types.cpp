@@ -39,24 +39,15 @@ const TypeCase kTypes[] = {
 
 // A value as the legacy binary format stores it: big-endian.
 std::string bigEndian(const TypeCase& t, double v) {
-  std::uint64_t bits = 0;
-  if (t.isFloat && t.bytes == 4) {
-    const float f = static_cast<float>(v);
-    std::uint32_t b32 = 0;
-    std::memcpy(&b32, &f, 4);
-    bits = b32;
-  } else if (t.isFloat) {
-    std::memcpy(&bits, &v, 8);
-  } else if (t.isSigned) {
-    bits = static_cast<std::uint64_t>(static_cast<std::int64_t>(v));
+  qvtest::Bytes b(true);
+  if (t.isFloat) {
+    t.bytes == 4 ? b.f32(static_cast<float>(v)) : b.f64(v);
   } else {
-    bits = static_cast<std::uint64_t>(v);
+    b.raw(t.isSigned ? static_cast<std::uint64_t>(static_cast<std::int64_t>(v))
+                     : static_cast<std::uint64_t>(v),
+          t.bytes);
   }
-  std::string out(static_cast<std::size_t>(t.bytes), '\0');
-  for (int i = 0; i < t.bytes; ++i) {
-    out[static_cast<std::size_t>(i)] = static_cast<char>((bits >> (8 * (t.bytes - 1 - i))) & 0xff);
-  }
-  return out;
+  return b.str();
 }
 
 std::string ascii(double v) {

@@ -31,6 +31,14 @@ inline std::string upper(std::string_view s) {
   return u;
 }
 
+inline std::string lower(std::string_view s) {
+  std::string l(s);
+  for (char& c : l) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return l;
+}
+
 // A data type by the name VTK's classic writers give it: VTK 9.1 and later
 // (and meshio 7) write the fixed-width vtktype* names in 5.1 files; both
 // name the same types. Lower case in, "" for a type quatview does not read
@@ -155,18 +163,17 @@ public:
     }
   }
 
-  // The canonical name of a type the file names, or a MeshFormatError.
+  // The canonical name of a type the file names (any case), "" for one
+  // quatview does not read.
+  static std::string canonical(std::string_view typeName) { return canonicalType(lower(typeName)); }
+  // The same, or a MeshFormatError naming the section.
   static std::string known(std::string_view typeName, const std::string& what) {
-    std::string type(typeName);
-    for (char& ch : type) {
-      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    }
-    const std::string canonical = canonicalType(type);
-    if (canonical.empty()) {
-      throw MeshFormatError("legacy VTK " + what + " has data type " + qv::quoted(type) +
+    const std::string type = canonical(typeName);
+    if (type.empty()) {
+      throw MeshFormatError("legacy VTK " + what + " has data type " + qv::quoted(lower(typeName)) +
                             ", which quatview does not read");
     }
-    return canonical;
+    return type;
   }
 
   // Steps over n values without reading them: `size` bytes each in a binary

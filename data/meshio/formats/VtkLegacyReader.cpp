@@ -147,11 +147,7 @@ vtkSmartPointer<vtkDoubleArray> makeArray(const std::string& name, int component
 // the file cannot be found (a binary array of a type whose size is unknown).
 bool skipArray(VtkLegacyCursor& c, const std::string& label, const std::string& why,
                std::string_view typeName, long long count, std::vector<std::string>& warnings) {
-  std::string type;
-  try {
-    type = VtkLegacyCursor::known(typeName, label);
-  } catch (const MeshFormatError&) {
-  }
+  const std::string type = VtkLegacyCursor::canonical(typeName);
   if (!c.skipValues(count, type.empty() ? 0 : typeSize(type), label)) {
     warnings.push_back(label + " is not read (" + why +
                        "), nor is anything after it: its binary size is unknown");
@@ -163,16 +159,10 @@ bool skipArray(VtkLegacyCursor& c, const std::string& label, const std::string& 
 
 // Why an array's type is not read, or "" when it is.
 std::string unreadType(std::string_view typeName) {
-  try {
-    VtkLegacyCursor::known(typeName, "");
+  if (!VtkLegacyCursor::canonical(typeName).empty()) {
     return "";
-  } catch (const MeshFormatError&) {
-    std::string t(typeName);
-    for (char& ch : t) {
-      ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    }
-    return "its data type " + qv::quoted(t) + " is not one quatview reads";
   }
+  return "its data type " + qv::quoted(lower(typeName)) + " is not one quatview reads";
 }
 
 // comps x tuples values, refused when the product could overflow.
@@ -541,8 +531,8 @@ vtkSmartPointer<vtkDataSet> readLegacyVtk(std::string_view bytes, bool& binary,
         const long long comps = c.count(key), tuples = c.count(key);
         const std::string t(c.token());
         const std::string label = "legacy VTK FIELD array " + qv::quoted(name);
-        if (!c.skipValues(valueCount(comps, tuples, label),
-                          unreadType(t).empty() ? typeSize(VtkLegacyCursor::known(t, label)) : 0,
+        const std::string type = VtkLegacyCursor::canonical(t);
+        if (!c.skipValues(valueCount(comps, tuples, label), type.empty() ? 0 : typeSize(type),
                           label)) {
           warnings.push_back(label + " has the data type " + std::string(t) +
                              ", whose binary size is unknown: nothing after it is read");

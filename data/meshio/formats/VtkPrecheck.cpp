@@ -21,12 +21,18 @@
 #include <vector>
 
 namespace qv {
+namespace {
+// The values a file of `size` bytes can hold: zlib cannot expand data more
+// than 1032 times; uncompressed data needs at least a byte per value. A
+// little slack for tiny files.
+std::uint64_t valueLimit(std::size_t size, bool compressed) {
+  return (compressed ? 1032 * static_cast<std::uint64_t>(size) : size) + 4096;
+}
+} // namespace
+
 void checkXmlVtkCounts(std::string_view bytes) {
-  // zlib cannot expand data more than 1032 times; uncompressed data needs at
-  // least a byte per value. A little slack for tiny files.
-  const bool compressed = bytes.find("compressor=") != std::string_view::npos;
   const std::uint64_t limit =
-      (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096;
+      valueLimit(bytes.size(), bytes.find("compressor=") != std::string_view::npos);
   static constexpr std::array<std::string_view, 9> kCounts{
       {"NumberOfPoints", "NumberOfCells", "NumberOfVerts", "NumberOfLines", "NumberOfStrips",
        "NumberOfPolys", "NumberOfTuples", "NumberOfComponents", "NumberOfPieces"}};
@@ -474,10 +480,7 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
   if (lattice) {
     const char* compressorName = root->GetAttribute("compressor");
     const bool compressed = compressorName != nullptr && compressorName[0] != '\0';
-    pieces = checkLattice(
-        data, ext,
-        (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096,
-        bytes.size());
+    pieces = checkLattice(data, ext, valueLimit(bytes.size(), compressed), bytes.size());
   }
   for (int i = 0; i < data->GetNumberOfNestedElements() && !lattice; ++i) {
     vtkXMLDataElement* piece = data->GetNestedElement(i);
@@ -539,8 +542,7 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
     // and any polyhedron faces for the check.
     parser->SetCompressor(compressorNamed(compressor));
     const bool compressed = compressor != nullptr && compressor[0] != '\0';
-    const std::uint64_t limit =
-        (compressed ? 1032 * static_cast<std::uint64_t>(bytes.size()) : bytes.size()) + 4096;
+    const std::uint64_t limit = valueLimit(bytes.size(), compressed);
     int index = 0;
     for (int i = 0; i < data->GetNumberOfNestedElements(); ++i) {
       vtkXMLDataElement* piece = data->GetNestedElement(i);
