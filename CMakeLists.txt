@@ -26,8 +26,8 @@ include(cmake/QuatviewTargets.cmake)
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonMath CommonTransforms
-  FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersHybrid
-  IOPLY IOGeometry IOLegacy IOXML FiltersGeometry IOImage IOMovie IOOggTheora ImagingCore
+  FiltersCore FiltersExtraction FiltersSources FiltersGeneral FiltersModeling FiltersHybrid
+  IOPLY IOGeometry IOLegacy IOXML IOXMLParser FiltersGeometry IOImage IOMovie IOOggTheora ImagingCore
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
   InteractionStyle InteractionWidgets GUISupportQt TestingRendering)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)

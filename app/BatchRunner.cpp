@@ -17,6 +17,7 @@
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
 #include "paraview/ParaViewExport.h"
+#include "scene/FileObjects.h"
 #include "scene/MeshBuild.h"
 #include "scene/Scene.h"
 #include "scene/SceneMeshSave.h"
@@ -51,14 +52,17 @@ void printWarnings(const std::string& file, const std::vector<std::string>& warn
 }
 
 // The objects to open: a session's (paths absolute), then the command line's
-// files. The first session.meshes.size() are the session's.
+// files (a multiblock's blocks one by one: objectsInFile). The first
+// session.meshes.size() are the session's. Throws MeshLoadError.
 std::vector<MeshEntry> objectsToOpen(const Session& session, const AppOptions& options) {
   std::vector<MeshEntry> out;
   if (!options.session.isEmpty()) {
     out = resolveMeshPaths(session, options.session.toStdString());
   }
   for (const QString& file : options.files) {
-    out.emplace_back(objectNameForFile(file.toStdString()), file.toStdString());
+    for (MeshEntry& e : objectsInFile(file.toStdString())) {
+      out.push_back(std::move(e));
+    }
   }
   return out;
 }

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
 namespace qv {
@@ -50,18 +51,33 @@ void colorForParaView(const Session& session, const std::string& sessionPath,
   }
 }
 
-// ParaView cannot make quatview's shapes: each is saved as a PLY file in
-// `dir` and the session points at it.
-void saveGeneratedMeshes(Session& session, const std::string& dir) {
-  for (MeshEntry& m : session.meshes) {
-    if (!m.generated.empty()) {
-      const std::filesystem::path file =
-          std::filesystem::absolute(dir) / "meshes" / (safeFileStem(m.name) + ".ply");
-      std::filesystem::create_directories(file.parent_path());
-      saveMesh(*makeGeneratedMesh().built->mesh, file.string());
-      m.path = file.string();
-      m.generated.clear();
+// ParaView cannot make quatview's shapes, and the script reads only the
+// formats whose table row says so: each other object (a made shape, a grid,
+// a parallel file) is saved as the PLY surface quatview draws, with its
+// arrays (PlyWriter.h), in `dir`, and the session points at it.
+void saveSurfacesParaViewCannotRead(Session& session, const std::string& sessionPath,
+                                    const std::string& dir) {
+  const std::vector<MeshEntry> resolved = resolveMeshPaths(session, sessionPath);
+  std::set<std::string> stems;
+  for (std::size_t i = 0; i < session.meshes.size(); ++i) {
+    MeshEntry& m = session.meshes[i];
+    if (m.generated.empty() && paraViewReadsFile(resolved[i].path)) {
+      continue;
     }
+    std::string stem = safeFileStem(m.name);
+    for (int k = 2; !stems.insert(stem).second; ++k) {
+      stem = safeFileStem(m.name) + "-" + std::to_string(k);
+    }
+    const std::filesystem::path file = std::filesystem::absolute(dir) / "meshes" / (stem + ".ply");
+    std::filesystem::create_directories(file.parent_path());
+    if (m.generated.empty()) {
+      const LoadedMesh loaded = loadMesh(resolved[i].path); // MeshLoadError names the file
+      saveMesh(*loaded.mesh, file.string(), SaveOptions{}, loaded.fields);
+    } else {
+      saveMesh(*makeGeneratedMesh().built->mesh, file.string());
+    }
+    m.path = file.string();
+    m.generated.clear();
   }
 }
 
@@ -73,7 +89,7 @@ int runParaViewExport(const AppOptions& options) {
   const std::string dir = options.exportParaView.toStdString();
   try {
     Session session = loadSession(sessionPath);
-    saveGeneratedMeshes(session, dir);
+    saveSurfacesParaViewCannotRead(session, sessionPath, dir);
     // ParaView would fail on a missing mesh only when the script runs, far
     // from here: say it now, naming the session and the mesh.
     for (const MeshEntry& m : resolveMeshPaths(session, sessionPath)) {

@@ -44,6 +44,7 @@ add_library(quatview_fileio STATIC
   fileio/AtomicFile.cpp
   fileio/ScratchFile.cpp
   fileio/FileOutBuf.cpp
+  fileio/ContainedPath.cpp
 )
 target_include_directories(quatview_fileio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 quatview_target_options(quatview_fileio)
@@ -118,15 +119,18 @@ add_library(quatview_formats STATIC
   meshio/formats/VtkPolyhedronCheck.cpp
   meshio/formats/VtkSurface.cpp
   meshio/formats/VtkParser.cpp
+  meshio/formats/VtkCollections.cpp
+  meshio/formats/VtkPieces.cpp
 )
 target_link_libraries(quatview_formats PUBLIC quatview_mesh quatview_fields quatview_fileio
-  PRIVATE VTK::IOLegacy VTK::IOXML VTK::FiltersGeometry VTK::CommonMisc)
+  PRIVATE VTK::IOLegacy VTK::IOXML VTK::IOXMLParser VTK::FiltersGeometry VTK::FiltersCore VTK::FiltersExtraction VTK::CommonMisc)
 quatview_target_options(quatview_formats)
 
 add_library(quatview_meshio STATIC
   meshio/MeshLoader.cpp
   meshio/MeshFileBytes.cpp
   meshio/MeshWriter.cpp
+  meshio/PlyWriter.cpp
   meshio/MeshInfo.cpp
   meshio/MeshInfoJson.cpp
   meshio/MeshFormats.cpp
@@ -154,6 +158,7 @@ add_library(quatview_scene STATIC
   scene/GeometryEdit.cpp
   scene/SessionScene.cpp
   scene/SceneMeshSave.cpp
+  scene/FileObjects.cpp
 )
 target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_compute quatview_inspect
   quatview_session quatview_mesh quatview_fields)

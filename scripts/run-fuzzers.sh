@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# Fuzzes quatview's three parsers with libFuzzer (docs/fuzzing.md):
+# Fuzzes quatview's parsers with libFuzzer (docs/fuzzing.md): the mesh
+# loader, sessions, event logs, and one target per VTK dataset type:
 #   scripts/run-fuzzers.sh [SECONDS_PER_TARGET]      (default 60)
 # 1. configures (once) and builds build-fuzz with clang-14, quatview_data
 #    instrumented with -fsanitize=fuzzer-no-link,address,undefined;
@@ -13,7 +14,7 @@
 # tests/fuzz/regressions/<target>/<kind>-<sha1> (commit it with the fix).
 # Environment: QUATVIEW_FUZZ_BUILD_DIR (build-fuzz), QUATVIEW_FUZZ_JOBS (build
 # jobs, default nproc), QUATVIEW_FUZZ_FRESH=1 (drop the grown corpus first),
-# QUATVIEW_FUZZ_TARGETS ("fuzz_mesh_loader fuzz_session_parser fuzz_event_log"),
+# QUATVIEW_FUZZ_TARGETS (default: all eleven, fuzz_mesh_loader first),
 # QUATVIEW_FUZZ_ARGS (extra libFuzzer flags, e.g. "-jobs=4 -workers=4").
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +28,8 @@ fi
 BUILD=${QUATVIEW_FUZZ_BUILD_DIR:-build-fuzz}
 case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
 JOBS=${QUATVIEW_FUZZ_JOBS:-$(nproc)}
-read -r -a TARGETS <<<"${QUATVIEW_FUZZ_TARGETS:-fuzz_mesh_loader fuzz_session_parser fuzz_event_log}"
+DATASET_TARGETS="fuzz_vtp fuzz_vtu fuzz_vti fuzz_vts fuzz_vtr fuzz_pvtu fuzz_vtm fuzz_vtk_structured"
+read -r -a TARGETS <<<"${QUATVIEW_FUZZ_TARGETS:-fuzz_mesh_loader fuzz_session_parser fuzz_event_log $DATASET_TARGETS}"
 read -r -a EXTRA_ARGS <<<"${QUATVIEW_FUZZ_ARGS:-}"
 REGRESSIONS=$ROOT/tests/fuzz/regressions
 SAN_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
@@ -46,6 +48,7 @@ dict_of() {
     fuzz_mesh_loader) echo "$ROOT/tests/fuzz/dict/mesh.dict" ;;
     fuzz_session_parser) echo "$ROOT/tests/fuzz/dict/session.dict" ;;
     fuzz_event_log) echo "$ROOT/tests/fuzz/dict/event_log.dict" ;;
+    *) echo "$ROOT/tests/fuzz/dict/mesh.dict" ;; # the dataset targets: VTK XML and legacy words
   esac
 }
 

@@ -348,12 +348,8 @@ void MainWindow::openFiles(const QStringList& files) {
 }
 
 QStringList MainWindow::openFilesNow(const QStringList& files, bool undoable) {
-  const std::size_t before = document_->scene().size();
-  const QStringList errors = document_->openFiles(files, undoable);
   QStringList opened; // a file that failed is no recent file
-  for (std::size_t i = before; i < document_->scene().size(); ++i) {
-    opened << QString::fromStdString(document_->scene().at(i).file);
-  }
+  const QStringList errors = document_->openFiles(files, undoable, &opened);
   recent_->add(opened);
   return errors;
 }
@@ -366,10 +362,10 @@ void MainWindow::onLoaded(MeshLoadResult* result, bool cancelled) {
     statusBar()->showMessage(tr("Loading cancelled"), 5000);
   } else {
     QStringList opened; // a file that failed is no recent file
-    for (const OpenedMesh& m : result->meshes) {
-      opened << QString::fromStdString(fileOf(m));
+    for (const std::string& f : result->files) {
+      opened << QString::fromStdString(f);
     }
-    document_->addLoaded(std::move(result->meshes));
+    document_->addLoaded(std::move(result->meshes), result->names);
     recent_->add(opened);
     showErrors(tr("Could not open"), result->errors);
   }

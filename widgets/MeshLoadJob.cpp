@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshLoadJob.h"
 
-#include "meshio/MeshLoadError.h"
+#include "scene/FileObjects.h"
 
 #include <QProgressDialog>
 #include <QTimer>
@@ -30,15 +30,17 @@ MeshLoadJob::MeshLoadJob(const QStringList& files, QWidget* dialogParent) {
     deleteLater();
   });
   watcher_.setFuture(QtConcurrent::run([files]() {
-    auto* r = new MeshLoadResult;
+    std::vector<std::string> paths;
     for (const QString& f : files) {
-      try {
-        r->meshes.push_back(openMesh(f.toStdString()));
-      } catch (const MeshLoadError& e) {
-        r->errors << QString::fromStdString(e.what());
-      } catch (const std::exception& e) {
-        r->errors << QStringLiteral("%1: %2").arg(f, QString::fromLocal8Bit(e.what()));
-      }
+      paths.push_back(f.toStdString());
+    }
+    OpenedFiles opened = openFiles(paths);
+    auto* r = new MeshLoadResult;
+    r->meshes = std::move(opened.meshes);
+    r->names = std::move(opened.names);
+    r->files = std::move(opened.files);
+    for (const std::string& e : opened.errors) {
+      r->errors << QString::fromStdString(e);
     }
     return r;
   }));

@@ -9,6 +9,9 @@
 #include <QObject>
 #include <QStringList>
 
+#include <string>
+#include <vector>
+
 class QProgressDialog;
 class QWidget;
 
@@ -16,7 +19,9 @@ namespace qv {
 
 struct MeshLoadResult {
   LoadedMeshList meshes;
-  QStringList errors; // one line each: "FILE: problem"
+  std::vector<std::string> names; // one per mesh (a multiblock's blocks by their path)
+  std::vector<std::string> files; // the given files that opened something
+  QStringList errors;             // one line each: "FILE: problem"
 };
 
 class MeshLoadJob : public QObject {

@@ -5,6 +5,7 @@
 #include "math/Transforms.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshLoadError.h"
+#include "scene/FileObjects.h"
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
 #include "scene/SessionScene.h"
@@ -159,17 +160,22 @@ bool SceneDocument::finishBuild(std::size_t index) {
   return true;
 }
 
-QStringList SceneDocument::openFiles(const QStringList& files, bool undoable) {
-  QStringList errors;
-  LoadedMeshList loaded;
+QStringList SceneDocument::openFiles(const QStringList& files, bool undoable, QStringList* opened) {
+  std::vector<std::string> paths;
   for (const QString& file : files) {
-    try {
-      loaded.push_back(openMesh(file.toStdString()));
-    } catch (const MeshLoadError& e) {
-      errors << QString::fromStdString(e.what());
+    paths.push_back(file.toStdString());
+  }
+  OpenedFiles result = qv::openFiles(paths);
+  addLoaded(std::move(result.meshes), result.names, undoable);
+  QStringList errors;
+  for (const std::string& e : result.errors) {
+    errors << QString::fromStdString(e);
+  }
+  for (const std::string& f : result.files) {
+    if (opened != nullptr) {
+      *opened << QString::fromStdString(f);
     }
   }
-  addLoaded(std::move(loaded), {}, undoable);
   return errors;
 }
 

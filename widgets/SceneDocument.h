@@ -35,7 +35,9 @@ public:
   // Loads each file synchronously and adds it; a file that fails leaves the
   // scene as it was and its one-line error is returned (the others still
   // load). The files the user started with are no undo step (`undoable`).
-  QStringList openFiles(const QStringList& files, bool undoable = true);
+  // `opened` (if given) gets the files that opened something.
+  QStringList openFiles(const QStringList& files, bool undoable = true,
+                        QStringList* opened = nullptr);
   // Adds meshes already loaded (by a background loader), named after their
   // files unless `names` gives one per mesh: one undoable "Open" step, or
   // none when `undoable` is false (a session replacing the scene).

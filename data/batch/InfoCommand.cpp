@@ -4,6 +4,7 @@
 #include "meshio/MeshInfoJson.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
+#include "scene/FileObjects.h"
 #include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
 
@@ -17,13 +18,24 @@ int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std
   auto all = nlohmann::ordered_json::array();
   bool failed = false;
   std::vector<MeshInfo> infos;
-  Scene scene; // the meshes, in place, when a computed field is asked for
-  for (const std::string& file : files) {
+  Scene scene;                     // the meshes, in place, when a computed field is asked for
+  std::vector<std::string> opened; // the file of each info, a multiblock's blocks one by one
+  for (const std::string& given : files) {
+    std::string file = given;
     try {
-      LoadedMesh loaded = loadMesh(file);
-      infos.push_back(computeMeshInfo(loaded));
-      if (!colorBy.empty()) {
-        addOpened(scene, file, file, OpenedMesh{{}, std::move(loaded)});
+      const std::vector<MeshEntry> objects = objectsInFile(given);
+      const bool block = objects.size() > 1 || objects.front().path != given;
+      for (const MeshEntry& object : objects) {
+        file = object.path;
+        LoadedMesh loaded = loadMesh(file);
+        infos.push_back(computeMeshInfo(loaded));
+        if (block) {
+          infos.back().block = object.name;
+        }
+        opened.push_back(file);
+        if (!colorBy.empty()) {
+          addOpened(scene, file, file, OpenedMesh{{}, std::move(loaded)});
+        }
       }
     } catch (const MeshLoadError& e) {
       err << "quatview: " << e.what() << '\n';
@@ -40,7 +52,7 @@ int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std
     std::string problem;
     const auto field = resolveField(scene, i, colorBy, problem);
     if (!field) {
-      err << "quatview: " << files[i] << ": " << problem << '\n';
+      err << "quatview: " << opened[i] << ": " << problem << '\n';
       return 1;
     }
     const bool own = findField(scene.at(i).fields, colorBy) != nullptr;

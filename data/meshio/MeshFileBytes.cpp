@@ -80,7 +80,7 @@ MeshFileScan scanMeshFile(const std::string& path, const std::string& format) {
     in.seekg(0); // ASCII, or a broken binary one: read whole, as any other
   }
   const std::string bytes = readWhole(in, size, path);
-  return parseMeshBytes(format, bytes);
+  return parseMeshBytes(format, bytes, path);
 }
 
 } // namespace qv

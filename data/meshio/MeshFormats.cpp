@@ -8,14 +8,24 @@
 #include "meshio/formats/PlyParser.h"
 #include "meshio/formats/StlParser.h"
 #include "meshio/formats/VtkParser.h"
+#include "meshio/formats/VtkPieces.h"
 
 #include <algorithm>
 
 namespace qv {
 namespace {
 template <MeshFileScan (*Parse)(std::string_view)>
-MeshFileScan anyExtension(std::string_view bytes, const std::string&) {
+MeshFileScan anyExtension(std::string_view bytes, const std::string&, const std::string&) {
   return Parse(bytes);
+}
+
+MeshFileScan vtkFile(std::string_view bytes, const std::string& extension, const std::string&) {
+  return parseVtk(bytes, extension);
+}
+
+MeshFileScan multiBlock(std::string_view, const std::string&, const std::string&) {
+  throw MeshFormatError("is a multiblock file: each of its blocks opens as an object of its own, "
+                        "not as one mesh");
 }
 } // namespace
 
@@ -30,22 +40,38 @@ const std::vector<MeshFormat>& meshFormats() {
       {"stl", "STL mesh", anyExtension<parseStl>, true, true, "model/stl", false, "", "", ""},
       {"om", "OpenMesh binary mesh", anyExtension<parseOm>, true, false, "model/x-openmesh", true,
        "", "", ""},
-      {"vtp", "VTK XML polygonal data", parseVtk, true, true, "application/x-vtk-polydata", true,
+      {"vtp", "VTK XML polygonal data", vtkFile, true, true, "application/x-vtk-polydata", true,
        "<VTKFile", "0:256", "application/xml"},
-      {"vtk", "VTK legacy data", parseVtk, false, true, "application/x-vtk", true, "# vtk DataFile",
+      {"vtk", "VTK legacy data", vtkFile, false, true, "application/x-vtk", true, "# vtk DataFile",
        "0", ""},
       // ParaView reads .vtu too; the hand-off gives it the outer surface
       // quatview draws (as PLY), so both show the same surface.
-      {"vtu", "VTK XML unstructured grid", parseVtk, false, false,
+      {"vtu", "VTK XML unstructured grid", vtkFile, true, false,
        "application/x-vtk-unstructured-grid", true, "<VTKFile", "0:256", "application/xml"},
       // The structured kinds likewise: the hand-off gives ParaView their
       // outer surface, as quatview draws it.
-      {"vti", "VTK XML image data", parseVtk, false, false, "application/x-vtk-image-data", true,
+      {"vti", "VTK XML image data", vtkFile, false, false, "application/x-vtk-image-data", true,
        "<VTKFile", "0:256", "application/xml"},
-      {"vts", "VTK XML structured grid", parseVtk, false, false,
-       "application/x-vtk-structured-grid", true, "<VTKFile", "0:256", "application/xml"},
-      {"vtr", "VTK XML rectilinear grid", parseVtk, false, false,
+      {"vts", "VTK XML structured grid", vtkFile, false, false, "application/x-vtk-structured-grid",
+       true, "<VTKFile", "0:256", "application/xml"},
+      {"vtr", "VTK XML rectilinear grid", vtkFile, false, false,
        "application/x-vtk-rectilinear-grid", true, "<VTKFile", "0:256", "application/xml"},
+      // Parallel files: the pieces are merged into one object
+      // (VtkPieces.h); the hand-off gives ParaView the merged surface.
+      {"pvtu", "VTK XML parallel unstructured grid", parseVtkParallel, false, false,
+       "application/x-vtk-parallel-unstructured-grid", true, "<VTKFile", "0:256",
+       "application/xml"},
+      {"pvtp", "VTK XML parallel polygonal data", parseVtkParallel, false, false,
+       "application/x-vtk-parallel-polydata", true, "<VTKFile", "0:256", "application/xml"},
+      {"pvts", "VTK XML parallel structured grid", parseVtkParallel, false, false,
+       "application/x-vtk-parallel-structured-grid", true, "<VTKFile", "0:256", "application/xml"},
+      {"pvti", "VTK XML parallel image data", parseVtkParallel, false, false,
+       "application/x-vtk-parallel-image-data", true, "<VTKFile", "0:256", "application/xml"},
+      {"pvtr", "VTK XML parallel rectilinear grid", parseVtkParallel, false, false,
+       "application/x-vtk-parallel-rectilinear-grid", true, "<VTKFile", "0:256", "application/xml"},
+      // Each block an object of its own, opened from its own file.
+      {"vtm", "VTK XML multiblock dataset", multiBlock, false, false,
+       "application/x-vtk-multiblock", true, "<VTKFile", "0:256", "application/xml"},
   };
   return table;
 }
@@ -64,12 +90,17 @@ std::string formatPhrase(const std::function<bool(const MeshFormat&)>& keep) {
   return s;
 }
 
-MeshFileScan parseMeshBytes(const std::string& extension, std::string_view bytes) {
+bool isMultiBlockExtension(std::string_view extension) {
+  return extension == "vtm";
+}
+
+MeshFileScan parseMeshBytes(const std::string& extension, std::string_view bytes,
+                            const std::string& path) {
   const MeshFormat* f = findMeshFormat(extension);
   if (f == nullptr) {
     throw MeshFormatError("has no parser for format '" + extension + "'");
   }
-  return f->parse(bytes, extension);
+  return f->parse(bytes, extension, path);
 }
 
 const MeshFormat* findMeshFormat(std::string_view extension) {

@@ -18,7 +18,10 @@ struct MeshFormat {
   const char* extension; // lower case, without the dot
   const char* name;      // for a MIME comment: "PLY polygon mesh"
   // Parses and checks the whole file (meshio/formats); throws MeshFormatError.
-  MeshFileScan (*parse)(std::string_view bytes, const std::string& extension);
+  // `path` is where the bytes came from ("" when from elsewhere): the
+  // formats that name other files (a parallel file's pieces) find them by it.
+  MeshFileScan (*parse)(std::string_view bytes, const std::string& extension,
+                        const std::string& path);
   bool writable;      // saveMesh writes it
   bool paraViewReads; // the ParaView hand-off's script reads the file as it is
   const char* mime;   // its MIME type
@@ -41,7 +44,12 @@ const MeshFormat* findMeshFormat(std::string_view extension);
 std::string formatPhrase(const std::function<bool(const MeshFormat&)>& keep);
 
 // Parses a whole file's bytes as the format of `extension` (lower case);
-// throws MeshFormatError naming the problem.
-MeshFileScan parseMeshBytes(const std::string& extension, std::string_view bytes);
+// throws MeshFormatError naming the problem. `path`: as MeshFormat::parse.
+MeshFileScan parseMeshBytes(const std::string& extension, std::string_view bytes,
+                            const std::string& path = {});
+
+// A multiblock file (.vtm) is no mesh but a list of them: it opens as one
+// object per block (scene/FileObjects.h), and parsing it as a mesh refuses it.
+bool isMultiBlockExtension(std::string_view extension);
 
 } // namespace qv

@@ -17,7 +17,8 @@ namespace qv {
 
 struct MeshInfo {
   std::string file;
-  std::string format;       // "obj", ... ("" for a generated mesh)
+  std::string block;  // the object's name when the file is a multiblock's block ("case/fluid")
+  std::string format; // "obj", ... ("" for a generated mesh)
   std::string formatDetail; // "binary big-endian PLY", ...
   std::size_t vertices = 0;
   std::size_t faces = 0;

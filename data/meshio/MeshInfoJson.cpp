@@ -9,6 +9,9 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
   using json = nlohmann::ordered_json;
   json j;
   j["file"] = info.file;
+  if (!info.block.empty()) {
+    j["block"] = info.block;
+  }
   j["format"] = info.format;
   j["format_detail"] = info.formatDetail;
   j["vertices"] = info.vertices;

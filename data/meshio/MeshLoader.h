@@ -73,7 +73,8 @@ bool isSupportedMeshExtension(const std::string& extension);
 std::vector<std::string>
 supportedMeshExtensions();    // {"obj", "off", "ply", "stl", "om", "vtp", ...}
 std::string meshFileFilter(); // "*.obj *.off *.ply *.stl *.om *.vtp ..."
-// What saveMesh writes: the readable formats but the legacy .vtk and .vtu.
+// What saveMesh writes: the formats whose table row says so (not the legacy
+// .vtk, the structured, parallel or multiblock ones).
 bool isWritableMeshExtension(const std::string& extension);
 std::string writableMeshFileFilter();
 // The lower-case extension of a path without the dot ("" when it has none).

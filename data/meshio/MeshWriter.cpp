@@ -8,12 +8,16 @@
 #include "meshio/MeshFormats.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshSaveError.h"
+#include "meshio/PlyWriter.h"
 
+#include <vtkAppendFilter.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
@@ -63,9 +67,11 @@ bool hasPolygons(const PolyMesh& mesh) {
   return false;
 }
 
-// The mesh and its fields as VTK XML polydata: binary, zlib-compressed,
-// every field a double array named as it is (ParaView reads them back).
-std::string vtpText(const PolyMesh& mesh, const SaveOptions& options, const FieldList& fields) {
+// The mesh and its fields as VTK XML polydata (.vtp) or an unstructured
+// grid of its faces (.vtu): binary, zlib-compressed, every field a double
+// array named as it is (ParaView reads them back).
+std::string vtkXmlText(const PolyMesh& mesh, const SaveOptions& options, const FieldList& fields,
+                       bool grid) {
   vtkSmartPointer<vtkPolyData> pd = toPolyData(mesh);
   if (!options.normals) {
     pd->GetPointData()->SetNormals(nullptr);
@@ -88,8 +94,17 @@ std::string vtpText(const PolyMesh& mesh, const SaveOptions& options, const Fiel
                                               : pd->GetCellData())
         ->AddArray(a);
   }
-  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  writer->SetInputData(pd);
+  vtkSmartPointer<vtkXMLWriter> writer;
+  if (grid) {
+    auto toGrid = vtkSmartPointer<vtkAppendFilter>::New();
+    toGrid->SetInputData(pd);
+    toGrid->Update();
+    writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+    writer->SetInputDataObject(toGrid->GetOutput());
+  } else {
+    writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+    writer->SetInputDataObject(pd);
+  }
   writer->WriteToOutputStringOn();
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();
@@ -151,10 +166,12 @@ void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOption
     FileOutBuf out(scratch.path());
     std::ostream stream(&out);
     bool ok = false;
-    if (ext == "vtp") {
-      const std::string text = vtpText(source, options, fields);
+    if (ext == "vtp" || ext == "vtu") {
+      const std::string text = vtkXmlText(source, options, fields, ext == "vtu");
       stream.write(text.data(), static_cast<std::streamsize>(text.size()));
       ok = !text.empty() && static_cast<bool>(stream);
+    } else if (ext == "ply") {
+      ok = writePly(source, stream, {options.binary, options.normals, options.colors}, fields);
     } else {
       OpenMeshQuiet quiet;
       ok = OpenMesh::IO::write_mesh(source, stream, ext, opt, 9); // 9 digits: floats round-trip
@@ -185,6 +202,18 @@ void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOption
 }
 
 } // namespace
+
+std::vector<std::string> fieldsNotKept(const std::string& extension, const FieldList& fields) {
+  std::vector<std::string> out;
+  for (const FieldArray& f : fields) {
+    const bool kept = extension == "vtp" || extension == "vtu" ||
+                      (extension == "ply" && !plyPropertyName(f).empty());
+    if (!kept) {
+      out.push_back(f.name);
+    }
+  }
+  return out;
+}
 
 void saveMesh(const PolyMesh& mesh, const std::string& path) {
   saveMesh(mesh, path, {});

@@ -9,6 +9,7 @@
 #include "mesh/Mesh.h"
 
 #include <string>
+#include <vector>
 
 namespace qv {
 
@@ -18,9 +19,15 @@ struct SaveOptions {
   bool colors = true;  // vertex colours, when the mesh has them (PLY, OFF, OM)
 };
 
-// The format follows the extension: obj, off, ply, stl, om or vtp. Polygons
-// are triangulated for STL only (a copy; the mesh is not changed). Fields
-// (one tuple per vertex or face of this mesh) are written to .vtp only.
+// The format follows the extension: obj, off, ply, stl, om, vtp or vtu.
+// Polygons are triangulated for STL only (a copy; the mesh is not changed).
+// Fields (one tuple per vertex or face of this mesh) are written to .vtp and
+// .vtu (all, zlib-compressed) and .ply (the scalar ones, as properties:
+// PlyWriter.h).
+// The names of the fields a format does not keep (a .obj keeps none; a
+// .ply no vector array), for a warning.
+std::vector<std::string> fieldsNotKept(const std::string& extension, const FieldList& fields);
+
 void saveMesh(const PolyMesh& mesh, const std::string& path);
 void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options);
 void saveMesh(const PolyMesh& mesh, const std::string& path, const SaveOptions& options,

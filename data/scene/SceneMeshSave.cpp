@@ -55,13 +55,19 @@ std::vector<std::string> saveSceneMeshes(Scene& scene, const std::string& target
     PolyMesh mesh = *o.mesh;
     applyTransform(mesh, o.matrix);
     const FieldList fields = arraysOf(o);
-    if (meshExtension(path) != "vtp" && !fields.empty()) {
+    const std::string ext = meshExtension(path);
+    const std::vector<std::string> lost = fieldsNotKept(ext, fields);
+    if (!lost.empty()) {
       std::string names;
-      for (const FieldArray& f : fields) {
-        names += (names.empty() ? "" : ", ") + f.name;
+      for (const std::string& n : lost) {
+        names += (names.empty() ? "" : ", ") + n;
       }
-      warnings.push_back(path + " keeps the geometry only, not its arrays (" + names +
-                         "): .vtp keeps them");
+      // PLY loses vector arrays and names its own properties take (x, red, ...).
+      warnings.push_back(path +
+                         (ext == "ply"
+                              ? " keeps the scalar arrays only, not (" + names + ")"
+                              : " keeps the geometry only, not its arrays (" + names + ")") +
+                         ": .vtp and .vtu keep them");
     }
     saveMesh(mesh, path, SaveOptions{}, fields);
     written.push_back(path);

@@ -4,9 +4,10 @@
 // server saves what it shows): each object's vertices moved by its matrix
 // (its baked shear and scale are in them already), with the file's arrays
 // and the computed field it is coloured by (as the file gave them: vector
-// arrays are not turned with the object). .vtp keeps every array; the other
-// formats keep the geometry (and PLY, OFF and OM their normals and colours),
-// and a warning names what they could not keep. Written atomically.
+// arrays are not turned with the object). .vtp and .vtu keep every array,
+// .ply the scalar ones as properties; the other formats keep the geometry
+// (and OFF and OM their normals and colours), and a warning names what they
+// could not keep. Written atomically.
 #include "scene/Scene.h"
 
 #include <string>

@@ -16,7 +16,9 @@
 
 #include <glm/glm.hpp>
 
+#include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 
 using namespace qvtest;
 
@@ -57,14 +59,47 @@ TEST(BatchSaveMesh, TheColouringsComputedFieldIsSavedWithTheMesh) {
   EXPECT_EQ((*area)["association"], "cell");
   EXPECT_EQ((*area)["range"][0], 1.0);
   EXPECT_EQ((*area)["range"][1], 2.0);
-  // Another format keeps the geometry and says so.
+  // PLY keeps it as a face property, which reads back as a cell array.
   const RunResult ply = runQuatview(
       {"--batch", dir.file("box.off"), "--color-by", "area", "--save-mesh", dir.file("out.ply")});
   ASSERT_EQ(ply.exitCode, 0) << ply.out;
-  EXPECT_NE(ply.out.find("out.ply keeps the geometry only, not its arrays (area)"),
+  EXPECT_EQ(ply.out.find("keeps"), std::string::npos) << ply.out;
+  const nlohmann::json plyInfo = info(dir.file("out.ply"));
+  EXPECT_EQ(plyInfo["faces"], 6);
+  ASSERT_NE(arrayNamed(plyInfo, "area"), nullptr) << plyInfo.dump();
+  EXPECT_EQ((*arrayNamed(plyInfo, "area"))["association"], "cell");
+  EXPECT_EQ((*arrayNamed(plyInfo, "area"))["range"], (*area)["range"]);
+  // A format without arrays keeps the geometry and says so.
+  const RunResult obj = runQuatview(
+      {"--batch", dir.file("box.off"), "--color-by", "area", "--save-mesh", dir.file("out.obj")});
+  ASSERT_EQ(obj.exitCode, 0) << obj.out;
+  EXPECT_NE(obj.out.find("out.obj keeps the geometry only, not its arrays (area): .vtp and .vtu "
+                         "keep them"),
             std::string::npos)
-      << ply.out;
-  EXPECT_EQ(info(dir.file("out.ply"))["faces"], 6);
+      << obj.out;
+  EXPECT_EQ(info(dir.file("out.obj"))["faces"], 6);
+}
+
+// The round trip: a computed curvature saved as a PLY property
+// reads back as a point array with the same range (to the stored precision).
+TEST(BatchSaveMesh, ACurvatureSavedToPlyReadsBackAsAPointArray) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  writeText(dir.file("box.off"), kBox);
+  const RunResult r = runQuatview({"--batch", dir.file("box.off"), "--color-by", "mean-curvature",
+                                   "--save-mesh", dir.file("curved.ply")});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const RunResult computed =
+      runQuatview({"--info", dir.file("box.off"), "--color-by", "mean-curvature"});
+  const nlohmann::json expected =
+      nlohmann::json::parse(computed.out.substr(0, computed.out.rfind(']') + 1))[0];
+  const nlohmann::json saved = info(dir.file("curved.ply"));
+  const nlohmann::json *a = arrayNamed(expected, "mean-curvature"),
+                       *b = arrayNamed(saved, "mean-curvature");
+  ASSERT_NE(a, nullptr) << expected.dump();
+  ASSERT_NE(b, nullptr) << saved.dump();
+  EXPECT_EQ((*b)["association"], "point");
+  EXPECT_EQ((*a)["range"], (*b)["range"]);
 }
 
 // p over the box, a drag, p again: the saved vertices are the moved ones.
@@ -161,16 +196,46 @@ TEST(BatchSaveMesh, AGridSavedAsVtpKeepsItsArrays) {
   writer->SetInputData(grid);
   writer->SetFileName(dir.file("grid.vtu").c_str());
   ASSERT_EQ(writer->Write(), 1);
-  const RunResult r =
-      runQuatview({"--batch", dir.file("grid.vtu"), "--save-mesh", dir.file("grid.vtp")});
-  ASSERT_EQ(r.exitCode, 0) << r.out;
-  const nlohmann::json before = info(dir.file("grid.vtu")), after = info(dir.file("grid.vtp"));
-  EXPECT_EQ(after["faces"], before["faces"]);
-  for (const char* name : {"temperature", "mat"}) {
-    const nlohmann::json *a = arrayNamed(before, name), *b = arrayNamed(after, name);
-    ASSERT_NE(a, nullptr) << name;
-    ASSERT_NE(b, nullptr) << name;
-    EXPECT_EQ((*a)["association"], (*b)["association"]) << name;
-    EXPECT_EQ((*a)["range"], (*b)["range"]) << name;
+  const nlohmann::json before = info(dir.file("grid.vtu"));
+  for (const char* target : {"saved.vtp", "saved.vtu", "saved.ply"}) {
+    SCOPED_TRACE(target);
+    const RunResult r =
+        runQuatview({"--batch", dir.file("grid.vtu"), "--save-mesh", dir.file(target)});
+    ASSERT_EQ(r.exitCode, 0) << r.out;
+    EXPECT_EQ(r.out.find("keeps"), std::string::npos) << r.out;
+    const nlohmann::json after = info(dir.file(target));
+    EXPECT_EQ(after["faces"], before["faces"]);
+    EXPECT_EQ(after["area"], before["area"]);
+    for (const char* name : {"temperature", "mat"}) {
+      const nlohmann::json *a = arrayNamed(before, name), *b = arrayNamed(after, name);
+      ASSERT_NE(a, nullptr) << name;
+      ASSERT_NE(b, nullptr) << name;
+      EXPECT_EQ((*a)["association"], (*b)["association"]) << name;
+      EXPECT_EQ((*a)["range"], (*b)["range"]) << name;
+    }
   }
+  // A .vtu written by quatview is zlib-compressed, as ParaView writes them.
+  std::ifstream vtu(dir.file("saved.vtu"));
+  const std::string head((std::istreambuf_iterator<char>(vtu)), std::istreambuf_iterator<char>());
+  EXPECT_NE(head.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  EXPECT_NE(head.find("type=\"UnstructuredGrid\""), std::string::npos);
+}
+
+// A vector array has no PLY property: the .ply says so, .vtp keeps it.
+TEST(BatchSaveMesh, APlySaysWhichVectorArraysItCannotKeep) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  writeText(dir.file("tri.vtk"), "# vtk DataFile Version 3.0\nv\nASCII\nDATASET POLYDATA\n"
+                                 "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n"
+                                 "POINT_DATA 3\nVECTORS flow float\n1 0 0 0 1 0 0 0 1\n"
+                                 "SCALARS p float 1\nLOOKUP_TABLE default\n1 2 3\n");
+  const RunResult r =
+      runQuatview({"--batch", dir.file("tri.vtk"), "--save-mesh", dir.file("tri.ply")});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_NE(r.out.find("tri.ply keeps the scalar arrays only, not (flow): .vtp and .vtu keep them"),
+            std::string::npos)
+      << r.out;
+  const nlohmann::json saved = info(dir.file("tri.ply"));
+  EXPECT_NE(arrayNamed(saved, "p"), nullptr) << saved.dump();
+  EXPECT_EQ(arrayNamed(saved, "flow"), nullptr);
 }

@@ -20,7 +20,7 @@ target_link_libraries(quatview_fuzz_entry PUBLIC quatview_data quatview_fuzz_ses
 quatview_target_options(quatview_fuzz_entry)
 
 # The seed inputs, made from tests/meshio's cases, the writers and docs/sessions.md.
-add_library(quatview_fuzz_seeds STATIC CorpusSeeds.cpp)
+add_library(quatview_fuzz_seeds STATIC CorpusSeeds.cpp DatasetSeeds.cpp)
 target_link_libraries(quatview_fuzz_seeds PUBLIC quatview_fuzz_entry quatview_mesh_testsupport
   PRIVATE VTK::IOLegacy VTK::IOXML VTK::FiltersCore)
 quatview_target_options(quatview_fuzz_seeds)
@@ -55,7 +55,22 @@ if(QUATVIEW_FUZZ)
       target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
       quatview_target_options(${target})
     endforeach()
+    # One target per XML dataset type, and the legacy structured datasets.
+    set(dataset_targets)
+    foreach(ext vtp vtu vti vts vtr pvtu vtm)
+      add_executable(fuzz_${ext} fuzz_format.cpp)
+      target_compile_definitions(fuzz_${ext} PRIVATE QUATVIEW_FUZZ_EXTENSION="${ext}")
+      list(APPEND dataset_targets fuzz_${ext})
+    endforeach()
+    add_executable(fuzz_vtk_structured fuzz_vtk_structured.cpp)
+    list(APPEND dataset_targets fuzz_vtk_structured)
+    foreach(target ${dataset_targets})
+      target_link_libraries(${target} PRIVATE quatview_fuzz_entry)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+      target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+      quatview_target_options(${target})
+    endforeach()
     add_custom_target(fuzz_targets DEPENDS fuzz_mesh_loader fuzz_session_parser fuzz_event_log
-                                           gen_corpus)
+                                           ${dataset_targets} gen_corpus)
   endif()
 endif()

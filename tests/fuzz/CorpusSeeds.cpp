@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CorpusSeeds.h"
 
+#include "DatasetSeeds.h"
 #include "FuzzEntryPoints.h"
 #include "HostileCases.h"
 #include "MeshFiles.h"
@@ -374,7 +375,41 @@ std::vector<Seed> meshSeeds() {
   addMesh(list, "quad.om", "quad.om", qvtest::omFile(qvtest::omQuad()));
   addWrittenMeshes(list);
   addVtkMeshes(list);
+  for (const auto& [name, bytes] : datasetSeedFiles()) {
+    addMesh(list, name, name, bytes);
+  }
   return list.take();
+}
+
+const std::vector<FormatTarget>& formatTargets() {
+  static const std::vector<FormatTarget> targets = {
+      {"fuzz_vtp", "vtp"}, {"fuzz_vtu", "vtu"},   {"fuzz_vti", "vti"}, {"fuzz_vts", "vts"},
+      {"fuzz_vtr", "vtr"}, {"fuzz_pvtu", "pvtu"}, {"fuzz_vtm", "vtm"}};
+  return targets;
+}
+
+std::vector<Seed> formatSeeds(const std::string& extension) {
+  const char first = static_cast<char>(byteForMeshExtension(extension));
+  std::vector<Seed> out;
+  for (Seed& s : meshSeeds()) {
+    if (!s.bytes.empty() && s.bytes[0] == first) {
+      s.bytes.erase(0, 1);
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
+}
+
+std::vector<Seed> legacyStructuredSeeds() {
+  std::vector<Seed> out;
+  for (Seed& s : formatSeeds("vtk")) {
+    const std::string head = s.bytes.substr(0, 512);
+    if (head.find("DATASET STRUCTURED_") != std::string::npos ||
+        head.find("DATASET RECTILINEAR_GRID") != std::string::npos) {
+      out.push_back(std::move(s));
+    }
+  }
+  return out;
 }
 
 std::vector<Seed> sessionSeeds(const std::string& sessionsDoc) {

@@ -27,7 +27,19 @@ std::vector<Seed> sessionSeeds(const std::string& sessionsDoc);
 // Inputs for fuzz_event_log.
 std::vector<Seed> eventLogSeeds();
 
+// A target per XML dataset type (fuzz_format.cpp, fuzzMeshFile), and its
+// seeds: meshSeeds() of that extension, without the byte that picks it.
+struct FormatTarget {
+  const char* name; // "fuzz_vtu"
+  const char* extension;
+};
+const std::vector<FormatTarget>& formatTargets();
+std::vector<Seed> formatSeeds(const std::string& extension);
+// Inputs for fuzz_vtk_structured: the legacy structured datasets among them.
+std::vector<Seed> legacyStructuredSeeds();
+
 // The target names, as scripts/run-fuzzers.sh and the regression folders spell them.
+constexpr const char* kLegacyStructuredTarget = "fuzz_vtk_structured";
 constexpr const char* kMeshTarget = "fuzz_mesh_loader";
 constexpr const char* kSessionTarget = "fuzz_session_parser";
 constexpr const char* kEventLogTarget = "fuzz_event_log";

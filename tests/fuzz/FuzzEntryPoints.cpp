@@ -7,14 +7,18 @@
 #include "meshio/MeshFormats.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
+#include "scene/FileObjects.h"
 
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace qvfuzz {
@@ -54,8 +58,45 @@ private:
   fs::path path_;
 };
 
+void writeBytes(const std::string& path, const std::uint8_t* data, std::size_t size);
+
+// Files beside every input, for a parallel file's pieces and a multiblock's
+// blocks to name (seeds do: piece_0.vtu, ...), so the fuzzer reaches past the
+// "does not exist" refusal into the merge and the blocks' loads.
+void writeCompanions(const fs::path& dir) {
+  const std::string points = "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" "
+                             "format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>";
+  const std::string vtu =
+      "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"4\" "
+      "NumberOfCells=\"1\"><PointData><DataArray type=\"Float32\" Name=\"t\" "
+      "format=\"ascii\">1 2 3 4</DataArray></PointData>" +
+      points +
+      "<Cells><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3"
+      "</DataArray><DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
+      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells>"
+      "</Piece></UnstructuredGrid></VTKFile>\n";
+  const std::string vtp =
+      "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"4\" NumberOfPolys=\"1\">" +
+      points +
+      "<Polys><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2"
+      "</DataArray><DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray>"
+      "</Polys></Piece></PolyData></VTKFile>\n";
+  const std::string vti =
+      "<VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 2 0 2 0 1\" Origin=\"0 0 0\" "
+      "Spacing=\"1 1 1\"><Piece Extent=\"0 2 0 2 0 1\"></Piece></ImageData></VTKFile>\n";
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"piece_0.vtu", vtu},
+                                   {"piece_1.vtu", vtu},
+                                   {"piece_0.vtp", vtp},
+                                   {"piece_0.vti", vti}}) {
+    writeBytes((dir / name).string(), reinterpret_cast<const std::uint8_t*>(text.data()),
+               text.size());
+  }
+}
+
 const fs::path& scratchFolder() {
   static ScratchFolder folder;
+  static const bool companions = (writeCompanions(folder.path()), true);
+  (void)companions;
   return folder.path();
 }
 
@@ -84,24 +125,81 @@ std::uint8_t byteForMeshExtension(const std::string& extension) {
   throw std::invalid_argument("not a mesh extension quatview reads: '" + extension + "'");
 }
 
+namespace {
+
+void checkRefusal(const qv::MeshLoadError& e, const std::string& path) {
+  const std::string what = e.what();
+  require(startsWith(what, path + ": "),
+          "MeshLoadError does not start with the file: " + visible(what));
+  require(e.file() == path, "MeshLoadError::file() is not the path: " + visible(e.file()));
+  require(printableLine(what), "MeshLoadError is not one printable line: " + visible(what));
+}
+
+void checkLoaded(const qv::LoadedMesh& loaded, const std::string& ext);
+
+} // namespace
+
 Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size) {
   if (size == 0) {
     return Outcome::Refused; // no byte to pick an extension with
   }
-  const std::string ext = meshExtensionForByte(data[0]);
+  return fuzzMeshFile(meshExtensionForByte(data[0]), data + 1, size - 1);
+}
+
+Outcome fuzzMeshFile(const std::string& ext, const std::uint8_t* data, std::size_t size) {
   const std::string path = (scratchFolder() / ("input." + ext)).string();
-  writeBytes(path, data + 1, size - 1);
+  writeBytes(path, data, size);
+  if (qv::isMultiBlockExtension(ext)) {
+    // As the window opens it: its blocks, each a file of its own.
+    std::vector<qv::MeshEntry> blocks;
+    try {
+      blocks = qv::objectsInFile(path);
+    } catch (const qv::MeshLoadError& e) {
+      checkRefusal(e, path);
+      return Outcome::Refused;
+    }
+    for (const qv::MeshEntry& b : blocks) {
+      require(printableLine(b.name),
+              "a block's name is not one printable line: " + visible(b.name));
+      try {
+        checkLoaded(qv::loadMesh(b.path), qv::meshExtension(b.path));
+      } catch (const qv::MeshLoadError& e) {
+        checkRefusal(e, b.path);
+      }
+    }
+    return Outcome::Accepted;
+  }
   qv::LoadedMesh loaded;
   try {
     loaded = qv::loadMesh(path);
   } catch (const qv::MeshLoadError& e) {
-    const std::string what = e.what();
-    require(startsWith(what, path + ": "),
-            "MeshLoadError does not start with the file: " + visible(what));
-    require(e.file() == path, "MeshLoadError::file() is not the path: " + visible(e.file()));
-    require(printableLine(what), "MeshLoadError is not one printable line: " + visible(what));
+    checkRefusal(e, path);
     return Outcome::Refused;
   }
+  checkLoaded(loaded, ext);
+  return Outcome::Accepted;
+}
+
+Outcome fuzzLegacyStructured(const std::uint8_t* data, std::size_t size) {
+  // Only the structured kinds: anything else is the mesh loader target's.
+  const std::string_view head(reinterpret_cast<const char*>(data),
+                              std::min<std::size_t>(size, 512));
+  const std::size_t at = head.find("DATASET ");
+  if (at == std::string_view::npos) {
+    return Outcome::Refused;
+  }
+  const std::string_view kind = head.substr(at + 8);
+  if (!startsWith(std::string(kind.substr(0, 17)), "STRUCTURED_POINTS") &&
+      !startsWith(std::string(kind.substr(0, 15)), "STRUCTURED_GRID") &&
+      !startsWith(std::string(kind.substr(0, 16)), "RECTILINEAR_GRID")) {
+    return Outcome::Refused;
+  }
+  return fuzzMeshFile("vtk", data, size);
+}
+
+namespace {
+
+void checkLoaded(const qv::LoadedMesh& loaded, const std::string& ext) {
   require(loaded.format == ext, "loaded format '" + loaded.format + "' for a ." + ext + " file");
   for (const std::string& w : loaded.warnings) {
     require(printableLine(w), "a warning is not one printable line: " + visible(w));
@@ -116,8 +214,9 @@ Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size) {
   require(polyData &&
               polyData->GetNumberOfPoints() == static_cast<vtkIdType>(loaded.mesh->n_vertices()),
           "toPolyData lost points");
-  return Outcome::Accepted;
 }
+
+} // namespace
 
 Outcome fuzzEventLog(const std::uint8_t* data, std::size_t size) {
   const std::string source = "fuzz.log";

@@ -25,10 +25,21 @@ public:
   using std::logic_error::logic_error;
 };
 
-// The first byte picks the extension (byte % 8: obj, off, ply, stl, om, vtp,
-// vtk, vtu); the rest is written to a scratch file of that extension and given to
-// qv::loadMesh, which may throw qv::MeshLoadError only.
+// The first byte picks the extension (byte % the format table's size, in its
+// order: obj, off, ply, stl, om, vtp, vtk, vtu, ...); the rest goes to
+// fuzzMeshFile.
 Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size);
+
+// The bytes as a scratch file of extension `ext`, given to qv::loadMesh
+// (a .vtm: to qv::objectsInFile, then each block to loadMesh), which may
+// throw qv::MeshLoadError only. Beside it are piece_0.vtu, piece_1.vtu,
+// piece_0.vtp and piece_0.vti for a parallel file or a multiblock to name.
+// One libFuzzer target per XML dataset type runs this (fuzz_format.cpp).
+Outcome fuzzMeshFile(const std::string& ext, const std::uint8_t* data, std::size_t size);
+
+// A legacy .vtk holding a STRUCTURED_POINTS, STRUCTURED_GRID or
+// RECTILINEAR_GRID (any other dataset is Refused unread), to fuzzMeshFile.
+Outcome fuzzLegacyStructured(const std::uint8_t* data, std::size_t size);
 
 // The bytes as the text of a session file, to qv::sessionFromJson (which may
 // throw qv::SessionError or qv::JsonFieldError). A session that parses must

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Writes the seed corpora of the fuzz targets (CorpusSeeds.h):
 //   gen_corpus OUT_DIR [SESSIONS_DOC]
-// makes OUT_DIR/fuzz_mesh_loader, OUT_DIR/fuzz_session_parser and
-// OUT_DIR/fuzz_event_log, one file per seed. SESSIONS_DOC defaults to the
+// makes OUT_DIR/fuzz_mesh_loader, OUT_DIR/fuzz_session_parser,
+// OUT_DIR/fuzz_event_log and one folder per dataset target (fuzz_vtu, ...,
+// fuzz_vtk_structured), one file per seed. SESSIONS_DOC defaults to the
 // source tree's docs/sessions.md.
 #include "CorpusSeeds.h"
 
@@ -39,6 +40,10 @@ int main(int argc, char** argv) {
     writeSeeds(out / qvfuzz::kMeshTarget, qvfuzz::meshSeeds());
     writeSeeds(out / qvfuzz::kSessionTarget, qvfuzz::sessionSeeds(doc));
     writeSeeds(out / qvfuzz::kEventLogTarget, qvfuzz::eventLogSeeds());
+    for (const qvfuzz::FormatTarget& t : qvfuzz::formatTargets()) {
+      writeSeeds(out / t.name, qvfuzz::formatSeeds(t.extension));
+    }
+    writeSeeds(out / qvfuzz::kLegacyStructuredTarget, qvfuzz::legacyStructuredSeeds());
   } catch (const std::exception& e) {
     std::cerr << "gen_corpus: " << e.what() << "\n";
     return 1;

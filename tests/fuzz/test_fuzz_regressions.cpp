@@ -62,11 +62,13 @@ std::vector<fs::path> regressionInputs(const std::string& target) {
   return files;
 }
 
-void replayRegressions(const std::string& target, const Entry& entry) {
+void replayRegressions(const std::string& target, const Entry& entry, bool mayBeEmpty = false) {
   const auto files = regressionInputs(target);
   // A replay of nothing passes whatever the parser does: a target keeps
-  // inputs (what fuzzing found, and hostile shapes written by hand).
-  ASSERT_FALSE(files.empty()) << "no regression inputs in tests/fuzz/regressions/" << target;
+  // inputs (what fuzzing found, and hostile shapes written by hand). The
+  // dataset targets are young: their seeds are replayed below.
+  ASSERT_TRUE(mayBeEmpty || !files.empty())
+      << "no regression inputs in tests/fuzz/regressions/" << target;
   for (const fs::path& file : files) {
     EXPECT_TRUE(replay(entry, file.string(), readFile(file)));
   }
@@ -103,6 +105,33 @@ TEST(FuzzRegressions, EventLog) {
   replayRegressions(qvfuzz::kEventLogTarget, qvfuzz::fuzzEventLog);
 }
 
+// Each dataset target's kept inputs and seeds, through its entry point.
+TEST(FuzzRegressions, DatasetTargets) {
+  for (const qvfuzz::FormatTarget& t : qvfuzz::formatTargets()) {
+    const std::string ext = t.extension;
+    replayRegressions(
+        t.name,
+        [ext](const std::uint8_t* d, std::size_t n) { return qvfuzz::fuzzMeshFile(ext, d, n); },
+        true);
+  }
+  replayRegressions(qvfuzz::kLegacyStructuredTarget, qvfuzz::fuzzLegacyStructured, true);
+}
+
+TEST(FuzzSeeds, DatasetTargets) {
+  for (const qvfuzz::FormatTarget& t : qvfuzz::formatTargets()) {
+    SCOPED_TRACE(t.name);
+    const std::string ext = t.extension;
+    const auto seeds = qvfuzz::formatSeeds(ext);
+    EXPECT_GE(seeds.size(), 3u) << "too few seeds for " << t.name;
+    replaySeeds(seeds, [ext](const std::uint8_t* d, std::size_t n) {
+      return qvfuzz::fuzzMeshFile(ext, d, n);
+    });
+  }
+  const auto structured = qvfuzz::legacyStructuredSeeds();
+  EXPECT_GE(structured.size(), 6u);
+  replaySeeds(structured, qvfuzz::fuzzLegacyStructured);
+}
+
 TEST(FuzzSeeds, MeshLoader) {
   replaySeeds(qvfuzz::meshSeeds(), qvfuzz::fuzzMeshLoader);
 }
@@ -127,7 +156,7 @@ TEST(FuzzSeeds, SessionDocExampleIsASeed) {
 // The first byte picks the extension, as the seeds assume.
 TEST(FuzzSeeds, MeshExtensionByte) {
   const std::vector<std::string> all = qv::supportedMeshExtensions();
-  ASSERT_EQ(all.size(), 11u) << "every format of the table has a byte";
+  ASSERT_EQ(all.size(), 17u) << "every format of the table has a byte";
   for (const std::string& ext : all) {
     EXPECT_EQ(qvfuzz::meshExtensionForByte(qvfuzz::byteForMeshExtension(ext)), ext);
     EXPECT_EQ(qvfuzz::meshExtensionForByte(

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Hand-written mesh files, hostile-input cases and VTK comparisons, shared by
 # the tests and by the program that prints docs/reliability.md's table.
-add_library(quatview_mesh_testsupport STATIC MeshFiles.cpp HostileCases.cpp AcceptedCases.cpp
+add_library(quatview_mesh_testsupport STATIC MeshFiles.cpp HostileCases.cpp CollectionCases.cpp
+  AppendedCases.cpp VtkTestDatasets.cpp
+  AcceptedCases.cpp
   VtkReference.cpp)
 target_include_directories(quatview_mesh_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatview_mesh_testsupport PUBLIC quatview_data quatview_test_shapes VTK::IOPLY
@@ -14,8 +16,9 @@ quatview_add_gtest(test_mesh
           test_mesh_fields.cpp test_mesh_draft.cpp test_mesh_bridge.cpp test_ply_layouts.cpp
           test_mesh_file_bytes.cpp test_vertex_clustering.cpp test_mesh_info_paths.cpp
           test_vtk_legacy_types.cpp test_vtu_polyhedra.cpp
-          test_structured_datasets.cpp
+          test_structured_datasets.cpp test_vtk_collections.cpp test_contained_path.cpp
   LIBS quatview_mesh_testsupport quatview_data VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOXML
+       VTK::FiltersExtraction VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingCore
   LABELS unit mesh)
 
 # Prints the table of docs/reliability.md from the loader's real messages:

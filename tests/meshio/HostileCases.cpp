@@ -41,7 +41,7 @@ std::vector<HostileCase> pathCases() {
       {"empty.off", "an empty file", "", "is empty"},
       {"mesh.xyz", "an unknown extension", "v 0 0 0\n",
        "has an unknown extension '.xyz'; quatview reads .obj, .off, .ply, .stl, .om, .vtp, .vtk, "
-       ".vtu, .vti, .vts and .vtr files"},
+       ".vtu, .vti, .vts, .vtr, .pvtu, .pvtp, .pvts, .pvti, .pvtr and .vtm files"},
       {"noextension", "no extension at all", "v 0 0 0\n", "has no extension"},
   };
 }
@@ -435,7 +435,7 @@ std::vector<HostileCase> vtkCases() {
        "</Piece></PolyData><AppendedData encoding=\"raw\">_" +
            std::string("\xF0\xFF\xFF\xFF", 4) + std::string(36, '\0') +
            "</AppendedData></VTKFile>\n",
-       "a binary DataArray claims 4294967280 bytes, more than the file's"},
+       "a binary DataArray claims 4294967280 bytes, more than the 62 left in the file"},
       {"vtu-entities.vtu", "XML declaring entities (they expand into elements no count sees)",
        "<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY e \"<a>&e;</a>\">]>\n"
        "<VTKFile type=\"UnstructuredGrid\">&e;</VTKFile>\n",
@@ -520,8 +520,8 @@ std::vector<HostileCase> vtkCases() {
 
 std::vector<HostileCase> hostileCases() {
   std::vector<HostileCase> all;
-  for (auto part :
-       {pathCases(), objCases(), offCases(), plyCases(), stlCases(), omCases(), vtkCases()}) {
+  for (auto part : {pathCases(), objCases(), offCases(), plyCases(), stlCases(), omCases(),
+                    vtkCases(), appendedRawCases(), collectionCases()}) {
     all.insert(all.end(), part.begin(), part.end());
   }
   return all;
@@ -536,6 +536,15 @@ std::string materialize(const HostileCase& c, const TempDir& dir) {
     return dir.file(c.file);
   case HostileCase::Kind::File:
     break;
+  }
+  for (const CompanionFile& f : c.companions) {
+    if (f.linkTo.empty()) {
+      dir.write(f.name, f.bytes);
+    } else {
+      std::error_code ec;
+      std::filesystem::remove(dir.path() / f.name, ec);
+      std::filesystem::create_symlink(f.linkTo, dir.path() / f.name);
+    }
   }
   return dir.write(c.file, c.bytes);
 }

@@ -6,10 +6,19 @@
 #include "MeshFiles.h"
 #include "meshio/MeshLoader.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace qvtest {
+
+// A file written beside a case's file (a .vtm's block, a .pvtu's piece), or
+// a symbolic link to `linkTo`.
+struct CompanionFile {
+  std::string name;
+  std::string bytes;
+  std::string linkTo;
+};
 
 struct HostileCase {
   enum class Kind { File, Missing, Directory };
@@ -18,9 +27,21 @@ struct HostileCase {
   std::string bytes;  // content (Kind::File)
   std::string phrase; // the message must contain this
   Kind kind = Kind::File;
+  std::vector<CompanionFile> companions = {};
 };
 
 std::vector<HostileCase> hostileCases();
+// The files that name other files (.pvtu, .vtm: CollectionCases.cpp).
+std::vector<HostileCase> collectionCases();
+// .vtu files with raw appended data whose size words lie (AppendedCases.cpp).
+std::vector<HostileCase> appendedRawCases();
+// Their valid file: two voxels, raw appended, UInt32 sizes (the Points'
+// size word is `pointsSize`, 144 in the valid file; 257 bytes follow it).
+std::string appendedVoxels(std::uint64_t pointsSize);
+
+// Opens `path` as `quatview FILE` does: every object it holds (a .vtm's
+// blocks one by one). Throws the first MeshLoadError.
+void openAsTheAppDoes(const std::string& path);
 
 // Files that load: most of them OpenMesh 9.0 alone mishandles (loses faces,
 // misreads, or changes the topology silently); quatview reports what changed.

@@ -29,7 +29,7 @@ int main() {
   for (const qvtest::HostileCase& c : qvtest::hostileCases()) {
     std::string message;
     try {
-      qv::loadMesh(qvtest::materialize(c, dir));
+      qvtest::openAsTheAppDoes(qvtest::materialize(c, dir));
       message = "(loaded without an error!)";
       ++failures;
     } catch (const qv::MeshLoadError& e) {

@@ -16,6 +16,11 @@ namespace {
 using qvtest::HostileCase;
 
 std::string groupOf(const std::string& file) {
+  for (const char* g : {"pvtu-", "pvts-", "vtm-"}) {
+    if (file.rfind(g, 0) == 0) {
+      return "collection";
+    }
+  }
   for (const char* g : {"obj", "off", "ply", "stl", "om"}) {
     if (file.rfind(std::string(g) + "-", 0) == 0 ||
         (std::string(g) == "off" && file.rfind("coff-", 0) == 0)) {
@@ -43,7 +48,7 @@ void checkGroup(const std::string& group) {
     const std::string path = qvtest::materialize(c, dir);
     const auto start = std::chrono::steady_clock::now();
     try {
-      qv::loadMesh(path);
+      qvtest::openAsTheAppDoes(path);
       ADD_FAILURE() << "loaded without an error";
     } catch (const qv::MeshLoadError& e) {
       const std::string what = e.what();
@@ -73,13 +78,16 @@ TEST(MeshHostile, HasAtLeastFortyCasesAcrossAllFormats) {
   for (const HostileCase& c : cases) {
     ++perGroup[groupOf(c.file)];
   }
-  for (const char* g : {"path", "obj", "off", "ply", "stl", "om"}) {
+  for (const char* g : {"path", "obj", "off", "ply", "stl", "om", "collection"}) {
     EXPECT_GE(perGroup[g], 5) << g;
   }
 }
 
 TEST(MeshHostile, PathProblems) {
   checkGroup("path");
+}
+TEST(MeshHostile, ParallelAndMultiBlockFiles) {
+  checkGroup("collection");
 }
 TEST(MeshHostile, ObjFiles) {
   checkGroup("obj");
@@ -163,7 +171,7 @@ TEST(MeshHostile, ReliabilityDocumentShowsTheRealMessages) {
   for (const HostileCase& c : qvtest::hostileCases()) {
     const std::string path = qvtest::materialize(c, dir);
     try {
-      qv::loadMesh(path);
+      qvtest::openAsTheAppDoes(path);
     } catch (const qv::MeshLoadError& e) {
       const std::string line = "`" + c.file + ": " + e.problem() + "`";
       EXPECT_NE(doc.str().find(line), std::string::npos)

@@ -267,12 +267,15 @@ TEST(MeshLoading, UppercaseExtensionAndSupportedList) {
   EXPECT_TRUE(qv::isSupportedMeshExtension("om"));
   EXPECT_FALSE(qv::isSupportedMeshExtension("xyz"));
   EXPECT_EQ(qv::meshFileFilter(),
-            "*.obj *.off *.ply *.stl *.om *.vtp *.vtk *.vtu *.vti *.vts *.vtr");
-  EXPECT_EQ(qv::supportedMeshExtensions().size(), 11u);
-  // Written: all but the legacy .vtk and the unstructured grid .vtu.
-  EXPECT_EQ(qv::writableMeshFileFilter(), "*.obj *.off *.ply *.stl *.om *.vtp");
+            "*.obj *.off *.ply *.stl *.om *.vtp *.vtk *.vtu *.vti *.vts *.vtr *.pvtu *.pvtp "
+            "*.pvts *.pvti *.pvtr *.vtm");
+  EXPECT_EQ(qv::supportedMeshExtensions().size(), 17u);
+  // Written: not the legacy .vtk, nor the structured, parallel or multiblock kinds.
+  EXPECT_EQ(qv::writableMeshFileFilter(), "*.obj *.off *.ply *.stl *.om *.vtp *.vtu");
   EXPECT_TRUE(qv::isWritableMeshExtension("vtp"));
-  EXPECT_FALSE(qv::isWritableMeshExtension("vtu"));
+  EXPECT_TRUE(qv::isWritableMeshExtension("vtu"));
+  EXPECT_FALSE(qv::isWritableMeshExtension("vtk"));
+  EXPECT_FALSE(qv::isWritableMeshExtension("pvtu"));
 }
 
 TEST(MeshLoading, ConcurrentLoadsAndSavesGiveTheRightMeshes) {

@@ -156,7 +156,7 @@ TEST(MeshWriter, ClearErrorsForBadTargets) {
     return std::string("(saved)");
   };
   EXPECT_EQ(problemOf(dir.file("mesh.xyz")), "has an unknown extension '.xyz'; quatview writes "
-                                             ".obj, .off, .ply, .stl, .om and .vtp files");
+                                             ".obj, .off, .ply, .stl, .om, .vtp and .vtu files");
   EXPECT_NE(problemOf(dir.file("no/such/dir/mesh.ply")).find("does not exist"), std::string::npos);
   EXPECT_EQ(filesIn(dir.path()), 0u);
 }

@@ -7,6 +7,7 @@
 // refused before VTK allocates.
 #include "MeshFiles.h"
 #include "VtkReference.h"
+#include "VtkTestDatasets.h"
 #include "fields/FieldStats.h"
 #include "meshio/MeshLoader.h"
 
@@ -36,65 +37,16 @@ namespace {
 using qvtest::loadError;
 using qvtest::TempDir;
 
-// A point array "temperature" (x + 10 y + 100 z) and a cell array "mat".
-void addArrays(vtkDataSet* d) {
-  vtkNew<vtkDoubleArray> t;
-  t->SetName("temperature");
-  for (vtkIdType i = 0; i < d->GetNumberOfPoints(); ++i) {
-    double p[3];
-    d->GetPoint(i, p);
-    t->InsertNextValue(p[0] + 10 * p[1] + 100 * p[2]);
-  }
-  d->GetPointData()->AddArray(t);
-  vtkNew<vtkIntArray> mat;
-  mat->SetName("mat");
-  for (vtkIdType i = 0; i < d->GetNumberOfCells(); ++i) {
-    mat->InsertNextValue(static_cast<int>(1 + i % 3));
-  }
-  d->GetCellData()->AddArray(mat);
-}
-
 vtkSmartPointer<vtkDataSet> image() {
-  auto d = vtkSmartPointer<vtkImageData>::New();
-  d->SetDimensions(4, 3, 3);
-  d->SetSpacing(0.5, 1.0, 2.0);
-  d->SetOrigin(1, 2, 3);
-  addArrays(d);
-  return d;
+  return qvtest::testImage(4, 3, 3);
 }
 
 vtkSmartPointer<vtkDataSet> curvilinear() {
-  auto d = vtkSmartPointer<vtkStructuredGrid>::New();
-  d->SetDimensions(3, 4, 2);
-  vtkNew<vtkPoints> pts;
-  for (int k = 0; k < 2; ++k) {
-    for (int j = 0; j < 4; ++j) {
-      for (int i = 0; i < 3; ++i) {
-        pts->InsertNextPoint(i + 0.2 * j * j, j, k + 0.1 * i);
-      }
-    }
-  }
-  d->SetPoints(pts);
-  addArrays(d);
-  return d;
+  return qvtest::testCurvilinear(3, 4, 2);
 }
 
 vtkSmartPointer<vtkDataSet> rectilinear() {
-  auto d = vtkSmartPointer<vtkRectilinearGrid>::New();
-  d->SetDimensions(3, 2, 4);
-  const double xs[] = {0, 1, 3}, ys[] = {0, 2}, zs[] = {0, 0.5, 1.5, 4};
-  vtkNew<vtkDoubleArray> x, y, z;
-  for (double v : xs)
-    x->InsertNextValue(v);
-  for (double v : ys)
-    y->InsertNextValue(v);
-  for (double v : zs)
-    z->InsertNextValue(v);
-  d->SetXCoordinates(x);
-  d->SetYCoordinates(y);
-  d->SetZCoordinates(z);
-  addArrays(d);
-  return d;
+  return qvtest::testRectilinear({0, 1, 3}, {0, 2}, {0, 0.5, 1.5, 4});
 }
 
 // VTK's answer for a file: its reader, then the surface filter.

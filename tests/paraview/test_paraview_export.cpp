@@ -212,6 +212,38 @@ TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
   EXPECT_NE(gone.out.find("gone.ply"), std::string::npos) << gone.out;
 }
 
+// A session naming a file the script cannot read (a parallel grid here) gets
+// the surface quatview draws, as PLY beside the script, with its arrays.
+TEST(ParaViewExport, AParallelGridGoesToParaViewAsItsSurface) {
+  TempDir dir;
+  Scene scene = makeScene(dir);
+  qvtest::writeText(
+      dir.file("meshes/tet_0.vtu"),
+      "<VTKFile type=\"UnstructuredGrid\"><UnstructuredGrid><Piece NumberOfPoints=\"4\" "
+      "NumberOfCells=\"1\"><PointData><DataArray type=\"Float32\" Name=\"t\" "
+      "format=\"ascii\">1 2 3 4</DataArray></PointData><Points><DataArray type=\"Float32\" "
+      "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>"
+      "<Cells><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3"
+      "</DataArray><DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4</DataArray>"
+      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10</DataArray></Cells>"
+      "</Piece></UnstructuredGrid></VTKFile>\n");
+  qvtest::writeText(dir.file("meshes/tet.pvtu"),
+                    "<VTKFile type=\"PUnstructuredGrid\"><PUnstructuredGrid>"
+                    "<Piece Source=\"tet_0.vtu\"/></PUnstructuredGrid></VTKFile>\n");
+  scene.session.meshes.push_back({"tet", dir.file("meshes/tet.pvtu")});
+  scene.session.meshes.back().id = 3;
+  qv::saveSession(scene.session, scene.sessionPath);
+  const std::string out = dir.file("pv");
+  const auto r = qvtest::runQuatview({"--export-paraview", out, scene.sessionPath});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const std::string script = qvtest::readText((fs::path(out) / qv::kParaViewScriptName).string());
+  EXPECT_NE(script.find("meshes/tet.ply"), std::string::npos);
+  EXPECT_NE(script.find("torus.ply"), std::string::npos) << "a PLY is handed over as it is";
+  const qv::LoadedMesh copy = qv::loadMesh(out + "/meshes/tet.ply");
+  EXPECT_EQ(copy.mesh->n_faces(), 4u);
+  ASSERT_NE(qv::findField(copy.fields, "t"), nullptr);
+}
+
 // The whole hand-off as a user does it: quatview writes the script, pvbatch
 // renders it, and ParaView's frames show the meshes where quatview's own
 // --export-frames shows them (both over the same gradient background).

@@ -195,9 +195,9 @@ const char* latticeName(vtkDataObject* data) {
 
 } // namespace
 
-MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
+vtkSmartPointer<vtkDataObject> readVtkDataObject(std::string_view bytes, const std::string& ext,
+                                                 MeshFileScan& scan) {
   vtkSmartPointer<vtkDataObject> data;
-  MeshFileScan scan;
   if (ext == "vtk") {
     bool binary = false;
     data = readLegacyVtk(bytes, binary, scan.warnings);
@@ -218,30 +218,44 @@ MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
     data = readXml<vtkXMLUnstructuredGridReader>(bytes, ext);
     scan.detail = "VTK XML unstructured grid";
   }
-  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(data);
-  if (surface != nullptr) {
-    if (ext == "vtk") {
+  if (ext == "vtk") {
+    if (vtkPolyData::SafeDownCast(data) != nullptr) {
       scan.detail += " polydata";
-    }
-  } else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data)) {
-    checkGrid(grid);
-    if (ext == "vtk") {
+    } else if (vtkUnstructuredGrid::SafeDownCast(data) != nullptr) {
       scan.detail += " unstructured grid";
-    }
-    scan.detail += ", its outer surface";
-    surface = outerSurface(grid);
-  } else if (const char* kind = latticeName(data)) {
-    if (ext == "vtk") {
+    } else if (const char* kind = latticeName(data)) {
       scan.detail += std::string(" ") + kind;
     }
-    scan.detail += ", its outer surface";
-    surface = outerSurface(vtkDataSet::SafeDownCast(data));
-  } else {
+  }
+  return data;
+}
+
+void checkVtkDataObject(vtkDataObject* data) {
+  if (auto* polyData = vtkPolyData::SafeDownCast(data)) {
+    checkPolyDataCells(polyData);
+  } else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data)) {
+    checkGrid(grid);
+  } else if (latticeName(data) == nullptr) {
     throw MeshFormatError(std::string("holds a ") + data->GetClassName() +
                           ", not a dataset quatview reads");
   }
-  checkPolyDataCells(surface);
+}
+
+void scanVtkDataObject(vtkDataObject* data, MeshFileScan& scan) {
+  checkVtkDataObject(data);
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(data);
+  if (surface == nullptr) {
+    scan.detail += ", its outer surface";
+    surface = outerSurface(vtkDataSet::SafeDownCast(data));
+    checkPolyDataCells(surface);
+  }
   scanPolyData(surface, scan);
+}
+
+MeshFileScan parseVtk(std::string_view bytes, const std::string& ext) {
+  MeshFileScan scan;
+  const vtkSmartPointer<vtkDataObject> data = readVtkDataObject(bytes, ext, scan);
+  scanVtkDataObject(data, scan);
   return scan;
 }
 

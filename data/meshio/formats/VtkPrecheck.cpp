@@ -159,10 +159,12 @@ struct HeaderReader {
     return v;
   }
   // `count` words at `pos`, raw or base64 (after blanks); false when the
-  // data ends first or is not base64.
+  // data ends first or is not base64. Raw data starts at `pos` exactly: its
+  // first byte may be 0x20 (a size of 800 is 20 03 00 00), and skipping it
+  // as a blank refused VTK's own files.
   bool words(std::string_view src, std::size_t pos, bool base64, std::size_t count,
              std::vector<std::uint64_t>& out) const {
-    while (pos < src.size() &&
+    while (base64 && pos < src.size() &&
            (src[pos] == ' ' || src[pos] == '\n' || src[pos] == '\r' || src[pos] == '\t')) {
       ++pos;
     }
@@ -220,6 +222,20 @@ std::vector<std::size_t> inlineStarts(std::string_view xml) {
   return starts;
 }
 
+// The bytes a binary DataArray's data can have after a header of `header`
+// bytes at `pos`: raw, the rest of the file; base64, three bytes for every
+// four characters left (an upper bound: the characters include the XML that
+// follows). A truncated file, or a size word that lies, claims more.
+std::uint64_t bytesLeft(std::size_t size, std::int64_t pos, std::size_t header, bool base64) {
+  const auto at = static_cast<std::uint64_t>(pos);
+  if (base64) {
+    const std::uint64_t chars = size > at ? size - at : 0;
+    const std::uint64_t decoded = chars / 4 * 3 + 3;
+    return decoded > header ? decoded - header : 0;
+  }
+  return size > at + header ? size - at - header : 0;
+}
+
 void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::int64_t appended,
                             bool appendedBase64, const std::vector<std::size_t>& inlineAt,
                             std::size_t& arrayIndex, bool compressed) {
@@ -258,9 +274,10 @@ void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::in
           !h.words(src, static_cast<std::size_t>(pos), base64, 1, head)) {
         broken("a binary DataArray's size lies past the end of the file");
       }
-      if (head[0] > src.size()) {
-        broken("a binary DataArray claims " + std::to_string(head[0]) +
-               " bytes, more than the file's " + std::to_string(src.size()));
+      const std::uint64_t left = bytesLeft(src.size(), pos, h.wordSize, base64);
+      if (head[0] > left) {
+        broken("a binary DataArray claims " + std::to_string(head[0]) + " bytes, more than the " +
+               std::to_string(left) + " left in the file after its size");
       }
       continue;
     }
@@ -284,20 +301,26 @@ void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::in
     if (!h.words(src, static_cast<std::size_t>(pos), base64, 3 + blocks, head)) {
       broken("a compressed DataArray's block list runs past the end of the file");
     }
+    // The blocks follow the header: together they must fit in what is left.
+    const std::uint64_t left = bytesLeft(src.size(), pos, h.wordSize * (3 + blocks), base64);
+    std::uint64_t total = 0;
     for (std::size_t b = 3; b < head.size(); ++b) {
-      if (head[b] > h.bytes.size()) {
+      total += std::min<std::uint64_t>(head[b], left + 1); // no overflow
+      if (total > left) {
         broken("a compressed DataArray's block " + std::to_string(b - 3) + " claims " +
-               std::to_string(head[b]) + " bytes, more than the file has");
+               std::to_string(head[b]) + " bytes, more than the " + std::to_string(left) +
+               " left in the file after its header");
       }
     }
   }
 }
 
-// VTK 9.1 frees a parsed element tree recursively, so 200,000 nested
-// elements overflow the stack (libFuzzer); VTK's files nest a handful deep.
-// Counted on the text before VTK's parser runs, up to the appended data
-// (raw bytes may hold any '<').
-void checkNesting(std::string_view xml) {
+} // namespace
+
+// 200,000 nested elements overflowed the stack (libFuzzer). Counted on the
+// text before VTK's parser runs, up to the appended data (raw bytes may hold
+// any '<').
+void checkXmlNesting(std::string_view xml) {
   constexpr int kMaxDepth = 256;
   int depth = 0;
   for (std::size_t p = xml.find('<'); p != std::string_view::npos; p = xml.find('<', p)) {
@@ -336,6 +359,8 @@ void checkNesting(std::string_view xml) {
     p = end + 1;
   }
 }
+
+namespace {
 
 // An Extent or WholeExtent: "x0 x1 y0 y1 z0 z1", each pair in order.
 std::array<long long, 6> extentOf(vtkXMLDataElement* e, const char* name,
@@ -452,7 +477,7 @@ int checkLattice(vtkXMLDataElement* data, const std::string& ext, std::uint64_t 
 } // namespace
 
 void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
-  checkNesting(bytes);
+  checkXmlNesting(bytes);
   VtkMessageCapture messages; // the parser's complaints become the message
   auto parser = vtkSmartPointer<vtkXMLDataParser>::New();
   messages.watch(parser);
@@ -468,14 +493,7 @@ void checkXmlVtkStructure(std::string_view bytes, const std::string& ext) {
                      : ext == "vts" ? "StructuredGrid"
                      : ext == "vtr" ? "RectilinearGrid"
                                     : "UnstructuredGrid";
-  const char* declared = root->GetAttribute("type");
-  if (!named(root, "VTKFile") || declared == nullptr || std::strcmp(declared, type) != 0) {
-    broken(std::string("the root must be <VTKFile type=\"") + type + "\"> in a ." + ext + " file");
-  }
-  vtkXMLDataElement* data = root->FindNestedElementWithName(type);
-  if (data == nullptr) {
-    broken(std::string("<VTKFile> holds no <") + type + ">");
-  }
+  vtkXMLDataElement* data = datasetElement(root, type, ext);
   int pieces = 0;
   if (lattice) {
     const char* compressorName = root->GetAttribute("compressor");

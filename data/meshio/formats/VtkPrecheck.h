@@ -14,6 +14,11 @@ namespace qv {
 // Throws MeshFormatError naming the attribute and the bound.
 void checkXmlVtkCounts(std::string_view bytes);
 
+// VTK 9.1 frees a parsed element tree recursively: elements nested deeper
+// than 256 (VTK's files nest a handful) are refused before its parser runs,
+// as are DOCTYPEs and entities. Throws MeshFormatError.
+void checkXmlNesting(std::string_view bytes);
+
 // The structure VTK 9.1's XML readers take for granted (they crash without
 // it, libFuzzer found): the root names the dataset type the extension says
 // (`ext`: "vtp" or "vtu"), every Piece has its Points as one 3-component

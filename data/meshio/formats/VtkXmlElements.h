@@ -19,6 +19,21 @@ inline bool named(vtkXMLDataElement* e, const char* name) {
   return e != nullptr && e->GetName() != nullptr && std::strcmp(e->GetName(), name) == 0;
 }
 
+// The <TYPE> element of a root that must be <VTKFile type="TYPE"> in a
+// file of extension `ext`; throws naming what is missing.
+inline vtkXMLDataElement* datasetElement(vtkXMLDataElement* root, const char* type,
+                                         const std::string& ext) {
+  const char* declared = root->GetAttribute("type");
+  if (!named(root, "VTKFile") || declared == nullptr || std::strcmp(declared, type) != 0) {
+    broken(std::string("the root must be <VTKFile type=\"") + type + "\"> in a ." + ext + " file");
+  }
+  vtkXMLDataElement* data = root->FindNestedElementWithName(type);
+  if (data == nullptr) {
+    broken(std::string("<VTKFile> holds no <") + type + ">");
+  }
+  return data;
+}
+
 // The DataArray of `section` whose Name is `name`, or nullptr.
 inline vtkXMLDataElement* arrayNamed(vtkXMLDataElement* section, const char* name) {
   for (int i = 0; section != nullptr && i < section->GetNumberOfNestedElements(); ++i) {
