@@ -2,7 +2,7 @@
 # Hand-written mesh files, hostile-input cases and VTK comparisons, shared by
 # the tests and by the program that prints docs/reliability.md's table.
 add_library(quatview_mesh_testsupport STATIC MeshFiles.cpp HostileCases.cpp CollectionCases.cpp
-  AppendedCases.cpp VtkTestDatasets.cpp
+  AppendedCases.cpp BoundaryCases.cpp VtkTestDatasets.cpp
   AcceptedCases.cpp
   VtkReference.cpp)
 target_include_directories(quatview_mesh_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -521,7 +521,7 @@ std::vector<HostileCase> vtkCases() {
 std::vector<HostileCase> hostileCases() {
   std::vector<HostileCase> all;
   for (auto part : {pathCases(), objCases(), offCases(), plyCases(), stlCases(), omCases(),
-                    vtkCases(), appendedRawCases(), collectionCases()}) {
+                    vtkCases(), boundaryCases(), appendedRawCases(), collectionCases()}) {
     all.insert(all.end(), part.begin(), part.end());
   }
   return all;

@@ -35,6 +35,8 @@ std::vector<HostileCase> hostileCases();
 std::vector<HostileCase> collectionCases();
 // .vtu files with raw appended data whose size words lie (AppendedCases.cpp).
 std::vector<HostileCase> appendedRawCases();
+// Every format's exact boundaries (BoundaryCases.cpp).
+std::vector<HostileCase> boundaryCases();
 // Their valid file: two voxels, raw appended, UInt32 sizes (the Points'
 // size word is `pointsSize`, 144 in the valid file; 257 bytes follow it).
 std::string appendedVoxels(std::uint64_t pointsSize);
