@@ -8,6 +8,7 @@ add_library(quatview_rendering STATIC
   SceneRenderer.cpp
   ObjectView.cpp
   SurfaceRepresentation.cpp
+  SectionCutRepresentation.cpp
   LodProxyRepresentation.cpp
   PointSampleRepresentation.cpp
   GuideRepresentation.cpp

@@ -5,6 +5,7 @@
 #include "LevelOfDetail.h"
 #include "LodProxyRepresentation.h"
 #include "PointSampleRepresentation.h"
+#include "SectionCutRepresentation.h"
 #include "SurfaceColoring.h"
 #include "SurfaceRepresentation.h"
 #include "VtkMatrix.h"
@@ -32,6 +33,10 @@ ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty*
   representations_.push_back(std::move(surface));
   representations_.push_back(std::move(proxy));
   representations_.push_back(std::move(sample));
+  // After the surface: it colours by the surface's transfer function.
+  auto cut = std::make_unique<SectionCutRepresentation>(renderer, surfaceRep_->coloring());
+  cut_ = cut.get();
+  representations_.push_back(std::move(cut));
   representations_.push_back(
       std::make_unique<GuideRepresentation>(renderer, GuideRepresentation::Kind::Normals));
   representations_.push_back(
@@ -116,6 +121,10 @@ void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
 
 vtkActor* ObjectView::actor() const {
   return surfaceRep_->actor();
+}
+
+vtkPolyData* ObjectView::sectionCut() const {
+  return cut_->actor()->GetVisibility() ? cut_->cut() : nullptr;
 }
 
 vtkPolyData* ObjectView::drawn() const {

@@ -23,6 +23,7 @@ namespace qv {
 
 class LodProxyRepresentation;
 class PointSampleRepresentation;
+class SectionCutRepresentation;
 class SurfaceColoring;
 class SurfaceRepresentation;
 
@@ -60,6 +61,8 @@ public:
   bool proxyPending() const;
 
   vtkActor* actor() const;
+  // The solid section of a volume (null: none drawn, no volume or no plane).
+  vtkPolyData* sectionCut() const;
   // What the actor's mapper draws now: the surface, its proxy or a sample.
   vtkPolyData* drawn() const;
   bool visible() const;
@@ -81,6 +84,7 @@ private:
   SurfaceRepresentation* surfaceRep_;
   LodProxyRepresentation* proxy_;
   PointSampleRepresentation* sample_;
+  SectionCutRepresentation* cut_;
 };
 
 } // namespace qv

@@ -185,6 +185,10 @@ vtkPolyData* SceneRenderer::surface(std::size_t index) const {
   return index < objects_.size() ? objects_[index]->surface() : nullptr;
 }
 
+vtkPolyData* SceneRenderer::sectionCut(std::size_t index) const {
+  return index < objects_.size() ? objects_[index]->sectionCut() : nullptr;
+}
+
 bool SceneRenderer::drawsSurface(std::size_t index) const {
   return index < objects_.size() && objects_[index]->drawn() == objects_[index]->surface();
 }

@@ -96,6 +96,9 @@ public:
   // This view's copy of object `index`'s surface: the scene's points and
   // cells, this view's arrays (its colouring's values).
   vtkPolyData* surface(std::size_t index) const;
+  // The solid section drawn of object `index` (its volume cut by the plane,
+  // in the volume's coordinates), or null.
+  vtkPolyData* sectionCut(std::size_t index) const;
   // The full surface is drawn (no proxy or sample: picks hit the mesh's
   // own cells).
   bool drawsSurface(std::size_t index) const;

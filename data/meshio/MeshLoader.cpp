@@ -323,6 +323,7 @@ LoadedMesh buildChecked(MeshDraft d) {
   out.file = d.file;
   out.format = d.format;
   out.formatDetail = scan.detail;
+  out.volume = scan.volume;
   out.warnings = scan.warnings;
   // Status bits let the importer mark the faces it had to re-add.
   out.mesh->request_vertex_status();

@@ -32,6 +32,9 @@ struct LoadedMesh {
   // The file's arrays (PLY extra properties, VTK point and cell data), one
   // tuple per vertex or face of `mesh`.
   FieldList fields;
+  // The 3-D cells of a volume file, in the file's coordinates
+  // (MeshFileScan::volume); null for a surface.
+  vtkSmartPointer<vtkDataSet> volume;
 
   // What the file declared and what OpenMesh made of it (for statistics).
   std::size_t fileVertices = 0;         // vertex records (STL: distinct corner points)

@@ -63,6 +63,7 @@ vtkSmartPointer<vtkPolyData> draftPolyData(const MeshDraft& d) {
 
 void adopt(SceneObject& o, LoadedMesh& m) {
   o.mesh = std::move(m.mesh);
+  o.volume = m.volume;
   o.normalsFromFile = m.normalsFromFile;
   o.colorsFromFile = m.colorsFromFile;
   o.loadWarnings = m.warnings;
@@ -107,8 +108,10 @@ std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft
   std::vector<std::string> warnings = draft.scan.warnings;
   warnings.insert(warnings.end(), draft.normalWarnings.begin(), draft.normalWarnings.end());
   const bool normals = draft.normalsFromFile;
+  const vtkSmartPointer<vtkDataSet> volume = draft.scan.volume;
   // The polydata first: the build takes the arrays it was made from.
   auto o = std::make_unique<SceneObject>();
+  o->volume = volume;
   o->build = std::make_shared<MeshBuild>(std::move(draft));
   o->name = std::move(name);
   o->file = std::move(file);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+class vtkDataSet;
 class vtkPolyData;
 
 namespace qv {
@@ -57,9 +58,12 @@ struct SceneObject {
   // the file's arrays at first, or from the mesh). `mesh` is OpenMesh's
   // halfedge mesh: null while `build` makes it on a worker thread
   // (scene/MeshBuild.h), which statistics, computed fields, a bake and a
-  // save wait for. A volume grid and a point set are the next pieces.
+  // save wait for. `volume` is a volume file's 3-D cells, in the file's
+  // coordinates (what the baked matrix moved the mesh from): the section
+  // plane cuts through it. A point set is the next piece.
   std::shared_ptr<PolyMesh> mesh;
   vtkSmartPointer<vtkPolyData> polyData;
+  vtkSmartPointer<vtkDataSet> volume;
   std::shared_ptr<MeshBuild> build;
   MeshState meshState() const {
     return build ? MeshState::Building : mesh ? MeshState::Built : MeshState::None;

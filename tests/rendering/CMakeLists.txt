@@ -24,3 +24,11 @@ quatview_add_gtest(test_view_coloring
   LABELS rendering fields
   RENDERS)
 vtk_module_autoinit(TARGETS test_view_coloring MODULES VTK::RenderingOpenGL2)
+
+# The solid section: a volume cut by the section plane shows its inside.
+quatview_add_gtest(test_solid_section
+  SOURCES test_solid_section.cpp
+  LIBS quatview_interactors quatview_test_shapes VTK::IOXML VTK::FiltersGeneral
+  LABELS rendering inspect
+  RENDERS)
+vtk_module_autoinit(TARGETS test_solid_section MODULES VTK::RenderingOpenGL2)

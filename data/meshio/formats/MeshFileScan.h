@@ -9,6 +9,9 @@
 #include "meshio/formats/MeshArrays.h"
 #include "meshio/formats/MeshFormatError.h"
 
+#include <vtkDataSet.h>
+#include <vtkSmartPointer.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -47,6 +50,10 @@ struct MeshFileScan {
   // VTK point and cell data): point fields one tuple per vertex record, cell
   // fields one per face in `arrays`. The loader carries them onto the mesh.
   FieldList fields;
+  // A VTK file with 3-D cells: the grid itself, its cells and arrays as VTK
+  // read them (the surface above is its outer surface). The section plane
+  // cuts through it (a solid section, as ParaView's Clip); null otherwise.
+  vtkSmartPointer<vtkDataSet> volume;
 };
 
 } // namespace qv

@@ -120,7 +120,7 @@ void checkMagic(std::string_view window) {
   scan.next(first);
   const std::string_view t = trimmed(first);
   if (t != "ply" && t != "PLY") {
-    throw MeshFormatError("does not start with 'ply' (first line: " + quoted(t) + ")");
+    throw MeshFormatError("does not start with 'ply' (first line: " + qv::quoted(t) + ")");
   }
 }
 
@@ -152,25 +152,25 @@ PlyEncoding parseFormat(const std::vector<std::string_view>& tokens, const std::
   if (tokens[1] == "binary_big_endian") {
     return PlyEncoding::BinaryBigEndian;
   }
-  throw MeshFormatError("unknown PLY format " + quoted(tokens[1]) +
+  throw MeshFormatError("unknown PLY format " + qv::quoted(tokens[1]) +
                         " (expected ascii, binary_little_endian or binary_big_endian)");
 }
 
 PlyElement parseElement(const std::vector<std::string_view>& tokens, std::string_view line,
                         const PlyHeader& header, const std::string& at) {
   if (tokens.size() < 3) {
-    throw MeshFormatError(at + ": element line " + quoted(line) + " needs a name and a count");
+    throw MeshFormatError(at + ": element line " + qv::quoted(line) + " needs a name and a count");
   }
   PlyElement e;
   e.name = std::string(tokens[1]);
   const char* end = tokens[2].data() + tokens[2].size();
   auto r = std::from_chars(tokens[2].data(), end, e.count);
   if (r.ec != std::errc() || r.ptr != end) {
-    throw MeshFormatError(at + ": element " + quoted(e.name) + " has an invalid count " +
-                          quoted(tokens[2]));
+    throw MeshFormatError(at + ": element " + qv::quoted(e.name) + " has an invalid count " +
+                          qv::quoted(tokens[2]));
   }
   if (header.find(e.name) != nullptr) {
-    throw MeshFormatError(at + ": element " + quoted(e.name) + " is declared twice");
+    throw MeshFormatError(at + ": element " + qv::quoted(e.name) + " is declared twice");
   }
   return e;
 }
@@ -181,28 +181,28 @@ PlyProperty parseProperty(const std::vector<std::string_view>& tokens, std::stri
   std::size_t nameAt = 2;
   if (tokens.size() >= 2 && tokens[1] == "list") {
     if (tokens.size() < 5) {
-      throw MeshFormatError(at + ": list property " + quoted(line) +
+      throw MeshFormatError(at + ": list property " + qv::quoted(line) +
                             " needs a count type, an item type and a name");
     }
     p.isList = true;
     if (!parseType(tokens[2], p.countType) || !plyTypeIsInteger(p.countType)) {
-      throw MeshFormatError(at + ": list count type " + quoted(tokens[2]) +
+      throw MeshFormatError(at + ": list count type " + qv::quoted(tokens[2]) +
                             " is not an integer type");
     }
     if (!parseType(tokens[3], p.type)) {
-      throw MeshFormatError(at + ": unknown type " + quoted(tokens[3]));
+      throw MeshFormatError(at + ": unknown type " + qv::quoted(tokens[3]));
     }
     nameAt = 4;
   } else if (tokens.size() < 3) {
-    throw MeshFormatError(at + ": property " + quoted(line) + " needs a type and a name");
+    throw MeshFormatError(at + ": property " + qv::quoted(line) + " needs a type and a name");
   } else if (!parseType(tokens[1], p.type)) {
-    throw MeshFormatError(at + ": property " + quoted(tokens[2]) + " has unknown type " +
-                          quoted(tokens[1]));
+    throw MeshFormatError(at + ": property " + qv::quoted(tokens[2]) + " has unknown type " +
+                          qv::quoted(tokens[1]));
   }
   p.name = std::string(tokens[nameAt]);
   if (element.find(p.name) != nullptr) {
-    throw MeshFormatError(at + ": property " + quoted(p.name) + " of element " +
-                          quoted(element.name) + " is declared twice");
+    throw MeshFormatError(at + ": property " + qv::quoted(p.name) + " of element " +
+                          qv::quoted(element.name) + " is declared twice");
   }
   return p;
 }
@@ -250,7 +250,7 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
       PlyElement& e = header.elements.back();
       e.properties.push_back(parseProperty(tokens, t, e, at));
     } else {
-      throw MeshFormatError(at + " has an unknown keyword " + quoted(k));
+      throw MeshFormatError(at + " has an unknown keyword " + qv::quoted(k));
     }
   }
   if (!haveFormat) {
@@ -258,8 +258,8 @@ PlyHeader parsePlyHeader(std::string_view bytes) {
   }
   for (const PlyElement& e : header.elements) {
     if (e.properties.empty() && e.count > 0) {
-      throw MeshFormatError("PLY element " + quoted(e.name) + " has " + std::to_string(e.count) +
-                            " records but no properties");
+      throw MeshFormatError("PLY element " + qv::quoted(e.name) + " has " +
+                            std::to_string(e.count) + " records but no properties");
     }
   }
   return header;

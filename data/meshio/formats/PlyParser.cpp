@@ -18,7 +18,7 @@ std::string recordName(const PlyElement& e, std::uint64_t i) {
   if (e.name == "vertex" || e.name == "face") {
     return e.name + " " + std::to_string(i);
   }
-  return quoted(e.name) + " record " + std::to_string(i);
+  return qv::quoted(e.name) + " record " + std::to_string(i);
 }
 
 std::string elementPlural(const PlyElement& e) {
@@ -28,7 +28,7 @@ std::string elementPlural(const PlyElement& e) {
   if (e.name == "face") {
     return "faces";
   }
-  return quoted(e.name) + " records";
+  return qv::quoted(e.name) + " records";
 }
 
 // The fixed part of one record: bytes (binary) or tokens (ASCII).
@@ -390,7 +390,7 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
           }
           if (value.status != NumberStatus::Ok || value.integer < 0) {
             throw MeshFormatError(recordName(e, r) + " has an invalid list length '" +
-                                  value.text() + "' for " + quoted(p.name));
+                                  value.text() + "' for " + qv::quoted(p.name));
           }
           const auto count = static_cast<std::uint64_t>(value.integer);
           if (isFace && at == el.indicesAt) {
@@ -407,8 +407,8 @@ PlyData readRecords(const PlyHeader& header, const PlyElements& el, PlyValueRead
         }
         if (value.status == NumberStatus::Invalid) {
           throw MeshFormatError(recordName(e, r) + " has an invalid value '" + value.text() +
-                                "' for property " + quoted(p.name) + " (" + plyTypeName(p.type) +
-                                ")");
+                                "' for property " + qv::quoted(p.name) + " (" +
+                                plyTypeName(p.type) + ")");
         }
         if (isVertex) {
           takeVertexValue(value, p, at, el.layout, recordName(e, r), xyz, n, rgb);

@@ -179,6 +179,43 @@ vtkSmartPointer<vtkPolyData> outerSurface(vtkDataSet* grid) {
   return filter->GetOutput();
 }
 
+// Whether a grid has cells of three dimensions (a lattice at least two
+// points deep in each direction; a tetrahedron, hexahedron, ... or
+// polyhedron in an unstructured grid), which a plane cuts into faces.
+bool hasVolume(vtkDataSet* data) {
+  if (auto* image = vtkImageData::SafeDownCast(data)) {
+    return image->GetDataDimension() == 3;
+  }
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(data)) {
+    return grid->GetDataDimension() == 3;
+  }
+  if (auto* rect = vtkRectilinearGrid::SafeDownCast(data)) {
+    return rect->GetDataDimension() == 3;
+  }
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(data);
+  vtkUnsignedCharArray* types = grid ? grid->GetCellTypesArray() : nullptr;
+  for (vtkIdType c = 0; types != nullptr && c < types->GetNumberOfTuples(); ++c) {
+    switch (types->GetValue(c)) {
+    case VTK_TETRA:
+    case VTK_VOXEL:
+    case VTK_HEXAHEDRON:
+    case VTK_WEDGE:
+    case VTK_PYRAMID:
+    case VTK_PENTAGONAL_PRISM:
+    case VTK_HEXAGONAL_PRISM:
+    case VTK_QUADRATIC_TETRA:
+    case VTK_QUADRATIC_HEXAHEDRON:
+    case VTK_QUADRATIC_WEDGE:
+    case VTK_QUADRATIC_PYRAMID:
+    case VTK_POLYHEDRON:
+      return true;
+    default:
+      break;
+    }
+  }
+  return false;
+}
+
 // The structured kinds by the name the legacy format gives them, or nullptr.
 const char* latticeName(vtkDataObject* data) {
   if (vtkImageData::SafeDownCast(data) != nullptr) {
@@ -244,6 +281,9 @@ void checkVtkDataObject(vtkDataObject* data) {
 void scanVtkDataObject(vtkDataObject* data, MeshFileScan& scan) {
   checkVtkDataObject(data);
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(data);
+  if (surface == nullptr && hasVolume(vtkDataSet::SafeDownCast(data))) {
+    scan.volume = vtkDataSet::SafeDownCast(data);
+  }
   if (surface == nullptr) {
     scan.detail += ", its outer surface";
     surface = outerSurface(vtkDataSet::SafeDownCast(data));
