@@ -92,6 +92,7 @@ bool ObjectView::proxyPending() const {
 }
 
 void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
+  cut_->setDragging(dragging, lod.threshold);
   bool on = dragging && wantsProxy(lod);
   bool sample = false; // the point sample, while the proxy is made
   if (on && !proxy_->freshFor(surface_) && proxy_->buildingFor(surface_)) {

@@ -9,6 +9,7 @@
 #include <vtkActor.h>
 #include <vtkCellData.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkContourTriangulator.h>
 #include <vtkCutter.h>
 #include <vtkDataSet.h>
 #include <vtkFloatArray.h>
@@ -43,22 +44,46 @@ float valueOf(vtkDataArray* a, vtkIdType t, int component) {
   return static_cast<float>(std::sqrt(sum));
 }
 
+// No boundary edge and nothing non-manifold: a cut of it has closed loops
+// to fill. Asked once per mesh.
+bool isClosed(const PolyMesh& mesh) {
+  if (mesh.n_faces() == 0) {
+    return false;
+  }
+  for (const auto eh : mesh.edges()) {
+    if (mesh.is_boundary(eh)) {
+      return false;
+    }
+  }
+  for (const auto vh : mesh.vertices()) {
+    if (!mesh.is_manifold(vh)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 SectionCutRepresentation::SectionCutRepresentation(vtkRenderer* renderer,
                                                    const SurfaceColoring& coloring)
     : renderer_(renderer), coloring_(coloring), actor_(vtkSmartPointer<vtkActor>::New()),
       mapper_(vtkSmartPointer<vtkPolyDataMapper>::New()),
-      cutter_(vtkSmartPointer<vtkCutter>::New()), local_(vtkSmartPointer<vtkPlane>::New()),
-      toWorld_(vtkSmartPointer<vtkMatrix4x4>::New()) {
+      cutter_(vtkSmartPointer<vtkCutter>::New()),
+      cap_(vtkSmartPointer<vtkContourTriangulator>::New()),
+      local_(vtkSmartPointer<vtkPlane>::New()), toWorld_(vtkSmartPointer<vtkMatrix4x4>::New()) {
   cutter_->SetCutFunction(local_);
   cutter_->GenerateTrianglesOn();
   actor_->SetMapper(mapper_);
   actor_->SetVisibility(false);
   actor_->SetUserMatrix(toWorld_);
+  // Unlit: a cut is flat, so light adds no shape to it, only a shade that
+  // changes with its angle to the light; unlit it shows the map's colour of
+  // each value (and the inside colour) from any side. (Lit, a cut facing
+  // away from a window's headlight was drawn in its ambient term only.)
   vtkProperty* p = actor_->GetProperty();
-  p->SetAmbient(0.15);
-  p->SetDiffuse(0.85);
+  p->SetAmbient(1.0);
+  p->SetDiffuse(0.0);
   p->SetSpecular(0.0);
   renderer_->AddActor(actor_);
 }
@@ -74,11 +99,17 @@ vtkPolyData* SectionCutRepresentation::cut() const {
 void SectionCutRepresentation::update(const DrawState& s) {
   const SceneObject& o = s.object;
   volume_ = o.volume.Get();
-  visible_ = o.visible && volume_ != nullptr;
+  surface_ = s.surface;
+  if (o.mesh.get() != closedOf_) {
+    closedOf_ = o.mesh.get();
+    closed_ = closedOf_ != nullptr && isClosed(*o.mesh);
+  }
+  visible_ = o.visible && (volume_ != nullptr || closed_);
   // The volume is in the file's coordinates; the drawn surface had the
-  // baked matrix applied to its vertices: the cut takes both.
+  // baked matrix applied to its vertices: the cut through the volume takes
+  // both, the cap of a surface only the placement.
   double baked[16];
-  toVtkMatrix(o.baked, baked);
+  toVtkMatrix(volume_ != nullptr ? o.baked : Mat4(1.0), baked);
   auto b = vtkSmartPointer<vtkMatrix4x4>::New();
   b->DeepCopy(baked);
   vtkMatrix4x4::Multiply4x4(s.placement, b, toWorld_);
@@ -93,8 +124,17 @@ void SectionCutRepresentation::setClipping(vtkPlaneCollection* planes) {
   recut();
 }
 
+void SectionCutRepresentation::setDragging(bool dragging, vtkIdType lodThreshold) {
+  const bool defer = dragging && volume_ == nullptr && surface_ != nullptr && lodThreshold > 0 &&
+                     surface_->GetNumberOfCells() > lodThreshold;
+  if (defer != deferCap_) {
+    deferCap_ = defer;
+    recut();
+  }
+}
+
 void SectionCutRepresentation::recut() {
-  if (!visible_ || plane_ == nullptr) {
+  if (!visible_ || plane_ == nullptr || (deferCap_ && volume_ == nullptr)) {
     actor_->SetVisibility(false);
     return;
   }
@@ -114,29 +154,38 @@ void SectionCutRepresentation::recut() {
   }
   local_->SetOrigin(local[0] / local[3], local[1] / local[3], local[2] / local[3]);
   local_->SetNormal(n);
-  if (cutter_->GetInput() != volume_) {
-    cutter_->SetInputData(volume_);
+  vtkDataSet* source = volume_ != nullptr ? volume_ : surface_;
+  if (cutter_->GetInput() != source) {
+    cutter_->SetInputData(source);
   }
   cutter_->Update();
   vtkPolyData* cut = cutter_->GetOutput();
+  if (volume_ == nullptr) {
+    // A closed surface: the cut's loops filled, in the inside colour.
+    cap_->SetInputData(cut);
+    cap_->Update();
+    cut = cap_->GetOutput();
+  }
   mapper_->SetInputData(cut);
   actor_->SetVisibility(cut->GetNumberOfCells() > 0);
 
   // Coloured as the surface is when the field is one of the grid's arrays.
   vtkFieldData* data = pointField_ ? static_cast<vtkFieldData*>(cut->GetPointData())
                                    : static_cast<vtkFieldData*>(cut->GetCellData());
-  vtkDataArray* source = coloring_.active() ? data->GetArray(coloring_of_.array.c_str()) : nullptr;
+  vtkDataArray* values_of = coloring_.active() && volume_ != nullptr
+                                ? data->GetArray(coloring_of_.array.c_str())
+                                : nullptr;
   vtkProperty* p = actor_->GetProperty();
-  if (source == nullptr) {
+  if (values_of == nullptr) {
     mapper_->ScalarVisibilityOff();
     p->SetColor(kSectionInsideColor.x, kSectionInsideColor.y, kSectionInsideColor.z);
     return;
   }
   auto values = vtkSmartPointer<vtkFloatArray>::New();
   values->SetName(SurfaceColoring::kArrayName);
-  values->SetNumberOfTuples(source->GetNumberOfTuples());
-  for (vtkIdType t = 0; t < source->GetNumberOfTuples(); ++t) {
-    values->SetValue(t, valueOf(source, t, coloring_of_.component));
+  values->SetNumberOfTuples(values_of->GetNumberOfTuples());
+  for (vtkIdType t = 0; t < values_of->GetNumberOfTuples(); ++t) {
+    values->SetValue(t, valueOf(values_of, t, coloring_of_.component));
   }
   data->AddArray(values);
   mapper_->SetLookupTable(coloring_.transferFunction());

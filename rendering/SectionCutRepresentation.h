@@ -8,12 +8,16 @@
 // vtk3DLinearGridPlaneCutter): point arrays interpolated across each cut
 // cell, cell arrays carried per cut cell, coloured through the surface's own
 // transfer function, or in the inside colour when the colouring is not one
-// of the grid's arrays (a computed field lives on the surface only).
+// of the grid's arrays (a computed field lives on the surface only). A
+// closed surface without a volume gets its cut capped instead: the loops
+// the plane cuts from the surface, filled (vtkContourTriangulator), in the
+// inside colour, so a cut of a closed mesh reads as a solid.
 #include "ObjectRepresentation.h"
 
 #include <vtkSmartPointer.h>
 
 class vtkActor;
+class vtkContourTriangulator;
 class vtkCutter;
 class vtkPlane;
 class vtkPolyDataMapper;
@@ -33,8 +37,14 @@ public:
   void update(const DrawState& state) override;
   void setClipping(vtkPlaneCollection* planes) override;
 
+  // While a drag runs, the cap of a surface above `lodThreshold` triangles
+  // is not made again each frame (a plane move over 1M triangles costs
+  // ~150 ms): it is hidden and made once the drag ends. A volume's cut is
+  // fast enough to follow every frame (bench_section_cut).
+  void setDragging(bool dragging, vtkIdType lodThreshold);
+
   vtkActor* actor() const { return actor_; }
-  // The cut as last made (empty when nothing is cut), in the volume's coordinates.
+  // The cut (or cap) as last made, in the volume's (or surface's) coordinates.
   vtkPolyData* cut() const;
 
 private:
@@ -45,11 +55,16 @@ private:
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkPolyDataMapper> mapper_;
   vtkSmartPointer<vtkCutter> cutter_;
+  vtkSmartPointer<vtkContourTriangulator> cap_;
   vtkSmartPointer<vtkPlane> local_; // the section plane in the volume's coordinates
   vtkSmartPointer<vtkMatrix4x4> toWorld_;
-  vtkDataSet* volume_ = nullptr; // the object's (kept alive by the scene)
-  vtkPlane* plane_ = nullptr;    // the section plane, in world coordinates (SceneRenderer's)
+  vtkDataSet* volume_ = nullptr;       // the object's (kept alive by the scene)
+  vtkPolyData* surface_ = nullptr;     // the view's copy of its surface (ObjectView's)
+  const PolyMesh* closedOf_ = nullptr; // the mesh `closed_` was found for
+  bool closed_ = false;
+  vtkPlane* plane_ = nullptr; // the section plane, in world coordinates (SceneRenderer's)
   bool visible_ = false;
+  bool deferCap_ = false; // a drag runs over a big surface: no cap until it ends
   Coloring coloring_of_;
   bool pointField_ = true;
 };

@@ -47,5 +47,5 @@ vtk_module_autoinit(TARGETS bench_recolor MODULES
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 
 quatview_add_bench(bench_section_cut SOURCES bench_section_cut.cpp
-  LIBS quatview_rendering VTK::FiltersGeneral benchmark::benchmark)
+  LIBS quatview_rendering quatview_test_shapes VTK::FiltersGeneral benchmark::benchmark)
 vtk_module_autoinit(TARGETS bench_section_cut MODULES VTK::RenderingOpenGL2)

@@ -13,6 +13,8 @@
 // counts it (GetActualMemorySize): what keeping a volume costs.
 #include "SectionCutRepresentation.h"
 #include "SurfaceColoring.h"
+#include "TestShapes.h"
+#include "mesh/MeshBridge.h"
 
 #include <vtkCutter.h>
 #include <vtkDataSetTriangleFilter.h>
@@ -30,6 +32,7 @@
 
 #include <benchmark/benchmark.h>
 #include <map>
+#include <memory>
 #include <string>
 
 namespace {
@@ -75,26 +78,40 @@ void counters(benchmark::State& state, vtkUnstructuredGrid* g, vtkIdType triangl
   state.counters["grid_MiB"] = static_cast<double>(g->GetActualMemorySize()) / 1024.0;
 }
 
-void BM_Quatview(benchmark::State& state, int n) {
-  const vtkSmartPointer<vtkUnstructuredGrid> g = tetGrid(n);
-  qv::SceneObject o;
-  o.volume = g;
+// An object's SectionCutRepresentation in a renderer of its own, and the
+// plane a drag moves: one recut per move() is the cost of a drag frame.
+struct MovingCut {
+  qv::SceneObject object;
   vtkNew<vtkRenderer> renderer;
   qv::SurfaceColoring coloring;
-  qv::SectionCutRepresentation cut(renderer, coloring);
-  vtkNew<vtkPolyData> surface;
-  vtkNew<vtkMatrix4x4> placement;
-  cut.update(qv::DrawState{o, surface, placement});
+  std::unique_ptr<qv::SectionCutRepresentation> cut;
   vtkNew<vtkPlane> plane;
   vtkNew<vtkPlaneCollection> planes;
-  planes->AddItem(plane);
-  std::int64_t i = 0;
-  for (auto _ : state) {
-    movePlane(plane, i++);
-    cut.setClipping(planes); // what a drag of the plane calls each frame
-    benchmark::DoNotOptimize(cut.cut()->GetNumberOfCells());
+  void start(vtkPolyData* surface) {
+    cut = std::make_unique<qv::SectionCutRepresentation>(renderer, coloring);
+    vtkNew<vtkMatrix4x4> placement;
+    cut->update(qv::DrawState{object, surface, placement});
+    planes->AddItem(plane);
   }
-  counters(state, g, cut.cut()->GetNumberOfCells());
+  vtkIdType move() {
+    cut->setClipping(planes); // what a drag of the plane calls each frame
+    return cut->cut()->GetNumberOfCells();
+  }
+};
+
+void BM_Quatview(benchmark::State& state, int n) {
+  const vtkSmartPointer<vtkUnstructuredGrid> g = tetGrid(n);
+  MovingCut m;
+  m.object.volume = g;
+  vtkNew<vtkPolyData> surface;
+  m.start(surface);
+  std::int64_t i = 0;
+  vtkIdType triangles = 0;
+  for (auto _ : state) {
+    movePlane(m.plane, i++);
+    benchmark::DoNotOptimize(triangles = m.move());
+  }
+  counters(state, g, triangles);
 }
 
 // A VTK filter alone, cut by the moving plane: vtkCutter or ParaView's Clip.
@@ -113,6 +130,25 @@ void BM_Filter(benchmark::State& state, int n, void (Filter::*setFunction)(vtkIm
   counters(state, g, vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0))->GetNumberOfCells());
 }
 
+// The cap of a closed surface (no volume): a torus of around x around / 2
+// quads, capped where the moving plane cuts it, as a drag of the plane
+// would (outside a drag: during one a big surface's cap waits).
+void BM_Cap(benchmark::State& state, int around) {
+  MovingCut m;
+  m.object.mesh = std::make_shared<qv::PolyMesh>(qvtest::makeTorus(around, around / 2, 1.0, 0.4));
+  vtkSmartPointer<vtkPolyData> surface = qv::toPolyData(*m.object.mesh);
+  m.start(surface);
+  std::int64_t i = 0;
+  vtkIdType triangles = 0;
+  for (auto _ : state) {
+    m.plane->SetOrigin(0, 0, -0.3 + 0.6 * static_cast<double>(i++ % 97) / 97.0);
+    m.plane->SetNormal(0.1, 0.2, 1.0);
+    benchmark::DoNotOptimize(triangles = m.move());
+  }
+  state.counters["quads"] = static_cast<double>(surface->GetNumberOfPolys());
+  state.counters["cap_triangles"] = static_cast<double>(triangles);
+}
+
 const bool registered = [] {
   for (const Size& s : kSizes) {
     const std::string base = std::string("section/") + s.name + "/";
@@ -127,6 +163,9 @@ const bool registered = [] {
                                  &vtkTableBasedClipDataSet::SetClipFunction)
         ->Unit(benchmark::kMillisecond);
   }
+  // around x around / 2 quads: 1M and 5M triangles.
+  benchmark::RegisterBenchmark("cap/1M/quatview", BM_Cap, 1414)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cap/5M/quatview", BM_Cap, 3162)->Unit(benchmark::kMillisecond);
   return true;
 }();
 

@@ -4,9 +4,9 @@
 // vtkDataSetSurfaceFilter give it for the dataset before it was cut into
 // pieces; a multiblock .vtm opens as one object per dataset, named by its
 // block path. The hostile cases are in CollectionCases.cpp.
+#include "HostileCases.h"
 #include "MeshFiles.h"
 #include "VtkReference.h"
-#include "HostileCases.h"
 #include "VtkTestDatasets.h"
 #include "fields/FieldStats.h"
 #include "meshio/MeshLoadError.h"

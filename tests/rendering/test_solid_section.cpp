@@ -18,6 +18,7 @@
 #include <vtkCellData.h>
 #include <vtkDataSetTriangleFilter.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -147,7 +148,7 @@ TEST(SolidSection, TheCutThroughATetraBlockShowsTheFieldInside) {
     EXPECT_NEAR(t->GetTuple1(i), temperature(p), 1e-9);
   }
   // At the middle of the cut, and half-way to its side, the colour of the
-  // value there (lit head-on, a field's colour is the map's own).
+  // value there (the cut is unlit: the map's own colour).
   const qv::ColormapTable& viridis = *qv::findColormap("viridis");
   expectColour(b.pixelAt(0, 0), qv::colormapColor(viridis, (0.0 + 20) / 40), "the middle");
   expectColour(b.pixelAt(0.5, 0), qv::colormapColor(viridis, (5.0 + 20) / 40), "x = 0.5");
@@ -172,7 +173,7 @@ TEST(SolidSection, WithoutAFieldOfTheGridTheCutTakesTheInsideColour) {
   ASSERT_NE(cut, nullptr);
   EXPECT_GT(cut->GetNumberOfCells(), 100);
   const qv::Vec3 inside = qv::kSectionInsideColor;
-  // Lit head-on at ambient 0.15 + diffuse 0.85.
+  // Unlit: the inside colour itself.
   EXPECT_NEAR(mid[0], inside.x, 0.06);
   EXPECT_NEAR(mid[1], inside.y, 0.06);
   EXPECT_NEAR(mid[2], inside.z, 0.06);
@@ -198,24 +199,86 @@ TEST(SolidSection, ACutFollowsTheObjectsMatrixAndThePlane) {
   EXPECT_NEAR(p[2], -0.5, 1e-9) << "the cut did not follow the plane";
 }
 
-TEST(SolidSection, ASurfaceFileHasNoVolumeAndNoCut) {
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("quatview-solid-" + std::to_string(::getpid()) + ".off"))
-                               .string();
-  {
-    std::ofstream off(path);
-    off << "OFF\n8 6 0\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n"
-           "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
-  }
+namespace {
+
+// The box [-1, 1]^3 as OFF, with or without its top face, opened by the
+// loader and cut at z = 0 from above.
+struct CutBox {
   qv::Scene scene;
-  qv::finishMeshBuild(scene, qv::addOpened(scene, "box", path, qv::openMesh(path)));
-  std::filesystem::remove(path);
-  EXPECT_EQ(scene.at(0).volume, nullptr);
-  qv::SectionPlane plane;
-  plane.enabled = true;
-  scene.setSection(plane);
-  qv::OffscreenView view(kW, kH);
-  view.controller().syncScene(scene);
-  view.render();
-  EXPECT_EQ(view.controller().sceneRenderer().sectionCut(0), nullptr);
+  qv::OffscreenView view{kW, kH};
+  explicit CutBox(bool closed) {
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("quatview-box-" + std::to_string(::getpid()) + ".off"))
+                                 .string();
+    {
+      std::ofstream off(path);
+      off << "OFF\n8 " << (closed ? 6 : 5)
+          << " 0\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n"
+             "4 0 3 2 1\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n"
+          << (closed ? "4 4 5 6 7\n" : "");
+    }
+    qv::finishMeshBuild(scene, qv::addOpened(scene, "box", path, qv::openMesh(path)));
+    std::filesystem::remove(path);
+    qv::SectionPlane plane;
+    plane.enabled = true;
+    plane.normal = qv::Vec3(0, 0, -1);
+    scene.setSection(plane);
+    view.controller().syncScene(scene);
+    view.render();
+  }
+  vtkPolyData* cut() const { return view.controller().sceneRenderer().sectionCut(0); }
+};
+
+} // namespace
+
+TEST(SolidSection, AClosedSurfaceIsCappedWhereThePlaneCutsIt) {
+  CutBox box(true);
+  EXPECT_EQ(box.scene.at(0).volume, nullptr) << "an OFF file has no volume";
+  vtkPolyData* cap = box.cut();
+  ASSERT_NE(cap, nullptr) << "a closed mesh's cut is not capped";
+  ASSERT_GT(cap->GetNumberOfPolys(), 0);
+  // The filled square of the box's cross-section: area 4, on the plane.
+  double area = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < cap->GetNumberOfCells(); ++c) {
+    cap->GetCellPoints(c, ids);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k) {
+      cap->GetPoint(ids->GetId(k), p[k]);
+      EXPECT_NEAR(p[k][2], 0.0, 1e-6);
+    }
+    area += 0.5 * std::abs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
+                           (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]));
+  }
+  EXPECT_NEAR(area, 4.0, 1e-6);
+}
+
+TEST(SolidSection, AnOpenSurfaceIsNotCapped) {
+  CutBox box(false); // no top: the cut's loop closes, but the mesh is no solid
+  EXPECT_EQ(box.cut(), nullptr);
+}
+
+// A big surface's cap is not made again while a drag runs: it comes back,
+// made for the plane where it is, when the drag ends.
+TEST(SolidSection, ABigSurfacesCapWaitsForTheEndOfADrag) {
+  CutBox box(true);
+  qv::SceneRenderer& r = box.view.controller().sceneRenderer();
+  r.setLodThreshold(5); // the box's 12 triangles count as big here
+  r.setInteracting(true);
+  EXPECT_EQ(box.cut(), nullptr);
+  qv::SectionPlane plane = box.scene.section();
+  plane.origin = qv::Vec3(0, 0, 0.5);
+  box.scene.setSection(plane);
+  r.updateSection(box.scene);
+  EXPECT_EQ(box.cut(), nullptr);
+  r.setInteracting(false);
+  ASSERT_NE(box.cut(), nullptr);
+  double p[3];
+  box.cut()->GetPoint(0, p);
+  EXPECT_NEAR(p[2], 0.5, 1e-6) << "the cap is not where the plane ended";
+  // A volume's cut follows every frame of a drag.
+  CutBlock b;
+  b.view.controller().sceneRenderer().setLodThreshold(5);
+  b.view.controller().sceneRenderer().setInteracting(true);
+  EXPECT_NE(b.view.controller().sceneRenderer().sectionCut(0), nullptr);
 }
