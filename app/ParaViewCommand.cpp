@@ -52,9 +52,10 @@ void colorForParaView(const Session& session, const std::string& sessionPath,
 }
 
 // ParaView cannot make quatview's shapes, and the script reads only the
-// formats whose table row says so: each other object (a made shape, a grid,
-// a parallel file) is saved as the PLY surface quatview draws, with its
-// arrays (PlyWriter.h), in `dir`, and the session points at it.
+// formats whose table row says so: each other object is saved in `dir` and
+// the session points at it: a grid (a .vtu, a parallel or structured file)
+// as its volume (writeParaViewVolume), a made shape as the PLY surface
+// quatview draws, with its arrays (PlyWriter.h).
 void saveSurfacesParaViewCannotRead(Session& session, const std::string& sessionPath,
                                     const std::string& dir) {
   const std::vector<MeshEntry> resolved = resolveMeshPaths(session, sessionPath);
@@ -72,6 +73,11 @@ void saveSurfacesParaViewCannotRead(Session& session, const std::string& session
     std::filesystem::create_directories(file.parent_path());
     if (m.generated.empty()) {
       const LoadedMesh loaded = loadMesh(resolved[i].path); // MeshLoadError names the file
+      if (loaded.volume) {
+        // The grid itself, so the script's Clip of it is solid.
+        m.path = writeParaViewVolume(loaded.volume, file.string());
+        continue;
+      }
       saveMesh(*loaded.mesh, file.string(), SaveOptions{}, loaded.fields);
     } else {
       saveMesh(*makeGeneratedMesh().built->mesh, file.string());

@@ -181,7 +181,8 @@ quatview_target_options(quatview_batch)
 add_library(quatview_paraview STATIC
   paraview/ParaViewExport.cpp
 )
-target_link_libraries(quatview_paraview PUBLIC quatview_scene quatview_session quatview_meshio)
+target_link_libraries(quatview_paraview PUBLIC quatview_scene quatview_session quatview_meshio
+  PRIVATE VTK::IOXML)
 quatview_target_options(quatview_paraview)
 
 # Everything below the rendering, for the layers above.

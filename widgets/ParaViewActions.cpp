@@ -86,6 +86,12 @@ bool ParaViewActions::exportScript(const QString& dir) {
       if (!o.file.empty() && paraViewReadsFile(o.file)) {
         s.meshes.push_back({o.name, o.file});
         opts.geometry[o.id] = o.preview * o.baked; // the file holds neither
+      } else if (o.volume) {
+        // The grid, so ParaView's Clip of it is solid as quatview's section.
+        const fs::path stem = fs::path(out) / "meshes" / (safeFileStem(o.name) + ".vtu");
+        fs::create_directories(stem.parent_path());
+        s.meshes.push_back({o.name, writeParaViewVolume(o.volume, stem.string())});
+        opts.geometry[o.id] = o.preview * o.baked; // the grid is as the file has it
       } else {
         const fs::path copy = fs::path(out) / "meshes" / (safeFileStem(o.name) + ".ply");
         fs::create_directories(copy.parent_path());
@@ -103,7 +109,7 @@ bool ParaViewActions::exportScript(const QString& dir) {
         const fs::path vtp = fs::path(out) / "meshes" / (safeFileStem(o.name) + "-colouring.vtp");
         fs::create_directories(vtp.parent_path());
         opts.coloring[o.id] = writeParaViewColoring(scene, i, vtp.string());
-        opts.geometry[o.id] = o.preview;
+        opts.geometry[o.id] = paraViewColorsTheVolume(o) ? o.preview * o.baked : o.preview;
       }
     }
     // The mesh paths are absolute; the script gets them relative to `out`.

@@ -44,20 +44,21 @@ const std::vector<MeshFormat>& meshFormats() {
        "<VTKFile", "0:256", "application/xml"},
       {"vtk", "VTK legacy data", vtkFile, false, true, "application/x-vtk", true, "# vtk DataFile",
        "0", ""},
-      // ParaView reads .vtu too; the hand-off gives it the outer surface
-      // quatview draws (as PLY), so both show the same surface.
-      {"vtu", "VTK XML unstructured grid", vtkFile, true, false,
+      // ParaView reads the grids as they are: their Surface representation
+      // is the outer surface quatview draws, and the script's Clip of the
+      // grid is solid, as quatview's section.
+      {"vtu", "VTK XML unstructured grid", vtkFile, true, true,
        "application/x-vtk-unstructured-grid", true, "<VTKFile", "0:256", "application/xml"},
-      // The structured kinds likewise: the hand-off gives ParaView their
-      // outer surface, as quatview draws it.
-      {"vti", "VTK XML image data", vtkFile, false, false, "application/x-vtk-image-data", true,
+      // The structured kinds likewise.
+      {"vti", "VTK XML image data", vtkFile, false, true, "application/x-vtk-image-data", true,
        "<VTKFile", "0:256", "application/xml"},
-      {"vts", "VTK XML structured grid", vtkFile, false, false, "application/x-vtk-structured-grid",
+      {"vts", "VTK XML structured grid", vtkFile, false, true, "application/x-vtk-structured-grid",
        true, "<VTKFile", "0:256", "application/xml"},
-      {"vtr", "VTK XML rectilinear grid", vtkFile, false, false,
+      {"vtr", "VTK XML rectilinear grid", vtkFile, false, true,
        "application/x-vtk-rectilinear-grid", true, "<VTKFile", "0:256", "application/xml"},
       // Parallel files: the pieces are merged into one object
-      // (VtkPieces.h); the hand-off gives ParaView the merged surface.
+      // (VtkPieces.h); the hand-off gives ParaView the merged grid (.vtu),
+      // whose surface has no faces between pieces.
       {"pvtu", "VTK XML parallel unstructured grid", parseVtkParallel, false, false,
        "application/x-vtk-parallel-unstructured-grid", true, "<VTKFile", "0:256",
        "application/xml"},

@@ -16,6 +16,19 @@
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
 
+#include <vtkCellData.h>
+#include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkPointData.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkSmartPointer.h>
+#include <vtkStructuredGrid.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLRectilinearGridWriter.h>
+#include <vtkXMLStructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -357,6 +370,54 @@ void exportParaViewCamera(const CameraState& state, const std::string& pvccPath)
   writeFileAtomically(pvccPath, paraViewCameraConfiguration(state));
 }
 
+namespace {
+
+// The grid's own array the object is coloured by, or null.
+vtkDataArray* volumeArray(const SceneObject& o) {
+  if (!o.volume || !o.colorField) {
+    return nullptr;
+  }
+  vtkFieldData* data = o.colorField->association == FieldAssociation::Point
+                           ? static_cast<vtkFieldData*>(o.volume->GetPointData())
+                           : static_cast<vtkFieldData*>(o.volume->GetCellData());
+  return data->GetArray(o.coloring.array.c_str());
+}
+
+} // namespace
+
+bool paraViewColorsTheVolume(const SceneObject& o) {
+  return o.coloring.active() && volumeArray(o) != nullptr;
+}
+
+std::string writeParaViewVolume(vtkDataSet* volume, const std::string& path) {
+  // The type's own writer: vtkXMLDataSetWriter hands the work to one and
+  // does not pass WriteToOutputString on (it wrote an empty string).
+  vtkSmartPointer<vtkXMLWriter> writer;
+  const char* ext = ".vtu";
+  if (vtkImageData::SafeDownCast(volume)) {
+    writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+    ext = ".vti";
+  } else if (vtkStructuredGrid::SafeDownCast(volume)) {
+    writer = vtkSmartPointer<vtkXMLStructuredGridWriter>::New();
+    ext = ".vts";
+  } else if (vtkRectilinearGrid::SafeDownCast(volume)) {
+    writer = vtkSmartPointer<vtkXMLRectilinearGridWriter>::New();
+    ext = ".vtr";
+  } else {
+    writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+  }
+  writer->SetInputDataObject(volume);
+  writer->WriteToOutputStringOn();
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  const std::string file = fs::path(path).replace_extension(ext).string();
+  if (writer->Write() == 0 || writer->GetOutputString().empty()) {
+    throw std::runtime_error(file + ": VTK could not write the volume");
+  }
+  writeFileAtomically(file, writer->GetOutputString());
+  return file;
+}
+
 ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
                                        const std::string& path) {
   const SceneObject& o = scene.at(index);
@@ -364,18 +425,46 @@ ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
     throw std::invalid_argument("ParaView export: '" + o.name + "' is not coloured by a field");
   }
   const FieldArray& f = *o.colorField;
-  FieldArray values;
-  values.name = kParaViewColorArray + std::to_string(index);
-  values.association = f.association;
-  values.values.resize(f.tuples());
-  for (std::size_t i = 0; i < values.values.size(); ++i) {
-    values.values[i] = fieldValue(f, i, o.coloring.component);
+  const std::string name = kParaViewColorArray + std::to_string(index);
+  std::string file = path;
+  if (vtkDataArray* grid = volumeArray(o)) {
+    // The grid with the number per tuple quatview colours by, added.
+    auto copy = vtkSmartPointer<vtkDataSet>::Take(o.volume->NewInstance());
+    copy->ShallowCopy(o.volume);
+    auto values = vtkSmartPointer<vtkDoubleArray>::New();
+    values->SetName(name.c_str());
+    values->SetNumberOfTuples(grid->GetNumberOfTuples());
+    const int n = grid->GetNumberOfComponents();
+    for (vtkIdType t = 0; t < grid->GetNumberOfTuples(); ++t) {
+      double v = 0.0;
+      if (o.coloring.component >= 0 && o.coloring.component < n) {
+        v = grid->GetComponent(t, o.coloring.component);
+      } else {
+        for (int k = 0; k < n; ++k) {
+          v += grid->GetComponent(t, k) * grid->GetComponent(t, k);
+        }
+        v = n == 1 ? grid->GetComponent(t, 0) : std::sqrt(v);
+      }
+      values->SetValue(t, v);
+    }
+    (f.association == FieldAssociation::Point ? static_cast<vtkFieldData*>(copy->GetPointData())
+                                              : copy->GetCellData())
+        ->AddArray(values);
+    file = writeParaViewVolume(copy, path);
+  } else {
+    FieldArray values;
+    values.name = name;
+    values.association = f.association;
+    values.values.resize(f.tuples());
+    for (std::size_t i = 0; i < values.values.size(); ++i) {
+      values.values[i] = fieldValue(f, i, o.coloring.component);
+    }
+    saveMesh(*o.mesh, path, {}, {values});
   }
-  saveMesh(*o.mesh, path, {}, {values});
   const ColorScale scale = colorScale(o.coloring, f);
   ParaViewColoring c;
-  c.file = path;
-  c.array = values.name;
+  c.file = file;
+  c.array = name;
   c.title = colorBarTitle(o.coloring, f.components);
   c.cell = f.association == FieldAssociation::Cell;
   c.colormap = o.coloring.colormap;

@@ -16,6 +16,8 @@
 #include <set>
 #include <string>
 
+class vtkDataSet;
+
 namespace qv {
 
 // The script exportParaViewScript() writes into its folder.
@@ -113,7 +115,22 @@ void exportParaViewCamera(const CameraState& state, const std::string& pvccPath)
 // Writes `path` (a .vtp, atomically) for object `index` of the scene, coloured
 // by its colouring (which must be resolved: setColoring), and returns what the
 // options need to colour it the same in ParaView. Throws MeshSaveError.
+// An object with a volume is handed over as its grid instead (so the
+// script's Clip is solid, as quatview's section): a VTK XML file of the
+// grid's type (.vtu, .vti, .vts or .vtr) at `path` with its extension
+// changed, in the file's coordinates (the caller's geometry matrix is then
+// preview * baked), when the colouring is one of the grid's arrays;
+// otherwise (a computed field) the surface .vtp as above.
 ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
                                        const std::string& path);
+
+// Whether writeParaViewColoring hands object `index` over as its grid.
+bool paraViewColorsTheVolume(const SceneObject& o);
+
+// A volume as ParaView is handed it: the grid (cells and arrays as read)
+// as a VTK XML file of its type at `path` with the extension changed to the
+// type's (.vtu, .vti, .vts, .vtr), written atomically. Returns the path
+// written. Throws std::runtime_error naming the file.
+std::string writeParaViewVolume(vtkDataSet* volume, const std::string& path);
 
 } // namespace qv

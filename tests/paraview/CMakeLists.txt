@@ -6,7 +6,7 @@
 quatview_add_gtest(test_paraview_export
   SOURCES test_paraview_export.cpp test_paraview_render.cpp
   LIBS quatview_data quatview_test_shapes VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
-       nlohmann_json::nlohmann_json
+       VTK::IOXML VTK::FiltersGeneral nlohmann_json::nlohmann_json
   LABELS paraview
   DISPLAY)
 vtk_module_autoinit(TARGETS test_paraview_export MODULES VTK::RenderingOpenGL2)

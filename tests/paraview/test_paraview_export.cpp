@@ -213,8 +213,9 @@ TEST(ParaViewExport, CommandLineWritesScriptAndCamera) {
 }
 
 // A session naming a file the script cannot read (a parallel grid here) gets
-// the surface quatview draws, as PLY beside the script, with its arrays.
-TEST(ParaViewExport, AParallelGridGoesToParaViewAsItsSurface) {
+// its merged grid beside the script, with its arrays (so the script's Clip
+// of it is solid).
+TEST(ParaViewExport, AParallelGridGoesToParaViewAsItsMergedGrid) {
   TempDir dir;
   Scene scene = makeScene(dir);
   qvtest::writeText(
@@ -237,10 +238,11 @@ TEST(ParaViewExport, AParallelGridGoesToParaViewAsItsSurface) {
   const auto r = qvtest::runQuatview({"--export-paraview", out, scene.sessionPath});
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const std::string script = qvtest::readText((fs::path(out) / qv::kParaViewScriptName).string());
-  EXPECT_NE(script.find("meshes/tet.ply"), std::string::npos);
+  EXPECT_NE(script.find("meshes/tet.vtu"), std::string::npos);
   EXPECT_NE(script.find("torus.ply"), std::string::npos) << "a PLY is handed over as it is";
-  const qv::LoadedMesh copy = qv::loadMesh(out + "/meshes/tet.ply");
+  const qv::LoadedMesh copy = qv::loadMesh(out + "/meshes/tet.vtu");
   EXPECT_EQ(copy.mesh->n_faces(), 4u);
+  ASSERT_NE(copy.volume, nullptr) << "the grid, not its surface";
   ASSERT_NE(qv::findField(copy.fields, "t"), nullptr);
 }
 

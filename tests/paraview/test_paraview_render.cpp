@@ -14,6 +14,8 @@
 // This file: pvbatch renders, serially and under MPI, against quatview.
 #include "ParaViewHarness.h"
 #include "RampMesh.h"
+#include "TetraBlock.h"
+#include "fields/Colormap.h"
 
 #include <gtest/gtest.h>
 
@@ -218,6 +220,40 @@ TEST(ParaViewExport, AClippedSessionHasQuatviewsSilhouettes) {
   report("clipped session: quatview --export-frames vs pvbatch", 0.0, minAgree, mean);
 }
 
+namespace {
+
+// The first frame of a session as quatview's --export-frames renders it and
+// as the exported script renders it under pvbatch, at 400x300 and 1 fps,
+// with `extra` given to both (e.g. --clip).
+struct FramePair {
+  Image mine, theirs;
+  std::string script;
+};
+FramePair firstFrames(const TempDir& dir, const std::string& session,
+                      const std::vector<std::string>& extra = {}) {
+  FramePair f;
+  const std::string out = dir.file("export");
+  std::vector<std::string> args = {"--export-paraview", out,     session, "--size",
+                                   "400x300",           "--fps", "1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto q = qvtest::runQuatview(args);
+  EXPECT_EQ(q.exitCode, 0) << q.out;
+  const std::string mine = dir.file("mine");
+  args = {"--batch", "--session", session,           "--size", "400x300",
+          "--fps",   "1",         "--export-frames", mine};
+  args.insert(args.end(), extra.begin(), extra.end());
+  q = qvtest::runQuatview(args);
+  EXPECT_EQ(q.exitCode, 0) << q.out;
+  f.script = (fs::path(out) / qv::kParaViewScriptName).string();
+  const auto r = runPvbatch("", {}, f.script, {});
+  EXPECT_EQ(r.exitCode, 0) << tail(r.out);
+  f.mine = readPng((fs::path(mine) / "frame_00000.png").string());
+  f.theirs = readPng((fs::path(out) / "frames" / "frame_00000.png").string());
+  return f;
+}
+
+} // namespace
+
 // A session that colours a mesh by a field (issue 15): ParaView's frame
 // shows the same colours at the field's two ends and in its middle as
 // quatview's --export-frames (same control points, range and lighting).
@@ -230,17 +266,9 @@ TEST(ParaViewExport, AColouredSessionHasQuatviewsColours) {
   auto q = qvtest::runQuatview({"--batch", mesh, "--color-by", "t", "--colormap", "coolwarm",
                                 "--range", "0,1", "--orbit", "1", "--save-session", session});
   ASSERT_EQ(q.exitCode, 0) << q.out;
-  const std::string out = dir.file("export");
-  q = qvtest::runQuatview({"--export-paraview", out, session, "--size", "400x300", "--fps", "1"});
-  ASSERT_EQ(q.exitCode, 0) << q.out;
-  const std::string mine = dir.file("mine");
-  q = qvtest::runQuatview({"--batch", "--session", session, "--size", "400x300", "--fps", "1",
-                           "--export-frames", mine});
-  ASSERT_EQ(q.exitCode, 0) << q.out;
-  const auto r = runPvbatch("", {}, (fs::path(out) / qv::kParaViewScriptName).string(), {});
-  ASSERT_EQ(r.exitCode, 0) << tail(r.out);
-  const Image a = readPng((fs::path(mine) / "frame_00000.png").string());
-  const Image b = readPng((fs::path(out) / "frames" / "frame_00000.png").string());
+  const FramePair frames = firstFrames(dir, session);
+  const Image& a = frames.mine;
+  const Image& b = frames.theirs;
   ASSERT_EQ(a.width, b.width);
   // The square's left and right edges on the middle row, from quatview's
   // frame (the background there is grey, the ends blue and red).
@@ -264,4 +292,44 @@ TEST(ParaViewExport, AColouredSessionHasQuatviewsColours) {
               "%.0f/255\n",
               worst);
   EXPECT_LE(worst, 12.0) << "quatview and ParaView colour the field differently";
+}
+
+// Issue 30: a volume is handed to ParaView as its grid, so the script's Clip
+// of it is solid as quatview's section: at the cut (z = 0, the upper half
+// taken away, seen from above), ParaView's frame shows the colours of the
+// field there, as quatview's does, and not those of the block's top face
+// (the field grows with z, so the top would be lighter).
+TEST(ParaViewExport, ASolidSectionOfAVolumeHasQuatviewsColours) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  const std::string grid = dir.file("block.vtu");
+  qvtest::writeTetraBlock(grid, [](double x, double, double z) { return 10 * x + 5 * z; });
+  const std::string session = dir.file("cut.json");
+  const std::string clip = "0,0,0,0,0,-1";
+  auto q = qvtest::runQuatview({"--batch", grid, "--color-by", "temperature", "--range", "-15,15",
+                                "--orbit", "1", "--save-session", session});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  const FramePair frames = firstFrames(dir, session, {"--clip", clip});
+  EXPECT_NE(qvtest::readText(frames.script).find(".vtu"), std::string::npos)
+      << "the script does not read the grid";
+  const Image& a = frames.mine;
+  const Image& b = frames.theirs;
+  ASSERT_EQ(a.width, b.width);
+  const int y = a.height / 2;
+  // The middle of the cut shows value 0: the middle of viridis.
+  const qv::Rgb mid = qv::colormapColor(*qv::findColormap("viridis"), 0.5);
+  const unsigned char* centre = a.at(a.width / 2, y);
+  EXPECT_NEAR(centre[0], 255 * mid.r, 8);
+  EXPECT_NEAR(centre[1], 255 * mid.g, 8);
+  EXPECT_NEAR(centre[2], 255 * mid.b, 8);
+  double worst = 0.0;
+  for (const int dx : {-60, -30, 0, 30, 60}) {
+    for (int c = 0; c < 3; ++c) {
+      worst = std::max(worst, std::fabs(double(a.at(a.width / 2 + dx, y)[c]) -
+                                        double(b.at(a.width / 2 + dx, y)[c])));
+    }
+  }
+  std::printf("[paraview] solid section: largest channel difference across the cut %.0f/255\n",
+              worst);
+  EXPECT_LE(worst, 12.0) << "ParaView's Clip of the grid and quatview's cut differ";
 }

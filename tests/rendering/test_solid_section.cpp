@@ -5,6 +5,7 @@
 // field is linear, so its value anywhere on the cut is known exactly.
 #include "OffscreenView.h"
 #include "SceneRenderer.h"
+#include "TetraBlock.h"
 #include "ViewController.h"
 #include "WindowPixels.h"
 #include "fields/Colormap.h"
@@ -15,18 +16,11 @@
 #include "scene/SceneLook.h"
 
 #include <vtkCamera.h>
-#include <vtkCellData.h>
-#include <vtkDataSetTriangleFilter.h>
-#include <vtkDoubleArray.h>
 #include <vtkIdList.h>
-#include <vtkImageData.h>
-#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
-#include <vtkUnstructuredGrid.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <array>
 #include <cmath>
@@ -39,44 +33,19 @@ namespace {
 
 constexpr int kW = 320, kH = 320;
 
-// temperature = 10 x + 3 y + 7 z over tetrahedra of [-1, 1]^3; mat = 1 for
-// cells with x < 0, 2 for the others.
+// temperature = 10 x + 3 y + 7 z over the tetrahedra of TetraBlock.h.
 double temperature(const double p[3]) {
   return 10 * p[0] + 3 * p[1] + 7 * p[2];
 }
 
 std::string writeBlock() {
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(11, 11, 11);
-  image->SetOrigin(-1, -1, -1);
-  image->SetSpacing(0.2, 0.2, 0.2);
-  vtkNew<vtkDataSetTriangleFilter> tets;
-  tets->SetInputData(image);
-  tets->Update();
-  vtkUnstructuredGrid* g = tets->GetOutput();
-  vtkNew<vtkDoubleArray> t;
-  t->SetName("temperature");
-  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i) {
-    double p[3];
-    g->GetPoint(i, p);
-    t->InsertNextValue(temperature(p));
-  }
-  g->GetPointData()->AddArray(t);
-  vtkNew<vtkIntArray> mat;
-  mat->SetName("mat");
-  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
-    double b[6];
-    g->GetCellBounds(c, b);
-    mat->InsertNextValue(b[0] + b[1] < 0 ? 1 : 2);
-  }
-  g->GetCellData()->AddArray(mat);
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("quatview-solid-" + std::to_string(::getpid()) + ".vtu"))
                                .string();
-  vtkNew<vtkXMLUnstructuredGridWriter> w;
-  w->SetInputData(g);
-  w->SetFileName(path.c_str());
-  EXPECT_EQ(w->Write(), 1);
+  qvtest::writeTetraBlock(path, [](double x, double y, double z) {
+    const double p[3] = {x, y, z};
+    return temperature(p);
+  });
   return path;
 }
 
