@@ -4,6 +4,7 @@
 #include "SceneDocument.h"
 #include "meshio/MeshInfo.h"
 
+#include <vtkDataSet.h>
 #include <vtkPolyData.h>
 
 #include <QFontDatabase>
@@ -98,6 +99,12 @@ void MeshInfoDock::showObject(int index) {
                                   (info.facesInward ? tr(" (faces point inward)") : QString())
                             : tr("(not closed)"));
   s += tr("Closed      %1\n").arg(info.closed ? tr("yes") : tr("no"));
+  if (o.volume) {
+    // The grid the surface is the outside of, kept for solid sections.
+    s += tr("3-D cells   %1 (%2 points), cut solid by the section plane\n")
+             .arg(o.volume->GetNumberOfCells())
+             .arg(o.volume->GetNumberOfPoints());
+  }
   s += tr("Boundary    %1 edges in %2 loops\n").arg(info.boundaryEdges).arg(info.boundaryLoops);
   s += tr("Non-manifold vertices %1\nIsolated vertices     %2\n")
            .arg(info.nonManifoldVertices)

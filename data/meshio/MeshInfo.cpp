@@ -114,6 +114,10 @@ MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
   info.file = loaded.file;
   info.format = loaded.format;
   info.formatDetail = loaded.formatDetail;
+  if (loaded.volume) {
+    info.volumeCells = static_cast<std::size_t>(loaded.volume->GetNumberOfCells());
+    info.volumePoints = static_cast<std::size_t>(loaded.volume->GetNumberOfPoints());
+  }
   info.nonManifoldEdges = loaded.fileNonManifoldEdges;
   info.droppedFaces = loaded.droppedFaces;
   info.nonManifoldFaces = loaded.nonManifoldFaces;

@@ -17,8 +17,12 @@ namespace qv {
 
 struct MeshInfo {
   std::string file;
-  std::string block;  // the object's name when the file is a multiblock's block ("case/fluid")
-  std::string format; // "obj", ... ("" for a generated mesh)
+  std::string block; // the object's name when the file is a multiblock's block ("case/fluid")
+  // A volume file's 3-D grid, kept beside its surface for the section plane
+  // (LoadedMesh::volume): its cells and points; 0 for a surface.
+  std::size_t volumeCells = 0;
+  std::size_t volumePoints = 0;
+  std::string format;       // "obj", ... ("" for a generated mesh)
   std::string formatDetail; // "binary big-endian PLY", ...
   std::size_t vertices = 0;
   std::size_t faces = 0;

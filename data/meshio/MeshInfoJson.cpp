@@ -14,6 +14,11 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
   }
   j["format"] = info.format;
   j["format_detail"] = info.formatDetail;
+  if (info.volumeCells > 0) {
+    // The grid the surface is the outside of: what the section plane cuts.
+    j["volume_cells"] = info.volumeCells;
+    j["volume_points"] = info.volumePoints;
+  }
   j["vertices"] = info.vertices;
   j["faces"] = info.faces;
   j["edges"] = info.edges;

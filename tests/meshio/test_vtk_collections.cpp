@@ -9,6 +9,8 @@
 #include "VtkReference.h"
 #include "VtkTestDatasets.h"
 #include "fields/FieldStats.h"
+#include "meshio/MeshInfo.h"
+#include "meshio/MeshInfoJson.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
 #include "scene/FileObjects.h"
@@ -44,6 +46,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -427,4 +430,31 @@ TEST(VtkXmlPrecheck, ASizeWordMayClaimWhatIsLeftAndNotAByteMore) {
   EXPECT_EQ(all.find("claims"), std::string::npos) << all;
   const std::string more = qvtest::loadError(dir.write("more.vtu", qvtest::appendedVoxels(258)));
   EXPECT_NE(more.find("claims 258 bytes, more than the 257 left"), std::string::npos) << more;
+}
+
+// Issue 30: a file with 3-D cells keeps its grid beside its outer surface,
+// and --info counts it; a surface file (and a 2-D lattice) has none.
+TEST(VtkVolume, AGridWithThreeDimensionalCellsKeepsThemAndInfoCountsThem) {
+  TempDir dir;
+  const vtkSmartPointer<vtkUnstructuredGrid> whole = tetrahedra();
+  write(whole, dir.file("tets.vtu"), vtkXMLWriter::Binary, true);
+  const qv::LoadedMesh grid = qv::loadMesh(dir.file("tets.vtu"));
+  ASSERT_NE(grid.volume, nullptr);
+  EXPECT_EQ(grid.volume->GetNumberOfCells(), whole->GetNumberOfCells());
+  ASSERT_NE(grid.volume->GetPointData()->GetArray("temperature"), nullptr);
+  const qv::MeshInfo info = qv::computeMeshInfo(grid);
+  EXPECT_EQ(info.volumeCells, static_cast<std::size_t>(whole->GetNumberOfCells()));
+  EXPECT_EQ(info.volumePoints, static_cast<std::size_t>(whole->GetNumberOfPoints()));
+  EXPECT_EQ(qv::meshInfoToJson(info)["volume_cells"], whole->GetNumberOfCells());
+
+  write(image(), dir.file("image.vti"), vtkXMLWriter::Ascii, false);
+  EXPECT_NE(qv::loadMesh(dir.file("image.vti")).volume, nullptr) << "a 3-D lattice is a volume";
+  write(qvtest::testImage(4, 3, 1), dir.file("flat.vti"), vtkXMLWriter::Ascii, false);
+  EXPECT_EQ(qv::loadMesh(dir.file("flat.vti")).volume, nullptr) << "a 2-D lattice is a surface";
+  vtkNew<vtkSphereSource> ball;
+  ball->Update();
+  write(ball->GetOutput(), dir.file("ball.vtp"), vtkXMLWriter::Ascii, false);
+  const qv::LoadedMesh surface = qv::loadMesh(dir.file("ball.vtp"));
+  EXPECT_EQ(surface.volume, nullptr);
+  EXPECT_FALSE(qv::meshInfoToJson(qv::computeMeshInfo(surface)).contains("volume_cells"));
 }
