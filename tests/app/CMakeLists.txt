@@ -45,7 +45,8 @@ add_dependencies(test_e2e_navigation quatview)
 
 quatview_add_gtest(test_e2e_inspect
   SOURCES test_batch_inspect.cpp
-  LIBS glm::glm nlohmann_json::nlohmann_json VTK::IOImage VTK::ImagingCore
+  LIBS glm::glm nlohmann_json::nlohmann_json quatview_fields VTK::IOImage VTK::ImagingCore
+       VTK::IOXML VTK::FiltersGeneral
   LABELS e2e inspect
   RENDERS)
 add_dependencies(test_e2e_inspect quatview)

@@ -5,6 +5,8 @@
 #include "BatchHarness.h"
 #include "CameraCheck.h"
 #include "PngImage.h"
+#include "TetraBlock.h"
+#include "fields/Colormap.h"
 
 #include <cmath>
 #include <filesystem>
@@ -74,6 +76,26 @@ struct Files {
     writeText(box, boxOff());
   }
 };
+} // namespace
+
+namespace {
+
+// A session key frame (file format version 1) at time `t`, looking down -z
+// from z_eye at the origin, with the section plane through `origin`.
+nlohmann::json clipKey(double t, double zEye, const nlohmann::json& origin,
+                       const nlohmann::json& normal) {
+  return nlohmann::json{{"time", t},
+                        {"interpolation", "linear"},
+                        {"camera",
+                         {{"q_rot", {0, 0, 0, 1}},
+                          {"center", {0, 0, 0}},
+                          {"z_eye", zEye},
+                          {"t", {0, 0, 0}},
+                          {"view_angle", 30},
+                          {"parallel", false}}},
+                        {"clip", {{"enabled", true}, {"origin", origin}, {"normal", normal}}}};
+}
+
 } // namespace
 
 TEST(BatchInspect, ClipKeepsOnlyTheSideTheNormalPointsInto) {
@@ -165,17 +187,7 @@ TEST(BatchInspect, AKeyframedSweepRendersTheCutMoving) {
   // From +z, a plane with normal +x sweeps from x = -0.6 to x = 0.6.
   const std::string session = f.dir.file("sweep.json");
   auto key = [](double t, double x) {
-    return nlohmann::json{
-        {"time", t},
-        {"interpolation", "linear"},
-        {"camera",
-         {{"q_rot", {0, 0, 0, 1}},
-          {"center", {0, 0, 0}},
-          {"z_eye", 4.5},
-          {"t", {0, 0, 0}},
-          {"view_angle", 30},
-          {"parallel", false}}},
-        {"clip", {{"enabled", true}, {"origin", {x, 0, 0}}, {"normal", {1, 0, 0}}}}};
+    return clipKey(t, 4.5, {x, 0, 0}, {1, 0, 0});
   };
   nlohmann::json s = {{"format", "quatview-session"},
                       {"version", 1},
@@ -306,4 +318,46 @@ TEST(BatchInspect, AKeyedPlaneRoundTripsThroughASessionByteForByte) {
   const auto r = runQuatview({"--batch", "--session", first, "--save-session", second});
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_EQ(readText(second), readText(first));
+}
+
+// Issue 30: a key-framed sweep through a volume renders a solid cut at each
+// frame: from +z, a plane with normal -z (the part above it goes) moves from
+// z = -0.6 to z = 0.6, and the middle of each exported frame shows the
+// colour of the field's value on the plane there (10 x + 5 z at x = 0).
+TEST(BatchInspect, AKeyframedSweepThroughAVolumeShowsTheFieldOnThePlane) {
+  QV_REQUIRE_DISPLAY();
+  Files f;
+  writeTetraBlock(f.dir.file("block.vtu"),
+                  [](double x, double, double z) { return 10 * x + 5 * z; });
+  auto key = [](double t, double z) {
+    return clipKey(t, 6.0, {0, 0, z}, {0, 0, -1});
+  };
+  const nlohmann::json s = {{"format", "quatview-session"},
+                            {"version", 1},
+                            {"cycle", "once"},
+                            {"closed", false},
+                            {"keyframe_spacing", 1.0},
+                            {"meshes",
+                             {{{"name", "block"},
+                               {"path", "block.vtu"},
+                               {"coloring", {{"array", "temperature"}, {"range", {-15, 15}}}}}}},
+                            {"keyframes", {key(0.0, -0.6), key(1.0, 0.6)}}};
+  const std::string session = f.dir.file("sweep.json");
+  writeText(session, s.dump(1));
+  const std::string frames = f.dir.file("frames");
+  const auto r = runQuatview({"--batch", "--session", session, "--size", "800x600", "--fps", "2",
+                              "--export-frames", frames});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const qv::ColormapTable& viridis = *qv::findColormap("viridis");
+  for (int i = 0; i < 3; ++i) {
+    const double z = -0.6 + 0.6 * i;
+    const qv::Rgb want = qv::colormapColor(viridis, (5 * z + 15) / 30);
+    const std::string path = frames + "/frame_0000" + std::to_string(i) + ".png";
+    const Png img = readPng(path);
+    ASSERT_EQ(img.w, W) << path;
+    const unsigned char* mid = img.at(W / 2, H / 2);
+    EXPECT_NEAR(mid[0], 255 * want.r, 10) << path;
+    EXPECT_NEAR(mid[1], 255 * want.g, 10) << path;
+    EXPECT_NEAR(mid[2], 255 * want.b, 10) << path;
+  }
 }
