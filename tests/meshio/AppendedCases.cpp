@@ -60,6 +60,21 @@ std::string voxels(int wordBytes, std::uint64_t firstSize, std::size_t cut,
 
 } // namespace
 
+// A compressed image whose point array has no format attribute but an
+// offset: VTK 9.1 reads it as appended data (fuzz_vti found it asking for
+// 2 GB through such an array, which the checks had taken for ASCII).
+std::string formatlessAppendedImage() {
+  Bytes b;
+  b.text("<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\"><ImageData "
+         "WholeExtent=\"0 2 0 2 0 1\" Origin=\"0 0 0\" Spacing=\"1 1 1\"><Piece Extent=\"0 2 0 "
+         "2 0 1\"><PointData><DataArray type=\"Float64\" Name=\"t\" offset=\"0\"/></PointData>"
+         "</Piece></ImageData><AppendedData encoding=\"raw\">_");
+  b.u32(1).u32(0x80000000u).u32(0x80000000u).u32(10);
+  b.text(std::string(10, 'x') + "</AppendedData></VTKFile>\n");
+  return b.str();
+}
+
 std::string appendedVoxels(std::uint64_t pointsSize) {
   return voxels(4, pointsSize, 0);
 }
@@ -81,6 +96,11 @@ std::vector<HostileCase> appendedRawCases() {
        "raw appended voxels whose Points offset is one past the appended data",
        voxels(4, 144, 0, 4 + 144 + 4 + 64 + 4 + 8 + 4 + 2 + kTail + 1),
        "a binary DataArray's size lies past the end of the file"},
+      {"vti-formatless-appended.vti",
+       "compressed image whose array has an offset and no format (VTK reads it as appended)",
+       formatlessAppendedImage(),
+       "a compressed DataArray's blocks of 2147483648 bytes are more than the file could expand "
+       "to"},
   };
 }
 

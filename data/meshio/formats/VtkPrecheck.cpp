@@ -253,9 +253,15 @@ void checkCompressedHeaders(vtkXMLDataElement* e, const HeaderReader& h, std::in
     std::int64_t pos = -1;
     bool base64 = true;
     const std::string_view src = h.bytes;
-    if (format != nullptr && std::strcmp(format, "binary") == 0) {
+    // As VTK 9.1's reader decides (vtkXMLReader::ReadArrayValues): an
+    // offset means appended data whatever the format says, and anything
+    // but "ascii" inline is binary. (fuzz_vti: an array whose format
+    // attribute was mangled, with an offset, was read as appended data
+    // unchecked and asked for 2 GB.)
+    const bool ascii = format != nullptr && std::strcmp(format, "ascii") == 0;
+    if (c->GetAttribute("offset") == nullptr && !ascii) {
       pos = static_cast<std::int64_t>(inlineAt[k]);
-    } else if (format != nullptr && std::strcmp(format, "appended") == 0) {
+    } else if (c->GetAttribute("offset") != nullptr) {
       long long offset = 0;
       if (appended < 0 || !parseInteger(c->GetAttribute("offset"), offset) || offset < 0 ||
           offset > static_cast<long long>(src.size())) {
