@@ -19,6 +19,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -110,16 +111,49 @@ vtkSmartPointer<vtkDataObject> merge(const std::vector<vtkSmartPointer<vtkDataSe
 // points) is left out.
 vtkSmartPointer<vtkDataObject> withoutRepeatedCells(vtkUnstructuredGrid* grid,
                                                     std::vector<std::string>& warnings) {
-  std::set<std::vector<vtkIdType>> seen;
-  auto keep = vtkSmartPointer<vtkIdList>::New();
-  auto ids = vtkSmartPointer<vtkIdList>::New();
+  // A cell's key: its type and sorted point ids. Cells are sorted by a hash
+  // of the key (16 bytes a cell, where a set of keys cost ~150 bytes), and
+  // only cells of equal hash are compared by their keys.
   const vtkIdType n = grid->GetNumberOfCells();
-  for (vtkIdType c = 0; c < n; ++c) {
+  auto key = [grid, ids = vtkSmartPointer<vtkIdList>::New()](vtkIdType c) {
     grid->GetCellPoints(c, ids);
-    std::vector<vtkIdType> key(ids->begin(), ids->end());
-    std::sort(key.begin(), key.end());
-    key.push_back(grid->GetCellType(c));
-    if (seen.insert(std::move(key)).second) {
+    std::vector<vtkIdType> k(ids->begin(), ids->end());
+    std::sort(k.begin(), k.end());
+    k.push_back(grid->GetCellType(c));
+    return k;
+  };
+  std::vector<std::pair<std::uint64_t, vtkIdType>> hashed(static_cast<std::size_t>(n));
+  for (vtkIdType c = 0; c < n; ++c) {
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a over the key's numbers
+    for (const vtkIdType v : key(c)) {
+      h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ull;
+    }
+    hashed[static_cast<std::size_t>(c)] = {h, c};
+  }
+  std::sort(hashed.begin(), hashed.end());
+  std::vector<bool> repeated(static_cast<std::size_t>(n), false);
+  for (std::size_t i = 0; i < hashed.size();) {
+    std::size_t j = i + 1;
+    while (j < hashed.size() && hashed[j].first == hashed[i].first) {
+      ++j;
+    }
+    // Within a run of equal hashes (cell order kept: the first copy stays).
+    for (std::size_t a = i; a + 1 < j; ++a) {
+      if (repeated[static_cast<std::size_t>(hashed[a].second)]) {
+        continue;
+      }
+      const std::vector<vtkIdType> first = key(hashed[a].second);
+      for (std::size_t b = a + 1; b < j; ++b) {
+        if (key(hashed[b].second) == first) {
+          repeated[static_cast<std::size_t>(hashed[b].second)] = true;
+        }
+      }
+    }
+    i = j;
+  }
+  auto keep = vtkSmartPointer<vtkIdList>::New();
+  for (vtkIdType c = 0; c < n; ++c) {
+    if (!repeated[static_cast<std::size_t>(c)]) {
       keep->InsertNextId(c);
     }
   }
