@@ -38,8 +38,8 @@ public:
   void setClipping(vtkPlaneCollection* planes) override;
 
   // While a drag runs, the cap of a surface above `lodThreshold` triangles
-  // is not made again each frame (a plane move over 1M triangles costs
-  // ~150 ms): it is hidden and made once the drag ends. A volume's cut is
+  // is not made again each frame (a plane move costs ~75 ms at 1M and
+  // ~360 ms at 5M triangles): it is hidden and made once the drag ends. A volume's cut is
   // fast enough to follow every frame (bench_section_cut).
   void setDragging(bool dragging, vtkIdType lodThreshold);
 

@@ -164,8 +164,8 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond);
   }
   // around x around / 2 quads: 1M and 5M triangles.
-  benchmark::RegisterBenchmark("cap/1M/quatview", BM_Cap, 1414)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("cap/5M/quatview", BM_Cap, 3162)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cap/1M/quatview", BM_Cap, 1000)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("cap/5M/quatview", BM_Cap, 2236)->Unit(benchmark::kMillisecond);
   return true;
 }();
 
