@@ -45,6 +45,7 @@ add_library(quatview_fileio STATIC
   fileio/ScratchFile.cpp
   fileio/FileOutBuf.cpp
   fileio/ContainedPath.cpp
+  fileio/FileBytes.cpp
 )
 target_include_directories(quatview_fileio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 quatview_target_options(quatview_fileio)
@@ -131,6 +132,7 @@ add_library(quatview_meshio STATIC
   meshio/MeshFileBytes.cpp
   meshio/MeshWriter.cpp
   meshio/PlyWriter.cpp
+  meshio/VtkXmlBytes.cpp
   meshio/MeshInfo.cpp
   meshio/MeshInfoJson.cpp
   meshio/MeshFormats.cpp
@@ -181,8 +183,7 @@ quatview_target_options(quatview_batch)
 add_library(quatview_paraview STATIC
   paraview/ParaViewExport.cpp
 )
-target_link_libraries(quatview_paraview PUBLIC quatview_scene quatview_session quatview_meshio
-  PRIVATE VTK::IOXML)
+target_link_libraries(quatview_paraview PUBLIC quatview_scene quatview_session quatview_meshio)
 quatview_target_options(quatview_paraview)
 
 # Everything below the rendering, for the layers above.

@@ -92,6 +92,17 @@ SectionCutRepresentation::~SectionCutRepresentation() {
   renderer_->RemoveActor(actor_);
 }
 
+bool SectionCutRepresentation::closedSurface() {
+  // Asked once per mesh, and only once a plane cuts it: not on every
+  // object's first frame in every view.
+  const std::shared_ptr<PolyMesh> mesh = mesh_.lock(); // the scene may have replaced it
+  if (mesh.get() != closedOf_) {
+    closedOf_ = mesh.get();
+    closed_ = mesh != nullptr && isClosed(*mesh);
+  }
+  return closed_;
+}
+
 vtkPolyData* SectionCutRepresentation::cut() const {
   return mapper_->GetInput();
 }
@@ -100,11 +111,8 @@ void SectionCutRepresentation::update(const DrawState& s) {
   const SceneObject& o = s.object;
   volume_ = o.volume.Get();
   surface_ = s.surface;
-  if (o.mesh.get() != closedOf_) {
-    closedOf_ = o.mesh.get();
-    closed_ = closedOf_ != nullptr && isClosed(*o.mesh);
-  }
-  visible_ = o.visible && (volume_ != nullptr || closed_);
+  mesh_ = o.mesh;
+  visible_ = o.visible;
   // The volume is in the file's coordinates; the drawn surface had the
   // baked matrix applied to its vertices: the cut through the volume takes
   // both, the cap of a surface only the placement.
@@ -134,7 +142,7 @@ void SectionCutRepresentation::setDragging(bool dragging, vtkIdType lodThreshold
 }
 
 void SectionCutRepresentation::recut() {
-  if (!visible_ || plane_ == nullptr || (deferCap_ && volume_ == nullptr)) {
+  if (!visible_ || plane_ == nullptr || (volume_ == nullptr && (deferCap_ || !closedSurface()))) {
     actor_->SetVisibility(false);
     return;
   }

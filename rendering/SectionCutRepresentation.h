@@ -16,6 +16,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <memory>
+
 class vtkActor;
 class vtkContourTriangulator;
 class vtkCutter;
@@ -49,6 +51,8 @@ public:
 
 private:
   void recut();
+  // Whether the object's mesh is closed (a cap is then drawn).
+  bool closedSurface();
 
   vtkRenderer* renderer_;
   const SurfaceColoring& coloring_;
@@ -60,6 +64,7 @@ private:
   vtkSmartPointer<vtkMatrix4x4> toWorld_;
   vtkDataSet* volume_ = nullptr;       // the object's (kept alive by the scene)
   vtkPolyData* surface_ = nullptr;     // the view's copy of its surface (ObjectView's)
+  std::weak_ptr<PolyMesh> mesh_;       // the object's, as of the last update
   const PolyMesh* closedOf_ = nullptr; // the mesh `closed_` was found for
   bool closed_ = false;
   vtkPlane* plane_ = nullptr; // the section plane, in world coordinates (SceneRenderer's)

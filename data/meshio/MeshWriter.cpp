@@ -9,6 +9,7 @@
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshSaveError.h"
 #include "meshio/PlyWriter.h"
+#include "meshio/VtkXmlBytes.h"
 
 #include <vtkAppendFilter.h>
 #include <vtkCellData.h>
@@ -16,8 +17,6 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLPolyDataWriter.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
@@ -94,24 +93,13 @@ std::string vtkXmlText(const PolyMesh& mesh, const SaveOptions& options, const F
                                               : pd->GetCellData())
         ->AddArray(a);
   }
-  vtkSmartPointer<vtkXMLWriter> writer;
-  if (grid) {
-    auto toGrid = vtkSmartPointer<vtkAppendFilter>::New();
-    toGrid->SetInputData(pd);
-    toGrid->Update();
-    writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
-    writer->SetInputDataObject(toGrid->GetOutput());
-  } else {
-    writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetInputDataObject(pd);
+  if (!grid) {
+    return vtkXmlBytes(pd);
   }
-  writer->WriteToOutputStringOn();
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() == 0) {
-    return {};
-  }
-  return writer->GetOutputString();
+  auto toGrid = vtkSmartPointer<vtkAppendFilter>::New();
+  toGrid->SetInputData(pd);
+  toGrid->Update();
+  return vtkXmlBytes(toGrid->GetOutput());
 }
 
 void saveChecked(const PolyMesh& mesh, const std::string& path, const SaveOptions& options,

@@ -11,6 +11,7 @@
 #include "meshio/MeshFormats.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
+#include "meshio/VtkXmlBytes.h"
 #include "paraview/RenderSessionScript.h" // generated from render_session.py
 #include "scene/SceneLook.h"
 #include "session/SessionInterpolation.h"
@@ -19,15 +20,8 @@
 #include <vtkCellData.h>
 #include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
-#include <vtkImageData.h>
 #include <vtkPointData.h>
-#include <vtkRectilinearGrid.h>
 #include <vtkSmartPointer.h>
-#include <vtkStructuredGrid.h>
-#include <vtkXMLImageDataWriter.h>
-#include <vtkXMLRectilinearGridWriter.h>
-#include <vtkXMLStructuredGridWriter.h>
-#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
 #include <array>
@@ -390,31 +384,12 @@ bool paraViewColorsTheVolume(const SceneObject& o) {
 }
 
 std::string writeParaViewVolume(vtkDataSet* volume, const std::string& path) {
-  // The type's own writer: vtkXMLDataSetWriter hands the work to one and
-  // does not pass WriteToOutputString on (it wrote an empty string).
-  vtkSmartPointer<vtkXMLWriter> writer;
-  const char* ext = ".vtu";
-  if (vtkImageData::SafeDownCast(volume)) {
-    writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
-    ext = ".vti";
-  } else if (vtkStructuredGrid::SafeDownCast(volume)) {
-    writer = vtkSmartPointer<vtkXMLStructuredGridWriter>::New();
-    ext = ".vts";
-  } else if (vtkRectilinearGrid::SafeDownCast(volume)) {
-    writer = vtkSmartPointer<vtkXMLRectilinearGridWriter>::New();
-    ext = ".vtr";
-  } else {
-    writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
-  }
-  writer->SetInputDataObject(volume);
-  writer->WriteToOutputStringOn();
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  const std::string file = fs::path(path).replace_extension(ext).string();
-  if (writer->Write() == 0 || writer->GetOutputString().empty()) {
+  const std::string file = fs::path(path).replace_extension(vtkXmlExtension(volume)).string();
+  const std::string bytes = vtkXmlBytes(volume);
+  if (bytes.empty()) {
     throw std::runtime_error(file + ": VTK could not write the volume");
   }
-  writeFileAtomically(file, writer->GetOutputString());
+  writeFileAtomically(file, bytes);
   return file;
 }
 

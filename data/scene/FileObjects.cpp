@@ -2,6 +2,7 @@
 #include "scene/FileObjects.h"
 
 #include "fileio/ContainedPath.h"
+#include "fileio/FileBytes.h"
 #include "meshio/MeshFormats.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
@@ -10,7 +11,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 namespace qv {
 namespace fs = std::filesystem;
@@ -25,21 +25,20 @@ std::string readMultiBlock(const std::string& path) {
   if (!fs::is_regular_file(path, ec)) {
     throw MeshLoadError(path, fs::exists(path, ec) ? "is not a regular file" : "no such file");
   }
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec || size == 0) {
-    throw MeshLoadError(path, ec ? "cannot be examined (" + ec.message() + ")" : "is empty");
+  try {
+    const std::uintmax_t size = nonEmptyFileSize(path);
+    if (size > kMaxMultiBlockBytes) {
+      throw MeshLoadError(path, "is a multiblock file of " + std::to_string(size) +
+                                    " bytes; quatview reads those up to " +
+                                    std::to_string(kMaxMultiBlockBytes) + " bytes");
+    }
+    std::ifstream in = openForReading(path);
+    return readBytes(in, size, path);
+  } catch (const MeshLoadError&) {
+    throw;
+  } catch (const FileError& e) {
+    throw MeshLoadError(e.file(), e.problem());
   }
-  if (size > kMaxMultiBlockBytes) {
-    throw MeshLoadError(path, "is a multiblock file of " + std::to_string(size) +
-                                  " bytes; quatview reads those up to " +
-                                  std::to_string(kMaxMultiBlockBytes) + " bytes");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() != size) {
-    throw MeshLoadError(path, "could not be read completely (it changed while loading?)");
-  }
-  return bytes;
 }
 
 } // namespace

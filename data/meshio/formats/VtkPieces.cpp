@@ -2,6 +2,7 @@
 #include "meshio/formats/VtkPieces.h"
 
 #include "fileio/ContainedPath.h"
+#include "fileio/FileBytes.h"
 #include "meshio/formats/TextScan.h"
 #include "meshio/formats/VtkCollections.h"
 #include "meshio/formats/VtkMessageCapture.h"
@@ -20,26 +21,12 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <set>
 #include <vector>
 
 namespace qv {
 namespace {
-
-std::string readPiece(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.eof() && in.fail()) {
-    throw MeshFormatError("cannot be read");
-  }
-  if (bytes.empty()) {
-    throw MeshFormatError("is empty");
-  }
-  return bytes;
-}
 
 // "name" of every array of one kind (point or cell data) in a dataset.
 std::set<std::string> arrayNames(vtkFieldData* data) {
@@ -199,7 +186,13 @@ MeshFileScan parseVtkParallel(std::string_view bytes, const std::string& ext,
     MeshFileScan pieceScan;
     vtkSmartPointer<vtkDataObject> data;
     try {
-      data = readVtkDataObject(readPiece(file), serial, pieceScan);
+      std::string bytes;
+      try {
+        bytes = readFileBytes(file);
+      } catch (const FileError& e) {
+        throw MeshFormatError(e.problem());
+      }
+      data = readVtkDataObject(bytes, serial, pieceScan);
       checkVtkDataObject(data); // before the merge walks its cells
     } catch (const MeshFormatError& e) {
       throw MeshFormatError(where + ": " + e.what());
