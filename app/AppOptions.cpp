@@ -126,6 +126,12 @@ ViewOptions AppOptions::viewOptions(ViewOptions base) const {
   if (rotationStep > 0.0) {
     base.rotationStep = rotationStep;
   }
+  if (featureAngle >= 0.0) {
+    base.featureAngle = featureAngle;
+  }
+  if (edges) {
+    base.edges = *edges;
+  }
   return base;
 }
 
@@ -209,6 +215,16 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption rotationStep(QStringLiteral("rotation-step"),
                                         QStringLiteral("Degrees an arrow key turns (default 15)."),
                                         QStringLiteral("DEG"));
+  const QCommandLineOption featureAngle(
+      QStringLiteral("feature-angle"),
+      QStringLiteral("Split normals where faces meet sharper than DEG degrees (default 30;\n"
+                     "180: smooth everywhere). Normals a file brings are kept."),
+      QStringLiteral("DEG"));
+  const QCommandLineOption edges(
+      QStringLiteral("edges"),
+      QStringLiteral("Draw edges as lines: none (the default), feature (creases, boundaries)\n"
+                     "or all."),
+      QStringLiteral("WHICH"));
   const QCommandLineOption grid(QStringLiteral("grid"),
                                 QStringLiteral("Show the ground grid under the objects."));
   const QCommandLineOption background(
@@ -271,7 +287,7 @@ AppOptions parseCommandLine(const QStringList& arguments) {
         &shot,        &dump,        &session,  &frames,    &video,      &fps,          &time,
         &saveSession, &saveMeshOpt, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,
         &background,  &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy,
-        &component,   &colormap,    &range,    &logScale,  &scalarBar}) {
+        &component,   &colormap,    &range,    &logScale,  &scalarBar,  &featureAngle, &edges}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -352,6 +368,17 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   }
   number(rotationStep, "rotation-step", 0.01, o.rotationStep);
   number(orbit, "orbit", 0.01, o.orbit);
+  number(featureAngle, "feature-angle", 0.0, o.featureAngle);
+  if (o.featureAngle > 180.0 && o.error.isEmpty()) {
+    o.error = QStringLiteral("--feature-angle must be at most 180");
+  }
+  if (parser.isSet(edges)) {
+    o.edges = parseEdgeDisplay(parser.value(edges).toStdString());
+    if (!o.edges && o.error.isEmpty()) {
+      o.error =
+          QStringLiteral("--edges wants none, feature or all, got '%1'").arg(parser.value(edges));
+    }
+  }
   if (o.rotationStep > 180.0 && o.error.isEmpty()) {
     o.error = QStringLiteral("--rotation-step must be at most 180");
   }

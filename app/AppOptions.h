@@ -47,6 +47,8 @@ struct AppOptions {
   double fps = 0.0;                     // --fps N (0: the session's own)
   double time = -1.0;                   // --time T (negative: not given)
   std::optional<SectionPlane> clip;     // --clip X,Y,Z,NX,NY,NZ
+  double featureAngle = -1.0;           // --feature-angle DEG (negative: as saved, 30 by default)
+  std::optional<EdgeDisplay> edges;     // --edges none|feature|all
   // --color-by NAME with --component, --colormap, --range, --log and
   // --scalar-bar: every mesh opened from the command line is coloured so.
   std::optional<Coloring> coloring;
@@ -54,8 +56,8 @@ struct AppOptions {
   QString error; // non-empty: a bad option; print it and exit non-zero
 
   // `base` (the saved view options, or the defaults in batch) with what the
-  // command line says: --grid, --background, --projection, --rotation and
-  // --rotation-step win.
+  // command line says: --grid, --background, --projection, --rotation,
+  // --rotation-step, --feature-angle and --edges win.
   ViewOptions viewOptions(ViewOptions base) const;
 
   bool wantsOutputs() const {

@@ -91,6 +91,7 @@ set(vtk_data VTK::CommonCore VTK::CommonDataModel)
 add_library(quatview_mesh STATIC
   mesh/Mesh.cpp
   mesh/FlatNormals.cpp
+  mesh/FeatureNormals.cpp
   mesh/VertexClustering.cpp
   mesh/MeshBridge.cpp
   mesh/MeshTransform.cpp

@@ -59,7 +59,7 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
     const double d = glm::length(Vec3(p[0], p[1], p[2]) - r.local);
     if (d < best) {
       best = d;
-      r.vertex = cell->GetPointId(k);
+      r.vertex = actors.sourcePoint(i, cell->GetPointId(k)); // a crease's copy: its vertex
     }
   }
   vtkPointData* pd = poly->GetPointData();
@@ -109,7 +109,7 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
     ProbeValue v{f->name, point, std::vector<double>(comps, 0.0)};
     if (point) {
       for (vtkIdType k = 0; k < n; ++k) {
-        const auto id = static_cast<std::size_t>(cell->GetPointId(k));
+        const auto id = static_cast<std::size_t>(actors.sourcePoint(i, cell->GetPointId(k)));
         for (std::size_t c = 0; c < comps && id < f->tuples(); ++c) {
           v.components[c] += weights[static_cast<std::size_t>(k)] * f->at(id, static_cast<int>(c));
         }

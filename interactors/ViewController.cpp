@@ -160,9 +160,14 @@ void ViewController::applyViewOptions(const ViewOptions& o, bool projectionToo) 
   sceneRenderer_->setLodThreshold(o.levelOfDetail ? SceneRenderer::kDefaultLodThreshold : 0);
   sceneRenderer_->setGridVisible(o.grid);
   sceneRenderer_->setBackground(o.background.bottom, o.background.top);
+  sceneRenderer_->setFeatures(scene_, o.featureAngle, o.edges);
   if (projectionToo && style_->GetCameraState().parallel != o.parallel) {
     style_->SetParallelProjection(o.parallel);
   }
+}
+
+bool ViewController::takeReadySplits() {
+  return scene_ != nullptr && sceneRenderer_->takeReadySplits(*scene_);
 }
 
 void ViewController::resetView() {

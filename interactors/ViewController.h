@@ -46,6 +46,9 @@ public:
   void syncScene(Scene& scene);
   void updateObject(std::size_t index);
   void resetView();
+  // Draws the surfaces a worker finished splitting at the feature angle
+  // (SceneRenderer::takeReadySplits): true when one was (render the view).
+  bool takeReadySplits();
 
   ObjectMode& objectMode() const { return *objectMode_; }
   // c, Shift+C, m and v: the section plane, measurements and the probe.

@@ -7,11 +7,13 @@
 add_library(quatview_rendering STATIC
   SceneRenderer.cpp
   ObjectView.cpp
+  FeatureSurface.cpp
   SurfaceRepresentation.cpp
   SectionCutRepresentation.cpp
   LodProxyRepresentation.cpp
   PointSampleRepresentation.cpp
   GuideRepresentation.cpp
+  EdgeLinesRepresentation.cpp
   GroundGrid.cpp
   LevelOfDetail.cpp
   SurfaceColoring.cpp

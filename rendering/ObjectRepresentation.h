@@ -9,6 +9,9 @@
 // (Not DisplayStyle's Representation, the style a user picks for a surface.)
 #include "scene/SceneObject.h"
 
+#include <cstdint>
+#include <vector>
+
 class vtkMatrix4x4;
 class vtkPlaneCollection;
 class vtkPolyData;
@@ -20,6 +23,12 @@ struct DrawState {
   const SceneObject& object;
   vtkPolyData* surface;    // this view's copy of the object's surface (ObjectView)
   vtkMatrix4x4* placement; // its world matrix times its preview
+  // The surface's points past the object's vertices repeat these vertices
+  // (normals split at creases: FeatureSurface.h); empty when none do.
+  const std::vector<std::uint32_t>& copies;
+  // The feature edges to draw as lines, or null (View > Show Edges).
+  vtkPolyData* featureEdges = nullptr;
+  bool allEdges = false; // every edge drawn on the surface
 };
 
 class ObjectRepresentation {

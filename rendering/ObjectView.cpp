@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ObjectView.h"
 
+#include "EdgeLinesRepresentation.h"
 #include "GuideRepresentation.h"
 #include "LevelOfDetail.h"
 #include "LodProxyRepresentation.h"
@@ -20,11 +21,10 @@
 namespace qv {
 
 ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty* inside)
-    : id_(o.id), source_(o.polyData), surface_(vtkSmartPointer<vtkPolyData>::New()) {
-  surface_->ShallowCopy(source_);
-  copiedAt_ = source_->GetMTime();
-  auto surface =
-      std::make_unique<SurfaceRepresentation>(renderer, surface_, o.colorsFromFile, inside);
+    : id_(o.id), source_(o.polyData) {
+  features_.update(source_, kSmoothFeatureAngle, o.normalsFromFile, false); // as the scene has it
+  auto surface = std::make_unique<SurfaceRepresentation>(renderer, features_.surface(),
+                                                         o.colorsFromFile, inside);
   auto proxy = std::make_unique<LodProxyRepresentation>();
   auto sample = std::make_unique<PointSampleRepresentation>();
   surfaceRep_ = surface.get();
@@ -41,16 +41,15 @@ ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty*
       std::make_unique<GuideRepresentation>(renderer, GuideRepresentation::Kind::Normals));
   representations_.push_back(
       std::make_unique<GuideRepresentation>(renderer, GuideRepresentation::Kind::Bounds));
+  representations_.push_back(std::make_unique<EdgeLinesRepresentation>(renderer));
 }
 
 ObjectView::~ObjectView() = default;
 
-void ObjectView::update(const SceneObject& o) {
-  if (source_->GetMTime() != copiedAt_) {
-    // The scene changed the surface (a bake moved its points and replaced
-    // its normals): the copy takes its arrays again, the colouring its values.
-    surface_->ShallowCopy(source_);
-    copiedAt_ = source_->GetMTime();
+void ObjectView::update(const SceneObject& o, const FeatureSettings& f) {
+  if (features_.update(source_, f.angle, o.normalsFromFile, f.background)) {
+    // A new copy (the scene changed the surface, a bake moved its points,
+    // or another angle): the colouring takes its values again.
     surfaceRep_->forgetColoring();
   }
   double m[16];
@@ -58,11 +57,24 @@ void ObjectView::update(const SceneObject& o) {
   auto placement = vtkSmartPointer<vtkMatrix4x4>::New();
   placement->DeepCopy(m);
   clipped_ = o.clipped;
-  const DrawState state{o, surface_, placement};
+  const DrawState state{o,
+                        surface(),
+                        placement,
+                        features_.copies(),
+                        f.edges == EdgeDisplay::Feature ? features_.featureEdges() : nullptr,
+                        f.edges == EdgeDisplay::All};
   for (auto& r : representations_) {
     r->update(state);
   }
   applyClipping();
+}
+
+bool ObjectView::takeSplitIfReady() {
+  if (!features_.takeIfReady()) {
+    return false;
+  }
+  surfaceRep_->forgetColoring();
+  return true;
 }
 
 void ObjectView::setClipping(vtkPlaneCollection* planes) {
@@ -78,12 +90,13 @@ void ObjectView::applyClipping() {
 }
 
 bool ObjectView::wantsProxy(const LodSettings& lod) const {
-  return lod.threshold > 0 && visible() && drawnTriangles(surface_) > lod.threshold;
+  return lod.threshold > 0 && visible() && drawnTriangles(surface()) > lod.threshold;
 }
 
 void ObjectView::prepareProxy(const LodSettings& lod) {
-  if (wantsProxy(lod)) {
-    proxy_->prepare(surface_, surfaceRep_->coloring(), lod.budget);
+  // Not of the smooth copy a split on its way replaces.
+  if (wantsProxy(lod) && !features_.pending()) {
+    proxy_->prepare(surface(), surfaceRep_->coloring(), lod.budget);
   }
 }
 
@@ -95,23 +108,23 @@ void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
   cut_->setDragging(dragging, lod.threshold);
   bool on = dragging && wantsProxy(lod);
   bool sample = false; // the point sample, while the proxy is made
-  if (on && !proxy_->freshFor(surface_) && proxy_->buildingFor(surface_)) {
+  if (on && !proxy_->freshFor(surface()) && proxy_->buildingFor(surface())) {
     // Made in the background: taken when ready; until then this drag draws
     // a point sample rather than wait (or draw full frames).
     if (!proxy_->takeIfReady()) {
       on = false;
       sample = true;
     }
-  } else if (on && !proxy_->freshFor(surface_) && lod.background) {
-    proxy_->prepare(surface_, surfaceRep_->coloring(), lod.budget); // used from a later drag
+  } else if (on && !proxy_->freshFor(surface()) && lod.background) {
+    proxy_->prepare(surface(), surfaceRep_->coloring(), lod.budget); // used from a later drag
     on = false;
     sample = true;
   }
-  if (on && !proxy_->freshFor(surface_)) {
-    proxy_->make(surface_, surfaceRep_->coloring(), lod.budget);
+  if (on && !proxy_->freshFor(surface())) {
+    proxy_->make(surface(), surfaceRep_->coloring(), lod.budget);
   }
   // A quarter of the proxy's budget: llvmpipe draws a point as a quad.
-  vtkMapper* sampleMapper = sample ? sample_->mapperFor(surface_, lod.budget / 4) : nullptr;
+  vtkMapper* sampleMapper = sample ? sample_->mapperFor(surface(), lod.budget / 4) : nullptr;
   vtkMapper* proxyMapper = proxy_->mapper(surfaceRep_->coloring());
   // The mappers (full, proxy, point sample) are swapped on the actor: each
   // keeps its uploaded buffers, so the frame after a release does not upload

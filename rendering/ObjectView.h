@@ -6,7 +6,9 @@
 // the list of representations drawn from it (ObjectRepresentation.h).
 // SceneRenderer keeps one per object; which stand-in a drag draws is decided
 // here.
+#include "FeatureSurface.h"
 #include "ObjectRepresentation.h"
+#include "view/ViewOptions.h"
 
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -34,6 +36,14 @@ struct LodSettings {
   bool background = false; // proxies are made on a worker after a frame (the window's views)
 };
 
+// How a view shades and outlines surfaces (SceneRenderer's settings, from
+// ViewOptions): the feature angle normals are split at, and the edges drawn.
+struct FeatureSettings {
+  double angle = kDefaultFeatureAngle;
+  EdgeDisplay edges = EdgeDisplay::None;
+  bool background = false; // big surfaces are split on a worker (the window's views)
+};
+
 class ObjectView {
 public:
   ObjectView(vtkRenderer* renderer, const SceneObject& object, vtkProperty* inside);
@@ -44,12 +54,19 @@ public:
   ObjectId id() const { return id_; }
   // The scene's polydata this view draws a copy of.
   vtkPolyData* source() const { return source_; }
-  // This view's copy of it: what the full surface draws.
-  vtkPolyData* surface() const { return surface_; }
+  // This view's copy of it: what the full surface draws, its normals split
+  // at the feature angle (FeatureSurface.h).
+  vtkPolyData* surface() const { return features_.surface(); }
+  // The object's vertex drawn as point `id` of surface().
+  vtkIdType sourcePoint(vtkIdType id) const { return features_.sourcePoint(id); }
 
   // Follows the object (placement, look, colouring, guides); its polydata
   // must be source().
-  void update(const SceneObject& object);
+  void update(const SceneObject& object, const FeatureSettings& features);
+  // A split made on a worker is drawn from now on: true when it was taken
+  // (the caller updates the object again, its colouring takes the copies).
+  bool takeSplitIfReady();
+  bool splitPending() const { return features_.pending(); }
   // The section plane's planes (null: off); the object's own flag (as of
   // its last update) says whether they cut it.
   void setClipping(vtkPlaneCollection* planes);
@@ -76,8 +93,7 @@ private:
 
   ObjectId id_;
   vtkSmartPointer<vtkPolyData> source_;
-  vtkSmartPointer<vtkPolyData> surface_;
-  vtkMTimeType copiedAt_ = 0; // the source's MTime surface_ was copied at
+  FeatureSurface features_;
   bool clipped_ = true;
   vtkPlaneCollection* planes_ = nullptr;
   std::vector<std::unique_ptr<ObjectRepresentation>> representations_;

@@ -46,6 +46,48 @@ LodSettings SceneRenderer::lod() const {
   return {lodThreshold_, lodBudget_, afterRender_ != nullptr};
 }
 
+FeatureSettings SceneRenderer::features() const {
+  FeatureSettings f = features_;
+  f.background = afterRender_ != nullptr;
+  return f;
+}
+
+void SceneRenderer::setFeatures(const Scene* scene, double degrees, EdgeDisplay edges) {
+  if (degrees == features_.angle && edges == features_.edges) {
+    return;
+  }
+  features_.angle = degrees;
+  features_.edges = edges;
+  if (scene != nullptr) {
+    for (std::size_t i = 0; i < objects_.size() && i < scene->size(); ++i) {
+      updateObject(*scene, i);
+    }
+  }
+}
+
+bool SceneRenderer::splitsPending() const {
+  return std::any_of(objects_.begin(), objects_.end(),
+                     [](const auto& v) { return v->splitPending(); });
+}
+
+bool SceneRenderer::takeReadySplits(const Scene& scene) {
+  bool any = false;
+  for (std::size_t i = 0; i < objects_.size() && i < scene.size(); ++i) {
+    if (objects_[i]->id() == scene.at(i).id && objects_[i]->takeSplitIfReady()) {
+      updateObject(scene, i);
+      any = true;
+    }
+  }
+  if (any) {
+    setInteracting(interacting_); // a drag under way draws the new copy's stand-ins
+  }
+  return any;
+}
+
+vtkIdType SceneRenderer::sourcePoint(std::size_t index, vtkIdType id) const {
+  return index < objects_.size() ? objects_[index]->sourcePoint(id) : id;
+}
+
 void SceneRenderer::sync(const Scene& scene) {
   // Objects are matched by id, so removing one keeps the others' actors.
   std::vector<std::unique_ptr<ObjectView>> next;
@@ -120,7 +162,7 @@ void SceneRenderer::updateObject(const Scene& scene, std::size_t index) {
     v = std::make_unique<ObjectView>(renderer_, o, inside_);
     v->setClipping(clipOn_ ? clipPlanes_.Get() : nullptr);
   }
-  v->update(o);
+  v->update(o, features());
   if (v->colorBarMayHaveChanged()) {
     updateScalarBar(scene);
   }

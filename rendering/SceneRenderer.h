@@ -103,6 +103,20 @@ public:
   // own cells).
   bool drawsSurface(std::size_t index) const;
 
+  // Normals split where faces meet sharper than `degrees` (180: smooth),
+  // and which edges are drawn as lines; every object follows at once.
+  void setFeatures(const Scene* scene, double degrees, EdgeDisplay edges);
+  double featureAngle() const { return features_.angle; }
+  EdgeDisplay edgeDisplay() const { return features_.edges; }
+  // The window's views split big surfaces on a worker (with the background
+  // proxies): pending until taken. Taking redraws the objects whose split is
+  // done; true when one was (the caller renders).
+  bool splitsPending() const;
+  bool takeReadySplits(const Scene& scene);
+  // The object's vertex that point `id` of surface(index) draws (a crease
+  // vertex has copies past the vertex count).
+  vtkIdType sourcePoint(std::size_t index, vtkIdType id) const;
+
   // A ground grid under the visible objects: their world bounds' footprint
   // in the plane y = lowest y, 20 cells a side. It follows the objects on
   // sync() and counts for neither framing nor picking.
@@ -118,6 +132,7 @@ public:
 
 private:
   LodSettings lod() const;
+  FeatureSettings features() const;
   void updateScalarBar(const Scene& scene);
 
   vtkRenderer* renderer_;
@@ -125,6 +140,7 @@ private:
   bool interacting_ = false;
   vtkIdType lodThreshold_ = kDefaultLodThreshold;
   vtkIdType lodBudget_ = kDefaultLodBudget;
+  FeatureSettings features_;
   vtkSmartPointer<vtkCallbackCommand> afterRender_; // set while proxies are made in the background
   vtkSmartPointer<vtkPlane> clipPlane_;
   vtkSmartPointer<vtkPlaneCollection> clipPlanes_;

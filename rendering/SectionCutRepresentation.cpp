@@ -110,7 +110,9 @@ vtkPolyData* SectionCutRepresentation::cut() const {
 void SectionCutRepresentation::update(const DrawState& s) {
   const SceneObject& o = s.object;
   volume_ = o.volume.Get();
-  surface_ = s.surface;
+  // The scene's surface, not the view's copy: a cap cuts closed loops, which
+  // the copies of crease vertices would open.
+  surface_ = o.polyData.Get();
   mesh_ = o.mesh;
   visible_ = o.visible;
   // The volume is in the file's coordinates; the drawn surface had the

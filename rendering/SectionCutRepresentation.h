@@ -63,7 +63,7 @@ private:
   vtkSmartPointer<vtkPlane> local_; // the section plane in the volume's coordinates
   vtkSmartPointer<vtkMatrix4x4> toWorld_;
   vtkDataSet* volume_ = nullptr;       // the object's (kept alive by the scene)
-  vtkPolyData* surface_ = nullptr;     // the view's copy of its surface (ObjectView's)
+  vtkPolyData* surface_ = nullptr;     // the scene's surface (the cap cuts it)
   std::weak_ptr<PolyMesh> mesh_;       // the object's, as of the last update
   const PolyMesh* closedOf_ = nullptr; // the mesh `closed_` was found for
   bool closed_ = false;

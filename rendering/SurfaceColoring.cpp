@@ -104,7 +104,8 @@ void SurfaceColoring::forget() {
   values_ = nullptr;
 }
 
-void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn, vtkMapper* mapper) {
+void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn,
+                            const std::vector<std::uint32_t>& copies, vtkMapper* mapper) {
   const FieldArray* f = o.colorField.get();
   const bool point = f != nullptr && f->association == FieldAssociation::Point;
   const std::size_t expected = f == nullptr ? 0 : point ? o.mesh->n_vertices() : o.mesh->n_faces();
@@ -126,11 +127,14 @@ void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn, vtkMapper*
     removeValues();
     values_ = vtkSmartPointer<vtkFloatArray>::New();
     values_->SetName(kArrayName);
-    values_->SetNumberOfTuples(static_cast<vtkIdType>(expected));
+    // A point field's values for the copies of crease vertices too.
+    const std::size_t tuples = expected + (point ? copies.size() : 0);
+    values_->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
     float* out = values_->GetPointer(0);
     nonFinite_ = false;
-    for (std::size_t i = 0; i < expected; ++i) {
-      out[i] = static_cast<float>(fieldValue(*f, i, o.coloring.component));
+    for (std::size_t i = 0; i < tuples; ++i) {
+      const std::size_t of = i < expected ? i : copies[i - expected];
+      out[i] = static_cast<float>(fieldValue(*f, of, o.coloring.component));
       nonFinite_ = nonFinite_ || !std::isfinite(out[i]);
     }
     (point ? static_cast<vtkFieldData*>(drawn->GetPointData()) : drawn->GetCellData())

@@ -12,7 +12,9 @@
 
 #include <vtkSmartPointer.h>
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 class vtkColorTransferFunction;
 class vtkFloatArray;
@@ -33,9 +35,11 @@ public:
   SurfaceColoring(const SurfaceColoring&) = delete;
   SurfaceColoring& operator=(const SurfaceColoring&) = delete;
 
-  // Colours `mapper`, which draws `drawn` (the view's copy of o.polyData),
-  // by o.coloring, or gives it back its plain look when the colouring is off.
-  void apply(const SceneObject& o, vtkPolyData* drawn, vtkMapper* mapper);
+  // Colours `mapper`, which draws `drawn` (the view's copy of o.polyData,
+  // whose points past the mesh's vertices repeat `copies`), by o.coloring,
+  // or gives it back its plain look when the colouring is off.
+  void apply(const SceneObject& o, vtkPolyData* drawn, const std::vector<std::uint32_t>& copies,
+             vtkMapper* mapper);
   // `drawn` was copied afresh from the object (its arrays replaced): the
   // values are added again on the next apply().
   void forget();

@@ -86,11 +86,11 @@ void SurfaceRepresentation::update(const DrawState& s) {
   p->SetRepresentation(style.representation == Representation::Wireframe ? VTK_WIREFRAME
                        : style.representation == Representation::Points  ? VTK_POINTS
                                                                          : VTK_SURFACE);
-  p->SetEdgeVisibility(style.representation == Representation::SurfaceWithEdges);
+  p->SetEdgeVisibility(style.representation == Representation::SurfaceWithEdges || s.allEdges);
   p->SetEdgeColor(0.15, 0.15, 0.18);
   p->SetPointSize(3.0);
   const bool wasColored = coloring_->active();
-  coloring_->apply(o, s.surface, full_);
+  coloring_->apply(o, s.surface, s.copies, full_);
   // Coloured by a field, a surface facing the light shows the map's own
   // colour (ambient + diffuse = 1, no highlight washing it out), as in
   // ParaView; solid surfaces keep their highlight.

@@ -20,6 +20,7 @@
 #include <vtkTextProperty.h>
 
 #include <QEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -33,7 +34,8 @@ QString RenderView::shortcutsText() {
 RenderView::RenderView(QWidget* parent)
     : QFrame(parent), widget_(new QVTKOpenGLNativeWidget(this)),
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
-      observer_(vtkSmartPointer<vtkCallbackCommand>::New()) {
+      observer_(vtkSmartPointer<vtkCallbackCommand>::New()), splitPoll_(new QTimer(this)),
+      afterRender_(vtkSmartPointer<vtkCallbackCommand>::New()) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(widget_);
@@ -46,6 +48,27 @@ RenderView::RenderView(QWidget* parent)
   controller_->attach(window_->GetInteractor());
   // A person's first drag should not wait for the level-of-detail proxy.
   controller_->sceneRenderer().setBackgroundProxies(true);
+
+  // A big surface is drawn smooth first and split at the feature angle on a
+  // worker (FeatureSurface.h): after a frame that left one pending, look for
+  // it every 50 ms and draw it when it is done.
+  splitPoll_->setInterval(50);
+  connect(splitPoll_, &QTimer::timeout, this, [this] {
+    if (controller_->takeReadySplits()) {
+      render();
+    }
+    if (!controller_->sceneRenderer().splitsPending()) {
+      splitPoll_->stop();
+    }
+  });
+  afterRender_->SetClientData(this);
+  afterRender_->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+    auto* view = static_cast<RenderView*>(self);
+    if (!view->splitPoll_->isActive() && view->controller_->sceneRenderer().splitsPending()) {
+      view->splitPoll_->start();
+    }
+  });
+  window_->AddObserver(vtkCommand::EndEvent, afterRender_);
 
   observer_->SetClientData(this);
   observer_->SetCallback(&RenderView::onStyleEvent);
@@ -87,6 +110,7 @@ RenderView::RenderView(QWidget* parent)
 }
 
 RenderView::~RenderView() {
+  window_->RemoveObserver(afterRender_);
   controller_->style()->RemoveObserver(observer_);
   controller_->style()->GetCommands().remove("add_keyframe");
   controller_->style()->GetCommands().remove("toggle_help");

@@ -9,6 +9,7 @@
 
 #include <memory>
 
+class QTimer;
 class QVTKOpenGLNativeWidget;
 class vtkCallbackCommand;
 class vtkGenericOpenGLRenderWindow;
@@ -67,6 +68,9 @@ private:
   vtkSmartPointer<vtkCallbackCommand> observer_;
   vtkSmartPointer<vtkOrientationMarkerWidget> marker_;
   vtkSmartPointer<vtkTextActor> help_;
+  // Polls, while a surface is split on a worker, for the split to draw.
+  QTimer* splitPoll_;
+  vtkSmartPointer<vtkCallbackCommand> afterRender_;
   bool active_ = false;
 };
 

@@ -115,6 +115,36 @@ void ViewActions::populate(QMenu* menu) {
   connect(style, &QMenu::aboutToShow, this, &ViewActions::syncDisplayStyle);
   syncDisplayStyle();
 
+  // Every view, every surface: where normals split, which edges are lines.
+  menu->addAction(tr("Feature &Angle..."), this, [this] {
+    bool ok = false;
+    const double angle =
+        QInputDialog::getDouble(nullptr, tr("Feature Angle"),
+                                tr("Faces meeting sharper than this many degrees are shaded apart\n"
+                                   "(creases stay sharp; 180: smooth everywhere):"),
+                                options_.featureAngle, 0.0, 180.0, 1, &ok);
+    if (ok) {
+      options_.featureAngle = angle;
+      applyToViews();
+    }
+  });
+  QMenu* edges = menu->addMenu(tr("Show &Edges"));
+  edges_ = new QActionGroup(this);
+  const std::pair<const char*, EdgeDisplay> edgeKinds[] = {{"&None", EdgeDisplay::None},
+                                                           {"&Feature Edges", EdgeDisplay::Feature},
+                                                           {"&All Edges", EdgeDisplay::All}};
+  for (const auto& [label, kind] : edgeKinds) {
+    const EdgeDisplay k = kind;
+    QAction* a = edges->addAction(tr(label), this, [this, k] {
+      options_.edges = k;
+      applyToViews();
+    });
+    a->setCheckable(true);
+    a->setChecked(k == options_.edges);
+    a->setData(static_cast<int>(k));
+    edges_->addAction(a);
+  }
+
   QMenu* rotation = menu->addMenu(tr("&Rotation Mode"));
   rotationModes_ = new QActionGroup(this);
   const std::pair<const char*, RotationMode> modes[] = {
@@ -243,8 +273,20 @@ void ViewActions::setOptions(const ViewOptions& options) {
   if (QAction* a = rotationModeAction(options.rotation)) {
     a->setChecked(true);
   }
+  if (QAction* a = edgeAction(options.edges)) {
+    a->setChecked(true);
+  }
   syncBackground();
   applyToViews(true); // and the projection
+}
+
+QAction* ViewActions::edgeAction(EdgeDisplay edges) const {
+  for (QAction* a : edges_ ? edges_->actions() : QList<QAction*>{}) {
+    if (a->data().toInt() == static_cast<int>(edges)) {
+      return a;
+    }
+  }
+  return nullptr;
 }
 
 QString ViewActions::background() const {
@@ -342,6 +384,11 @@ void ViewActions::readSettings(const QSettings& settings) {
                    .value_or(RotationMode::Incremental);
   o.rotationStep =
       std::clamp(settings.value(QStringLiteral("view/rotationStep"), 15.0).toDouble(), 0.01, 180.0);
+  o.featureAngle = std::clamp(
+      settings.value(QStringLiteral("view/featureAngle"), kDefaultFeatureAngle).toDouble(), 0.0,
+      kSmoothFeatureAngle);
+  o.edges = parseEdgeDisplay(settings.value(QStringLiteral("view/edges")).toString().toStdString())
+                .value_or(EdgeDisplay::None);
   o.axes = options_.axes; // not kept between runs
   linkAction()->setChecked(settings.value(QStringLiteral("view/linked"), true).toBool());
   setOptions(o);
@@ -356,6 +403,8 @@ void ViewActions::writeSettings(QSettings& settings) const {
   settings.setValue(QStringLiteral("view/rotationMode"),
                     QString::fromStdString(rotationModeName(options_.rotation)));
   settings.setValue(QStringLiteral("view/rotationStep"), options_.rotationStep);
+  settings.setValue(QStringLiteral("view/featureAngle"), options_.featureAngle);
+  settings.setValue(QStringLiteral("view/edges"), QString(edgeDisplayName(options_.edges)));
 }
 
 } // namespace qv

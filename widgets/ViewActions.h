@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The View menu: layout, camera linking, reset and presets, projection,
-// display style of the current object, spin, level of detail, grid,
-// background, orientation axes. Acts on the
+// display style of the current object, feature angle and edges, spin, level
+// of detail, grid, background, orientation axes. Acts on the
 // active view (and the current object for display styles).
 #include "math/NavigationMath.h"
 #include "view/ViewOptions.h"
@@ -60,6 +60,9 @@ public:
   double rotationStep() const { return options_.rotationStep; }
   void setRotationStep(double degrees);
 
+  // View > Show Edges' item for `edges` (null before populate()).
+  QAction* edgeAction(EdgeDisplay edges) const;
+
   // Ticks Display Style after the current object (its representation,
   // shading, normals and box).
   void syncDisplayStyle();
@@ -98,6 +101,7 @@ private:
   QAction* normals_ = nullptr;
   QAction* bounds_ = nullptr;
   QActionGroup* rotationModes_ = nullptr;
+  QActionGroup* edges_ = nullptr;
   ViewOptions options_;
 };
 

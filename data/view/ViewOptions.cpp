@@ -104,4 +104,25 @@ std::string backgroundName(const Background& b) {
   return name;
 }
 
+std::optional<EdgeDisplay> parseEdgeDisplay(std::string_view text) {
+  for (EdgeDisplay e : {EdgeDisplay::None, EdgeDisplay::Feature, EdgeDisplay::All}) {
+    if (text == edgeDisplayName(e)) {
+      return e;
+    }
+  }
+  return std::nullopt;
+}
+
+const char* edgeDisplayName(EdgeDisplay e) {
+  switch (e) {
+  case EdgeDisplay::Feature:
+    return "feature";
+  case EdgeDisplay::All:
+    return "all";
+  case EdgeDisplay::None:
+    break;
+  }
+  return "none";
+}
+
 } // namespace qv

@@ -9,6 +9,7 @@
 // ViewController::applyViewOptions.
 #include "math/MathTypes.h"
 #include "math/NavigationMath.h"
+#include "mesh/FeatureNormals.h"
 #include "scene/SceneLook.h"
 
 #include <optional>
@@ -25,6 +26,11 @@ struct Background {
   bool operator!=(const Background& o) const { return !(*this == o); }
 };
 
+// Which edges are drawn as lines over every surface (View > Show Edges):
+// none, the feature edges (creases sharper than the feature angle, open
+// boundaries, non-manifold edges) or all of them.
+enum class EdgeDisplay { None, Feature, All };
+
 struct ViewOptions {
   bool grid = false;
   Background background;
@@ -34,11 +40,16 @@ struct ViewOptions {
   bool spin = true;           // a drag released while moving keeps turning
   bool levelOfDetail = true;  // big meshes are drawn with a proxy while dragging
   bool axes = true;           // the orientation axes in a corner (the window's views)
+  // Normals are split where faces meet sharper than this (degrees; 180:
+  // smooth everywhere), as vtkPolyDataNormals and MeshLab split them.
+  double featureAngle = kDefaultFeatureAngle;
+  EdgeDisplay edges = EdgeDisplay::None;
 
   bool operator==(const ViewOptions& o) const {
     return grid == o.grid && background == o.background && parallel == o.parallel &&
            rotation == o.rotation && rotationStep == o.rotationStep && spin == o.spin &&
-           levelOfDetail == o.levelOfDetail && axes == o.axes;
+           levelOfDetail == o.levelOfDetail && axes == o.axes && featureAngle == o.featureAngle &&
+           edges == o.edges;
   }
   bool operator!=(const ViewOptions& o) const { return !(*this == o); }
 };
@@ -49,5 +60,8 @@ std::optional<Background> parseBackground(std::string_view text);
 // "gradient" for quatview's, else "#rrggbb" of the bottom colour (as the
 // settings and --background spell it).
 std::string backgroundName(const Background& b);
+// "none", "feature", "all" (as --edges and the settings spell them).
+std::optional<EdgeDisplay> parseEdgeDisplay(std::string_view text);
+const char* edgeDisplayName(EdgeDisplay e);
 
 } // namespace qv

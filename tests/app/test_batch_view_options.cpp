@@ -63,7 +63,10 @@ TEST(BatchViewOptions, BadValuesAreRefusedNamingTheOption) {
            {{"--background", "purple-ish"}, "--background"},
            {{"--background", "1,2,3"}, "--background"},
            {{"--background", "#12345"}, "--background"},
-           {{"--projection", "fisheye"}, "--projection"}}) {
+           {{"--projection", "fisheye"}, "--projection"},
+           {{"--feature-angle", "200"}, "--feature-angle"},
+           {{"--feature-angle", "sharp"}, "--feature-angle"},
+           {{"--edges", "some"}, "--edges"}}) {
     std::vector<std::string> all = {"--batch"};
     all.insert(all.end(), args.begin(), args.end());
     const RunResult r = runQuatview(all);
@@ -86,4 +89,30 @@ TEST(BatchViewOptions, TheWindowTakesThemFromTheCommandLine) {
   const Png p = readPng(png);
   EXPECT_TRUE(isColor(p.at(2, 2), 255, 255, 255));
   EXPECT_TRUE(isColor(p.at(p.w - 3, p.h - 3), 255, 255, 255));
+}
+
+// --feature-angle and --edges (issue 30): a cube seen from the front is one
+// flat shade at the default 30 degrees, shaded across its face when smooth
+// (180), outlined by its feature edges, and crossed by its diagonals with
+// every edge drawn.
+TEST(BatchViewOptions, FeatureAngleAndEdgesReachTheRender) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  const std::string cube = dir.file("cube.off");
+  writeText(cube, "OFF\n8 12 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n"
+                  "3 0 2 3\n3 0 3 1\n3 4 5 7\n3 4 7 6\n3 0 1 5\n3 0 5 4\n"
+                  "3 2 6 7\n3 2 7 3\n3 0 4 6\n3 0 6 2\n3 1 3 7\n3 1 7 5\n");
+  const Png flat = shot(dir, "flat", {cube});
+  const Png smooth = shot(dir, "smooth", {cube, "--feature-angle", "180"});
+  const Png feature = shot(dir, "feature", {cube, "--edges", "feature"});
+  const Png all = shot(dir, "all", {cube, "--edges", "all"});
+  // The middle of the front face and a point near its corner.
+  const unsigned char* mid = flat.at(100, 75);
+  const unsigned char* corner = flat.at(100 + 20, 75 + 20);
+  EXPECT_EQ(std::vector<unsigned char>(mid, mid + 3),
+            std::vector<unsigned char>(corner, corner + 3))
+      << "a flat face is one shade";
+  EXPECT_GT(differing(flat, smooth), 1000) << "smooth normals bend across the face";
+  EXPECT_GT(differing(flat, feature), 100) << "the feature edges outline the face";
+  EXPECT_GT(differing(feature, all), 50) << "all edges add the diagonals";
 }

@@ -49,3 +49,6 @@ vtk_module_autoinit(TARGETS bench_recolor MODULES
 quatview_add_bench(bench_section_cut SOURCES bench_section_cut.cpp
   LIBS quatview_rendering quatview_test_shapes VTK::FiltersGeneral benchmark::benchmark)
 vtk_module_autoinit(TARGETS bench_section_cut MODULES VTK::RenderingOpenGL2)
+
+quatview_add_bench(bench_feature_normals SOURCES bench_feature_normals.cpp
+  LIBS quatview_data VTK::FiltersCore benchmark::benchmark)

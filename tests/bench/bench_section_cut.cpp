@@ -37,6 +37,8 @@
 
 namespace {
 
+const std::vector<std::uint32_t> kNoCopies;
+
 struct Size {
   const char* name;
   int points; // per side
@@ -89,8 +91,9 @@ struct MovingCut {
   vtkNew<vtkPlaneCollection> planes;
   void start(vtkPolyData* surface) {
     cut = std::make_unique<qv::SectionCutRepresentation>(renderer, coloring);
+    object.polyData = surface; // what a cap cuts
     vtkNew<vtkMatrix4x4> placement;
-    cut->update(qv::DrawState{object, surface, placement});
+    cut->update(qv::DrawState{object, surface, placement, kNoCopies});
     planes->AddItem(plane);
   }
   vtkIdType move() {

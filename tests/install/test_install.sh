@@ -45,8 +45,9 @@ f 4 1 5
 f 1 4 3 2
 OBJ
 }
-# png_is FILE W H [varied]: FILE is a W x H PNG; with "varied", not one flat
-# colour either (its pixel bytes take more than 16 values).
+# png_is FILE W H [varied]: FILE is a W x H PNG; with "varied", something is
+# drawn over the background: a pixel of the middle row differs from the
+# row's first (the background's: its gradient is vertical).
 png_is() {
   python3 - "$@" <<'PY'
 import struct, sys, zlib
@@ -56,12 +57,31 @@ assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
 assert struct.unpack(">II", data[16:24]) == (w, h), struct.unpack(">II", data[16:24])
 if sys.argv[4:] == ["varied"]:
     pos, raw = 8, b""
+    bpp = {2: 3, 6: 4}[data[25]]  # RGB or RGBA, 8 bits
     while pos < len(data):
         n, kind = struct.unpack(">I4s", data[pos:pos + 8])
         if kind == b"IDAT":
             raw += data[pos + 8:pos + 8 + n]
         pos += 12 + n
-    assert len(set(zlib.decompress(raw))) > 16, "a flat image"
+    raw = zlib.decompress(raw)
+    stride, prev, rows = w * bpp, bytearray(w * bpp), []
+    for y in range(h):  # undo the PNG row filters
+        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if kind == 1: line[i] = (line[i] + a) & 255
+            elif kind == 2: line[i] = (line[i] + b) & 255
+            elif kind == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif kind == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    mid = rows[h // 2]
+    drawn = any(mid[x * bpp:x * bpp + 3] != mid[0:3] for x in range(w))
+    assert drawn, "a flat image: nothing drawn across its middle"
 PY
 }
 # Runs an installed binary from an empty folder with only PATH, HOME and the

@@ -32,3 +32,17 @@ quatview_add_gtest(test_solid_section
   LABELS rendering inspect
   RENDERS)
 vtk_module_autoinit(TARGETS test_solid_section MODULES VTK::RenderingOpenGL2)
+
+# Normals split at the feature angle: the view's copy of a surface.
+quatview_add_gtest(test_feature_surface
+  SOURCES test_feature_surface.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS rendering mesh)
+
+# A box's faces shade flat and fandisk's creases are sharp (feature angle).
+quatview_add_gtest(test_feature_shading
+  SOURCES test_feature_shading.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS rendering mesh
+  RENDERS)
+vtk_module_autoinit(TARGETS test_feature_shading MODULES VTK::RenderingOpenGL2)
