@@ -132,6 +132,9 @@ ViewOptions AppOptions::viewOptions(ViewOptions base) const {
   if (edges) {
     base.edges = *edges;
   }
+  if (pointSize > 0.0) {
+    base.pointSize = pointSize;
+  }
   return base;
 }
 
@@ -225,6 +228,10 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("Draw edges as lines: none (the default), feature (creases, boundaries)\n"
                      "or all."),
       QStringLiteral("WHICH"));
+  const QCommandLineOption pointSize(
+      QStringLiteral("point-size"),
+      QStringLiteral("Pixels across a point of a point cloud (default 3, up to 64)."),
+      QStringLiteral("PX"));
   const QCommandLineOption grid(QStringLiteral("grid"),
                                 QStringLiteral("Show the ground grid under the objects."));
   const QCommandLineOption background(
@@ -283,11 +290,12 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
   for (const auto* opt :
-       {&help,        &version,     &info,     &batch,     &size,       &record,       &play,
-        &shot,        &dump,        &session,  &frames,    &video,      &fps,          &time,
-        &saveSession, &saveMeshOpt, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,
-        &background,  &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy,
-        &component,   &colormap,    &range,    &logScale,  &scalarBar,  &featureAngle, &edges}) {
+       {&help,      &version,      &info,        &batch,        &size,       &record,
+        &play,      &shot,         &dump,        &session,      &frames,     &video,
+        &fps,       &time,         &saveSession, &saveMeshOpt,  &paraview,   &pvcc,
+        &rotation,  &rotationStep, &grid,        &background,   &projection, &orbit,
+        &orbitAxis, &orbitTurns,   &clip,        &colorBy,      &component,  &colormap,
+        &range,     &logScale,     &scalarBar,   &featureAngle, &edges,      &pointSize}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -371,6 +379,10 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   number(featureAngle, "feature-angle", 0.0, o.featureAngle);
   if (o.featureAngle > 180.0 && o.error.isEmpty()) {
     o.error = QStringLiteral("--feature-angle must be at most 180");
+  }
+  number(pointSize, "point-size", 1.0, o.pointSize);
+  if (o.pointSize > 64.0 && o.error.isEmpty()) {
+    o.error = QStringLiteral("--point-size must be at most 64");
   }
   if (parser.isSet(edges)) {
     o.edges = parseEdgeDisplay(parser.value(edges).toStdString());

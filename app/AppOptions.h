@@ -49,6 +49,7 @@ struct AppOptions {
   std::optional<SectionPlane> clip;     // --clip X,Y,Z,NX,NY,NZ
   double featureAngle = -1.0;           // --feature-angle DEG (negative: as saved, 30 by default)
   std::optional<EdgeDisplay> edges;     // --edges none|feature|all
+  double pointSize = 0.0;               // --point-size PX (0: as saved, 3 by default)
   // --color-by NAME with --component, --colormap, --range, --log and
   // --scalar-bar: every mesh opened from the command line is coloured so.
   std::optional<Coloring> coloring;
@@ -57,7 +58,7 @@ struct AppOptions {
 
   // `base` (the saved view options, or the defaults in batch) with what the
   // command line says: --grid, --background, --projection, --rotation,
-  // --rotation-step, --feature-angle and --edges win.
+  // --rotation-step, --feature-angle, --edges and --point-size win.
   ViewOptions viewOptions(ViewOptions base) const;
 
   bool wantsOutputs() const {

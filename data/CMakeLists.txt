@@ -11,6 +11,7 @@
 #   quatview_inspect  inspect/  math + core: section planes and measurements as values
 #   quatview_session  session/  core + math + inspect + fields + fileio + JSON: no OpenMesh, no VTK
 #   quatview_mesh     mesh/     OpenMesh, VTK's data model: the mesh and its bridge to VTK
+#   quatview_points   points/   mesh's face arrays: which vertices are drawn as points
 #   quatview_formats  meshio/formats/  one parser per file format
 #   quatview_meshio   meshio/   loading, writing, statistics
 #   quatview_compute  compute/  fields computed from the geometry
@@ -103,6 +104,12 @@ add_library(quatview_mesh STATIC
 target_link_libraries(quatview_mesh PUBLIC quatview_math OpenMeshCore ${vtk_data} Threads::Threads)
 quatview_target_options(quatview_mesh)
 
+add_library(quatview_points STATIC
+  points/FreePoints.cpp
+)
+target_link_libraries(quatview_points PUBLIC quatview_mesh)
+quatview_target_options(quatview_points)
+
 add_library(quatview_formats STATIC
   meshio/formats/TextScan.cpp
   meshio/formats/ArrayFaceCounts.cpp
@@ -190,7 +197,7 @@ quatview_target_options(quatview_paraview)
 # Everything below the rendering, for the layers above.
 add_library(quatview_data INTERFACE)
 target_link_libraries(quatview_data INTERFACE quatview_batch quatview_paraview quatview_view quatview_scene
-  quatview_meshio quatview_compute quatview_formats quatview_mesh)
+  quatview_meshio quatview_compute quatview_formats quatview_points quatview_mesh)
 
 # The pvbatch script is a Python file of its own (tools can read and check
 # it); the build embeds its text for exportParaViewScript.

@@ -133,7 +133,7 @@ void InspectionTools::measureAt(int x, int y) {
   if (!scene_) {
     return;
   }
-  const auto hit = pickSurface(renderer_, x, y);
+  const auto hit = pickSurface(renderer_, x, y, actors_.pointActors());
   const int index = hit ? actors_.indexOf(hit->prop) : -1;
   if (index < 0) {
     edits_.message("m: no surface under the cursor (a measurement's ends lie on surfaces)");

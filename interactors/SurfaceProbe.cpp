@@ -21,11 +21,75 @@ std::string fmt(const Vec3& v) {
   std::snprintf(s, sizeof s, "(%.5g, %.5g, %.5g)", v.x, v.y, v.z);
   return s;
 }
+// The object's fields, and a computed field it is coloured by.
+std::vector<const FieldArray*> listedFields(const SceneObject& o) {
+  std::vector<const FieldArray*> fields;
+  for (const FieldArray& f : o.fields) {
+    fields.push_back(&f);
+  }
+  if (o.colorField && findField(o.fields, o.colorField->name) == nullptr) {
+    fields.push_back(o.colorField.get());
+  }
+  return fields;
+}
+
+// The named arrays of `data`, but the colouring's copy of a field (listed
+// as the field itself).
+std::vector<vtkDataArray*> listedArrays(vtkFieldData* data) {
+  std::vector<vtkDataArray*> out;
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a) {
+    vtkDataArray* array = data->GetArray(a);
+    if (array && array->GetName() &&
+        std::strcmp(array->GetName(), SurfaceColoring::kArrayName) != 0) {
+      out.push_back(array);
+    }
+  }
+  return out;
+}
+
+// The object's fields at vertex `v` (exact: a point has no face to
+// interpolate over), and a computed field it is coloured by.
+void addVertexFields(const SceneObject& o, std::size_t v, std::vector<ProbeValue>& out) {
+  const std::vector<const FieldArray*> fields = listedFields(o);
+  for (const FieldArray* f : fields) {
+    if (f->association != FieldAssociation::Point || v >= f->tuples()) {
+      continue;
+    }
+    ProbeValue value{f->name, true, {}};
+    for (int c = 0; c < f->components; ++c) {
+      value.components.push_back(f->at(v, c));
+    }
+    out.push_back(std::move(value));
+  }
+}
+
+// A point of a point cloud: the probe snapped to it.
+ProbeReading pointReading(const SceneRenderer& actors, const Scene& scene, std::size_t i,
+                          const SurfaceHit& hit) {
+  ProbeReading r;
+  r.object = i;
+  r.objectName = scene.at(i).name;
+  r.world = hit.point;
+  r.local = scene.endAt(i, hit.point).point;
+  r.vertex = hit.vertex;
+  if (vtkPolyData* poly = actors.surface(i); poly && hit.vertex < poly->GetNumberOfPoints()) {
+    for (vtkDataArray* array : listedArrays(poly->GetPointData())) {
+      ProbeValue v{array->GetName(), true, {}};
+      for (int c = 0; c < array->GetNumberOfComponents(); ++c) {
+        v.components.push_back(array->GetComponent(hit.vertex, c));
+      }
+      r.values.push_back(std::move(v));
+    }
+  }
+  addVertexFields(scene.at(i), static_cast<std::size_t>(hit.vertex), r.values);
+  return r;
+}
+
 } // namespace
 
 std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& actors,
                                     const Scene& scene, int x, int y) {
-  const auto hit = pickSurface(renderer, x, y);
+  const auto hit = pickSurface(renderer, x, y, actors.pointActors());
   if (!hit) {
     return std::nullopt;
   }
@@ -34,6 +98,9 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
     return std::nullopt;
   }
   const auto i = static_cast<std::size_t>(index);
+  if (hit->vertex >= 0) {
+    return pointReading(actors, scene, i, *hit);
+  }
   // The view's copy of the surface: the scene's points and cells.
   vtkPolyData* poly = actors.surface(i);
   if (!poly || !actors.drawsSurface(i) || hit->cell >= poly->GetNumberOfCells()) {
@@ -62,13 +129,7 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
       r.vertex = actors.sourcePoint(i, cell->GetPointId(k)); // a crease's copy: its vertex
     }
   }
-  vtkPointData* pd = poly->GetPointData();
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
-    vtkDataArray* array = pd->GetArray(a);
-    if (!array || !array->GetName() ||
-        std::strcmp(array->GetName(), SurfaceColoring::kArrayName) == 0) {
-      continue; // the colouring's copy: its field is listed below
-    }
+  for (vtkDataArray* array : listedArrays(poly->GetPointData())) {
     ProbeValue v{
         array->GetName(), true,
         std::vector<double>(static_cast<std::size_t>(array->GetNumberOfComponents()), 0.0)};
@@ -80,13 +141,7 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
     }
     r.values.push_back(std::move(v));
   }
-  vtkCellData* cd = poly->GetCellData();
-  for (int a = 0; a < cd->GetNumberOfArrays(); ++a) {
-    vtkDataArray* array = cd->GetArray(a);
-    if (!array || !array->GetName() ||
-        std::strcmp(array->GetName(), SurfaceColoring::kArrayName) == 0) {
-      continue;
-    }
+  for (vtkDataArray* array : listedArrays(poly->GetCellData())) {
     ProbeValue v{array->GetName(), false, {}};
     for (int c = 0; c < array->GetNumberOfComponents(); ++c) {
       v.components.push_back(array->GetComponent(hit->cell, c));
@@ -96,13 +151,7 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
   // The object's fields (the polydata's points and cells are its vertices
   // and faces, in order), and a computed field it is coloured by.
   const SceneObject& o = scene.at(i);
-  std::vector<const FieldArray*> fields;
-  for (const FieldArray& f : o.fields) {
-    fields.push_back(&f);
-  }
-  if (o.colorField && findField(o.fields, o.colorField->name) == nullptr) {
-    fields.push_back(o.colorField.get());
-  }
+  const std::vector<const FieldArray*> fields = listedFields(o);
   for (const FieldArray* f : fields) {
     const bool point = f->association == FieldAssociation::Point;
     const std::size_t comps = static_cast<std::size_t>(f->components);
@@ -126,8 +175,12 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
 
 std::string probeText(const ProbeReading& r, bool multiline) {
   const char* sep = multiline ? "\n" : "  ";
-  std::string s = r.objectName + sep + "face " + std::to_string(r.face) + ", vertex " +
-                  std::to_string(r.vertex) + sep + "at " + fmt(r.world);
+  // A point of a cloud has no face: "point N".
+  std::string s =
+      r.objectName + sep +
+      (r.face < 0 ? "point " + std::to_string(r.vertex)
+                  : "face " + std::to_string(r.face) + ", vertex " + std::to_string(r.vertex)) +
+      sep + "at " + fmt(r.world);
   if (r.local != r.world) {
     s += std::string(sep) + "object " + fmt(r.local);
   }

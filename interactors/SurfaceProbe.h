@@ -25,9 +25,9 @@ struct ProbeReading {
   std::size_t object = 0;
   std::string objectName;
   Vec3 world{0.0};
-  Vec3 local{0.0}; // in the object's coordinates
-  vtkIdType face = -1;
-  vtkIdType vertex = -1; // the face's corner nearest the point
+  Vec3 local{0.0};       // in the object's coordinates
+  vtkIdType face = -1;   // -1: a point cloud's point
+  vtkIdType vertex = -1; // the face's corner nearest the point, or the point
   std::vector<ProbeValue> values;
 };
 

@@ -160,7 +160,7 @@ void ViewController::applyViewOptions(const ViewOptions& o, bool projectionToo) 
   sceneRenderer_->setLodThreshold(o.levelOfDetail ? SceneRenderer::kDefaultLodThreshold : 0);
   sceneRenderer_->setGridVisible(o.grid);
   sceneRenderer_->setBackground(o.background.bottom, o.background.top);
-  sceneRenderer_->setFeatures(scene_, o.featureAngle, o.edges);
+  sceneRenderer_->setFeatures(scene_, o.featureAngle, o.edges, o.pointSize);
   if (projectionToo && style_->GetCameraState().parallel != o.parallel) {
     style_->SetParallelProjection(o.parallel);
   }

@@ -14,6 +14,7 @@ add_library(quatview_rendering STATIC
   PointSampleRepresentation.cpp
   GuideRepresentation.cpp
   EdgeLinesRepresentation.cpp
+  PointCloudRepresentation.cpp
   GroundGrid.cpp
   LevelOfDetail.cpp
   SurfaceColoring.cpp

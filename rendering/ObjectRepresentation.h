@@ -28,7 +28,8 @@ struct DrawState {
   const std::vector<std::uint32_t>& copies;
   // The feature edges to draw as lines, or null (View > Show Edges).
   vtkPolyData* featureEdges = nullptr;
-  bool allEdges = false; // every edge drawn on the surface
+  bool allEdges = false;  // every edge drawn on the surface
+  double pointSize = 3.0; // pixels, of points drawn as points (View > Point Size)
 };
 
 class ObjectRepresentation {

@@ -5,6 +5,7 @@
 #include "GuideRepresentation.h"
 #include "LevelOfDetail.h"
 #include "LodProxyRepresentation.h"
+#include "PointCloudRepresentation.h"
 #include "PointSampleRepresentation.h"
 #include "SectionCutRepresentation.h"
 #include "SurfaceColoring.h"
@@ -37,6 +38,9 @@ ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty*
   auto cut = std::make_unique<SectionCutRepresentation>(renderer, surfaceRep_->coloring());
   cut_ = cut.get();
   representations_.push_back(std::move(cut));
+  auto points = std::make_unique<PointCloudRepresentation>(renderer, surfaceRep_->coloring());
+  points_ = points.get();
+  representations_.push_back(std::move(points));
   representations_.push_back(
       std::make_unique<GuideRepresentation>(renderer, GuideRepresentation::Kind::Normals));
   representations_.push_back(
@@ -62,7 +66,8 @@ void ObjectView::update(const SceneObject& o, const FeatureSettings& f) {
                         placement,
                         features_.copies(),
                         f.edges == EdgeDisplay::Feature ? features_.featureEdges() : nullptr,
-                        f.edges == EdgeDisplay::All};
+                        f.edges == EdgeDisplay::All,
+                        f.pointSize};
   for (auto& r : representations_) {
     r->update(state);
   }
@@ -106,6 +111,7 @@ bool ObjectView::proxyPending() const {
 
 void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
   cut_->setDragging(dragging, lod.threshold);
+  points_->setDragging(dragging, lod.threshold > 0 ? lod.pointBudget : 0);
   bool on = dragging && wantsProxy(lod);
   bool sample = false; // the point sample, while the proxy is made
   if (on && !proxy_->freshFor(surface()) && proxy_->buildingFor(surface())) {
@@ -135,6 +141,10 @@ void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
 
 vtkActor* ObjectView::actor() const {
   return surfaceRep_->actor();
+}
+
+vtkActor* ObjectView::pointsActor() const {
+  return points_->actor();
 }
 
 vtkPolyData* ObjectView::sectionCut() const {

@@ -24,6 +24,7 @@ class vtkRenderer;
 namespace qv {
 
 class LodProxyRepresentation;
+class PointCloudRepresentation;
 class PointSampleRepresentation;
 class SectionCutRepresentation;
 class SurfaceColoring;
@@ -31,16 +32,19 @@ class SurfaceRepresentation;
 
 // How a view draws big surfaces while dragging (SceneRenderer's settings).
 struct LodSettings {
-  vtkIdType threshold = 0; // triangles above which a proxy is drawn; 0: never
-  vtkIdType budget = 0;    // the proxy's triangles, about
-  bool background = false; // proxies are made on a worker after a frame (the window's views)
+  vtkIdType threshold = 0;   // triangles above which a proxy is drawn; 0: never
+  vtkIdType budget = 0;      // the proxy's triangles, about
+  bool background = false;   // proxies are made on a worker after a frame (the window's views)
+  vtkIdType pointBudget = 0; // points a drag draws of a point cloud, about; 0: all
 };
 
-// How a view shades and outlines surfaces (SceneRenderer's settings, from
-// ViewOptions): the feature angle normals are split at, and the edges drawn.
+// How a view shades and outlines surfaces and draws points (SceneRenderer's
+// settings, from ViewOptions): the feature angle normals are split at, the
+// edges drawn, the size of points.
 struct FeatureSettings {
   double angle = kDefaultFeatureAngle;
   EdgeDisplay edges = EdgeDisplay::None;
+  double pointSize = kDefaultPointSize;
   bool background = false; // big surfaces are split on a worker (the window's views)
 };
 
@@ -78,6 +82,8 @@ public:
   bool proxyPending() const;
 
   vtkActor* actor() const;
+  // The actor of its free points (PointCloudRepresentation), or null.
+  vtkActor* pointsActor() const;
   // The solid section of a volume (null: none drawn, no volume or no plane).
   vtkPolyData* sectionCut() const;
   // What the actor's mapper draws now: the surface, its proxy or a sample.
@@ -101,6 +107,7 @@ private:
   LodProxyRepresentation* proxy_;
   PointSampleRepresentation* sample_;
   SectionCutRepresentation* cut_;
+  PointCloudRepresentation* points_;
 };
 
 } // namespace qv

@@ -5,6 +5,7 @@
 #include "GroundGrid.h"
 #include "LevelOfDetail.h"
 #include "MeasurementActors.h"
+#include "PointCloudRepresentation.h"
 #include "SectionPlaneOutline.h"
 #include "SurfaceColoring.h"
 #include "SurfaceRepresentation.h"
@@ -43,7 +44,17 @@ SceneRenderer::~SceneRenderer() {
 }
 
 LodSettings SceneRenderer::lod() const {
-  return {lodThreshold_, lodBudget_, afterRender_ != nullptr};
+  return {lodThreshold_, lodBudget_, afterRender_ != nullptr, kDefaultPointBudget};
+}
+
+std::vector<vtkProp*> SceneRenderer::pointActors() const {
+  std::vector<vtkProp*> out;
+  for (const auto& v : objects_) {
+    if (vtkActor* a = v->pointsActor(); a && a->GetVisibility()) {
+      out.push_back(a);
+    }
+  }
+  return out;
 }
 
 FeatureSettings SceneRenderer::features() const {
@@ -52,12 +63,14 @@ FeatureSettings SceneRenderer::features() const {
   return f;
 }
 
-void SceneRenderer::setFeatures(const Scene* scene, double degrees, EdgeDisplay edges) {
-  if (degrees == features_.angle && edges == features_.edges) {
+void SceneRenderer::setFeatures(const Scene* scene, double degrees, EdgeDisplay edges,
+                                double pointSize) {
+  if (degrees == features_.angle && edges == features_.edges && pointSize == features_.pointSize) {
     return;
   }
   features_.angle = degrees;
   features_.edges = edges;
+  features_.pointSize = pointSize;
   if (scene != nullptr) {
     for (std::size_t i = 0; i < objects_.size() && i < scene->size(); ++i) {
       updateObject(*scene, i);
@@ -202,7 +215,7 @@ vtkActor* SceneRenderer::actor(std::size_t index) const {
 
 int SceneRenderer::indexOf(vtkProp* prop) const {
   for (std::size_t i = 0; i < objects_.size(); ++i) {
-    if (objects_[i]->actor() == prop) {
+    if (objects_[i]->actor() == prop || (prop && objects_[i]->pointsActor() == prop)) {
       return static_cast<int>(i);
     }
   }

@@ -41,6 +41,11 @@ public:
   // frame and 200k well under 50 ms (tests/bench, orbit rows).
   static constexpr vtkIdType kDefaultLodThreshold = 400'000;
   static constexpr vtkIdType kDefaultLodBudget = 200'000;
+  // Points a drag draws of a bigger point cloud. llvmpipe draws a lit round
+  // point in 0.7-0.9 us at 800x600 (100k: 89 ms, 1M: 707 ms, 10M: 6.7 s a
+  // frame; bench_cloud_orbit), so a drag draws 50k (~40 ms), within the
+  // drag budget at any size.
+  static constexpr vtkIdType kDefaultPointBudget = 50'000;
 
   explicit SceneRenderer(vtkRenderer* renderer);
   ~SceneRenderer();
@@ -105,9 +110,12 @@ public:
 
   // Normals split where faces meet sharper than `degrees` (180: smooth),
   // and which edges are drawn as lines; every object follows at once.
-  void setFeatures(const Scene* scene, double degrees, EdgeDisplay edges);
+  void setFeatures(const Scene* scene, double degrees, EdgeDisplay edges, double pointSize);
   double featureAngle() const { return features_.angle; }
   EdgeDisplay edgeDisplay() const { return features_.edges; }
+  double pointSize() const { return features_.pointSize; }
+  // The visible actors of free points (point clouds), for picking them.
+  std::vector<vtkProp*> pointActors() const;
   // The window's views split big surfaces on a worker (with the background
   // proxies): pending until taken. Taking redraws the objects whose split is
   // done; true when one was (the caller renders).

@@ -83,6 +83,11 @@ void MeshInfoDock::showObject(int index) {
            .arg(info.faces)
            .arg(info.edges);
   s += tr("Face sizes  %1\n").arg(faceSizes.trimmed());
+  if (info.faces == 0 && info.vertices > 0) {
+    s += tr("Kind        point cloud of %1 points\n").arg(info.vertices);
+  } else if (o.vertexCells && info.isolatedVertices > 0) {
+    s += tr("Kind        surface and %1 free points\n").arg(info.isolatedVertices);
+  }
   if (info.bounds) {
     const auto& b = *info.bounds;
     s += tr("Bounds      x %1 .. %2\n            y %3 .. %4\n            z %5 .. %6\n")

@@ -128,6 +128,16 @@ void ViewActions::populate(QMenu* menu) {
       applyToViews();
     }
   });
+  menu->addAction(tr("Point Si&ze..."), this, [this] {
+    bool ok = false;
+    const double size = QInputDialog::getDouble(nullptr, tr("Point Size"),
+                                                tr("Pixels across a point of a point cloud:"),
+                                                options_.pointSize, 1.0, 64.0, 1, &ok);
+    if (ok) {
+      options_.pointSize = size;
+      applyToViews();
+    }
+  });
   QMenu* edges = menu->addMenu(tr("Show &Edges"));
   edges_ = new QActionGroup(this);
   const std::pair<const char*, EdgeDisplay> edgeKinds[] = {{"&None", EdgeDisplay::None},
@@ -389,6 +399,8 @@ void ViewActions::readSettings(const QSettings& settings) {
       kSmoothFeatureAngle);
   o.edges = parseEdgeDisplay(settings.value(QStringLiteral("view/edges")).toString().toStdString())
                 .value_or(EdgeDisplay::None);
+  o.pointSize = std::clamp(
+      settings.value(QStringLiteral("view/pointSize"), kDefaultPointSize).toDouble(), 1.0, 64.0);
   o.axes = options_.axes; // not kept between runs
   linkAction()->setChecked(settings.value(QStringLiteral("view/linked"), true).toBool());
   setOptions(o);
@@ -404,6 +416,7 @@ void ViewActions::writeSettings(QSettings& settings) const {
                     QString::fromStdString(rotationModeName(options_.rotation)));
   settings.setValue(QStringLiteral("view/rotationStep"), options_.rotationStep);
   settings.setValue(QStringLiteral("view/featureAngle"), options_.featureAngle);
+  settings.setValue(QStringLiteral("view/pointSize"), options_.pointSize);
   settings.setValue(QStringLiteral("view/edges"), QString(edgeDisplayName(options_.edges)));
 }
 

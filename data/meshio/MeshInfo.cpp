@@ -109,11 +109,24 @@ void addOrientationWarning(MeshInfo& info) {
   info.warnings.emplace_back(text);
 }
 
+std::string MeshInfo::kind() const {
+  if (volumeCells > 0) {
+    return "volume";
+  }
+  if (faces == 0 && vertices > 0) {
+    return "point cloud";
+  }
+  return freePoints > 0 ? "surface and points" : "surface";
+}
+
 MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
   MeshInfo info = computeMeshInfo(*loaded.mesh);
   info.file = loaded.file;
   info.format = loaded.format;
   info.formatDetail = loaded.formatDetail;
+  info.freePoints = info.faces == 0                        ? info.vertices
+                    : loaded.vertexCells && !loaded.volume ? info.isolatedVertices
+                                                           : 0;
   if (loaded.volume) {
     info.volumeCells = static_cast<std::size_t>(loaded.volume->GetNumberOfCells());
     info.volumePoints = static_cast<std::size_t>(loaded.volume->GetNumberOfPoints());

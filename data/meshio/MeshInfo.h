@@ -22,6 +22,11 @@ struct MeshInfo {
   // (LoadedMesh::volume): its cells and points; 0 for a surface.
   std::size_t volumeCells = 0;
   std::size_t volumePoints = 0;
+  // The vertices drawn as points: all of a file with no faces (a point
+  // cloud), the unused ones of a file with vertex cells (VTK Verts).
+  std::size_t freePoints = 0;
+  // "surface", "volume", "point cloud" or "surface and points".
+  std::string kind() const;
   std::string format;       // "obj", ... ("" for a generated mesh)
   std::string formatDetail; // "binary big-endian PLY", ...
   std::size_t vertices = 0;

@@ -14,6 +14,10 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
   }
   j["format"] = info.format;
   j["format_detail"] = info.formatDetail;
+  j["kind"] = info.kind();
+  if (info.freePoints > 0) {
+    j["free_points"] = info.freePoints;
+  }
   if (info.volumeCells > 0) {
     // The grid the surface is the outside of: what the section plane cuts.
     j["volume_cells"] = info.volumeCells;

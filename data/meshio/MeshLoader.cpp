@@ -205,10 +205,9 @@ void compareCounts(const MeshFileScan& scan, LoadedMesh& out) {
     out.warnings.push_back(counted(scan.nonManifoldEdges, "edge is", "edges are") +
                            " shared by more than two faces in the file");
   }
-  if (m.n_faces() == 0) {
-    out.warnings.push_back("the file has no faces (a point cloud of " +
-                           counted(m.n_vertices(), "vertex", "vertices") + ")");
-  } else {
+  // No faces at all: a point cloud (drawn as points, points/FreePoints.h),
+  // nothing to warn about.
+  if (m.n_faces() > 0) {
     std::size_t isolated = 0;
     for (const auto vh : m.vertices()) {
       isolated += m.is_isolated(vh) ? 1 : 0;
@@ -324,6 +323,7 @@ LoadedMesh buildChecked(MeshDraft d) {
   out.format = d.format;
   out.formatDetail = scan.detail;
   out.volume = scan.volume;
+  out.vertexCells = scan.vertexCells;
   out.warnings = scan.warnings;
   // Status bits let the importer mark the faces it had to re-add.
   out.mesh->request_vertex_status();

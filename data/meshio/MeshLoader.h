@@ -35,6 +35,8 @@ struct LoadedMesh {
   // The 3-D cells of a volume file, in the file's coordinates
   // (MeshFileScan::volume); null for a surface.
   vtkSmartPointer<vtkDataSet> volume;
+  // The file has vertex cells (MeshFileScan::vertexCells).
+  bool vertexCells = false;
 
   // What the file declared and what OpenMesh made of it (for statistics).
   std::size_t fileVertices = 0;         // vertex records (STL: distinct corner points)

@@ -64,6 +64,7 @@ vtkSmartPointer<vtkPolyData> draftPolyData(const MeshDraft& d) {
 void adopt(SceneObject& o, LoadedMesh& m) {
   o.mesh = std::move(m.mesh);
   o.volume = m.volume;
+  o.vertexCells = m.vertexCells;
   o.normalsFromFile = m.normalsFromFile;
   o.colorsFromFile = m.colorsFromFile;
   o.loadWarnings = m.warnings;
@@ -112,6 +113,7 @@ std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft
   // The polydata first: the build takes the arrays it was made from.
   auto o = std::make_unique<SceneObject>();
   o->volume = volume;
+  o->vertexCells = draft.scan.vertexCells;
   o->build = std::make_shared<MeshBuild>(std::move(draft));
   o->name = std::move(name);
   o->file = std::move(file);

@@ -65,6 +65,10 @@ struct SceneObject {
   vtkSmartPointer<vtkPolyData> polyData;
   vtkSmartPointer<vtkDataSet> volume;
   std::shared_ptr<MeshBuild> build;
+  // Free points (vertices no face uses) are drawn as points when there are
+  // no faces (a point cloud) or the file made them vertex cells (VTK Verts:
+  // points/FreePoints.h).
+  bool vertexCells = false;
   MeshState meshState() const {
     return build ? MeshState::Building : mesh ? MeshState::Built : MeshState::None;
   }

@@ -31,6 +31,9 @@ struct Background {
 // boundaries, non-manifold edges) or all of them.
 enum class EdgeDisplay { None, Feature, All };
 
+// Pixels a point of a point cloud is drawn across (MeshLab's default 3).
+inline constexpr double kDefaultPointSize = 3.0;
+
 struct ViewOptions {
   bool grid = false;
   Background background;
@@ -44,12 +47,13 @@ struct ViewOptions {
   // smooth everywhere), as vtkPolyDataNormals and MeshLab split them.
   double featureAngle = kDefaultFeatureAngle;
   EdgeDisplay edges = EdgeDisplay::None;
+  double pointSize = kDefaultPointSize; // points of point clouds (View > Point Size)
 
   bool operator==(const ViewOptions& o) const {
     return grid == o.grid && background == o.background && parallel == o.parallel &&
            rotation == o.rotation && rotationStep == o.rotationStep && spin == o.spin &&
            levelOfDetail == o.levelOfDetail && axes == o.axes && featureAngle == o.featureAngle &&
-           edges == o.edges;
+           edges == o.edges && pointSize == o.pointSize;
   }
   bool operator!=(const ViewOptions& o) const { return !(*this == o); }
 };

@@ -66,7 +66,9 @@ TEST(BatchViewOptions, BadValuesAreRefusedNamingTheOption) {
            {{"--projection", "fisheye"}, "--projection"},
            {{"--feature-angle", "200"}, "--feature-angle"},
            {{"--feature-angle", "sharp"}, "--feature-angle"},
-           {{"--edges", "some"}, "--edges"}}) {
+           {{"--edges", "some"}, "--edges"},
+           {{"--point-size", "0"}, "--point-size"},
+           {{"--point-size", "100"}, "--point-size"}}) {
     std::vector<std::string> all = {"--batch"};
     all.insert(all.end(), args.begin(), args.end());
     const RunResult r = runQuatview(all);
@@ -115,4 +117,32 @@ TEST(BatchViewOptions, FeatureAngleAndEdgesReachTheRender) {
   EXPECT_GT(differing(flat, smooth), 1000) << "smooth normals bend across the face";
   EXPECT_GT(differing(flat, feature), 100) << "the feature edges outline the face";
   EXPECT_GT(differing(feature, all), 50) << "all edges add the diagonals";
+}
+
+// A point cloud (a PLY of vertices only) is drawn as points, and
+// --point-size makes them bigger.
+TEST(BatchViewOptions, PointCloudsAreDrawnAndPointSizeReachesTheRender) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  std::string cloud = "ply\nformat ascii 1.0\nelement vertex 25\nproperty float x\n"
+                      "property float y\nproperty float z\nend_header\n";
+  for (int j = 0; j < 5; ++j) {
+    for (int i = 0; i < 5; ++i) {
+      cloud += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+    }
+  }
+  writeText(dir.file("cloud.ply"), cloud);
+  const Png small = shot(dir, "small", {dir.file("cloud.ply")});
+  const Png big = shot(dir, "big", {dir.file("cloud.ply"), "--point-size", "12"});
+  const Png background = shot(dir, "none", {dir.file("cloud.ply"), "--point-size", "1"});
+  auto lit = [](const Png& p) {
+    int n = 0;
+    for (std::size_t i = 0; i + 2 < p.rgb.size(); i += 3) {
+      n += p.rgb[i] > 150 && p.rgb[i + 1] > 150;
+    }
+    return n;
+  };
+  EXPECT_GE(lit(small), 25 * 2) << "25 lit points of 3 px";
+  EXPECT_GT(lit(big), 6 * lit(small)) << "12 px points cover more";
+  EXPECT_LT(lit(background), lit(small));
 }

@@ -52,3 +52,7 @@ vtk_module_autoinit(TARGETS bench_section_cut MODULES VTK::RenderingOpenGL2)
 
 quatview_add_bench(bench_feature_normals SOURCES bench_feature_normals.cpp
   LIBS quatview_data VTK::FiltersCore benchmark::benchmark)
+
+quatview_add_bench(bench_cloud_orbit SOURCES bench_cloud_orbit.cpp
+  LIBS quatview_rendering benchmark::benchmark)
+vtk_module_autoinit(TARGETS bench_cloud_orbit MODULES VTK::RenderingOpenGL2)

@@ -75,15 +75,33 @@ std::vector<AcceptedCase> acceptedCases() {
       {"degenerate.off", "faces with a repeated vertex or two vertices",
        "OFF\n4 3 0\n" + kTriangleOffBody + "5 5 5\n3 0 1 2\n3 0 0 1\n2 1 2\n", 4, 1,
        "2 faces were dropped: they have fewer than 3 distinct vertices"},
-      {"point-cloud.ply", "vertices without faces",
-       plyHeader("ascii", "element vertex 2\n" + kXyz) + "0 0 0\n1 2 3\n", 2, 0,
-       "the file has no faces (a point cloud of 2 vertices)"},
+      {"point-cloud.ply", "vertices without faces: a point cloud",
+       plyHeader("ascii", "element vertex 2\n" + kXyz) + "0 0 0\n1 2 3\n", 2, 0, ""},
+      {"point-cloud.obj", "OBJ of `v` lines only: a point cloud", "v 0 0 0\nv 1 2 3\nv 0 1 0\n", 3,
+       0, ""},
+      {"point-cloud.off", "OFF of 0 faces: a point cloud", "OFF\n3 0 0\n0 0 0\n1 2 3\n0 1 0\n", 3,
+       0, ""},
+      {"vtk-no-cells.vtk", "legacy polydata with points and no cells: a point cloud",
+       "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+       "0 0 0 1 0 0 0 1 0\n",
+       3, 0, ""},
+      {"vtp-no-cells.vtp", "XML polydata with points and no cells: a point cloud",
+       "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\">"
+       "<PolyData><Piece NumberOfPoints=\"3\"><Points><DataArray type=\"Float32\" "
+       "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>"
+       "</Piece></PolyData></VTKFile>\n",
+       3, 0, ""},
+      {"vtk-verts-cell-data.vtk", "legacy polydata of vertex cells with cell data: a point cloud",
+       "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
+       "0 0 0 1 0 0 0 1 0\nVERTICES 3 6\n1 0\n1 1\n1 2\nCELL_DATA 3\nSCALARS c int 1\n"
+       "LOOKUP_TABLE default\n7 8 9\n",
+       3, 0, "1 cell array was left out: a point cloud has no faces to carry them"},
       {"vtk-lines-and-faces.vtk", "legacy polydata: a triangle, a line, point and cell data",
        "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n"
        "0 0 0 1 0 0 0 1 0\nLINES 1 3\n2 0 1\nPOLYGONS 1 4\n3 0 1 2\nPOINT_DATA 3\n"
        "SCALARS t float 1\nLOOKUP_TABLE default\n1 2 3\nCELL_DATA 2\nSCALARS c int 1\n"
        "LOOKUP_TABLE default\n7 8\n",
-       3, 1, "1 line was left out: quatview shows surfaces"},
+       3, 1, "1 line was left out: quatview shows surfaces and points"},
       {"vtk-fixed-width-types.vtk",
        "legacy 5.1 as meshio 7 writes it: `vtktypeint64` offsets, a `vtktypeint32` FIELD array",
        "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 vtktypefloat64\n"

@@ -370,8 +370,6 @@ std::vector<HostileCase> vtkCases() {
       {"vtk-polyhedron.vtk", "legacy grid with a polyhedron cell (type 42)",
        grid + "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n42\n",
        "cell 0 is a polyhedron (42), which quatview reads from .vtu files"},
-      {"vtk-no-cells.vtk", "legacy polydata with points and no cells", head + tri,
-       "has no cells (3 points and nothing joining them)"},
       {"vtk-lines-only.vtk", "legacy polydata with lines only", head + tri + "LINES 1 3\n2 0 1\n",
        "has no surface, only 1 line"},
       {"vtk-nan-point.vtk", "legacy, NaN coordinate",
@@ -510,11 +508,6 @@ std::vector<HostileCase> vtkCases() {
        "<VTKFile type=\"UnstructuredGrid\">" + repeated("<a>", 200000) + repeated("</a>", 200000) +
            "</VTKFile>\n",
        "its elements nest more than 256 deep"},
-      {"vtp-no-cells.vtp", "XML polydata with points and no cells",
-       xml + "<PolyData><Piece NumberOfPoints=\"3\"><Points><DataArray type=\"Float32\" "
-             "NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>"
-             "</Piece></PolyData></VTKFile>\n",
-       "has no cells"},
   };
 }
 

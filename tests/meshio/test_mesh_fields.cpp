@@ -297,7 +297,6 @@ TEST(MeshFields, BadVtkFilesAreRefusedWithTheirProblem) {
        "POINTS declares 900000000, more than its"},
       {"range.vtk", head + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 7\n",
        "refers to point 7"},
-      {"nocells.vtk", head + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n", "has no cells"},
       {"lines.vtk", head + "POINTS 3 float\n0 0 0 1 0 0 0 1 0\nLINES 1 3\n2 0 1\n",
        "has no surface, only 1 line"},
       {"notvtk.vtk", "hello\n", "not a legacy VTK file"},

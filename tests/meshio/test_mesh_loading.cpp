@@ -183,13 +183,14 @@ TEST(MeshLoading, PlyWithListsOpenMeshWouldMisread) {
   EXPECT_EQ(m.mesh->point(qv::PolyMesh::VertexHandle(2))[1], 1.0f);
 }
 
-TEST(MeshLoading, PointCloudLoadsWithAWarning) {
+TEST(MeshLoading, PointCloudLoadsAsOneWithoutAWarning) {
   TempDir dir;
   const qv::LoadedMesh m = qv::loadMesh(
       dir.write("cloud.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\n"
                              "property double y\nproperty double z\nend_header\n0 0 0\n1 2 3\n"));
   EXPECT_EQ(m.mesh->n_vertices(), 2u);
-  EXPECT_TRUE(hasWarning(m, "point cloud"));
+  EXPECT_TRUE(m.warnings.empty()) << "a point cloud is drawn as points: nothing is wrong with it";
+  EXPECT_EQ(qv::computeMeshInfo(m).kind(), "point cloud");
 }
 
 TEST(MeshLoading, AsciiAndBinaryStlMatchVtk) {

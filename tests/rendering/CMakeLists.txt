@@ -46,3 +46,11 @@ quatview_add_gtest(test_feature_shading
   LABELS rendering mesh
   RENDERS)
 vtk_module_autoinit(TARGETS test_feature_shading MODULES VTK::RenderingOpenGL2)
+
+# Point clouds drawn as points: colours, snapping, clipping, drag sample.
+quatview_add_gtest(test_point_cloud
+  SOURCES test_point_cloud.cpp
+  LIBS quatview_interactors quatview_test_shapes
+  LABELS rendering points
+  RENDERS)
+vtk_module_autoinit(TARGETS test_point_cloud MODULES VTK::RenderingOpenGL2)

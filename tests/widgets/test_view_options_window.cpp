@@ -71,7 +71,7 @@ TEST(ViewOptionsWindow, OneValueReachesEveryViewTheMenuAndTheSettings) {
   EXPECT_EQ(again.window.viewActions()->options(), expected);
 }
 
-TEST(ViewOptionsWindow, FeatureAngleAndEdgesReachEveryViewAndAreKept) {
+TEST(ViewOptionsWindow, FeatureAnglePointSizeAndEdgesReachEveryViewAndAreKept) {
   TempDir dir;
   const std::string cube = dir.file("cube.off");
   writeText(cube, cubeOff(0));
@@ -96,11 +96,13 @@ TEST(ViewOptionsWindow, FeatureAngleAndEdgesReachEveryViewAndAreKept) {
   qv::ViewOptions o = actions->options();
   EXPECT_EQ(o.edges, qv::EdgeDisplay::Feature);
   o.featureAngle = 180.0;
+  o.pointSize = 7.0;
   actions->setOptions(o);
   for (int i = 0; i < w.window.viewArea()->viewCount(); ++i) {
     qv::SceneRenderer& r = w.window.viewArea()->view(i)->controller().sceneRenderer();
     EXPECT_EQ(r.edgeDisplay(), qv::EdgeDisplay::Feature) << "view " << i;
     EXPECT_EQ(r.featureAngle(), 180.0) << "view " << i;
+    EXPECT_EQ(r.pointSize(), 7.0) << "view " << i;
     EXPECT_EQ(drawnPoints(i), 8) << "smooth everywhere: the cube's own vertices, view " << i;
   }
   EXPECT_TRUE(actions->edgeAction(qv::EdgeDisplay::Feature)->isChecked());
@@ -115,6 +117,7 @@ TEST(ViewOptionsWindow, FeatureAngleAndEdgesReachEveryViewAndAreKept) {
   again.window.viewActions()->readSettings(settings);
   EXPECT_EQ(again.window.viewActions()->options().featureAngle, 180.0);
   EXPECT_EQ(again.window.viewActions()->options().edges, qv::EdgeDisplay::Feature);
+  EXPECT_EQ(again.window.viewActions()->options().pointSize, 7.0);
 }
 
 namespace {

@@ -54,6 +54,10 @@ struct MeshFileScan {
   // read them (the surface above is its outer surface). The section plane
   // cuts through it (a solid section, as ParaView's Clip); null otherwise.
   vtkSmartPointer<vtkDataSet> volume;
+  // A VTK file with vertex cells (Verts): its vertices that no face uses
+  // are free points, drawn as points beside the surface. (A file with no
+  // faces at all is a point cloud whatever it declares.)
+  bool vertexCells = false;
 };
 
 } // namespace qv

@@ -170,14 +170,12 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
   const vtkIdType np = pd->GetNumberOfPoints();
   const vtkIdType nVerts = pd->GetNumberOfVerts(), nLines = pd->GetNumberOfLines();
   const vtkIdType nPolys = pd->GetNumberOfPolys(), nStrips = pd->GetNumberOfStrips();
-  if (nPolys == 0 && nStrips == 0) {
-    if (nVerts + nLines == 0) {
-      throw MeshFormatError("has no cells (" +
-                            counted(static_cast<std::size_t>(np), "point", "points") +
-                            " and nothing joining them)");
-    }
+  // Points with no cells, or vertex cells, and no surface: a point cloud
+  // (scans, particles). Lines alone are neither: refused.
+  if (nPolys == 0 && nStrips == 0 && nVerts == 0 && nLines > 0) {
     throw MeshFormatError("has no surface, only " + vertsAndLines(nVerts, nLines));
   }
+  scan.vertexCells = nVerts > 0;
   MeshArrays& a = scan.arrays;
   a.points.resize(3 * static_cast<std::size_t>(np));
   for (vtkIdType i = 0; i < np; ++i) {
@@ -223,8 +221,18 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
     }
   }
   const std::size_t firstCell = fields.size();
+  // Cell arrays are the faces' (one tuple a face): with no face, nothing
+  // carries them (a vertex cell's value is not its point's).
+  const bool faces = nPolys + nStrips > 0;
+  const std::size_t cellArrays = static_cast<std::size_t>(pd->GetCellData()->GetNumberOfArrays());
+  if (!faces && cellArrays > 0) {
+    scan.warnings.push_back(counted(cellArrays, "cell array was", "cell arrays were") +
+                            " left out: a point cloud has no faces to carry them");
+  }
   const std::vector<vtkDataArray*> cellSources =
-      takeArrays(pd->GetCellData(), nullptr, nullptr, FieldAssociation::Cell, fields, ignored);
+      faces
+          ? takeArrays(pd->GetCellData(), nullptr, nullptr, FieldAssociation::Cell, fields, ignored)
+          : std::vector<vtkDataArray*>{};
   if (ignored > 0) {
     scan.warnings.push_back(
         counted(ignored, "array that is not numeric was", "arrays that are not numeric were") +
@@ -274,10 +282,9 @@ void scanPolyData(vtkPolyData* pd, MeshFileScan& scan) {
       addCellValues(nVerts + nLines + nPolys + c);
     }
   }
-  if (nVerts + nLines > 0) {
-    scan.warnings.push_back(vertsAndLines(nVerts, nLines) +
-                            (nVerts + nLines == 1 ? " was" : " were") +
-                            " left out: quatview shows surfaces");
+  if (nLines > 0) {
+    scan.warnings.push_back(vertsAndLines(0, nLines) + (nLines == 1 ? " was" : " were") +
+                            " left out: quatview shows surfaces and points");
   }
   scan.vertices = static_cast<std::size_t>(np);
   scan.canonicalExtension = "ply";
