@@ -232,6 +232,12 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("point-size"),
       QStringLiteral("Pixels across a point of a point cloud (default 3, up to 64)."),
       QStringLiteral("PX"));
+  const QCommandLineOption threshold(
+      QStringLiteral("threshold"),
+      QStringLiteral("Show only the cells whose value of array NAME is in [MIN, MAX] (a point\n"
+                     "array: all of a cell's points), as ParaView's Threshold; a volume shows\n"
+                     "the outer surface of the cells kept."),
+      QStringLiteral("NAME,MIN,MAX"));
   const QCommandLineOption grid(QStringLiteral("grid"),
                                 QStringLiteral("Show the ground grid under the objects."));
   const QCommandLineOption background(
@@ -290,12 +296,12 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
   for (const auto* opt :
-       {&help,      &version,      &info,        &batch,        &size,       &record,
-        &play,      &shot,         &dump,        &session,      &frames,     &video,
-        &fps,       &time,         &saveSession, &saveMeshOpt,  &paraview,   &pvcc,
-        &rotation,  &rotationStep, &grid,        &background,   &projection, &orbit,
-        &orbitAxis, &orbitTurns,   &clip,        &colorBy,      &component,  &colormap,
-        &range,     &logScale,     &scalarBar,   &featureAngle, &edges,      &pointSize}) {
+       {&help,        &version,     &info,     &batch,     &size,       &record,       &play,
+        &shot,        &dump,        &session,  &frames,    &video,      &fps,          &time,
+        &saveSession, &saveMeshOpt, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,
+        &background,  &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy,
+        &component,   &colormap,    &range,    &logScale,  &scalarBar,  &featureAngle, &edges,
+        &pointSize,   &threshold}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -379,6 +385,27 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   number(featureAngle, "feature-angle", 0.0, o.featureAngle);
   if (o.featureAngle > 180.0 && o.error.isEmpty()) {
     o.error = QStringLiteral("--feature-angle must be at most 180");
+  }
+  if (parser.isSet(threshold) && o.error.isEmpty()) {
+    // The name may hold commas: the range is the last two fields.
+    const QString text = parser.value(threshold);
+    const int second = text.lastIndexOf(QLatin1Char(','));
+    const int first = second > 0 ? text.lastIndexOf(QLatin1Char(','), second - 1) : -1;
+    bool okMin = false, okMax = false;
+    Threshold t;
+    if (first > 0) {
+      t.array = text.left(first).toStdString();
+      t.min = text.mid(first + 1, second - first - 1).toDouble(&okMin);
+      t.max = text.mid(second + 1).toDouble(&okMax);
+    }
+    const std::string problem = okMin && okMax ? thresholdProblem(t) : std::string();
+    if (!okMin || !okMax) {
+      o.error = QStringLiteral("--threshold wants NAME,MIN,MAX, got '%1'").arg(text);
+    } else if (!problem.empty()) {
+      o.error = QStringLiteral("--threshold %1: %2").arg(text, QString::fromStdString(problem));
+    } else {
+      o.threshold = t;
+    }
   }
   number(pointSize, "point-size", 1.0, o.pointSize);
   if (o.pointSize > 64.0 && o.error.isEmpty()) {

@@ -53,6 +53,7 @@ struct AppOptions {
   // --color-by NAME with --component, --colormap, --range, --log and
   // --scalar-bar: every mesh opened from the command line is coloured so.
   std::optional<Coloring> coloring;
+  std::optional<Threshold> threshold; // --threshold NAME,MIN,MAX: every mesh shows only those cells
   QString helpText;
   QString error; // non-empty: a bad option; print it and exit non-zero
 

@@ -125,6 +125,18 @@ int runQuatview(int argc, char** argv) {
                              problems.join(QLatin1Char('\n')));
       }
     }
+    if (options.threshold) { // every object, as in batch
+      document.ensureAllMeshes();
+      QStringList problems;
+      for (const std::string& p :
+           thresholdAsSession(document.scene(), Session{}, options.threshold)) {
+        problems << QString::fromStdString(p);
+      }
+      if (!problems.isEmpty()) {
+        QMessageBox::warning(&window, QObject::tr("Could not threshold"),
+                             problems.join(QLatin1Char('\n')));
+      }
+    }
     // As in batch: a session that keys the plane sets it, --clip does not.
     if (options.clip && !keysSectionPlane(window.session()->session())) {
       window.inspectionActions()->edits()->setSectionPlane(*options.clip, QString(), false);

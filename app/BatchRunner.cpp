@@ -142,8 +142,9 @@ int runBatch(const AppOptions& options) {
     return fail(e.what());
   }
   const bool colored =
-      options.coloring || std::any_of(session.meshes.begin(), session.meshes.end(),
-                                      [](const MeshEntry& m) { return m.coloring.active(); });
+      options.coloring || options.threshold ||
+      std::any_of(session.meshes.begin(), session.meshes.end(),
+                  [](const MeshEntry& m) { return m.coloring.active() || m.threshold.active(); });
   // A screenshot of the files as they open (no events, keyframes, colouring
   // or exports): its frame is drawn while the meshes are built, and kept
   // when they turn out as drawn.
@@ -156,6 +157,10 @@ int runBatch(const AppOptions& options) {
       finishBuilds(scene, files); // all that follows may use the meshes
     }
     if (const auto problems = colorAsSession(scene, session, options.coloring); !problems.empty()) {
+      return fail(problems.front());
+    }
+    if (const auto problems = thresholdAsSession(scene, session, options.threshold);
+        !problems.empty()) {
       return fail(problems.front());
     }
   } catch (const std::exception& e) {

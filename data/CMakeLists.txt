@@ -59,6 +59,7 @@ add_library(quatview_fields STATIC
   fields/Coloring.cpp
   fields/FieldHistogram.cpp
   fields/ScaleTicks.cpp
+  fields/Threshold.cpp
 )
 target_include_directories(quatview_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 quatview_target_options(quatview_fields)
@@ -165,6 +166,7 @@ add_library(quatview_scene STATIC
   scene/Scene.cpp
   scene/MeshBuild.cpp
   scene/SceneColoring.cpp
+  scene/SceneThreshold.cpp
   scene/GeometryEdit.cpp
   scene/SessionScene.cpp
   scene/SceneMeshSave.cpp

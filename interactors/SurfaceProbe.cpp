@@ -111,7 +111,10 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
   r.objectName = scene.at(i).name;
   r.world = hit->point;
   r.local = scene.endAt(i, hit->point).point;
-  r.face = hit->cell;
+  // The mesh's face (a threshold draws some of them); a volume's
+  // thresholded surface is not the mesh's: its own cell, its own arrays.
+  const vtkIdType face = actors.sourceFace(i, hit->cell);
+  r.face = face >= 0 ? face : hit->cell;
 
   vtkCell* cell = poly->GetCell(hit->cell);
   const vtkIdType n = cell->GetNumberOfPoints();
@@ -126,7 +129,8 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
     const double d = glm::length(Vec3(p[0], p[1], p[2]) - r.local);
     if (d < best) {
       best = d;
-      r.vertex = actors.sourcePoint(i, cell->GetPointId(k)); // a crease's copy: its vertex
+      const vtkIdType v = actors.sourcePoint(i, cell->GetPointId(k)); // a crease's copy: its vertex
+      r.vertex = v >= 0 ? v : cell->GetPointId(k);
     }
   }
   for (vtkDataArray* array : listedArrays(poly->GetPointData())) {
@@ -151,7 +155,8 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
   // The object's fields (the polydata's points and cells are its vertices
   // and faces, in order), and a computed field it is coloured by.
   const SceneObject& o = scene.at(i);
-  const std::vector<const FieldArray*> fields = listedFields(o);
+  const std::vector<const FieldArray*> fields =
+      face >= 0 ? listedFields(o) : std::vector<const FieldArray*>{};
   for (const FieldArray* f : fields) {
     const bool point = f->association == FieldAssociation::Point;
     const std::size_t comps = static_cast<std::size_t>(f->components);
@@ -163,9 +168,9 @@ std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& 
           v.components[c] += weights[static_cast<std::size_t>(k)] * f->at(id, static_cast<int>(c));
         }
       }
-    } else if (static_cast<std::size_t>(hit->cell) < f->tuples()) {
+    } else if (static_cast<std::size_t>(face) < f->tuples()) {
       for (std::size_t c = 0; c < comps; ++c) {
-        v.components[c] = f->at(static_cast<std::size_t>(hit->cell), static_cast<int>(c));
+        v.components[c] = f->at(static_cast<std::size_t>(face), static_cast<int>(c));
       }
     }
     r.values.push_back(std::move(v));

@@ -8,6 +8,8 @@ add_library(quatview_rendering STATIC
   SceneRenderer.cpp
   ObjectView.cpp
   FeatureSurface.cpp
+  FlatSurface.cpp
+  ThresholdSurface.cpp
   SurfaceRepresentation.cpp
   SectionCutRepresentation.cpp
   LodProxyRepresentation.cpp

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "FeatureSurface.h"
 
+#include "FlatSurface.h"
+#include "ThresholdSurface.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -17,61 +20,6 @@
 
 namespace qv {
 namespace {
-
-// A surface's points and faces as flat arrays, copied: a worker must not read
-// the scene's polydata while a bake writes into it.
-struct FlatSurface {
-  std::vector<float> points;
-  std::vector<std::uint32_t> corners;
-  std::vector<std::size_t> offsets; // empty: all triangles
-  std::size_t faces = 0;
-  FaceCorners view() const {
-    return {corners.data(), offsets.empty() ? nullptr : offsets.data(), faces};
-  }
-};
-
-// Only polygons are split: a surface with free points, lines or strips is
-// drawn as it is, as are ids past 32 bits.
-bool splittable(vtkPolyData* s) {
-  return s != nullptr && s->GetPolys() != nullptr && s->GetNumberOfPolys() > 0 &&
-         s->GetNumberOfVerts() == 0 && s->GetNumberOfLines() == 0 && s->GetNumberOfStrips() == 0 &&
-         s->GetPoints() != nullptr &&
-         s->GetNumberOfPoints() < std::numeric_limits<std::uint32_t>::max();
-}
-
-FlatSurface flatten(vtkPolyData* s) {
-  FlatSurface f;
-  const vtkIdType nv = s->GetNumberOfPoints();
-  f.points.resize(3 * static_cast<std::size_t>(nv));
-  vtkDataArray* xyz = s->GetPoints()->GetData();
-  if (auto* floats = vtkFloatArray::SafeDownCast(xyz)) {
-    std::copy_n(floats->GetPointer(0), f.points.size(), f.points.begin());
-  } else {
-    for (vtkIdType i = 0; i < nv; ++i) {
-      double p[3];
-      xyz->GetTuple(i, p);
-      for (int c = 0; c < 3; ++c) {
-        f.points[3 * static_cast<std::size_t>(i) + c] = static_cast<float>(p[c]);
-      }
-    }
-  }
-  vtkCellArray* polys = s->GetPolys();
-  vtkDataArray* conn = polys->GetConnectivityArray();
-  const vtkIdType corners = conn->GetNumberOfTuples();
-  f.corners.resize(static_cast<std::size_t>(corners));
-  for (vtkIdType c = 0; c < corners; ++c) {
-    f.corners[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(conn->GetComponent(c, 0));
-  }
-  f.faces = static_cast<std::size_t>(polys->GetNumberOfCells());
-  if (polys->IsHomogeneous() != 3) {
-    vtkDataArray* offsets = polys->GetOffsetsArray();
-    f.offsets.resize(f.faces + 1);
-    for (std::size_t i = 0; i <= f.faces; ++i) {
-      f.offsets[i] = static_cast<std::size_t>(offsets->GetComponent(static_cast<vtkIdType>(i), 0));
-    }
-  }
-  return f;
-}
 
 template <class Array> vtkSmartPointer<vtkDataArray> connectivity(const FeatureSplit& split) {
   auto a = vtkSmartPointer<Array>::New();
@@ -97,15 +45,27 @@ FeatureSurface::~FeatureSurface() {
   }
 }
 
-bool FeatureSurface::update(vtkPolyData* source, double angle, bool keepNormals, bool background) {
-  if (source == source_.Get() && source->GetMTime() == sourceAt_ && angle == angle_ &&
-      keepNormals == keepNormals_) {
+bool FeatureSurface::update(const SceneObject& o, double angle, bool background) {
+  vtkPolyData* scene = o.polyData;
+  const bool sameThreshold = o.threshold == threshold_ && o.thresholdField == thresholdField_;
+  if (scene == scene_.Get() && scene->GetMTime() == sceneAt_ && angle == angle_ &&
+      o.normalsFromFile == keepNormals_ && sameThreshold) {
     return false;
   }
+  scene_ = scene;
+  sceneAt_ = scene->GetMTime();
+  threshold_ = o.threshold;
+  thresholdField_ = o.thresholdField;
+  // Under a threshold, what is split and drawn is the kept part.
+  ThresholdedSurface kept = thresholdSurface(o);
+  faces_ = std::move(kept.faces);
+  meshIds_ = kept.meshIds;
+  vtkPolyData* source = kept.surface ? kept.surface.Get() : scene;
+  // A volume's thresholded surface has no normals of the file's.
+  const bool keepNormals = o.normalsFromFile && meshIds_;
   source_ = source;
-  sourceAt_ = source->GetMTime();
   angle_ = angle;
-  keepNormals_ = keepNormals;
+  keepNormals_ = o.normalsFromFile;
   edges_ = nullptr;
   copies_.clear();
   // Drawn as the scene has it until (or unless) the split is there.
@@ -119,7 +79,7 @@ bool FeatureSurface::update(vtkPolyData* source, double angle, bool keepNormals,
   }
   if (background && source->GetNumberOfPolys() >= kBackgroundFrom) {
     job_ = std::make_unique<Job>();
-    job_->of = sourceAt_;
+    job_->of = sceneAt_;
     job_->result = std::async(std::launch::async, [flat = flatten(source), angle]() {
       return splitAtFeatures(flat.points.data(), flat.points.size() / 3, flat.view(), angle, false);
     });
@@ -214,7 +174,22 @@ void FeatureSurface::apply(const FeatureSplit& split) {
   copies_ = split.copies;
 }
 
+vtkIdType FeatureSurface::sourceFace(vtkIdType cell) const {
+  if (!meshIds_) {
+    return -1;
+  }
+  if (faces_.empty()) {
+    return cell;
+  }
+  return cell >= 0 && cell < static_cast<vtkIdType>(faces_.size())
+             ? faces_[static_cast<std::size_t>(cell)]
+             : -1;
+}
+
 vtkIdType FeatureSurface::sourcePoint(vtkIdType id) const {
+  if (!meshIds_) {
+    return -1;
+  }
   const vtkIdType nv = surface_->GetNumberOfPoints() - static_cast<vtkIdType>(copies_.size());
   if (id < nv || id - nv >= static_cast<vtkIdType>(copies_.size())) {
     return id;

@@ -13,6 +13,7 @@
 // Big surfaces in the window are split on a worker thread after the first
 // frame, drawn smooth until then (the first frame does not wait for it).
 #include "mesh/FeatureNormals.h"
+#include "scene/SceneObject.h"
 
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -36,10 +37,11 @@ public:
   FeatureSurface(const FeatureSurface&) = delete;
   FeatureSurface& operator=(const FeatureSurface&) = delete;
 
-  // Follows `source` (the scene's surface) at `angle` degrees, its normals
-  // kept when `keepNormals` (the file's). True when the drawn copy took new
-  // arrays (the colouring's values must be set again).
-  bool update(vtkPolyData* source, double angle, bool keepNormals, bool background);
+  // Follows the object's surface (under its threshold: the kept part,
+  // ThresholdSurface.h) at `angle` degrees, its normals kept when they are
+  // the file's. True when the drawn copy took new arrays (the colouring's
+  // values must be set again).
+  bool update(const SceneObject& object, double angle, bool background);
   // Takes a worker's split once it is done: true when the copy changed.
   bool takeIfReady();
   bool pending() const { return job_ != nullptr; }
@@ -48,8 +50,13 @@ public:
   vtkPolyData* surface() const { return surface_; }
   // The scene vertex each point past the source's count repeats.
   const std::vector<std::uint32_t>& copies() const { return copies_; }
-  // The scene vertex drawn point `id` is (itself below the vertex count).
+  // The scene vertex drawn point `id` is (itself below the vertex count),
+  // and the mesh face drawn cell `cell` is; -1 when the copy is not made of
+  // the mesh's (a volume's thresholded surface).
   vtkIdType sourcePoint(vtkIdType id) const;
+  vtkIdType sourceFace(vtkIdType cell) const;
+  const std::vector<std::uint32_t>& faces() const { return faces_; }
+  bool meshIds() const { return meshIds_; }
   // The feature edges (sharp, boundary, non-manifold) as lines over the
   // scene's points, made on first ask for the current angle.
   vtkPolyData* featureEdges();
@@ -59,8 +66,13 @@ private:
   void apply(const FeatureSplit& split);
 
   vtkSmartPointer<vtkPolyData> surface_;
-  vtkSmartPointer<vtkPolyData> source_;
-  vtkMTimeType sourceAt_ = 0;
+  vtkSmartPointer<vtkPolyData> scene_; // the object's surface
+  vtkMTimeType sceneAt_ = 0;
+  vtkSmartPointer<vtkPolyData> source_; // what is split: it, or its thresholded part
+  Threshold threshold_;
+  std::shared_ptr<const FieldArray> thresholdField_;
+  std::vector<std::uint32_t> faces_;
+  bool meshIds_ = true;
   double angle_ = -1.0;
   bool keepNormals_ = false;
   std::vector<std::uint32_t> copies_;

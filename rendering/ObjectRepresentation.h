@@ -18,14 +18,25 @@ class vtkPolyData;
 
 namespace qv {
 
+// How the view's copy of a surface names the mesh's vertices and faces.
+struct SurfaceIds {
+  // The copy's points past the object's vertices repeat these vertices
+  // (normals split at creases: FeatureSurface.h); empty when none do.
+  const std::vector<std::uint32_t>& copies;
+  // The copy's cell c is face faces[c] (a threshold keeps some faces);
+  // empty: every face, in order.
+  const std::vector<std::uint32_t>& faces;
+  // False when the copy is not made of the mesh's vertices and faces at all
+  // (a volume's thresholded surface): then nothing maps back.
+  bool meshIds = true;
+};
+
 // What a representation is told of its object when the object changes.
 struct DrawState {
   const SceneObject& object;
   vtkPolyData* surface;    // this view's copy of the object's surface (ObjectView)
   vtkMatrix4x4* placement; // its world matrix times its preview
-  // The surface's points past the object's vertices repeat these vertices
-  // (normals split at creases: FeatureSurface.h); empty when none do.
-  const std::vector<std::uint32_t>& copies;
+  SurfaceIds ids;
   // The feature edges to draw as lines, or null (View > Show Edges).
   vtkPolyData* featureEdges = nullptr;
   bool allEdges = false;  // every edge drawn on the surface

@@ -23,7 +23,7 @@ namespace qv {
 
 ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty* inside)
     : id_(o.id), source_(o.polyData) {
-  features_.update(source_, kSmoothFeatureAngle, o.normalsFromFile, false); // as the scene has it
+  features_.update(o, kSmoothFeatureAngle, false); // as the scene has it
   auto surface = std::make_unique<SurfaceRepresentation>(renderer, features_.surface(),
                                                          o.colorsFromFile, inside);
   auto proxy = std::make_unique<LodProxyRepresentation>();
@@ -51,7 +51,7 @@ ObjectView::ObjectView(vtkRenderer* renderer, const SceneObject& o, vtkProperty*
 ObjectView::~ObjectView() = default;
 
 void ObjectView::update(const SceneObject& o, const FeatureSettings& f) {
-  if (features_.update(source_, f.angle, o.normalsFromFile, f.background)) {
+  if (features_.update(o, f.angle, f.background)) {
     // A new copy (the scene changed the surface, a bake moved its points,
     // or another angle): the colouring takes its values again.
     surfaceRep_->forgetColoring();
@@ -64,7 +64,7 @@ void ObjectView::update(const SceneObject& o, const FeatureSettings& f) {
   const DrawState state{o,
                         surface(),
                         placement,
-                        features_.copies(),
+                        {features_.copies(), features_.faces(), features_.meshIds()},
                         f.edges == EdgeDisplay::Feature ? features_.featureEdges() : nullptr,
                         f.edges == EdgeDisplay::All,
                         f.pointSize};

@@ -63,6 +63,7 @@ public:
   vtkPolyData* surface() const { return features_.surface(); }
   // The object's vertex drawn as point `id` of surface().
   vtkIdType sourcePoint(vtkIdType id) const { return features_.sourcePoint(id); }
+  vtkIdType sourceFace(vtkIdType cell) const { return features_.sourceFace(cell); }
 
   // Follows the object (placement, look, colouring, guides); its polydata
   // must be source().

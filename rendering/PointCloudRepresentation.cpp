@@ -2,6 +2,7 @@
 #include "PointCloudRepresentation.h"
 
 #include "SurfaceColoring.h"
+#include "fields/FieldStats.h"
 #include "points/FreePoints.h"
 
 #include <vtkActor.h>
@@ -71,6 +72,25 @@ void colourLike(vtkPolyDataMapper& from, vtkPolyDataMapper& to) {
   to.SetScalarVisibility(from.GetScalarVisibility());
 }
 
+// Under a threshold by a point array, the points in its range (a face
+// array has nothing to say about free points: they stay).
+void keepThresholded(const SceneObject& o, std::vector<std::uint32_t>& points) {
+  const FieldArray* f = o.thresholdField.get();
+  if (!o.threshold.active() || f == nullptr || f->association != FieldAssociation::Point) {
+    return;
+  }
+  std::vector<std::uint32_t> kept;
+  for (const std::uint32_t v : points) {
+    if (v < f->tuples()) {
+      const double x = fieldValue(*f, v, kMagnitude);
+      if (x >= o.threshold.min && x <= o.threshold.max) {
+        kept.push_back(v);
+      }
+    }
+  }
+  points.swap(kept);
+}
+
 } // namespace
 
 PointCloudRepresentation::PointCloudRepresentation(vtkRenderer* renderer,
@@ -91,14 +111,18 @@ void PointCloudRepresentation::update(const DrawState& s) {
   vtkPolyData* surface = s.surface;
   const vtkMTimeType at = std::max(surface->GetPoints() ? surface->GetPoints()->GetMTime() : 0,
                                    surface->GetPolys() ? surface->GetPolys()->GetMTime() : 0);
-  if (surface != surfaceOf_ || at != surfaceAt_) {
+  if (surface != surfaceOf_ || at != surfaceAt_ || s.object.threshold != threshold_ ||
+      s.object.thresholdField != thresholdField_) {
+    threshold_ = s.object.threshold;
+    thresholdField_ = s.object.thresholdField;
     surfaceOf_ = surface;
     surfaceAt_ = at;
     pointDataAt_ = 0;
     // Crease copies (FeatureSurface.h) have faces: never free points.
-    const vtkIdType nv = surface->GetNumberOfPoints() - static_cast<vtkIdType>(s.copies.size());
+    const vtkIdType nv = surface->GetNumberOfPoints() - static_cast<vtkIdType>(s.ids.copies.size());
     points_ = surface->GetPoints() ? drawnPoints(surface, nv, s.object.vertexCells)
                                    : std::vector<std::uint32_t>{};
+    keepThresholded(s.object, points_);
     cloud_ = points_.empty() ? nullptr : cloudOf(surface->GetPoints(), points_);
     sample_ = nullptr;
     if (full_) {

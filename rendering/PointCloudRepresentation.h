@@ -13,6 +13,7 @@
 #include <vtkType.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 class vtkActor;
@@ -54,6 +55,8 @@ private:
   vtkPolyData* surfaceOf_ = nullptr; // the surface copy the ids were found in
   vtkMTimeType surfaceAt_ = 0;
   vtkMTimeType pointDataAt_ = 0;
+  Threshold threshold_; // the object's, as the points were kept by
+  std::shared_ptr<const FieldArray> thresholdField_;
   vtkPlaneCollection* planes_ = nullptr;
 };
 

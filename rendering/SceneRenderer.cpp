@@ -97,6 +97,10 @@ bool SceneRenderer::takeReadySplits(const Scene& scene) {
   return any;
 }
 
+vtkIdType SceneRenderer::sourceFace(std::size_t index, vtkIdType cell) const {
+  return index < objects_.size() ? objects_[index]->sourceFace(cell) : cell;
+}
+
 vtkIdType SceneRenderer::sourcePoint(std::size_t index, vtkIdType id) const {
   return index < objects_.size() ? objects_[index]->sourcePoint(id) : id;
 }

@@ -124,6 +124,9 @@ public:
   // The object's vertex that point `id` of surface(index) draws (a crease
   // vertex has copies past the vertex count).
   vtkIdType sourcePoint(std::size_t index, vtkIdType id) const;
+  // The mesh face cell `cell` of surface(index) draws (a threshold draws
+  // some); -1 when the surface is not the mesh's (a volume's threshold).
+  vtkIdType sourceFace(std::size_t index, vtkIdType cell) const;
 
   // A ground grid under the visible objects: their world bounds' footprint
   // in the plane y = lowest y, 20 cells a side. It follows the objects on

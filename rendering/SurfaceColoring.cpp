@@ -37,6 +37,28 @@ vtkSmartPointer<vtkColorTransferFunction> makeTransferFunction(const Coloring& c
   return lut;
 }
 
+namespace {
+
+// A VTK array's value as fieldValue() takes a field's: a component, or the
+// magnitude.
+double ownValue(vtkDataArray* a, std::size_t tuple, int component) {
+  const auto t = static_cast<vtkIdType>(tuple);
+  const int n = a->GetNumberOfComponents();
+  if (component >= 0 && component < n) {
+    return a->GetComponent(t, component);
+  }
+  if (n == 1) {
+    return a->GetComponent(t, 0);
+  }
+  double sum = 0.0;
+  for (int c = 0; c < n; ++c) {
+    sum += a->GetComponent(t, c) * a->GetComponent(t, c);
+  }
+  return std::sqrt(sum);
+}
+
+} // namespace
+
 SurfaceColoring::SurfaceColoring() = default;
 
 SurfaceColoring::~SurfaceColoring() {
@@ -104,12 +126,20 @@ void SurfaceColoring::forget() {
   values_ = nullptr;
 }
 
-void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn,
-                            const std::vector<std::uint32_t>& copies, vtkMapper* mapper) {
+void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn, const SurfaceIds& ids,
+                            vtkMapper* mapper) {
   const FieldArray* f = o.colorField.get();
   const bool point = f != nullptr && f->association == FieldAssociation::Point;
   const std::size_t expected = f == nullptr ? 0 : point ? o.mesh->n_vertices() : o.mesh->n_faces();
-  active_ = o.coloring.active() && f != nullptr && f->tuples() == expected;
+  // A copy of other ids: its own array of the field's name (a volume's
+  // arrays reach its thresholded surface through VTK's filters).
+  vtkDataArray* own =
+      f == nullptr || ids.meshIds
+          ? nullptr
+          : (point ? static_cast<vtkFieldData*>(drawn->GetPointData()) : drawn->GetCellData())
+                ->GetArray(f->name.c_str());
+  active_ = o.coloring.active() && f != nullptr &&
+            (ids.meshIds ? f->tuples() == expected : own != nullptr);
   if (!active_) {
     removeValues();
     mapper->SetScalarModeToDefault();
@@ -127,14 +157,23 @@ void SurfaceColoring::apply(const SceneObject& o, vtkPolyData* drawn,
     removeValues();
     values_ = vtkSmartPointer<vtkFloatArray>::New();
     values_->SetName(kArrayName);
-    // A point field's values for the copies of crease vertices too.
-    const std::size_t tuples = expected + (point ? copies.size() : 0);
+    // A point field's values for the copies of crease vertices too; a face
+    // field's for the faces drawn.
+    const std::size_t tuples = own != nullptr ? static_cast<std::size_t>(own->GetNumberOfTuples())
+                               : point        ? expected + ids.copies.size()
+                               : ids.faces.empty() ? expected
+                                                   : ids.faces.size();
     values_->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
     float* out = values_->GetPointer(0);
     nonFinite_ = false;
     for (std::size_t i = 0; i < tuples; ++i) {
-      const std::size_t of = i < expected ? i : copies[i - expected];
-      out[i] = static_cast<float>(fieldValue(*f, of, o.coloring.component));
+      if (own != nullptr) {
+        out[i] = static_cast<float>(ownValue(own, i, o.coloring.component));
+      } else {
+        const std::size_t of = point ? (i < expected ? i : ids.copies[i - expected])
+                                     : (ids.faces.empty() ? i : ids.faces[i]);
+        out[i] = static_cast<float>(fieldValue(*f, of, o.coloring.component));
+      }
       nonFinite_ = nonFinite_ || !std::isfinite(out[i]);
     }
     (point ? static_cast<vtkFieldData*>(drawn->GetPointData()) : drawn->GetCellData())

@@ -8,6 +8,7 @@
 // scale (log or linear, NaN colour, ends clamped). Point fields are
 // interpolated across faces before mapping (a texture, as ParaView does), so
 // a face between two values shows the map between them; cell fields are flat.
+#include "ObjectRepresentation.h"
 #include "scene/SceneObject.h"
 
 #include <vtkSmartPointer.h>
@@ -36,10 +37,11 @@ public:
   SurfaceColoring& operator=(const SurfaceColoring&) = delete;
 
   // Colours `mapper`, which draws `drawn` (the view's copy of o.polyData,
-  // whose points past the mesh's vertices repeat `copies`), by o.coloring,
-  // or gives it back its plain look when the colouring is off.
-  void apply(const SceneObject& o, vtkPolyData* drawn, const std::vector<std::uint32_t>& copies,
-             vtkMapper* mapper);
+  // related to the mesh by `ids`), by o.coloring, or gives it back its
+  // plain look when the colouring is off. A copy not of the mesh's ids (a
+  // volume's thresholded surface) is coloured by its own array of the
+  // field's name, when it has one.
+  void apply(const SceneObject& o, vtkPolyData* drawn, const SurfaceIds& ids, vtkMapper* mapper);
   // `drawn` was copied afresh from the object (its arrays replaced): the
   // values are added again on the next apply().
   void forget();

@@ -90,7 +90,7 @@ void SurfaceRepresentation::update(const DrawState& s) {
   p->SetEdgeColor(0.15, 0.15, 0.18);
   p->SetPointSize(3.0);
   const bool wasColored = coloring_->active();
-  coloring_->apply(o, s.surface, s.copies, full_);
+  coloring_->apply(o, s.surface, s.ids, full_);
   // Coloured by a field, a surface facing the light shows the map's own
   // colour (ambient + diffuse = 1, no highlight washing it out), as in
   // ParaView; solid surfaces keep their highlight.

@@ -10,6 +10,7 @@ add_library(quatview_widgets STATIC
   SceneDock.cpp
   MeshInfoDock.cpp
   ColorDock.cpp
+  ThresholdBox.cpp
   FieldHistogramView.cpp
   TransformDock.cpp
   SessionController.cpp

@@ -4,6 +4,7 @@
 #include "DockScroll.h"
 #include "FieldHistogramView.h"
 #include "SceneDocument.h"
+#include "ThresholdBox.h"
 #include "compute/ComputedFields.h"
 #include "fields/Colormap.h"
 #include "fields/FieldHistogram.h"
@@ -40,7 +41,7 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
       automatic_(new QCheckBox(tr("Automatic"))), autoKind_(new QComboBox), min_(new QLineEdit),
       max_(new QLineEdit), log_(new QCheckBox(tr("Log scale"))),
       scalarBar_(new QCheckBox(tr("Colour bar"))), values_(new QLabel), problem_(new QLabel),
-      histogram_(new FieldHistogramView) {
+      histogram_(new FieldHistogramView), threshold_(new ThresholdBox(document)) {
   setObjectName(QStringLiteral("ColorDock"));
   array_->setObjectName(QStringLiteral("colorByBox"));
   colormap_->setObjectName(QStringLiteral("colormapBox"));
@@ -95,6 +96,7 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   box->addWidget(values_);
   box->addWidget(histogram_, 1);
   box->addWidget(problem_);
+  box->addWidget(threshold_);
   auto* w = new QWidget;
   w->setLayout(box);
   setWidget(scrollable(w));
@@ -152,6 +154,7 @@ QString ColorDock::valuesText() const {
 void ColorDock::setObject(int index) {
   index_ = index;
   problem_->clear();
+  threshold_->setObject(index);
   refresh();
 }
 
@@ -188,6 +191,7 @@ void ColorDock::refresh() {
   if (!isVisible()) {
     return; // made up to date when it is shown
   }
+  threshold_->refresh();
   const QSignalBlocker blocks[] = {QSignalBlocker(array_),    QSignalBlocker(component_),
                                    QSignalBlocker(colormap_), QSignalBlocker(automatic_),
                                    QSignalBlocker(autoKind_), QSignalBlocker(log_),

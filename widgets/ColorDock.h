@@ -18,6 +18,7 @@ namespace qv {
 
 class FieldHistogramView;
 class SceneDocument;
+class ThresholdBox;
 
 class ColorDock : public QDockWidget {
   Q_OBJECT
@@ -34,6 +35,7 @@ public:
   QLineEdit* maxEdit() const { return max_; }
   QCheckBox* scalarBarBox() const { return scalarBar_; }
   FieldHistogramView* histogram() const { return histogram_; }
+  ThresholdBox* threshold() const { return threshold_; }
   QString valuesText() const;
 
 private:
@@ -56,6 +58,7 @@ private:
   QLabel* values_;
   QLabel* problem_;
   FieldHistogramView* histogram_;
+  ThresholdBox* threshold_;
 };
 
 } // namespace qv

@@ -8,6 +8,7 @@
 #include "scene/FileObjects.h"
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
+#include "scene/SceneThreshold.h"
 #include "scene/SessionScene.h"
 
 #include <QFileInfo>
@@ -373,6 +374,34 @@ QString SceneDocument::setColoring(std::size_t index, const Coloring& coloring) 
       return;
     }
     qv::setColoring(scene_, *i, redo ? coloring : old); // checked when first set
+  });
+  return {};
+}
+
+QString SceneDocument::setThreshold(std::size_t index, const Threshold& threshold) {
+  if (index >= scene_.size() || scene_.at(index).threshold == threshold) {
+    return {};
+  }
+  const std::size_t before = scene_.size();
+  if (!ensureMesh(index) || scene_.size() != before) {
+    return tr("the mesh could not be built");
+  }
+  const Threshold old = scene_.at(index).threshold;
+  const std::string problem = qv::setThreshold(scene_, index, threshold);
+  if (!problem.empty()) {
+    return QString::fromStdString(problem);
+  }
+  const QString text = threshold.active() ? tr("Show Only %1 of %2")
+                                                .arg(QString::fromStdString(threshold.array))
+                                                .arg(objectName(index))
+                                          : tr("Show All of %1").arg(objectName(index));
+  auto first = std::make_shared<bool>(true);
+  pushObjectEdit(text, scene_.at(index).id, [this, threshold, old, first](ObjectId id, bool redo) {
+    const auto i = scene_.indexOf(id);
+    if ((redo && std::exchange(*first, false)) || !i || !ensureMesh(*i)) {
+      return;
+    }
+    qv::setThreshold(scene_, *i, redo ? threshold : old); // checked when first set
   });
   return {};
 }

@@ -60,6 +60,9 @@ public:
   // Colours object `index` by a field (an inactive colouring: its solid
   // colour), one undo step; returns what is wrong instead (nothing changes).
   QString setColoring(std::size_t index, const Coloring& coloring);
+  // Show only the cells in a range (scene/SceneThreshold.h), one undo step;
+  // "" or what is wrong.
+  QString setThreshold(std::size_t index, const Threshold& threshold);
   void rename(std::size_t index, const QString& name);
   void remove(std::size_t index);
   // Shear/scale preview on the actor only (no vertex touched, not undoable);

@@ -209,11 +209,15 @@ bool SessionActions::openSession(const QString& path) {
         ids.push_back(scene.at(i).id);
       }
       bindSession(scene, s, ids); // which objects the plane cuts, the measurements
-      if (std::any_of(s.meshes.begin(), s.meshes.end(),
-                      [](const MeshEntry& m) { return m.coloring.active(); })) {
+      if (std::any_of(s.meshes.begin(), s.meshes.end(), [](const MeshEntry& m) {
+            return m.coloring.active() || m.threshold.active();
+          })) {
         document_->ensureAllMeshes(); // colouring needs the built meshes' arrays
       }
-      const std::vector<std::string> problems = colorAsSession(scene, s, std::nullopt);
+      std::vector<std::string> problems = colorAsSession(scene, s, std::nullopt);
+      for (std::string& p : thresholdAsSession(scene, s, std::nullopt)) {
+        problems.push_back(std::move(p));
+      }
       if (!problems.empty()) {
         QStringList lines;
         for (const std::string& p : problems) {

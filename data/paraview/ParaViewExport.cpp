@@ -308,6 +308,17 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   }
   s += "}\n";
   s += "NAN_COLOR = " + vec(Vec3(kNanColor.r, kNanColor.g, kNanColor.b)) + "\n";
+  s += "# Per mesh shown only where an array is in a range (quatview's Show only,\n";
+  s += "# ParaView's Threshold): (array, min, max).\n";
+  s += "THRESHOLDS = {\n";
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const Threshold& t = meshes[m].threshold;
+    if (t.active()) {
+      s += "    " + std::to_string(m) + ": (" + pyBytes(t.array) + ", " + num(t.min) + ", " +
+           num(t.max) + "),\n";
+    }
+  }
+  s += "}\n";
   s += "# Per mesh: [(first frame, None or (origin, normal) of the section plane in the\n";
   s += "# mesh's own coordinates; the side the normal points into is kept)].\n";
   perMesh("CLIPS", meshes.size(), [&](std::size_t m) { return clips[m]; });

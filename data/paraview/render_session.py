@@ -139,11 +139,39 @@ def setup_view(pv, args):
     return view
 
 
-def show_mesh(pv, view, path, args, parallel, needs_clip, coloring):
+def threshold(pv, source, path, kept):
+    """quatview's Show only: the cells whose value is in [min, max] (a point
+    array: all of a cell's points), whose outer surface ParaView shows."""
+    array, low, high = kept
+    name = array.decode("utf-8")
+    if name in source.CellData.keys():
+        association = "CELLS"
+    elif name in source.PointData.keys():
+        association = "POINTS"
+    else:
+        fail("%s: no array %r to show only a range of" % (path, name))
+    t = pv.Threshold(Input=source)
+    t.Scalars = [association, name]
+    if has(t, "LowerThreshold"):  # ParaView 5.10 and later
+        t.LowerThreshold = low
+        t.UpperThreshold = high
+        t.ThresholdMethod = "Between"
+    else:
+        t.ThresholdRange = [low, high]
+    t.AllScalars = 1
+    # The kept cells' outer surface, as quatview draws it.
+    surface = pv.ExtractSurface(Input=t)
+    surface.UpdatePipeline()
+    return surface
+
+
+def show_mesh(pv, view, path, args, parallel, needs_clip, coloring, kept=None):
     source = pv.OpenDataFile(path)
     if source is None:
         fail("%s: ParaView has no reader for this file" % path)
     source.UpdatePipeline()
+    if kept is not None:
+        source = threshold(pv, source, path, kept)
     info = source.GetDataInformation()
     if (not args.mask_background and "Normals" not in source.PointData.keys()
             and info.GetDataSetTypeAsString() == "vtkPolyData"):
@@ -315,7 +343,8 @@ def main():
 
     view = setup_view(pv, args)
     displays = [show_mesh(pv, view, p, args, mpi_ranks > 1,
-                          any(c[1] is not None for c in CLIPS[m]), COLORINGS.get(m))
+                          any(c[1] is not None for c in CLIPS[m]), COLORINGS.get(m),
+                          THRESHOLDS.get(m))
                 for m, p in enumerate(paths)]
     # ParaView resets the camera on the first render: the frames' cameras come after it.
     pv.Render(view)

@@ -121,6 +121,7 @@ private:
   // (SceneColoring.h), bakes (GeometryEdit.h), finished builds (MeshBuild.h).
   friend std::string setColoring(Scene& scene, std::size_t index, const Coloring& coloring);
   friend void refreshColorField(Scene& scene, std::size_t index);
+  friend std::string setThreshold(Scene& scene, std::size_t index, const Threshold& threshold);
   friend GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x,
                                      const Mat4& bakedAfter);
   friend void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& before);

@@ -6,6 +6,7 @@
 // the views.
 #include "core/ObjectId.h"
 #include "fields/Coloring.h"
+#include "fields/Threshold.h"
 #include "math/MathTypes.h"
 #include "mesh/Mesh.h"
 #include "scene/SceneLook.h"
@@ -96,6 +97,11 @@ struct SceneObject {
   // names, resolved by setColoring() (scene/SceneColoring.h).
   Coloring coloring;
   std::shared_ptr<const FieldArray> colorField;
+  // Only the cells whose value of a field is in a range are drawn (inactive:
+  // all); thresholdField is the field, resolved by setThreshold()
+  // (scene/SceneThreshold.h).
+  Threshold threshold;
+  std::shared_ptr<const FieldArray> thresholdField;
 };
 
 } // namespace qv

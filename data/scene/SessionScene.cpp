@@ -3,6 +3,7 @@
 
 #include "mesh/Primitives.h"
 #include "scene/SceneColoring.h"
+#include "scene/SceneThreshold.h"
 
 #include <filesystem>
 #include <map>
@@ -70,6 +71,26 @@ void bindSession(Scene& scene, Session& session, const std::vector<ObjectId>& id
   scene.setMeasurements(session.measurements);
 }
 
+std::vector<std::string> thresholdAsSession(Scene& scene, const Session& session,
+                                            const std::optional<Threshold>& override) {
+  std::vector<std::string> problems;
+  const auto keep = [&](std::size_t i, const Threshold& t) {
+    if (const std::string problem = setThreshold(scene, i, t); !problem.empty()) {
+      const SceneObject& o = scene.at(i);
+      problems.push_back((o.file.empty() ? o.name : o.file) + ": " + problem);
+    }
+  };
+  for (std::size_t i = 0; override && i < scene.size(); ++i) {
+    keep(i, *override);
+  }
+  for (const MeshEntry& m : session.meshes) {
+    if (const auto i = scene.indexOf(m.id); !override && i && m.threshold.active()) {
+      keep(*i, m.threshold);
+    }
+  }
+  return problems;
+}
+
 std::vector<std::string> colorAsSession(Scene& scene, const Session& session,
                                         const std::optional<Coloring>& override) {
   std::vector<std::string> problems;
@@ -104,6 +125,7 @@ Session sessionForFile(const Session& session, const Scene& scene) {
       continue;
     }
     MeshEntry m(o.name, o.file, o.clipped, o.coloring);
+    m.threshold = o.threshold;
     if (o.file.empty()) {
       m.generated = kGeneratedTrefoil; // the one shape quatview makes
     }

@@ -40,6 +40,9 @@ void bindSession(Scene& scene, Session& session, const std::vector<ObjectId>& id
 // cannot be coloured ("file: problem"); the others are coloured.
 std::vector<std::string> colorAsSession(Scene& scene, const Session& session,
                                         const std::optional<Coloring>& override);
+// The same for thresholds (--threshold overrides every entry's).
+std::vector<std::string> thresholdAsSession(Scene& scene, const Session& session,
+                                            const std::optional<Threshold>& override);
 
 // The session as a file holds it for `scene`: its objects from files, and the
 // shape quatview makes, as the meshes (ids 1, 2, ... in the scene's order);

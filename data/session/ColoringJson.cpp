@@ -82,4 +82,43 @@ Coloring coloringFromJson(const nlohmann::json& j, const std::string& where) {
   return c;
 }
 
+nlohmann::ordered_json thresholdToJson(const Threshold& t) {
+  nlohmann::ordered_json j;
+  j["array"] = t.array;
+  j["min"] = t.min;
+  j["max"] = t.max;
+  return j;
+}
+
+Threshold thresholdFromJson(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) {
+    throw JsonFieldError(where + ": expected an object");
+  }
+  for (const auto& item : j.items()) {
+    if (item.key() != "array" && item.key() != "min" && item.key() != "max") {
+      throw JsonFieldError(where + ": unknown field '" + item.key() + "'");
+    }
+  }
+  Threshold t;
+  for (const char* k : {"array", "min", "max"}) {
+    if (!j.contains(k)) {
+      throw JsonFieldError(where + "." + k + ": missing");
+    }
+  }
+  if (!j["array"].is_string() || j["array"].get<std::string>().empty()) {
+    throw JsonFieldError(where + ".array: expected the name of an array");
+  }
+  t.array = j["array"].get<std::string>();
+  for (const auto& [k, v] : {std::pair<const char*, double*>{"min", &t.min}, {"max", &t.max}}) {
+    if (!j[k].is_number()) {
+      throw JsonFieldError(where + "." + k + ": expected a number");
+    }
+    *v = j[k].get<double>();
+  }
+  if (const std::string problem = thresholdProblem(t); !problem.empty()) {
+    throw JsonFieldError(where + ": " + problem);
+  }
+  return t;
+}
+
 } // namespace qv

@@ -5,6 +5,7 @@
 // curves are in SessionInterpolation.h, the file format in SessionJson.h.
 #include "core/ObjectId.h"
 #include "fields/Coloring.h"
+#include "fields/Threshold.h"
 #include "inspect/Measurement.h"
 #include "inspect/SectionPlane.h"
 #include "math/CameraState.h"
@@ -64,10 +65,11 @@ struct MeshEntry {
   std::string generated; // the shape made when there is no path (kGeneratedShapes)
   bool clipped = true;   // the section plane cuts it (false: kept whole)
   Coloring coloring;     // by a field, when active
+  Threshold threshold;   // show only the cells in a range, when active
 
   bool operator==(const MeshEntry& o) const {
     return id == o.id && name == o.name && path == o.path && generated == o.generated &&
-           clipped == o.clipped && coloring == o.coloring;
+           clipped == o.clipped && coloring == o.coloring && threshold == o.threshold;
   }
   bool operator!=(const MeshEntry& o) const { return !(*this == o); }
 };

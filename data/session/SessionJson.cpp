@@ -64,6 +64,9 @@ ordered_json toJson(const Session& s) {
     if (!m.clipped) {
       mj["clipped"] = false; // written only when it is not the default
     }
+    if (m.threshold.active()) {
+      mj["threshold"] = thresholdToJson(m.threshold);
+    }
     if (m.coloring.active()) {
       mj["coloring"] = coloringToJson(m.coloring);
     }
@@ -383,7 +386,8 @@ Session fromJson(json j) {
     requireArray(*meshes, "meshes");
     for (std::size_t i = 0; i < meshes->size(); ++i) {
       const std::string path = index("meshes", i);
-      requireObject((*meshes)[i], path, {"id", "name", "path", "generated", "clipped", "coloring"});
+      requireObject((*meshes)[i], path,
+                    {"id", "name", "path", "generated", "clipped", "coloring", "threshold"});
       MeshEntry m;
       m.id = requireObjectId(member((*meshes)[i], "id", path), sub(path, "id"));
       m.name = requireString(member((*meshes)[i], "name", path), sub(path, "name"));
@@ -404,6 +408,9 @@ Session fromJson(json j) {
       }
       if (const json* coloring = optionalMember((*meshes)[i], "coloring")) {
         m.coloring = coloringFromJson(*coloring, sub(path, "coloring"));
+      }
+      if (const json* threshold = optionalMember((*meshes)[i], "threshold")) {
+        m.threshold = thresholdFromJson(*threshold, sub(path, "threshold"));
       }
       if (m.path.empty() && m.generated.empty()) {
         throw JsonFieldError(sub(path, "path") + ": must not be empty");

@@ -361,3 +361,68 @@ TEST(BatchInspect, AKeyframedSweepThroughAVolumeShowsTheFieldOnThePlane) {
     EXPECT_NEAR(mid[2], 255 * want.b, 10) << path;
   }
 }
+
+// Issue 30: --threshold on a two-material block (cell array "mat": 1 for
+// x < 0, 2 for x >= 0) shows only material 2, as its own solid: from the
+// front (+z), the right half of the block's picture, coloured by the
+// material; a bad range or array is refused naming the option's problem.
+TEST(BatchInspect, AThresholdShowsOneMaterialAsItsOwnSolid) {
+  QV_REQUIRE_DISPLAY();
+  Files f;
+  const std::string block = f.dir.file("block.vtu");
+  writeTetraBlock(block, [](double x, double, double) { return x; });
+  auto shot = [&](const std::string& name, std::vector<std::string> extra) {
+    const std::string png = f.dir.file(name + ".png");
+    std::vector<std::string> args = {"--batch", "--size", "300x300", block, "--screenshot", png};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult r = runQuatview(args);
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    return readPng(png);
+  };
+  const Png whole = shot("whole", {"--color-by", "mat"});
+  const Png two = shot("two", {"--color-by", "mat", "--threshold", "mat,2,2"});
+  // The object's extent across the middle row and down the middle column
+  // (the background is a vertical gradient: compared within the row, and
+  // down the column against the left edge's pixel of the same row).
+  auto extent = [](const Png& p, bool across) {
+    int first = -1, last = -1;
+    for (int i = 0; i < (across ? p.w : p.h); ++i) {
+      const int x = across ? i : p.w / 2, y = across ? p.h / 2 : i;
+      const unsigned char* bg = p.at(0, y);
+      const unsigned char* c = p.at(x, y);
+      if (std::abs(c[0] - bg[0]) + std::abs(c[1] - bg[1]) + std::abs(c[2] - bg[2]) > 30) {
+        first = first < 0 ? i : first;
+        last = i;
+      }
+    }
+    return std::pair<int, int>{first, last};
+  };
+  const auto allX = extent(whole, true), allY = extent(whole, false);
+  const auto keptX = extent(two, true), keptY = extent(two, false);
+  ASSERT_GE(allX.first, 0);
+  ASSERT_GE(keptX.first, 0) << "nothing drawn of material 2";
+  // The block is 2 x 2 x 2 and material 2 its half x >= 0: from the front,
+  // a square, then (framed again: what is drawn) a rectangle half as wide.
+  const double wholeAspect = double(allX.second - allX.first) / double(allY.second - allY.first);
+  const double keptAspect = double(keptX.second - keptX.first) / double(keptY.second - keptY.first);
+  EXPECT_NEAR(wholeAspect, 1.0, 0.1);
+  EXPECT_NEAR(keptAspect, 0.5, 0.1) << "material 2 is half the block";
+  const auto kept = keptX;
+  // The kept half is material 2's colour (the top of the map), the whole
+  // block's left half material 1's.
+  const qv::Rgb top = qv::colormapColor(*qv::findColormap("viridis"), 1.0);
+  const unsigned char* c = two.at((kept.first + kept.second) / 2, 150);
+  EXPECT_NEAR(c[0], 255 * top.r, 30);
+  EXPECT_NEAR(c[1], 255 * top.g, 30);
+  EXPECT_NEAR(c[2], 255 * top.b, 30);
+
+  for (const auto& [arg, word] : std::vector<std::pair<std::string, std::string>>{
+           {"mat,5,9", "no value of 'mat' lies in"},
+           {"nothing,1,2", "nothing"},
+           {"mat,3,1", "minimum is above its maximum"},
+           {"mat,two", "--threshold wants NAME,MIN,MAX"}}) {
+    const RunResult r = runQuatview({"--batch", block, "--threshold", arg});
+    EXPECT_NE(r.exitCode, 0) << arg;
+    EXPECT_NE(r.out.find(word), std::string::npos) << arg << ": " << r.out;
+  }
+}

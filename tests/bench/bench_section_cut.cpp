@@ -93,7 +93,7 @@ struct MovingCut {
     cut = std::make_unique<qv::SectionCutRepresentation>(renderer, coloring);
     object.polyData = surface; // what a cap cuts
     vtkNew<vtkMatrix4x4> placement;
-    cut->update(qv::DrawState{object, surface, placement, kNoCopies});
+    cut->update(qv::DrawState{object, surface, placement, {kNoCopies, kNoCopies, true}});
     planes->AddItem(plane);
   }
   vtkIdType move() {

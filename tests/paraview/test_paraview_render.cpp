@@ -333,3 +333,50 @@ TEST(ParaViewExport, ASolidSectionOfAVolumeHasQuatviewsColours) {
               worst);
   EXPECT_LE(worst, 12.0) << "ParaView's Clip of the grid and quatview's cut differ";
 }
+
+namespace {
+
+// The first and last column of row y that is not the background (the
+// gradient is vertical: the row's first pixel is background).
+std::pair<int, int> objectColumns(const Image& im, int y) {
+  int first = -1, last = -1;
+  const unsigned char* bg = im.at(0, y);
+  for (int x = 0; x < im.width; ++x) {
+    const unsigned char* p = im.at(x, y);
+    if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 30) {
+      first = first < 0 ? x : first;
+      last = x;
+    }
+  }
+  return {first, last};
+}
+
+} // namespace
+
+// quatview's Show only (--threshold, kept in the session) is ParaView's
+// Threshold in the script: material 2 of a two-material block (x >= 0) is
+// drawn alone in both, the same part of the frame.
+TEST(ParaViewExport, AThresholdedVolumeShowsTheSameMaterial) {
+  QV_REQUIRE_PARAVIEW(false);
+  TempDir dir;
+  const std::string grid = dir.file("block.vtu");
+  qvtest::writeTetraBlock(grid, [](double x, double, double) { return x; });
+  const std::string session = dir.file("material.json");
+  auto q = qvtest::runQuatview(
+      {"--batch", grid, "--threshold", "mat,2,2", "--orbit", "1", "--save-session", session});
+  ASSERT_EQ(q.exitCode, 0) << q.out;
+  EXPECT_NE(qvtest::readText(session).find("\"threshold\""), std::string::npos)
+      << "the session keeps the threshold";
+  const FramePair frames = firstFrames(dir, session);
+  EXPECT_NE(qvtest::readText(frames.script).find("THRESHOLDS = {\n    0: (b\"mat\", 2, 2)"),
+            std::string::npos)
+      << "the script does not threshold the grid";
+  const int y = frames.mine.height / 2;
+  const auto mine = objectColumns(frames.mine, y);
+  const auto theirs = objectColumns(frames.theirs, y);
+  std::printf("[paraview] threshold: quatview columns %d..%d, ParaView %d..%d\n", mine.first,
+              mine.second, theirs.first, theirs.second);
+  ASSERT_GE(mine.first, 0) << "quatview drew nothing";
+  EXPECT_NEAR(mine.first, theirs.first, 3);
+  EXPECT_NEAR(mine.second, theirs.second, 3);
+}

@@ -48,12 +48,21 @@ vtkSmartPointer<vtkPolyData> pyramid() {
   return p;
 }
 
+// The surface as an object's (its normals the file's or not).
+bool update(qv::FeatureSurface& f, vtkPolyData* surface, double angle, bool fileNormals,
+            bool background) {
+  qv::SceneObject o;
+  o.polyData = surface;
+  o.normalsFromFile = fileNormals;
+  return f.update(o, angle, background);
+}
+
 } // namespace
 
 TEST(FeatureSurface, CopiesCarryTheirVertexsPointAndArrays) {
   vtkSmartPointer<vtkPolyData> source = pyramid();
   qv::FeatureSurface f;
-  EXPECT_TRUE(f.update(source, 30.0, false, false));
+  EXPECT_TRUE(update(f, source, 30.0, false, false));
   vtkPolyData* s = f.surface();
   // Base corners: 3 fans (2 copies each); apex: 4 fans (3 copies).
   ASSERT_EQ(f.copies().size(), 11u);
@@ -93,22 +102,22 @@ TEST(FeatureSurface, CopiesCarryTheirVertexsPointAndArrays) {
     }
   }
   // Unchanged source and angle: nothing made again.
-  EXPECT_FALSE(f.update(source, 30.0, false, false));
+  EXPECT_FALSE(update(f, source, 30.0, false, false));
 }
 
 TEST(FeatureSurface, TheFilesNormalsAndTheSmoothAngleDrawTheSceneAsItIs) {
   vtkSmartPointer<vtkPolyData> source = pyramid();
   qv::FeatureSurface f;
-  f.update(source, 30.0, true, false);
+  update(f, source, 30.0, true, false);
   EXPECT_EQ(f.surface()->GetNumberOfPoints(), 5) << "normals a file brings are kept";
   EXPECT_EQ(f.surface()->GetPolys(), source->GetPolys());
-  EXPECT_TRUE(f.update(source, 180.0, false, false));
+  EXPECT_TRUE(update(f, source, 180.0, false, false));
   EXPECT_EQ(f.surface()->GetNumberOfPoints(), 5) << "180 degrees: smooth";
-  EXPECT_TRUE(f.update(source, 30.0, false, false));
+  EXPECT_TRUE(update(f, source, 30.0, false, false));
   EXPECT_EQ(f.surface()->GetNumberOfPoints(), 16);
   source->GetPoints()->SetPoint(4, 0.5, 0.5, 0.01); // a flattened apex
   source->Modified();
-  EXPECT_TRUE(f.update(source, 30.0, false, false)) << "a moved point is split again";
+  EXPECT_TRUE(update(f, source, 30.0, false, false)) << "a moved point is split again";
   // The sides are nearly flat now: each base corner is the base and one fan.
   EXPECT_EQ(f.copies().size(), 4u);
 }
@@ -139,7 +148,7 @@ TEST(FeatureSurface, ABigSurfaceSplitsOnAWorkerAndIsDrawnSmoothUntilThen) {
   strip->SetPolys(polys);
   ASSERT_GE(strip->GetNumberOfPolys(), qv::FeatureSurface::kBackgroundFrom);
   qv::FeatureSurface f;
-  f.update(strip, 30.0, false, true);
+  update(f, strip, 30.0, false, true);
   EXPECT_TRUE(f.pending());
   EXPECT_EQ(f.surface()->GetNumberOfPoints(), strip->GetNumberOfPoints()) << "smooth meanwhile";
   while (!f.takeIfReady()) {

@@ -4,7 +4,8 @@ add_executable(test_gui gui_main.cpp test_main_window.cpp test_session_window.cp
   test_inspect_journey.cpp test_color_journey.cpp test_first_frame_window.cpp
   test_window_second_round.cpp test_colour_labels.cpp test_second_round_journeys.cpp
   test_undo_of_apply.cpp test_view_options_window.cpp
-  test_view_commands.cpp test_open_collections.cpp test_solid_section_journey.cpp)
+  test_view_commands.cpp test_open_collections.cpp test_solid_section_journey.cpp
+  test_threshold_dock.cpp)
 target_link_libraries(test_gui PRIVATE quatview_widgets quatview_test_shapes Qt5::Test GTest::gtest
   VTK::IOXML VTK::FiltersGeneral)
 target_include_directories(test_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
@@ -14,7 +15,8 @@ quatview_target_options(test_gui)
 gtest_add_tests(TARGET test_gui SOURCES test_main_window.cpp test_session_window.cpp
   test_window_defects.cpp test_window_journeys.cpp test_navigation_journey.cpp test_inspect_journey.cpp test_color_journey.cpp test_first_frame_window.cpp test_window_second_round.cpp test_colour_labels.cpp
   test_second_round_journeys.cpp test_undo_of_apply.cpp test_view_options_window.cpp
-  test_view_commands.cpp test_open_collections.cpp test_solid_section_journey.cpp TEST_PREFIX "test_gui." TEST_LIST gui_tests)
+  test_view_commands.cpp test_open_collections.cpp test_solid_section_journey.cpp
+  test_threshold_dock.cpp TEST_PREFIX "test_gui." TEST_LIST gui_tests)
 set_tests_properties(${gui_tests} PROPERTIES LABELS "gui" TIMEOUT 300)
 quatview_mark_render_tests(${gui_tests})
 # The journeys send real X input (xdotool): another test's window on the same

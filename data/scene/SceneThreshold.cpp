@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "scene/SceneThreshold.h"
+
+#include "fields/FieldStats.h"
+#include "scene/MeshBuild.h"
+#include "scene/SceneColoring.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace qv {
+
+std::string setThreshold(Scene& scene, std::size_t index, const Threshold& t) {
+  if (!t.active()) {
+    SceneObject& o = scene.editable(index);
+    o.threshold = t;
+    o.thresholdField.reset();
+    scene.changed(SceneChange::Kind::Coloring, o.id);
+    return {};
+  }
+  if (std::string problem = thresholdProblem(t); !problem.empty()) {
+    return problem;
+  }
+  try {
+    finishMeshBuild(scene, index); // the arrays are the built mesh's
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  std::string problem;
+  std::shared_ptr<const FieldArray> field = resolveField(scene, index, t.array, problem);
+  if (!field) {
+    return problem;
+  }
+  // A range no value is in shows nothing: refused with the values' range, as
+  // a user who typed 20..30 for materials 1-3 wants to know.
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < field->tuples(); ++i) {
+    const double v = fieldValue(*field, i, kMagnitude);
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (!(lo <= t.max && hi >= t.min)) {
+    char range[96];
+    std::snprintf(range, sizeof range, "%g .. %g", lo, hi);
+    return "no value of '" + t.array + "' lies in " + std::to_string(t.min).substr(0, 12) + " .. " +
+           std::to_string(t.max).substr(0, 12) + " (its values span " +
+           (lo <= hi ? std::string(range) : std::string("nothing finite")) + ")";
+  }
+  SceneObject& o = scene.editable(index);
+  o.threshold = t;
+  o.thresholdField = std::move(field);
+  scene.changed(SceneChange::Kind::Coloring, o.id);
+  return {};
+}
+
+} // namespace qv
