@@ -38,12 +38,13 @@ vtkSmartPointer<vtkPolyData> cloudOf(vtkPoints* points, const std::vector<std::u
 
 // The ids of the vertices drawn as points: all of a surface with no faces,
 // the unused ones of a file with vertex cells, none otherwise.
-std::vector<std::uint32_t> drawnPoints(vtkPolyData* surface, vtkIdType nv, bool vertexCells) {
+std::vector<std::uint32_t> drawnPoints(vtkPolyData* surface, vtkIdType nv, bool vertexCells,
+                                       bool cloud) {
   std::vector<std::uint32_t> ids;
-  if (surface->GetNumberOfPolys() == 0) {
+  if (cloud) {
     ids.resize(static_cast<std::size_t>(nv));
     std::iota(ids.begin(), ids.end(), 0u);
-  } else if (vertexCells) {
+  } else if (vertexCells && surface->GetNumberOfPolys() > 0) {
     vtkCellArray* polys = surface->GetPolys();
     vtkDataArray* conn = polys->GetConnectivityArray();
     std::vector<std::uint32_t> corners(static_cast<std::size_t>(conn->GetNumberOfTuples()));
@@ -120,8 +121,13 @@ void PointCloudRepresentation::update(const DrawState& s) {
     pointDataAt_ = 0;
     // Crease copies (FeatureSurface.h) have faces: never free points.
     const vtkIdType nv = surface->GetNumberOfPoints() - static_cast<vtkIdType>(s.ids.copies.size());
-    points_ = surface->GetPoints() ? drawnPoints(surface, nv, s.object.vertexCells)
-                                   : std::vector<std::uint32_t>{};
+    // A cloud is the object's own surface with no faces (a threshold that
+    // keeps no face of a surface leaves no free points).
+    const bool cloud = s.object.polyData && s.object.polyData->GetNumberOfPolys() == 0 &&
+                       surface->GetNumberOfPolys() == 0;
+    points_ = surface->GetPoints() && s.ids.meshIds
+                  ? drawnPoints(surface, nv, s.object.vertexCells, cloud)
+                  : std::vector<std::uint32_t>{};
     keepThresholded(s.object, points_);
     cloud_ = points_.empty() ? nullptr : cloudOf(surface->GetPoints(), points_);
     sample_ = nullptr;

@@ -42,11 +42,11 @@ std::string setThreshold(Scene& scene, std::size_t index, const Threshold& t) {
     }
   }
   if (!(lo <= t.max && hi >= t.min)) {
-    char range[96];
-    std::snprintf(range, sizeof range, "%g .. %g", lo, hi);
-    return "no value of '" + t.array + "' lies in " + std::to_string(t.min).substr(0, 12) + " .. " +
-           std::to_string(t.max).substr(0, 12) + " (its values span " +
-           (lo <= hi ? std::string(range) : std::string("nothing finite")) + ")";
+    char asked[96], values[96];
+    std::snprintf(asked, sizeof asked, "%g .. %g", t.min, t.max);
+    std::snprintf(values, sizeof values, "%g .. %g", lo, hi);
+    return "no value of '" + t.array + "' lies in " + asked + " (its values span " +
+           (lo <= hi ? std::string(values) : std::string("nothing finite")) + ")";
   }
   SceneObject& o = scene.editable(index);
   o.threshold = t;

@@ -17,6 +17,7 @@
 #include "scene/MeshBuild.h"
 #include "scene/Scene.h"
 #include "scene/SceneColoring.h"
+#include "scene/SceneThreshold.h"
 #include "view/ViewOptions.h"
 
 #include <vtkActor.h>
@@ -242,4 +243,36 @@ TEST(PointCloud, AFileOfFacesAndVertexCellsDrawsBoth) {
   auto* points = vtkPolyData::SafeDownCast(
       vtkActor::SafeDownCast(r.pointActors()[0])->GetMapper()->GetInput());
   EXPECT_EQ(points->GetNumberOfVerts(), 2);
+}
+
+TEST(PointCloud, AThresholdThatKeepsNoFaceOfASurfaceDrawsNoPoints) {
+  // A cube whose vertex property t is 0..7: no face has all its corners at 0.
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("quatview-cube-" + std::to_string(::getpid()) + ".ply"))
+                               .string();
+  {
+    std::ofstream f(path);
+    f << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+         "property float z\nproperty float t\nelement face 6\n"
+         "property list uchar int vertex_indices\nend_header\n";
+    for (int i = 0; i < 8; ++i) {
+      f << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) << " " << i << "\n";
+    }
+    f << "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  }
+  qv::Scene scene;
+  const std::size_t i = qv::addOpened(scene, "cube", path, qv::openMesh(path));
+  qv::finishMeshBuild(scene, i);
+  std::filesystem::remove(path);
+  qv::Threshold t;
+  t.array = "t";
+  t.min = 0.0;
+  t.max = 0.0;
+  ASSERT_EQ(qv::setThreshold(scene, 0, t), "");
+  qv::OffscreenView view(kW, kH);
+  view.controller().syncScene(scene);
+  view.render();
+  qv::SceneRenderer& r = view.controller().sceneRenderer();
+  EXPECT_EQ(r.surface(0)->GetNumberOfPolys(), 0) << "no face has every corner in range";
+  EXPECT_TRUE(r.pointActors().empty()) << "the surface's vertices are not a point cloud";
 }
