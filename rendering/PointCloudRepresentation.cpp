@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PointCloudRepresentation.h"
 
+#include "FlatSurface.h"
 #include "SurfaceColoring.h"
 #include "fields/FieldStats.h"
 #include "points/FreePoints.h"
@@ -45,19 +46,8 @@ std::vector<std::uint32_t> drawnPoints(vtkPolyData* surface, vtkIdType nv, bool 
     ids.resize(static_cast<std::size_t>(nv));
     std::iota(ids.begin(), ids.end(), 0u);
   } else if (vertexCells && surface->GetNumberOfPolys() > 0) {
-    vtkCellArray* polys = surface->GetPolys();
-    vtkDataArray* conn = polys->GetConnectivityArray();
-    std::vector<std::uint32_t> corners(static_cast<std::size_t>(conn->GetNumberOfTuples()));
-    for (std::size_t c = 0; c < corners.size(); ++c) {
-      corners[c] = static_cast<std::uint32_t>(conn->GetComponent(static_cast<vtkIdType>(c), 0));
-    }
-    std::vector<std::size_t> offsets(static_cast<std::size_t>(polys->GetNumberOfCells()) + 1);
-    for (std::size_t f = 0; f < offsets.size(); ++f) {
-      offsets[f] = static_cast<std::size_t>(
-          polys->GetOffsetsArray()->GetComponent(static_cast<vtkIdType>(f), 0));
-    }
-    ids = freeVertices(static_cast<std::size_t>(nv),
-                       {corners.data(), offsets.data(), offsets.size() - 1});
+    const FlatSurface faces = flatten(surface, false);
+    ids = freeVertices(static_cast<std::size_t>(nv), faces.view());
   }
   return ids;
 }

@@ -22,15 +22,8 @@ namespace {
 
 // The finite values' range of a field's numbers (a vector's magnitude).
 std::pair<double, double> span(const FieldArray& f) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t i = 0; i < f.tuples(); ++i) {
-    const double v = fieldValue(f, i, kMagnitude);
-    if (std::isfinite(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
-  return {lo, hi};
+  const FieldRange r = fieldRange(f);
+  return r.valid() ? std::pair{r.min, r.max} : std::pair{double(INFINITY), -double(INFINITY)};
 }
 
 } // namespace

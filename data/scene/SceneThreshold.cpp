@@ -33,14 +33,8 @@ std::string setThreshold(Scene& scene, std::size_t index, const Threshold& t) {
   }
   // A range no value is in shows nothing: refused with the values' range, as
   // a user who typed 20..30 for materials 1-3 wants to know.
-  double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t i = 0; i < field->tuples(); ++i) {
-    const double v = fieldValue(*field, i, kMagnitude);
-    if (std::isfinite(v)) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-  }
+  const FieldRange r = fieldRange(*field);
+  const double lo = r.valid() ? r.min : INFINITY, hi = r.valid() ? r.max : -INFINITY;
   if (!(lo <= t.max && hi >= t.min)) {
     char asked[96], values[96];
     std::snprintf(asked, sizeof asked, "%g .. %g", t.min, t.max);
