@@ -8,6 +8,7 @@
 #include <QRegularExpression>
 
 #include <cmath>
+#include <limits>
 
 namespace qv {
 
@@ -189,6 +190,18 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("time"),
       QStringLiteral("Show the session at time T (seconds) before --screenshot/--dump-state."),
       QStringLiteral("T"));
+  const QCommandLineOption seriesOpt(
+      QStringLiteral("series"),
+      QStringLiteral("Open the files as one time series: one file opens its numbered\n"
+                     "siblings (run_0000.vtu, run_0001.vtu, ...), several are the steps."));
+  const QCommandLineOption timeStep(
+      QStringLiteral("time-step"),
+      QStringLiteral("Show the series at step N (0 is the first) of all their times."),
+      QStringLiteral("N"));
+  const QCommandLineOption dataTime(
+      QStringLiteral("data-time"),
+      QStringLiteral("Show the series at data time T (the step in effect at T)."),
+      QStringLiteral("T"));
   const QCommandLineOption saveSession(
       QStringLiteral("save-session"),
       QStringLiteral("Save the session at the end (k in --play-events adds key frames)."),
@@ -296,12 +309,12 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
   for (const auto* opt :
-       {&help,        &version,     &info,     &batch,     &size,       &record,       &play,
-        &shot,        &dump,        &session,  &frames,    &video,      &fps,          &time,
-        &saveSession, &saveMeshOpt, &paraview, &pvcc,      &rotation,   &rotationStep, &grid,
-        &background,  &projection,  &orbit,    &orbitAxis, &orbitTurns, &clip,         &colorBy,
-        &component,   &colormap,    &range,    &logScale,  &scalarBar,  &featureAngle, &edges,
-        &pointSize,   &threshold}) {
+       {&help,        &version,     &info,      &batch,     &size,       &record,       &play,
+        &shot,        &dump,        &session,   &frames,    &video,      &fps,          &time,
+        &saveSession, &saveMeshOpt, &paraview,  &pvcc,      &rotation,   &rotationStep, &grid,
+        &background,  &projection,  &orbit,     &orbitAxis, &orbitTurns, &clip,         &colorBy,
+        &component,   &colormap,    &range,     &logScale,  &scalarBar,  &featureAngle, &edges,
+        &pointSize,   &threshold,   &seriesOpt, &timeStep,  &dataTime}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -362,6 +375,23 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   };
   number(fps, "fps", 0.001, o.fps);
   number(time, "time", 0.0, o.time);
+  o.series = parser.isSet(seriesOpt);
+  if (parser.isSet(timeStep) && o.error.isEmpty()) {
+    bool ok = false;
+    o.timeStep = parser.value(timeStep).toInt(&ok);
+    if (!ok || o.timeStep < 0) {
+      o.error = QStringLiteral("--time-step wants a step number of at least 0, got '%1'")
+                    .arg(parser.value(timeStep));
+    }
+  }
+  if (parser.isSet(dataTime) && o.error.isEmpty()) {
+    double t = 0.0;
+    number(dataTime, "data-time", -std::numeric_limits<double>::max(), t);
+    o.dataTime = t;
+  }
+  if (o.timeStep >= 0 && o.dataTime && o.error.isEmpty()) {
+    o.error = QStringLiteral("--time-step and --data-time both say which step; give one");
+  }
   if (parser.isSet(clip) && o.error.isEmpty()) {
     double v[6] = {};
     const bool ok = parseNumbers(parser.value(clip), 6, v);

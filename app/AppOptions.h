@@ -46,6 +46,9 @@ struct AppOptions {
   int orbitTurns = 1;                   // --orbit-turns N
   double fps = 0.0;                     // --fps N (0: the session's own)
   double time = -1.0;                   // --time T (negative: not given)
+  bool series = false;                  // --series: the files are one time series
+  int timeStep = -1;                    // --time-step N (0-based; negative: not given)
+  std::optional<double> dataTime;       // --data-time T
   std::optional<SectionPlane> clip;     // --clip X,Y,Z,NX,NY,NZ
   double featureAngle = -1.0;           // --feature-angle DEG (negative: as saved, 30 by default)
   std::optional<EdgeDisplay> edges;     // --edges none|feature|all

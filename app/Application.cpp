@@ -73,7 +73,8 @@ int runQuatview(int argc, char** argv) {
     for (const QString& f : options.files) {
       files.push_back(f.toStdString());
     }
-    return runInfoCommand(files, std::cout, std::cerr, options.coloring.value_or(Coloring{}));
+    return runInfoCommand(files, std::cout, std::cerr, options.coloring.value_or(Coloring{}),
+                          options.series);
   }
   if (!options.exportParaView.isEmpty()) {
     return runParaViewExport(options);
@@ -108,7 +109,8 @@ int runQuatview(int argc, char** argv) {
     if (options.files.isEmpty() && options.session.isEmpty()) {
       document.addSample();
     } else if (!options.files.isEmpty()) {
-      const QStringList errors = window.openFilesNow(options.files, false); // no undo step
+      const QStringList errors =
+          window.openFilesNow(options.files, false, options.series); // no undo step
       if (!errors.isEmpty()) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),
                              errors.join(QLatin1Char('\n')));

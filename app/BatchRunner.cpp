@@ -21,7 +21,9 @@
 #include "scene/MeshBuild.h"
 #include "scene/Scene.h"
 #include "scene/SceneMeshSave.h"
+#include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
+#include "series/SeriesFiles.h"
 #include "session/OrbitSession.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
@@ -59,12 +61,52 @@ std::vector<MeshEntry> objectsToOpen(const Session& session, const AppOptions& o
   if (!options.session.isEmpty()) {
     out = resolveMeshPaths(session, options.session.toStdString());
   }
+  if (options.series && !options.files.isEmpty()) {
+    std::vector<std::string> files;
+    for (const QString& file : options.files) {
+      files.push_back(file.toStdString());
+    }
+    out.push_back(seriesEntryForFiles(files));
+    return out;
+  }
   for (const QString& file : options.files) {
     for (MeshEntry& e : objectsInFile(file.toStdString())) {
       out.push_back(std::move(e));
     }
+    if (const auto place = numberedPlace(file.toStdString()); place && options.files.size() == 1) {
+      std::fprintf(stderr,
+                   "quatview: %s is file %zu of %zu numbered files; --series opens them as a "
+                   "time series\n",
+                   qPrintable(file), place->index + 1, place->count);
+    }
   }
   return out;
+}
+
+// --time-step or --data-time (else the first time): every series shows its
+// step there. "" or what is wrong.
+std::string showAskedTime(Scene& scene, const AppOptions& options) {
+  if (!sceneHasSeries(scene)) {
+    return options.timeStep >= 0 || options.dataTime
+               ? "--time-step and --data-time need a time series (a .pvd, a .series, or "
+                 "--series FILES)"
+               : "";
+  }
+  const std::vector<double> times = sceneTimes(scene);
+  double t = times.front();
+  if (options.timeStep >= 0) {
+    if (static_cast<std::size_t>(options.timeStep) >= times.size()) {
+      return "--time-step " + std::to_string(options.timeStep) + ": the series have " +
+             std::to_string(times.size()) + " steps (0.." + std::to_string(times.size() - 1) + ")";
+    }
+    t = times[static_cast<std::size_t>(options.timeStep)];
+  } else if (options.dataTime) {
+    t = *options.dataTime;
+  }
+  for (const std::string& m : showDataTime(scene, t, true).messages) {
+    std::fprintf(stderr, "quatview: warning: %s\n", m.c_str());
+  }
+  return "";
 }
 
 // Every object opened, in order, on a thread of its own: the offscreen
@@ -163,6 +205,9 @@ int runBatch(const AppOptions& options) {
         !problems.empty()) {
       return fail(problems.front());
     }
+    if (const std::string problem = showAskedTime(scene, options); !problem.empty()) {
+      return fail(problem);
+    }
   } catch (const std::exception& e) {
     return fail(e.what());
   }
@@ -229,6 +274,9 @@ int runBatch(const AppOptions& options) {
     // From the view the events left: the whole orbit session.
     session = makeOrbitSession(controller.style()->GetCameraState(), options.orbit,
                                options.orbitAxis, options.orbitTurns);
+    if (const std::vector<double> times = sceneTimes(scene); times.size() > 1) {
+      playDataTime(session, times.front(), times.back()); // the orbit films the run
+    }
   }
 
   try {

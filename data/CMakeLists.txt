@@ -14,6 +14,7 @@
 #   quatview_points   points/   mesh's face arrays: which vertices are drawn as points
 #   quatview_formats  meshio/formats/  one parser per file format
 #   quatview_meshio   meshio/   loading, writing, statistics
+#   quatview_series   series/   meshio: which files a time series is, its steps loaded and cached
 #   quatview_compute  compute/  fields computed from the geometry
 #   quatview_scene    scene/    the objects on screen, their edits, a session's objects
 #   quatview_view     view/     how a view shows the scene, as a value (ViewOptions)
@@ -80,6 +81,8 @@ add_library(quatview_session STATIC
   session/InspectJson.cpp
   session/ColoringJson.cpp
   session/OrbitSession.cpp
+  session/SeriesJson.cpp
+  session/SessionPaths.cpp
 )
 target_link_libraries(quatview_session PUBLIC quatview_core quatview_math quatview_inspect quatview_fields quatview_fileio
   nlohmann_json::nlohmann_json)
@@ -87,7 +90,7 @@ quatview_target_options(quatview_session)
 
 # The folders on top of those, one library each, so a cycle between them
 # is a link error and not a habit:
-#   mesh ← meshio/formats ← meshio ← scene ← batch, paraview;  mesh ← compute ← scene
+#   mesh ← meshio/formats ← meshio ← series ← scene ← batch, paraview;  mesh ← compute ← scene
 set(vtk_data VTK::CommonCore VTK::CommonDataModel)
 
 add_library(quatview_mesh STATIC
@@ -153,6 +156,15 @@ target_link_libraries(quatview_meshio PUBLIC quatview_formats quatview_mesh quat
   quatview_fileio nlohmann_json::nlohmann_json PRIVATE VTK::IOXML VTK::IOLegacy)
 quatview_target_options(quatview_meshio)
 
+add_library(quatview_series STATIC
+  series/SeriesFiles.cpp
+  series/StepTimeValue.cpp
+  series/StepCache.cpp
+)
+target_link_libraries(quatview_series PUBLIC quatview_meshio quatview_formats quatview_fileio
+  nlohmann_json::nlohmann_json Threads::Threads)
+quatview_target_options(quatview_series)
+
 add_library(quatview_compute STATIC
   compute/ComputedFields.cpp
   compute/Curvature.cpp
@@ -171,8 +183,9 @@ add_library(quatview_scene STATIC
   scene/SessionScene.cpp
   scene/SceneMeshSave.cpp
   scene/FileObjects.cpp
+  scene/SceneTime.cpp
 )
-target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_compute quatview_inspect
+target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_series quatview_compute quatview_inspect
   quatview_session quatview_mesh quatview_fields)
 quatview_target_options(quatview_scene)
 
@@ -186,6 +199,7 @@ add_library(quatview_batch STATIC
   batch/EventLog.cpp
   batch/StateDump.cpp
   batch/InfoCommand.cpp
+  batch/SeriesInfo.cpp
 )
 target_link_libraries(quatview_batch PUBLIC quatview_scene quatview_session)
 quatview_target_options(quatview_batch)
@@ -199,7 +213,7 @@ quatview_target_options(quatview_paraview)
 # Everything below the rendering, for the layers above.
 add_library(quatview_data INTERFACE)
 target_link_libraries(quatview_data INTERFACE quatview_batch quatview_paraview quatview_view quatview_scene
-  quatview_meshio quatview_compute quatview_formats quatview_points quatview_mesh)
+  quatview_meshio quatview_series quatview_compute quatview_formats quatview_points quatview_mesh)
 
 # The pvbatch script is a Python file of its own (tools can read and check
 # it); the build embeds its text for exportParaViewScript.

@@ -14,7 +14,7 @@
 # tests/fuzz/regressions/<target>/<kind>-<sha1> (commit it with the fix).
 # Environment: QUATVIEW_FUZZ_BUILD_DIR (build-fuzz), QUATVIEW_FUZZ_JOBS (build
 # jobs, default nproc), QUATVIEW_FUZZ_FRESH=1 (drop the grown corpus first),
-# QUATVIEW_FUZZ_TARGETS (default: all eleven, fuzz_mesh_loader first),
+# QUATVIEW_FUZZ_TARGETS (default: all thirteen, fuzz_mesh_loader first),
 # QUATVIEW_FUZZ_ARGS (extra libFuzzer flags, e.g. "-jobs=4 -workers=4").
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,7 @@ fi
 BUILD=${QUATVIEW_FUZZ_BUILD_DIR:-build-fuzz}
 case $BUILD in /*) ;; *) BUILD=$ROOT/$BUILD ;; esac
 JOBS=${QUATVIEW_FUZZ_JOBS:-$(nproc)}
-DATASET_TARGETS="fuzz_vtp fuzz_vtu fuzz_vti fuzz_vts fuzz_vtr fuzz_pvtu fuzz_vtm fuzz_vtk_structured"
+DATASET_TARGETS="fuzz_vtp fuzz_vtu fuzz_vti fuzz_vts fuzz_vtr fuzz_pvtu fuzz_vtm fuzz_pvd fuzz_series fuzz_vtk_structured"
 read -r -a TARGETS <<<"${QUATVIEW_FUZZ_TARGETS:-fuzz_mesh_loader fuzz_session_parser fuzz_event_log $DATASET_TARGETS}"
 read -r -a EXTRA_ARGS <<<"${QUATVIEW_FUZZ_ARGS:-}"
 REGRESSIONS=$ROOT/tests/fuzz/regressions

@@ -11,6 +11,9 @@ namespace qv {
 using LoadedMeshList = std::vector<OpenedMesh>;
 
 inline const std::string& fileOf(const OpenedMesh& m) {
+  if (m.series) {
+    return m.series->listing.source; // the .pvd, not the step shown
+  }
   return m.built ? m.built->file : m.draft.file;
 }
 } // namespace qv

@@ -340,16 +340,16 @@ void MainWindow::onObjectsChanged() {
   updateTitle();
 }
 
-void MainWindow::openFiles(const QStringList& files) {
+void MainWindow::openFiles(const QStringList& files, bool asSeries) {
   ++loadsRunning_;
   status_->setLoading(true);
-  auto* job = new MeshLoadJob(files, this);
+  auto* job = new MeshLoadJob(files, this, asSeries);
   connect(job, &MeshLoadJob::finished, this, &MainWindow::onLoaded);
 }
 
-QStringList MainWindow::openFilesNow(const QStringList& files, bool undoable) {
+QStringList MainWindow::openFilesNow(const QStringList& files, bool undoable, bool asSeries) {
   QStringList opened; // a file that failed is no recent file
-  const QStringList errors = document_->openFiles(files, undoable, &opened);
+  const QStringList errors = document_->openFiles(files, undoable, &opened, asSeries);
   recent_->add(opened);
   return errors;
 }
@@ -398,13 +398,14 @@ void MainWindow::showOpenDialog() {
   // open(), not exec(): the window keeps running (renders, loads) meanwhile.
   // In the folder of the last file opened, not the working directory.
   const QString folder = RecentFiles::lastDirectory();
-  auto* dialog = new QFileDialog(
-      this, tr("Open Meshes"), folder,
-      tr("Meshes (%1);;All files (*)").arg(QString::fromStdString(meshFileFilter())));
+  auto* dialog = new QFileDialog(this, tr("Open Meshes"), folder,
+                                 tr("Meshes and time series (%1 *.pvd *.series);;All files (*)")
+                                     .arg(QString::fromStdString(meshFileFilter())));
   dialog->setObjectName(QStringLiteral("openDialog"));
   dialog->setFileMode(QFileDialog::ExistingFiles);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog, &QFileDialog::filesSelected, this, &MainWindow::openFiles);
+  connect(dialog, &QFileDialog::filesSelected, this,
+          [this](const QStringList& files) { openFiles(files); });
   dialog->open();
 }
 

@@ -56,11 +56,11 @@ public:
 
   // Opens files on a worker thread (progress dialog with Cancel); errors are
   // shown in one dialog. `loadFinished` is emitted when done.
-  void openFiles(const QStringList& files);
+  void openFiles(const QStringList& files, bool asSeries = false);
   // The same, synchronously (batch-like start-up and tests). The files the
   // user started with are no undo step (`undoable` false): a Ctrl+Z must not
   // empty the scene they asked for.
-  QStringList openFilesNow(const QStringList& files, bool undoable = true);
+  QStringList openFilesNow(const QStringList& files, bool undoable = true, bool asSeries = false);
 
   // Plays an event log on the active view (the --play-events of the window).
   bool playEventLog(const QString& path, QString* error);

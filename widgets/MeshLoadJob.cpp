@@ -11,7 +11,7 @@
 
 namespace qv {
 
-MeshLoadJob::MeshLoadJob(const QStringList& files, QWidget* dialogParent) {
+MeshLoadJob::MeshLoadJob(const QStringList& files, QWidget* dialogParent, bool asSeries) {
   if (dialogParent) {
     dialog_ = new QProgressDialog(tr("Loading %n mesh(es)...", nullptr, files.size()), tr("Cancel"),
                                   0, 0, dialogParent);
@@ -29,12 +29,12 @@ MeshLoadJob::MeshLoadJob(const QStringList& files, QWidget* dialogParent) {
     emit finished(result.get(), cancelled_);
     deleteLater();
   });
-  watcher_.setFuture(QtConcurrent::run([files]() {
+  watcher_.setFuture(QtConcurrent::run([files, asSeries]() {
     std::vector<std::string> paths;
     for (const QString& f : files) {
       paths.push_back(f.toStdString());
     }
-    OpenedFiles opened = openFiles(paths);
+    OpenedFiles opened = openFiles(paths, asSeries);
     auto* r = new MeshLoadResult;
     r->meshes = std::move(opened.meshes);
     r->names = std::move(opened.names);

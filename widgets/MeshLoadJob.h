@@ -28,7 +28,8 @@ class MeshLoadJob : public QObject {
   Q_OBJECT
 public:
   // Starts at once; the job deletes itself after finished().
-  MeshLoadJob(const QStringList& files, QWidget* dialogParent);
+  // With `asSeries` the files are one time series (scene/FileObjects.h).
+  MeshLoadJob(const QStringList& files, QWidget* dialogParent, bool asSeries = false);
   ~MeshLoadJob() override;
   void cancel();
 

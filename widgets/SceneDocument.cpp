@@ -9,6 +9,7 @@
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
 #include "scene/SceneThreshold.h"
+#include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
 
 #include <QFileInfo>
@@ -37,12 +38,45 @@ SceneDocument::Batch::~Batch() {
 }
 
 SceneDocument::SceneDocument(QObject* parent)
-    : QObject(parent), undo_(new QUndoStack(this)), buildPoll_(new QTimer(this)) {
+    : QObject(parent), undo_(new QUndoStack(this)), buildPoll_(new QTimer(this)),
+      stepPoll_(new QTimer(this)) {
   scene_.observe([this](const SceneChange& c) { onSceneChange(c); });
   // A build takes a few hundred ms: looked at every 20 ms, its mesh is in
   // within a frame or two of being ready.
   buildPoll_->setInterval(20);
   connect(buildPoll_, &QTimer::timeout, this, &SceneDocument::pollBuilds);
+  stepPoll_->setInterval(15); // a loaded step is drawn within a frame of loading
+  connect(stepPoll_, &QTimer::timeout, this, &SceneDocument::pollSteps);
+}
+
+void SceneDocument::setDataTime(double time, int direction) {
+  QStringList lines;
+  {
+    const Batch batch(this);
+    for (const std::string& m : showDataTime(scene_, time, false, direction).messages) {
+      lines << QString::fromStdString(m);
+    }
+  }
+  if (!lines.isEmpty()) {
+    emit warnings(lines);
+  }
+}
+
+void SceneDocument::pollSteps() {
+  if (!sceneHasSeries(scene_)) {
+    stepPoll_->stop();
+    return;
+  }
+  QStringList lines;
+  {
+    const Batch batch(this);
+    for (const std::string& m : showArrivedSteps(scene_).messages) {
+      lines << QString::fromStdString(m);
+    }
+  }
+  if (!lines.isEmpty()) {
+    emit warnings(lines);
+  }
 }
 
 SceneDocument::~SceneDocument() = default;
@@ -66,6 +100,9 @@ void SceneDocument::emitChange(const SceneChange& c) {
   const int i = index ? static_cast<int>(*index) : -1;
   switch (c.kind) {
   case Kind::Objects:
+    if (sceneHasSeries(scene_)) {
+      stepPoll_->start();
+    }
     emit objectsChanged();
     break;
   case Kind::Placement:
@@ -92,6 +129,9 @@ void SceneDocument::emitChange(const SceneChange& c) {
     break;
   case Kind::Measurements:
     emit measurementsChanged();
+    break;
+  case Kind::Time:
+    emit dataTimeChanged();
     break;
   }
 }
@@ -161,12 +201,13 @@ bool SceneDocument::finishBuild(std::size_t index) {
   return true;
 }
 
-QStringList SceneDocument::openFiles(const QStringList& files, bool undoable, QStringList* opened) {
+QStringList SceneDocument::openFiles(const QStringList& files, bool undoable, QStringList* opened,
+                                     bool asSeries) {
   std::vector<std::string> paths;
   for (const QString& file : files) {
     paths.push_back(file.toStdString());
   }
-  OpenedFiles result = qv::openFiles(paths);
+  OpenedFiles result = qv::openFiles(paths, asSeries);
   addLoaded(std::move(result.meshes), result.names, undoable);
   QStringList errors;
   for (const std::string& e : result.errors) {

@@ -37,7 +37,7 @@ public:
   // load). The files the user started with are no undo step (`undoable`).
   // `opened` (if given) gets the files that opened something.
   QStringList openFiles(const QStringList& files, bool undoable = true,
-                        QStringList* opened = nullptr);
+                        QStringList* opened = nullptr, bool asSeries = false);
   // Adds meshes already loaded (by a background loader), named after their
   // files unless `names` gives one per mesh: one undoable "Open" step, or
   // none when `undoable` is false (a session replacing the scene).
@@ -85,6 +85,12 @@ public:
   bool ensureMesh(std::size_t index);
   bool ensureAllMeshes();
 
+  // The data time the series show (scene/SceneTime.h), not an undo step
+  // (as a session's time is not): a step already loaded is drawn at once,
+  // one still loading when it has loaded; the next steps in `direction` are
+  // prefetched. Steps that cannot be shown come out as warnings().
+  void setDataTime(double time, int direction = 1);
+
   bool modified() const;
   // Undo steps since the last save that quitting would lose: every edit
   // (moves, bakes, colours, measurements, the plane), not opening files.
@@ -104,6 +110,7 @@ signals:
   // polydata (the mesh differed from the file's arrays).
   void meshBuilt(int index, bool polyDataReplaced);
   void buildFailed(const QString& message);
+  void dataTimeChanged(); // the scene's data time (its series' steps follow)
 
 public:
   // While one lives, the scene's notes wait and come out as one signal each,
@@ -141,6 +148,9 @@ private:
   Scene scene_;
   QUndoStack* undo_;
   QTimer* buildPoll_;
+  // While a series is open: steps that were loading are shown once loaded.
+  QTimer* stepPoll_;
+  void pollSteps();
   int batching_ = 0;
   std::vector<SceneChange> pending_;
 };

@@ -13,6 +13,7 @@
 #include "ViewController.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
+#include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
 #include "session/CameraJson.h"
 #include "session/SessionJson.h"
@@ -142,6 +143,9 @@ bool SessionActions::newOrbit(double seconds, OrbitAxis axis, int turns, bool as
   }
   Session s = makeOrbitSession(area_->activeView()->controller().style()->GetCameraState(), seconds,
                                axis, turns);
+  if (const std::vector<double> times = sceneTimes(document_->scene()); times.size() > 1) {
+    playDataTime(s, times.front(), times.back()); // the orbit plays the series, as in batch
+  }
   s.bookmarks = old.bookmarks;
   s.fps = old.fps;
   s.size = old.size;

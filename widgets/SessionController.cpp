@@ -147,7 +147,8 @@ void SessionController::seek(double time) {
     {
       // The other views and docks follow what the session moved, once a frame.
       const SceneDocument::Batch batch(document_);
-      applySessionSample(now, view_->controller(), document_->scene());
+      // Steps still loading come when loaded: playback never waits.
+      applySessionSample(now, view_->controller(), document_->scene(), false);
     }
     applying_ = false;
   }

@@ -20,7 +20,10 @@ namespace qv {
 // it is a computed one ("distance": to the other files' meshes), and the
 // field's entry says which colour range the colouring uses; a name that is
 // neither an array nor a computed field fails like a file that cannot load.
+// A .pvd or .series (or, with `series`, the files as one --series) also
+// gets "series": its steps and every array's range over all of them
+// (batch/SeriesInfo.h); its statistics are its first loadable step's.
 int runInfoCommand(const std::vector<std::string>& files, std::ostream& out, std::ostream& err,
-                   const Coloring& coloring = {});
+                   const Coloring& coloring = {}, bool series = false);
 
 } // namespace qv

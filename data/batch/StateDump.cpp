@@ -29,12 +29,22 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
       coloring["clipped_below"] = scale.clippedBelow;
       coloring["clipped_above"] = scale.clippedAbove;
     }
+    nlohmann::json series(nullptr);
+    if (o.series) {
+      const SeriesTrack& t = *o.series;
+      series = {{"step", t.shown},
+                {"steps", t.listing.steps.size()},
+                {"time", t.shownTime()},
+                {"step_file", t.listing.steps[t.shown].file},
+                {"pending", t.pending ? nlohmann::json(*t.pending) : nlohmann::json(nullptr)}};
+    }
     objects.push_back({{"name", o.name},
                        {"file", o.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.file)},
                        {"matrix", rows},
                        {"visible", o.visible},
                        {"clipped", o.clipped},
-                       {"coloring", coloring}});
+                       {"coloring", coloring},
+                       {"series", series}});
   }
   nlohmann::json clip = nlohmann::json(sectionPlaneToJson(scene.section()));
   clip["picked"] = s.sectionPicked;
@@ -59,7 +69,9 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
       {"selected", s.selected ? nlohmann::json(*s.selected) : nlohmann::json(nullptr)},
       {"objects", objects},
       {"clip", clip},
-      {"measurements", measurements}};
+      {"measurements", measurements},
+      {"data_time",
+       scene.dataTime() ? nlohmann::json(*scene.dataTime()) : nlohmann::json(nullptr)}};
   return doc.dump(2) + "\n";
 }
 

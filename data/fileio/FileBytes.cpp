@@ -42,4 +42,21 @@ std::string readFileBytes(const std::string& path) {
   return readBytes(in, nonEmptyFileSize(path), path);
 }
 
+std::string readListingFile(const std::string& path, std::uintmax_t maxBytes,
+                            const std::string& kind) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw FileError(path,
+                    std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file");
+  }
+  const std::uintmax_t size = nonEmptyFileSize(path);
+  if (size > maxBytes) {
+    throw FileError(path, "is " + kind + " of " + std::to_string(size) +
+                              " bytes; quatview reads those up to " + std::to_string(maxBytes) +
+                              " bytes");
+  }
+  std::ifstream in = openForReading(path);
+  return readBytes(in, size, path);
+}
+
 } // namespace qv

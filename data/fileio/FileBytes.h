@@ -21,5 +21,11 @@ std::uintmax_t nonEmptyFileSize(const std::string& path);
 std::string readBytes(std::ifstream& in, std::uintmax_t size, const std::string& path);
 // All three: the whole file.
 std::string readFileBytes(const std::string& path);
+// A file that names other files (a .vtm, a .pvd, a .series): a regular file
+// ("no such file", "is not a regular file") of at most `maxBytes`, read
+// whole ("is a KIND of N bytes; quatview reads those up to M bytes").
+// Throws FileError.
+std::string readListingFile(const std::string& path, std::uintmax_t maxBytes,
+                            const std::string& kind);
 
 } // namespace qv

@@ -8,6 +8,7 @@
 #include "meshio/MeshLoader.h"
 #include "meshio/formats/VtkCollections.h"
 #include "scene/SessionScene.h"
+#include "series/SeriesFiles.h"
 
 #include <filesystem>
 #include <fstream>
@@ -21,21 +22,8 @@ namespace {
 constexpr std::uintmax_t kMaxMultiBlockBytes = 16u << 20;
 
 std::string readMultiBlock(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw MeshLoadError(path, fs::exists(path, ec) ? "is not a regular file" : "no such file");
-  }
   try {
-    const std::uintmax_t size = nonEmptyFileSize(path);
-    if (size > kMaxMultiBlockBytes) {
-      throw MeshLoadError(path, "is a multiblock file of " + std::to_string(size) +
-                                    " bytes; quatview reads those up to " +
-                                    std::to_string(kMaxMultiBlockBytes) + " bytes");
-    }
-    std::ifstream in = openForReading(path);
-    return readBytes(in, size, path);
-  } catch (const MeshLoadError&) {
-    throw;
+    return readListingFile(path, kMaxMultiBlockBytes, "a multiblock file");
   } catch (const FileError& e) {
     throw MeshLoadError(e.file(), e.problem());
   }
@@ -43,7 +31,55 @@ std::string readMultiBlock(const std::string& path) {
 
 } // namespace
 
+std::string seriesObjectName(const std::string& path) {
+  std::string name = objectNameForFile(path); // "run.vtu" for run.vtu.series
+  if (meshExtension(path) == "series") {
+    name = objectNameForFile(name);
+  }
+  return name;
+}
+
+MeshEntry seriesEntryForFiles(const std::vector<std::string>& files) {
+  MeshEntry e;
+  const std::string first = fs::absolute(files.at(0)).lexically_normal().string();
+  std::string stem = objectNameForFile(first);
+  const std::size_t digits = stem.find_last_of("0123456789");
+  if (digits != std::string::npos) {
+    std::size_t start = stem.find_last_not_of("0123456789", digits);
+    start = start == std::string::npos ? 0 : start + 1;
+    std::string prefix = stem.substr(0, start);
+    while (!prefix.empty() &&
+           (prefix.back() == '_' || prefix.back() == '.' || prefix.back() == '-')) {
+      prefix.pop_back();
+    }
+    stem = prefix.empty() ? stem : prefix;
+  }
+  e.name = stem;
+  e.path = first;
+  if (files.size() == 1) {
+    e.series = SeriesSource::Numbered;
+  } else {
+    e.series = SeriesSource::Files;
+    for (const std::string& f : files) {
+      e.steps.push_back(fs::absolute(f).lexically_normal().string());
+    }
+  }
+  return e;
+}
+
 std::vector<MeshEntry> objectsInFile(const std::string& path) {
+  if (isSeriesListingExtension(meshExtension(path))) {
+    // One object per part of a .pvd (ParaView shows a part as a block).
+    std::vector<MeshEntry> out;
+    const std::vector<SeriesListing> listings = seriesInFile(path);
+    for (const SeriesListing& l : listings) {
+      MeshEntry e(seriesObjectName(path) + (l.part.empty() ? "" : "/part " + l.part), path);
+      e.series = SeriesSource::Listing;
+      e.part = l.part;
+      out.push_back(std::move(e));
+    }
+    return out;
+  }
   if (!isMultiBlockExtension(meshExtension(path))) {
     return {MeshEntry(objectNameForFile(path), path)};
   }
@@ -73,8 +109,19 @@ std::vector<MeshEntry> objectsInFile(const std::string& path) {
   return out;
 }
 
-OpenedFiles openFiles(const std::vector<std::string>& paths) {
+OpenedFiles openFiles(const std::vector<std::string>& paths, bool asSeries) {
   OpenedFiles out;
+  if (asSeries && !paths.empty()) {
+    const MeshEntry e = seriesEntryForFiles(paths);
+    try {
+      out.meshes.push_back(openSessionMesh(e));
+      out.names.push_back(e.name);
+      out.files.push_back(e.path);
+    } catch (const std::exception& ex) { // MeshLoadError names the file
+      out.errors.emplace_back(ex.what());
+    }
+    return out;
+  }
   for (const std::string& path : paths) {
     std::string file = path;
     bool any = false;
@@ -82,7 +129,7 @@ OpenedFiles openFiles(const std::vector<std::string>& paths) {
       for (const MeshEntry& object : objectsInFile(path)) {
         file = object.path;
         try {
-          out.meshes.push_back(openMesh(object.path));
+          out.meshes.push_back(openSessionMesh(object));
           out.names.push_back(object.name);
           any = true;
         } catch (const MeshLoadError& e) {

@@ -39,6 +39,13 @@ GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x,
   if (o.meshState() != MeshState::Built) {
     throw std::logic_error("bakeGeometry: the mesh is not built");
   }
+  if (o.series && o.series->sharesCachedMesh) {
+    // The step shown is its cache's (scene/SceneTime.h): baked on a copy,
+    // so the next time it is shown it is the file's and gets the bake once.
+    o.mesh = std::make_shared<PolyMesh>(*o.mesh);
+    o.polyData = toPolyData(*o.mesh);
+    o.series->sharesCachedMesh = false;
+  }
   PolyMesh& mesh = *o.mesh;
   GeometryRecord r;
   r.points = copyOf(mesh.points(), mesh.n_vertices());

@@ -93,7 +93,12 @@ std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMe
   o->file = std::move(file);
   o->format = m.format;
   adopt(*o, m);
-  o->polyData = toPolyData(*o->mesh);
+  o->series = std::move(opened.series);
+  o->polyData = opened.step ? opened.step->polyData : toPolyData(*o->mesh);
+  if (o->series) {
+    const std::vector<std::string>& w = o->series->listing.warnings;
+    o->loadWarnings.insert(o->loadWarnings.begin(), w.begin(), w.end());
+  }
   return scene.add(std::move(o));
 }
 

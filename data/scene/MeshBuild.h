@@ -45,6 +45,10 @@ private:
 struct OpenedMesh {
   MeshDraft draft;
   std::optional<LoadedMesh> built;
+  // A time series (scene/SceneTime.h): `step` is the step `built` is, and
+  // the object draws its polydata.
+  std::shared_ptr<SeriesTrack> series;
+  std::shared_ptr<const StepData> step;
 };
 // Reads, validates, and builds unless the draft is drawable. Throws
 // MeshLoadError. For a loader thread: the drawing starts at addOpened.

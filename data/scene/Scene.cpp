@@ -140,6 +140,7 @@ void Scene::remove(std::size_t index) {
 
 void Scene::clear() {
   objects_.clear();
+  dataTime_.reset();
   section_ = SectionPlane{};
   measurements_.clear();
   changed(SceneChange::Kind::Objects);

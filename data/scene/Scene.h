@@ -42,6 +42,7 @@ struct SceneChange {
     MeshBuilt,    // its halfedge mesh came (drawn from a new polydata when it differed)
     Section,      // the section plane
     Measurements, // the list of measurements
+    Time,         // the data time (a series object then also reports Geometry)
   };
   Kind kind;
   ObjectId object = kNoObject; // for the kinds about one object
@@ -116,6 +117,10 @@ public:
   // show nothing.
   bool sectionKeepsAnything() const;
 
+  // The data time the series objects show (scene/SceneTime.h); unset until
+  // one is set.
+  std::optional<double> dataTime() const { return dataTime_; }
+
 private:
   // The scene's own edits that live beside it, in scene/: colouring
   // (SceneColoring.h), bakes (GeometryEdit.h), finished builds (MeshBuild.h).
@@ -126,6 +131,9 @@ private:
                                      const Mat4& bakedAfter);
   friend void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& before);
   friend BuildFinish finishMeshBuild(Scene& scene, std::size_t index);
+  friend std::vector<std::string> showStep(Scene& scene, std::size_t index, std::size_t step,
+                                           std::shared_ptr<const StepData> data);
+  friend void setSceneDataTime(Scene& scene, double time);
   SceneObject& editable(std::size_t index) { return *objects_.at(index); }
   void changed(SceneChange::Kind kind, ObjectId id = kNoObject);
 
@@ -135,6 +143,7 @@ private:
   std::vector<std::unique_ptr<SceneObject>> objects_;
   SectionPlane section_;
   std::vector<Measurement> measurements_;
+  std::optional<double> dataTime_;
   ObjectId nextId_ = 1;
   std::vector<std::pair<std::size_t, Observer>> observers_;
   std::size_t nextToken_ = 1;

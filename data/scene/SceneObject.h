@@ -10,6 +10,7 @@
 #include "math/MathTypes.h"
 #include "mesh/Mesh.h"
 #include "scene/SceneLook.h"
+#include "series/SeriesTrack.h"
 
 #include <vtkSmartPointer.h>
 
@@ -70,6 +71,10 @@ struct SceneObject {
   // no faces (a point cloud) or the file made them vertex cells (VTK Verts:
   // points/FreePoints.h).
   bool vertexCells = false;
+  // A time series (series/SeriesTrack.h): the geometry and arrays above are
+  // the step shown, and the scene's data time picks it (scene/SceneTime.h).
+  // Null for a file of one time.
+  std::shared_ptr<SeriesTrack> series;
   MeshState meshState() const {
     return build ? MeshState::Building : mesh ? MeshState::Built : MeshState::None;
   }

@@ -4,6 +4,7 @@
 #include "mesh/Primitives.h"
 #include "scene/SceneColoring.h"
 #include "scene/SceneThreshold.h"
+#include "scene/SceneTime.h"
 
 #include <filesystem>
 #include <map>
@@ -57,6 +58,9 @@ OpenedMesh makeGeneratedMesh() {
 
 OpenedMesh openSessionMesh(const MeshEntry& entry) {
   // validateSession() allows no shape but the trefoil.
+  if (entry.series != SeriesSource::None) {
+    return openSeries(entry, defaultStepCacheBudget());
+  }
   return entry.generated.empty() ? openMesh(entry.path) : makeGeneratedMesh();
 }
 
@@ -114,6 +118,31 @@ std::vector<std::string> colorAsSession(Scene& scene, const Session& session,
   return problems;
 }
 
+namespace {
+// How a session reopens a series object: as the listing it came from.
+void seriesEntry(const SeriesTrack& t, MeshEntry& m) {
+  switch (t.listing.kind) {
+  case SeriesListing::Kind::Collection:
+  case SeriesListing::Kind::FileSeries:
+    m.series = SeriesSource::Listing;
+    m.path = t.listing.source;
+    m.part = t.listing.part;
+    break;
+  case SeriesListing::Kind::Numbered:
+    m.series = SeriesSource::Numbered;
+    m.path = t.listing.source;
+    break;
+  case SeriesListing::Kind::Files:
+    m.series = SeriesSource::Files;
+    m.path = t.listing.source;
+    for (const SeriesStep& s : t.listing.steps) {
+      m.steps.push_back(s.file);
+    }
+    break;
+  }
+}
+} // namespace
+
 Session sessionForFile(const Session& session, const Scene& scene) {
   Session out = session;
   out.meshes.clear();
@@ -126,6 +155,9 @@ Session sessionForFile(const Session& session, const Scene& scene) {
     }
     MeshEntry m(o.name, o.file, o.clipped, o.coloring);
     m.threshold = o.threshold;
+    if (o.series) {
+      seriesEntry(*o.series, m);
+    }
     if (o.file.empty()) {
       m.generated = kGeneratedTrefoil; // the one shape quatview makes
     }

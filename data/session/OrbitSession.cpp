@@ -64,4 +64,34 @@ Session makeOrbitSession(const CameraState& start, double seconds, OrbitAxis axi
   return s;
 }
 
+void playDataTime(Session& s, double from, double to) {
+  if (s.keyframes.empty()) {
+    return;
+  }
+  if (s.closed) {
+    // One more quarter turn from the last key frame: the first key frame's
+    // orientation, reached the way the closing segment went.
+    const Keyframe& last = s.keyframes.back();
+    Keyframe end = s.keyframes.front();
+    end.time = last.time + closingSegmentDuration(s);
+    if (s.keyframes.size() > 1) {
+      const Quat step =
+          quatMul(last.camera.qRot, quatConjugate(s.keyframes[s.keyframes.size() - 2].camera.qRot));
+      end.camera.qRot = renormalize(quatMul(step, last.camera.qRot));
+    }
+    s.keyframes.push_back(end);
+    s.closed = false;
+    s.closingDuration.reset();
+  }
+  // A film of a run plays it once: repeating, its last frame would wrap to
+  // the first time.
+  s.cycle = CycleMode::Once;
+  const double t0 = s.keyframes.front().time;
+  const double length = s.keyframes.back().time - t0;
+  for (Keyframe& k : s.keyframes) {
+    const double u = length > 0.0 ? (k.time - t0) / length : 1.0;
+    k.dataTime = from + u * (to - from);
+  }
+}
+
 } // namespace qv

@@ -24,4 +24,12 @@ std::string orbitAxisName(OrbitAxis axis);
 Session makeOrbitSession(const CameraState& start, double seconds, OrbitAxis axis = OrbitAxis::Up,
                          int turns = 1);
 
+// An orbit that also plays a series' data time from `from` to `to` over its
+// length (issue 31: `--orbit 8` on a .pvd films the run): the closing
+// segment becomes a last key frame (the start, turned the whole way), so
+// the session ends at `to` instead of flowing back to `from`, and every key
+// frame has its share of the time. It plays once (a repeat would show the
+// first time again at the end).
+void playDataTime(Session& orbit, double from, double to);
+
 } // namespace qv

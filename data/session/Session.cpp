@@ -105,6 +105,9 @@ void validateSession(const Session& s) {
     if (!std::isfinite(k.time)) {
       throw std::invalid_argument(where + ": the time must be finite");
     }
+    if (k.dataTime && !std::isfinite(*k.dataTime)) {
+      throw std::invalid_argument(where + ": the data time must be finite");
+    }
     if (i > 0 && k.time < s.keyframes[i - 1].time) {
       throw std::invalid_argument(where + ": the time is before the previous key frame's");
     }

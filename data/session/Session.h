@@ -43,13 +43,22 @@ struct Keyframe {
   std::map<ObjectId, Mat4> objects;                    // object -> world matrix
   // The section plane; unset: not keyed (see SessionInterpolation.h).
   std::optional<SectionPlane> clip;
+  // The data time the series show here (issue 31); unset: not keyed (see
+  // SessionInterpolation.h).
+  std::optional<double> dataTime;
 
   bool operator==(const Keyframe& o) const {
     return time == o.time && camera == o.camera && interpolation == o.interpolation &&
-           ease == o.ease && objects == o.objects && clip == o.clip;
+           ease == o.ease && objects == o.objects && clip == o.clip && dataTime == o.dataTime;
   }
   bool operator!=(const Keyframe& o) const { return !(*this == o); }
 };
+
+// How a mesh entry is a time series (issue 31): not one; the .pvd or
+// .series its path is (MeshEntry::part picks a .pvd's part); the numbered
+// files its path is one of (listed again when opened, so new steps come);
+// the files of MeshEntry::steps.
+enum class SeriesSource { None, Listing, Numbered, Files };
 
 // An object the session shows: a mesh file, or a shape quatview makes (the
 // sample a start with no file shows). In a file the path is relative to the
@@ -66,10 +75,14 @@ struct MeshEntry {
   bool clipped = true;   // the section plane cuts it (false: kept whole)
   Coloring coloring;     // by a field, when active
   Threshold threshold;   // show only the cells in a range, when active
+  SeriesSource series = SeriesSource::None;
+  std::string part;               // a .pvd's part ("" all of it)
+  std::vector<std::string> steps; // SeriesSource::Files: the step files, in time order
 
   bool operator==(const MeshEntry& o) const {
     return id == o.id && name == o.name && path == o.path && generated == o.generated &&
-           clipped == o.clipped && coloring == o.coloring && threshold == o.threshold;
+           clipped == o.clipped && coloring == o.coloring && threshold == o.threshold &&
+           series == o.series && part == o.part && steps == o.steps;
   }
   bool operator!=(const MeshEntry& o) const { return !(*this == o); }
 };

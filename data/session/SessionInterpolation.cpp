@@ -173,8 +173,27 @@ std::optional<SectionPlane> clipAt(const Session& s, const Keyframe& k) {
   return keysClip(s) ? std::optional(SectionPlane{}) : std::nullopt;
 }
 
+// A key frame's data time: its own; else the one before it holds (the
+// first key frames without one take the first that has one); unset when
+// no key frame has one.
+std::optional<double> dataTimeAt(const Session& s, const Keyframe& k) {
+  const auto& ks = s.keyframes;
+  const auto i = static_cast<std::size_t>(&k - ks.data());
+  for (std::size_t j = i + 1; j-- > 0;) {
+    if (ks[j].dataTime) {
+      return ks[j].dataTime;
+    }
+  }
+  for (std::size_t j = i + 1; j < ks.size(); ++j) {
+    if (ks[j].dataTime) {
+      return ks[j].dataTime;
+    }
+  }
+  return std::nullopt;
+}
+
 SessionSample keySample(const Session& s, const Keyframe& k) {
-  return {k.camera, k.objects, clipAt(s, k)};
+  return {k.camera, k.objects, clipAt(s, k), dataTimeAt(s, k)};
 }
 
 // The plane over a segment: interpolated between two keyed planes; a plane
@@ -221,6 +240,11 @@ SessionSample sampleSpan(const Session& s, const Span& span, double u) {
 
   SessionSample out;
   out.clip = clipOver(s, a, b, e);
+  // Data time moves linearly over the segment, with its easing (issue 31).
+  const std::optional<double> da = dataTimeAt(s, a), db = dataTimeAt(s, b);
+  if (da && db) {
+    out.dataTime = *da + e * (*db - *da);
+  }
   const CameraTrack ca = cameraTrack(a.camera), cb = cameraTrack(b.camera);
   if (smooth) {
     const auto pre = flows(s, before) ? std::optional(cameraTrack(s.keyframes[before->from].camera))

@@ -19,6 +19,11 @@ struct SessionSample {
   // without one is a disabled plane there. Unset when no key frame has one,
   // so replaying such a session leaves the plane a user set alone.
   std::optional<SectionPlane> clip;
+  // The data time the series show (issue 31): linear between key frames
+  // that have one, with the segment's easing; a key frame without one holds
+  // the one before it. Unset when no key frame has one (the series stay
+  // where the user put them).
+  std::optional<double> dataTime;
 };
 
 // Session time covered: last - first key time, plus the closing segment when

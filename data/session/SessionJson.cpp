@@ -8,6 +8,7 @@
 #include "session/CameraJson.h"
 #include "session/ColoringJson.h"
 #include "session/InspectJson.h"
+#include "session/SeriesJson.h"
 
 #include <algorithm>
 #include <array>
@@ -67,6 +68,9 @@ ordered_json toJson(const Session& s) {
     if (m.threshold.active()) {
       mj["threshold"] = thresholdToJson(m.threshold);
     }
+    if (m.series != SeriesSource::None) {
+      mj["series"] = seriesToJson(m);
+    }
     if (m.coloring.active()) {
       mj["coloring"] = coloringToJson(m.coloring);
     }
@@ -91,6 +95,9 @@ ordered_json toJson(const Session& s) {
     }
     if (k.clip) {
       kj["clip"] = sectionPlaneToJson(*k.clip);
+    }
+    if (k.dataTime) {
+      kj["data_time"] = *k.dataTime;
     }
     j["keyframes"].push_back(kj);
   }
@@ -310,7 +317,8 @@ Mat4 readMatrix(const json& j, const std::string& path) {
 }
 
 Keyframe readKeyframe(const json& j, const std::string& path) {
-  requireObject(j, path, {"time", "interpolation", "ease", "camera", "objects", "clip"});
+  requireObject(j, path,
+                {"time", "interpolation", "ease", "camera", "objects", "clip", "data_time"});
   Keyframe k;
   k.time = requireNumber(member(j, "time", path), sub(path, "time"));
   k.interpolation =
@@ -331,6 +339,9 @@ Keyframe readKeyframe(const json& j, const std::string& path) {
   }
   if (const json* clip = optionalMember(j, "clip")) {
     k.clip = sectionPlaneFromJson(*clip, sub(path, "clip"));
+  }
+  if (const json* t = optionalMember(j, "data_time")) {
+    k.dataTime = requireNumber(*t, sub(path, "data_time"));
   }
   return k;
 }
@@ -386,8 +397,9 @@ Session fromJson(json j) {
     requireArray(*meshes, "meshes");
     for (std::size_t i = 0; i < meshes->size(); ++i) {
       const std::string path = index("meshes", i);
-      requireObject((*meshes)[i], path,
-                    {"id", "name", "path", "generated", "clipped", "coloring", "threshold"});
+      requireObject(
+          (*meshes)[i], path,
+          {"id", "name", "path", "generated", "clipped", "coloring", "threshold", "series"});
       MeshEntry m;
       m.id = requireObjectId(member((*meshes)[i], "id", path), sub(path, "id"));
       m.name = requireString(member((*meshes)[i], "name", path), sub(path, "name"));
@@ -411,6 +423,9 @@ Session fromJson(json j) {
       }
       if (const json* threshold = optionalMember((*meshes)[i], "threshold")) {
         m.threshold = thresholdFromJson(*threshold, sub(path, "threshold"));
+      }
+      if (const json* series = optionalMember((*meshes)[i], "series")) {
+        seriesFromJson(*series, m, sub(path, "series"));
       }
       if (m.path.empty() && m.generated.empty()) {
         throw JsonFieldError(sub(path, "path") + ": must not be empty");
@@ -546,34 +561,6 @@ Session loadSession(const std::string& path) {
     throw SessionError(path + ": cannot read the session file");
   }
   return sessionFromJson(text, path);
-}
-
-std::vector<MeshEntry> resolveMeshPaths(const Session& s, const std::string& sessionFilePath) {
-  const fs::path folder = fs::absolute(fs::path(sessionFilePath)).parent_path();
-  std::vector<MeshEntry> out;
-  for (const MeshEntry& m : s.meshes) {
-    const fs::path p(m.path);
-    out.push_back(m);
-    if (!m.path.empty()) {
-      out.back().path = (p.is_absolute() ? p : folder / p).lexically_normal().string();
-    }
-  }
-  return out;
-}
-
-Session withRelativeMeshPaths(const Session& s, const std::string& sessionFilePath) {
-  const fs::path folder = fs::absolute(fs::path(sessionFilePath)).parent_path().lexically_normal();
-  Session out = s;
-  for (MeshEntry& m : out.meshes) {
-    const fs::path p(m.path);
-    if (p.is_absolute()) {
-      const fs::path rel = p.lexically_normal().lexically_relative(folder);
-      if (!rel.empty()) {
-        m.path = rel.generic_string();
-      }
-    }
-  }
-  return out;
 }
 
 bool isSessionPath(const std::string& path) {

@@ -57,7 +57,7 @@ if(QUATVIEW_FUZZ)
     endforeach()
     # One target per XML dataset type, and the legacy structured datasets.
     set(dataset_targets)
-    foreach(ext vtp vtu vti vts vtr pvtu vtm)
+    foreach(ext vtp vtu vti vts vtr pvtu vtm pvd series)
       add_executable(fuzz_${ext} fuzz_format.cpp)
       target_compile_definitions(fuzz_${ext} PRIVATE QUATVIEW_FUZZ_EXTENSION="${ext}")
       list(APPEND dataset_targets fuzz_${ext})

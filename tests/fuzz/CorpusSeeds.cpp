@@ -383,12 +383,16 @@ std::vector<Seed> meshSeeds() {
 
 const std::vector<FormatTarget>& formatTargets() {
   static const std::vector<FormatTarget> targets = {
-      {"fuzz_vtp", "vtp"}, {"fuzz_vtu", "vtu"},   {"fuzz_vti", "vti"}, {"fuzz_vts", "vts"},
-      {"fuzz_vtr", "vtr"}, {"fuzz_pvtu", "pvtu"}, {"fuzz_vtm", "vtm"}};
+      {"fuzz_vtp", "vtp"}, {"fuzz_vtu", "vtu"}, {"fuzz_vti", "vti"},
+      {"fuzz_vts", "vts"}, {"fuzz_vtr", "vtr"}, {"fuzz_pvtu", "pvtu"},
+      {"fuzz_vtm", "vtm"}, {"fuzz_pvd", "pvd"}, {"fuzz_series", "series"}};
   return targets;
 }
 
 std::vector<Seed> formatSeeds(const std::string& extension) {
+  if (extension == "pvd" || extension == "series") {
+    return seriesSeeds(extension); // listings: not in the mesh format table
+  }
   const char first = static_cast<char>(byteForMeshExtension(extension));
   std::vector<Seed> out;
   for (Seed& s : meshSeeds()) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DatasetSeeds.h"
 
+#include "CorpusSeeds.h"
 #include "MeshFiles.h"
 #include "VtkTestDatasets.h"
 
@@ -85,6 +86,44 @@ std::vector<std::pair<std::string, std::string>> datasetSeedFiles() {
                    "</Block><DataSet index=\"1\" name=\"image\" file=\"piece_0.vti\"/>"
                    "<Piece index=\"2\"><DataSet index=\"0\" file=\"piece_1.vtu\"/></Piece>"
                    "</vtkMultiBlockDataSet></VTKFile>\n");
+  return out;
+}
+
+std::vector<Seed> seriesSeeds(const std::string& extension) {
+  std::vector<Seed> out;
+  if (extension == "pvd") {
+    const std::string head =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">"
+        "<Collection>";
+    const std::string tail = "</Collection></VTKFile>\n";
+    out.push_back(
+        Seed{"steps.pvd", head +
+                              "<DataSet timestep=\"0\" part=\"0\" file=\"piece_0.vtp\"/>"
+                              "<DataSet timestep=\"0.5\" part=\"0\" file=\"piece_0.vtu\"/>" +
+                              tail});
+    out.push_back(
+        Seed{"parts.pvd", head +
+                              "<DataSet timestep=\"1\" part=\"0\" file=\"piece_0.vtu\"/>"
+                              "<DataSet timestep=\"1\" part=\"1\" file=\"piece_0.vti\"/>"
+                              "<DataSet timestep=\"0\" part=\"0\" file=\"piece_1.vtu\"/>" +
+                              tail});
+    out.push_back(Seed{"missing-step.pvd", head +
+                                               "<DataSet timestep=\"0\" file=\"gone.vtp\"/>"
+                                               "<DataSet timestep=\"2\" file=\"piece_0.vtp\"/>"
+                                               "<DataSet timestep=\"2\" file=\"piece_1.vtu\"/>" +
+                                               tail});
+  } else {
+    out.push_back(Seed{"steps.series", "{\"file-series-version\": \"1.0\", \"files\": ["
+                                       "{\"name\": \"piece_0.vtp\", \"time\": 0},"
+                                       "{\"name\": \"piece_0.vtu\", \"time\": 1.5}]}\n"});
+    out.push_back(Seed{"unsorted.series", "{\"file-series-version\": \"1.0\", \"files\": ["
+                                          "{\"name\": \"piece_1.vtu\", \"time\": 3},"
+                                          "{\"name\": \"piece_0.vti\", \"time\": -1},"
+                                          "{\"name\": \"piece_1.vtu\", \"time\": 3}]}\n"});
+    out.push_back(Seed{"outside.series", "{\"file-series-version\": \"1.0\", \"files\": ["
+                                         "{\"name\": \"../x.vtp\", \"time\": 0},"
+                                         "{\"name\": \"piece_0.vtp\", \"time\": 1e300}]}\n"});
+  }
   return out;
 }
 

@@ -13,4 +13,10 @@ namespace qvfuzz {
 // (file name with its extension, bytes), every one a file quatview loads.
 std::vector<std::pair<std::string, std::string>> datasetSeedFiles();
 
+struct Seed;
+// Time-series listings (a .pvd for "pvd", a .series for "series") naming
+// those companions, in time order or not, with a missing step or one
+// outside the folder: each opens (its first step that loads).
+std::vector<Seed> seriesSeeds(const std::string& extension);
+
 } // namespace qvfuzz

@@ -8,6 +8,8 @@
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
 #include "scene/FileObjects.h"
+#include "scene/SessionScene.h"
+#include "series/SeriesFiles.h"
 
 #include <vtkPolyData.h>
 
@@ -149,6 +151,32 @@ Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size) {
 Outcome fuzzMeshFile(const std::string& ext, const std::uint8_t* data, std::size_t size) {
   const std::string path = (scratchFolder() / ("input." + ext)).string();
   writeBytes(path, data, size);
+  if (qv::isSeriesListingExtension(ext)) {
+    // A .pvd or .series as the window opens it: each part a series whose
+    // first loadable step is loaded (the other steps load as played).
+    std::vector<qv::MeshEntry> parts;
+    try {
+      parts = qv::objectsInFile(path);
+    } catch (const qv::MeshLoadError& e) {
+      checkRefusal(e, path);
+      return Outcome::Refused;
+    }
+    for (const qv::MeshEntry& part : parts) {
+      require(printableLine(part.name),
+              "a part's name is not one printable line: " + visible(part.name));
+      try {
+        const qv::OpenedMesh opened = qv::openSessionMesh(part);
+        require(opened.series && opened.step && opened.built, "a series opened without its step");
+        checkLoaded(*opened.built, qv::meshExtension(opened.built->file));
+        for (const std::string& w : opened.series->listing.warnings) {
+          require(printableLine(w), "a series warning is not one printable line: " + visible(w));
+        }
+      } catch (const qv::MeshLoadError& e) {
+        checkRefusal(e, path);
+      }
+    }
+    return Outcome::Accepted;
+  }
   if (qv::isMultiBlockExtension(ext)) {
     // As the window opens it: its blocks, each a file of its own.
     std::vector<qv::MeshEntry> blocks;

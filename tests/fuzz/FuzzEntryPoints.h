@@ -34,7 +34,9 @@ Outcome fuzzMeshLoader(const std::uint8_t* data, std::size_t size);
 // (a .vtm: to qv::objectsInFile, then each block to loadMesh), which may
 // throw qv::MeshLoadError only. Beside it are piece_0.vtu, piece_1.vtu,
 // piece_0.vtp and piece_0.vti for a parallel file or a multiblock to name.
-// One libFuzzer target per XML dataset type runs this (fuzz_format.cpp).
+// A .pvd or .series: to qv::objectsInFile, then each part opened as the
+// window opens it (its first step that loads). One libFuzzer target per XML
+// dataset type and series listing runs this (fuzz_format.cpp).
 Outcome fuzzMeshFile(const std::string& ext, const std::uint8_t* data, std::size_t size);
 
 // A legacy .vtk holding a STRUCTURED_POINTS, STRUCTURED_GRID or

@@ -6,6 +6,7 @@
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
 #include "scene/FileObjects.h"
+#include "scene/SessionScene.h"
 
 namespace qvtest {
 namespace {
@@ -61,6 +62,19 @@ std::string repeated(const std::string& s, int n) {
     out += s;
   }
   return out;
+}
+
+std::string pvd(const std::string& dataSets, const std::string& type = "Collection") {
+  return kXml + "<VTKFile type=\"" + type + "\" version=\"0.1\"><Collection>" + dataSets +
+         "</Collection></VTKFile>\n";
+}
+
+std::string step(const std::string& time, const std::string& file) {
+  return "<DataSet timestep=\"" + time + "\" part=\"0\" file=\"" + file + "\"/>";
+}
+
+std::string fileSeries(const std::string& files, const std::string& version = "1.0") {
+  return "{\"file-series-version\": \"" + version + "\", \"files\": [" + files + "]}\n";
 }
 
 HostileCase with(HostileCase c, std::vector<CompanionFile> companions) {
@@ -143,12 +157,52 @@ std::vector<HostileCase> collectionCases() {
       {"vtm-deep-blocks.vtm", "multiblock of 300 nested blocks",
        vtm(repeated("<Block>", 300) + repeated("</Block>", 300)),
        "its elements nest more than 256 deep"},
+      // Time series (issue 31): a step missing or broken is one step's
+      // problem (the others load: tests/series); these leave nothing to show.
+      {"pvd-every-step-missing.pvd", "time series whose step files are all missing",
+       pvd(step("0", "gone_0.vtp") + step("1", "gone_1.vtp")),
+       "no step of the series can be loaded (names 'gone_0.vtp', which does not exist)"},
+      with({"pvd-step-outside.pvd", "time series whose one step is ../../x.vtp",
+            pvd(step("0", "../../x.vtp")), "names '../../x.vtp', which is outside its folder"},
+           {}),
+      with({"pvd-step-broken.pvd", "time series whose one step is not a mesh",
+            pvd(step("0", "bad.vtp")), "no step of the series can be loaded"},
+           {{"bad.vtp", kXml + "<VTKFile type=\"PolyData\"><PolyData></VTKFile>", ""}}),
+      with({"pvd-step-is-a-pvd.pvd", "time series whose step is another .pvd",
+            pvd(step("0", "inner.pvd")), "no step of the series can be loaded"},
+           {{"inner.pvd", pvd(step("0", "a.vtp")), ""}}),
+      {"pvd-timestep-not-a-number.pvd", "time series with timestep=\"soon\"",
+       pvd(step("soon", "a.vtp")), "has timestep 'soon', which is not a finite number"},
+      {"pvd-timestep-nan.pvd", "time series with timestep=\"nan\"", pvd(step("nan", "a.vtp")),
+       "which is not a finite number"},
+      {"pvd-no-datasets.pvd", "time series listing no dataset", pvd(""),
+       "its <Collection> names no dataset file"},
+      {"pvd-wrong-root.pvd", "a .pvd whose root says PolyData", pvd(step("0", "a.vtp"), "PolyData"),
+       "the root must be <VTKFile type=\"Collection\"> in a .pvd file"},
+      {"pvd-10001-steps.pvd", "time series naming 10,001 steps",
+       pvd(repeated(step("0", "a.vtp"), 10001)), "more than 10000 datasets"},
+      {"pvd-deep-nesting.pvd", "time series of 300 nested elements",
+       pvd(repeated("<a>", 300) + repeated("</a>", 300)), "its elements nest more than 256 deep"},
+      {"series-not-json.vtp.series", "file-series listing that is not JSON", "{\"files\": [",
+       "is not JSON"},
+      {"series-version-2.vtp.series", "file-series listing of version 2.0", fileSeries("", "2.0"),
+       "has no \"file-series-version\": \"1.0\""},
+      {"series-time-string.vtp.series", "file-series step whose time is a string",
+       fileSeries("{\"name\": \"a.vtp\", \"time\": \"0\"}"), "has no finite \"time\" number"},
+      {"series-no-name.vtp.series", "file-series step without a name", fileSeries("{\"time\": 0}"),
+       "file 1 of \"files\" has no \"name\" string"},
+      {"series-every-step-missing.vtp.series", "file-series listing of missing files",
+       fileSeries("{\"name\": \"gone.vtp\", \"time\": 0}"), "no step of the series can be loaded"},
+      {"series-10001-files.vtp.series", "file-series listing of 10,001 files",
+       fileSeries(repeated("{\"name\": \"a.vtp\", \"time\": 0},", 10000) +
+                  "{\"name\": \"a.vtp\", \"time\": 0}"),
+       "lists more than 10000 files"},
   };
 }
 
 void openAsTheAppDoes(const std::string& path) {
   for (const qv::MeshEntry& object : qv::objectsInFile(path)) {
-    qv::loadMesh(object.path);
+    qv::openSessionMesh(object); // a mesh, or a series' first step that loads
   }
 }
 

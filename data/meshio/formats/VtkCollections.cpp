@@ -9,6 +9,8 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 
+#include <charconv>
+#include <cmath>
 #include <sstream>
 
 namespace qv {
@@ -75,6 +77,45 @@ std::vector<VtkBlockLeaf> parseVtkMultiBlock(std::string_view bytes) {
   collectLeaves(blocks, "", out);
   if (out.empty()) {
     broken("its blocks name no dataset file");
+  }
+  return out;
+}
+
+std::vector<VtkCollectionDataSet> parseVtkCollection(std::string_view bytes) {
+  auto parser = vtkSmartPointer<vtkXMLDataParser>::New();
+  vtkXMLDataElement* collection = datasetElement(parseRoot(parser, bytes), "Collection", "pvd");
+  std::vector<VtkCollectionDataSet> out;
+  for (int i = 0; i < collection->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = collection->GetNestedElement(i);
+    const char* file = named(e, "DataSet") ? e->GetAttribute("file") : nullptr;
+    if (file == nullptr || file[0] == '\0') {
+      continue;
+    }
+    if (out.size() == kMaxCollectionEntries) {
+      broken("it names more than " + std::to_string(kMaxCollectionEntries) + " datasets");
+    }
+    VtkCollectionDataSet d;
+    d.file = file;
+    if (const char* part = e->GetAttribute("part")) {
+      d.part = cleanName(part);
+    }
+    if (const char* t = e->GetAttribute("timestep")) {
+      // from_chars: a user's locale must not make "0.5" unreadable.
+      const std::string_view text(t);
+      const std::size_t first = text.find_first_not_of(" \t");
+      const std::size_t last = text.find_last_not_of(" \t");
+      const char* begin = t + (first == std::string_view::npos ? text.size() : first);
+      const char* end = t + (last == std::string_view::npos ? 0 : last + 1);
+      const auto [ptr, ec] = std::from_chars(begin, end, d.timestep);
+      if (begin >= end || ec != std::errc() || ptr != end || !std::isfinite(d.timestep)) {
+        broken("DataSet '" + cleanName(file) + "' has timestep '" + cleanName(t) +
+               "', which is not a finite number");
+      }
+    }
+    out.push_back(std::move(d));
+  }
+  if (out.empty()) {
+    broken("its <Collection> names no dataset file");
   }
   return out;
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The VTK XML files that hold no data themselves but name other files:
-// a multiblock .vtm (a tree of blocks whose leaves are dataset files) and the
+// a multiblock .vtm (a tree of blocks whose leaves are dataset files), a
+// ParaView data collection .pvd (one dataset file per time step and part), and the
 // parallel .pvtu, .pvtp, .pvts, .pvti and .pvtr (one dataset cut into piece
 // files). Only their XML is read here, after the nesting check VTK's own
 // parser needs (VtkPrecheck.h); the paths are as the file writes them, for
@@ -26,6 +27,20 @@ struct VtkBlockLeaf {
 // (a DataSet without a file) are left out. Multipiece groups (<Piece>) are
 // blocks like any other. Throws MeshFormatError.
 std::vector<VtkBlockLeaf> parseVtkMultiBlock(std::string_view bytes);
+
+// One <DataSet> of a .pvd's <Collection>, as ParaView's reader takes it:
+// the time step it is (the timestep attribute; 0 when it has none, as
+// ParaView reads one), the part it belongs to ("" none), and its file.
+struct VtkCollectionDataSet {
+  double timestep = 0.0;
+  std::string part;
+  std::string file; // as written in the file
+};
+
+// A .pvd's datasets in the file's order (datasets without a file are left
+// out). Throws MeshFormatError: not a Collection, a timestep that is not a
+// finite number, no dataset, more than kMaxCollectionEntries of them.
+std::vector<VtkCollectionDataSet> parseVtkCollection(std::string_view bytes);
 
 // The piece files (Source, as written) of a parallel file; `ext` is "pvtu",
 // "pvtp", "pvts", "pvti" or "pvtr". Throws MeshFormatError.
