@@ -3,6 +3,7 @@
 
 #include "AppOptions.h"
 #include "BatchRunner.h"
+#include "DataTimeBar.h"
 #include "EventRecorder.h"
 #include "InspectionActions.h"
 #include "InspectionEdits.h"
@@ -115,6 +116,10 @@ int runQuatview(int argc, char** argv) {
         QMessageBox::warning(&window, QObject::tr("Could not open"),
                              errors.join(QLatin1Char('\n')));
       }
+    }
+    if (const QString problem = window.dataTimeBar()->showAsked(options.timeStep, options.dataTime);
+        !problem.isEmpty()) {
+      QMessageBox::warning(&window, QObject::tr("Could not show the time"), problem);
     }
     if (options.coloring) {       // every object, as in batch
       document.ensureAllMeshes(); // their arrays and fields: the built meshes'

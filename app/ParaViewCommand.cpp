@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ParaViewCommand.h"
 
+#include "fileio/AtomicFile.h"
 #include "fileio/FileNames.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/MeshWriter.h"
@@ -8,6 +9,7 @@
 #include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
 #include "scene/SessionScene.h"
+#include "series/SeriesFiles.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
 #include "view/ViewOptions.h"
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
@@ -45,10 +48,36 @@ void colorForParaView(const Session& session, const std::string& sessionPath,
     if (const std::string problem = setColoring(scene, i, c); !problem.empty()) {
       throw std::runtime_error(meshes[i].path + ": " + problem);
     }
+    if (scene.at(i).series) {
+      ParaViewColoring c2 = seriesParaViewColoring(scene, i); // the files' own array
+      c2.file = meshes[i].path; // what the script opens: the .pvd, or the .series written for it
+      opts.coloring[meshes[i].id] = c2;
+      continue;
+    }
     const std::string file =
         (std::filesystem::path(dir) / ("colouring-" + std::to_string(i) + ".vtp")).string();
     opts.coloring[meshes[i].id] = writeParaViewColoring(scene, i, file);
   }
+}
+
+// A ParaView file-series listing of `l`'s steps at their times, in
+// DIR/meshes; its path.
+std::string writeSeriesListing(const std::string& name, const SeriesListing& l,
+                               const std::string& dir, std::set<std::string>& stems) {
+  std::string stem = safeFileStem(name);
+  for (int k = 2; !stems.insert(stem).second; ++k) {
+    stem = safeFileStem(name) + "-" + std::to_string(k);
+  }
+  const std::filesystem::path file = std::filesystem::absolute(dir) / "meshes" /
+                                     (stem + "." + meshExtension(l.source) + ".series");
+  std::filesystem::create_directories(file.parent_path());
+  nlohmann::ordered_json j = {{"file-series-version", "1.0"},
+                              {"files", nlohmann::ordered_json::array()}};
+  for (const SeriesStep& st : l.steps) {
+    j["files"].push_back({{"name", st.file}, {"time", st.time}});
+  }
+  writeFileAtomically(file.string(), j.dump(2) + "\n");
+  return file.string();
 }
 
 // ParaView cannot make quatview's shapes, and the script reads only the
@@ -62,7 +91,25 @@ void saveSurfacesParaViewCannotRead(Session& session, const std::string& session
   std::set<std::string> stems;
   for (std::size_t i = 0; i < session.meshes.size(); ++i) {
     MeshEntry& m = session.meshes[i];
-    if (m.generated.empty() && paraViewReadsFile(resolved[i].path)) {
+    if (m.series == SeriesSource::Numbered || m.series == SeriesSource::Files) {
+      // Numbered files or a list: handed over as a .series of the same
+      // steps at the same times, which ParaView's file-series reader reads.
+      // The entry keeps its steps (their times come from them: the .series
+      // names files outside its own folder, which quatview's reader of
+      // listings refuses), and the script reads the .series.
+      const SeriesListing l =
+          seriesOfFiles(resolved[i].steps.empty() ? std::vector<std::string>{resolved[i].path}
+                                                  : resolved[i].steps);
+      m.path = writeSeriesListing(m.name, l, dir, stems);
+      m.series = SeriesSource::Files;
+      m.steps.clear();
+      for (const SeriesStep& st : l.steps) {
+        m.steps.push_back(st.file);
+      }
+      continue;
+    }
+    if (m.series == SeriesSource::Listing ||
+        (m.generated.empty() && paraViewReadsFile(resolved[i].path))) {
       continue;
     }
     std::string stem = safeFileStem(m.name);
@@ -100,7 +147,7 @@ int runParaViewExport(const AppOptions& options) {
     // from here: say it now, naming the session and the mesh.
     for (const MeshEntry& m : resolveMeshPaths(session, sessionPath)) {
       std::error_code ec;
-      if (!fs::is_regular_file(m.path, ec)) {
+      if (m.series == SeriesSource::None && !fs::is_regular_file(m.path, ec)) {
         throw std::runtime_error(sessionPath + ": mesh '" + m.name + "' (" + m.path +
                                  ") is not a readable file");
       }

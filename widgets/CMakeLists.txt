@@ -15,6 +15,7 @@ add_library(quatview_widgets STATIC
   TransformDock.cpp
   SessionController.cpp
   SessionDock.cpp
+  DataTimeBar.cpp
   SessionActions.cpp
   ExportDialog.cpp
   OrbitDialog.cpp

@@ -2,6 +2,7 @@
 #include "MainWindow.h"
 
 #include "ColorDock.h"
+#include "DataTimeBar.h"
 #include "EventPlayer.h"
 #include "InspectionActions.h"
 #include "InspectionEdits.h"
@@ -185,7 +186,11 @@ void MainWindow::createDocks() {
   connect(sceneDock_, &SceneDock::sectionToggled, inspection_->edits(),
           &InspectionEdits::setSectionEnabled);
   connect(sceneDock_, &SceneDock::sectionChosen, inspection_, &InspectionActions::pickSectionPlane);
-  sessionDock_ = new SessionDock(session_, this);
+  dataTime_ = new DataTimeBar(document_, this);
+  connect(dataTime_, &DataTimeBar::openSeriesRequested, this,
+          [this](const QStringList& files) { openFiles(files, true); });
+  connect(document_, &SceneDocument::dataTimeChanged, this, &MainWindow::updateStatus);
+  sessionDock_ = new SessionDock(session_, this, dataTime_);
   addDockWidget(Qt::BottomDockWidgetArea, sessionDock_);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   resizeDocks({sceneDock_}, {kDockColumnWidth}, Qt::Horizontal);
@@ -216,6 +221,7 @@ void MainWindow::createMenus() {
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   recentMenu_->setObjectName(QStringLiteral("menuRecent"));
   file->addSeparator();
+  dataTime_->populateFile(file);
   sessionActions_->populateFile(file);
   QMenu* paraview = file->addMenu(tr("Export to &ParaView"));
   paraview->setObjectName(QStringLiteral("menuExportParaView"));

@@ -21,6 +21,7 @@ class ParaViewActions;
 class SessionActions;
 class SessionController;
 class SessionDock;
+class DataTimeBar;
 class TransformDock;
 class ViewActions;
 class ViewArea;
@@ -48,6 +49,7 @@ public:
   ParaViewActions* paraViewActions() const { return paraViewActions_; }
   InspectionActions* inspectionActions() const { return inspection_; }
   SessionDock* sessionDock() const { return sessionDock_; }
+  DataTimeBar* dataTimeBar() const { return dataTime_; }
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
   QString statusTriangles() const;
@@ -102,6 +104,7 @@ private:
   ViewActions* viewActions_ = nullptr;
   SessionController* session_ = nullptr;
   SessionDock* sessionDock_ = nullptr;
+  DataTimeBar* dataTime_ = nullptr;
   SessionActions* sessionActions_ = nullptr;
   ParaViewActions* paraViewActions_ = nullptr;
   InspectionActions* inspection_ = nullptr;

@@ -3,6 +3,7 @@
 
 #include "SceneDocument.h"
 #include "meshio/MeshInfo.h"
+#include "scene/SceneTime.h"
 
 #include <vtkDataSet.h>
 #include <vtkPolyData.h>
@@ -78,6 +79,17 @@ void MeshInfoDock::showObject(int index) {
   s += tr("Name        %1\n").arg(QString::fromStdString(o.name));
   s += tr("File        %1\n")
            .arg(o.file.empty() ? tr("(generated)") : QString::fromStdString(o.file));
+  if (o.series) {
+    // Which step these statistics are of, and the steps that cannot be shown.
+    const SeriesListing& l = o.series->listing;
+    s += tr("Series      %1\n            %2\n")
+             .arg(QString::fromStdString(stepLabel(o)),
+                  QString::fromStdString(l.steps[o.series->shown].file));
+    const std::size_t missing = l.steps.size() - l.usableSteps();
+    if (missing > 0) {
+      s += tr("            %n step(s) missing\n", nullptr, static_cast<int>(missing));
+    }
+  }
   s += tr("Vertices    %1\nFaces       %2\nEdges       %3\n")
            .arg(info.vertices)
            .arg(info.faces)

@@ -24,7 +24,7 @@ namespace {
 constexpr int kScrubSteps = 1000;
 }
 
-SessionDock::SessionDock(SessionController* session, QWidget* parent)
+SessionDock::SessionDock(SessionController* session, QWidget* parent, QWidget* extraRow)
     : QDockWidget(tr("Session"), parent), session_(session), table_(new QTableWidget(0, 3)),
       scrub_(new QSlider(Qt::Horizontal)), timeLabel_(new QLabel),
       play_(new QPushButton(tr("Play"))), record_(new QPushButton(tr("Record"))),
@@ -77,6 +77,9 @@ SessionDock::SessionDock(SessionController* session, QWidget* parent)
   transport->addWidget(closed_);
   transport->addStretch(1);
   controls->addLayout(transport);
+  if (extraRow != nullptr) {
+    controls->addWidget(extraRow);
+  }
   // A strip: it scrolls sideways in a narrow window, and is always as tall
   // as its controls (the scroll bar included), never cut off below.
   QScrollArea* scroll = scrollable(body);

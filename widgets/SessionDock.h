@@ -19,7 +19,9 @@ class SessionController;
 class SessionDock : public QDockWidget {
   Q_OBJECT
 public:
-  explicit SessionDock(SessionController* session, QWidget* parent = nullptr);
+  // `extraRow` (the data time's bar) goes under the transport, in the strip.
+  explicit SessionDock(SessionController* session, QWidget* parent = nullptr,
+                       QWidget* extraRow = nullptr);
   QTableWidget* table() const { return table_; }
   QString timeText() const;
   QPushButton* recordButton() const { return record_; }

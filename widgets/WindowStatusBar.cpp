@@ -5,6 +5,8 @@
 #include "RenderView.h"
 #include "SceneRenderer.h"
 #include "ViewController.h"
+#include "scene/SceneTime.h"
+#include "series/SeriesFiles.h"
 
 #include <vtkRenderer.h>
 
@@ -18,11 +20,13 @@ namespace qv {
 
 WindowStatusBar::WindowStatusBar(QStatusBar* bar)
     : QObject(bar), bar_(bar), mode_(new QLabel(bar)), frame_(new QLabel(bar)),
-      triangles_(new QLabel(bar)), progress_(new QProgressBar(bar)) {
+      triangles_(new QLabel(bar)), time_(new QLabel(bar)), progress_(new QProgressBar(bar)) {
   progress_->setRange(0, 0);
   progress_->setMaximumWidth(160);
   progress_->hide();
   bar_->addPermanentWidget(progress_);
+  bar_->addPermanentWidget(time_);
+  time_->hide();
   bar_->addPermanentWidget(triangles_);
   bar_->addPermanentWidget(frame_);
   bar_->addPermanentWidget(mode_);
@@ -30,7 +34,7 @@ WindowStatusBar::WindowStatusBar(QStatusBar* bar)
 
 void WindowStatusBar::showMessage(const QString& text, int ms) {
   int room = bar_->width() - 16;
-  for (QWidget* w : std::initializer_list<QWidget*>{progress_, triangles_, frame_, mode_}) {
+  for (QWidget* w : std::initializer_list<QWidget*>{progress_, time_, triangles_, frame_, mode_}) {
     if (w->isVisible()) {
       room = std::min(room, w->x() - 12);
     }
@@ -52,6 +56,23 @@ void WindowStatusBar::update(RenderView* v, const Scene& scene) {
                    : QString());
   frame_->setText(tr("%1 ms").arg(v->renderer()->GetLastRenderTimeInSeconds() * 1000.0, 0, 'f', 1));
   triangles_->setText(tr("%L1 triangles").arg(v->controller().sceneRenderer().triangleCount()));
+  // The data time, while a series is open: "t = 0.25 (step 3 of 0..49)".
+  const std::vector<double> times = sceneTimes(scene);
+  time_->setVisible(!times.empty() && scene.dataTime());
+  if (time_->isVisible()) {
+    std::vector<SeriesStep> steps;
+    for (double t : times) {
+      steps.push_back({"", t, ""});
+    }
+    time_->setText(tr("t = %1 (step %2 of 0..%3)")
+                       .arg(*scene.dataTime(), 0, 'g', 6)
+                       .arg(stepAtTime(steps, *scene.dataTime()))
+                       .arg(times.size() - 1));
+  }
+}
+
+QString WindowStatusBar::dataTime() const {
+  return time_->isVisible() ? time_->text() : QString();
 }
 
 void WindowStatusBar::setLoading(bool loading) {

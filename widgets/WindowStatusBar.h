@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The main window's status bar as a part of its own: the mode (camera or
-// the picked object), the last frame's time, the triangles drawn, a busy
+// the picked object), the last frame's time, the triangles drawn, the data
+// time while a series is open, a busy
 // bar while files load, and messages shortened to the room beside them.
 #include <QObject>
 #include <QString>
@@ -31,12 +32,14 @@ public:
 
   QString mode() const;
   QString triangles() const;
+  QString dataTime() const; // "" while no series is open
 
 private:
   QStatusBar* bar_;
   QLabel* mode_;
   QLabel* frame_;
   QLabel* triangles_;
+  QLabel* time_;
   QProgressBar* progress_;
 };
 

@@ -14,6 +14,7 @@
 #include "meshio/VtkXmlBytes.h"
 #include "paraview/RenderSessionScript.h" // generated from render_session.py
 #include "scene/SceneLook.h"
+#include "series/SeriesFiles.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
 
@@ -121,6 +122,35 @@ void checkOptions(const ParaViewExportOptions& o) {
   }
 }
 
+// Every step time of the session's series, increasing, each once (as the
+// scene's sceneTimes).
+std::vector<SeriesStep> seriesTimes(const std::vector<MeshEntry>& meshes) {
+  std::vector<double> all;
+  for (const MeshEntry& m : meshes) {
+    if (m.series == SeriesSource::None) {
+      continue;
+    }
+    std::vector<SeriesListing> listings;
+    if (m.series == SeriesSource::Listing) {
+      listings = seriesInFile(m.path);
+    } else {
+      listings = {seriesOfFiles(m.steps.empty() ? std::vector<std::string>{m.path} : m.steps)};
+    }
+    for (const SeriesListing& l : listings) {
+      for (const SeriesStep& st : l.steps) {
+        all.push_back(st.time);
+      }
+    }
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::vector<SeriesStep> out;
+  for (double t : all) {
+    out.push_back({"", t, ""});
+  }
+  return out;
+}
+
 // The names a quatview scene gives the session's meshes (Scene::uniqueName),
 // which the script's MESHES show.
 std::vector<std::string> sceneNames(const std::vector<MeshEntry>& meshes) {
@@ -152,6 +182,9 @@ std::string relativePath(const fs::path& target, const fs::path& from) {
 } // namespace
 
 bool paraViewReadsFile(const std::string& path) {
+  if (isSeriesListingExtension(meshExtension(path))) {
+    return true; // ParaView's PVD and file-series readers
+  }
   const MeshFormat* f = findMeshFormat(meshExtension(path));
   return f != nullptr && f->paraViewReads;
 }
@@ -226,6 +259,10 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   // The section plane per mesh in its own coordinates (the Clip filter cuts
   // the data before UserTransform moves it): "None" when off.
   std::vector<std::vector<std::pair<int, std::string>>> clips(meshes.size());
+  // The step time each frame shows (the series' own time, so ParaView's
+  // readers show exactly quatview's step), when the session keys data time.
+  const std::vector<SeriesStep> times = seriesTimes(meshes);
+  std::string dataTimes = "DATA_TIMES = [";
   s += "# Per frame: playback time, session time, eye, focal point, view up,\n";
   s += "# view angle (degrees), parallel projection (0 or 1), parallel scale.\n";
   s += "FRAMES = [\n";
@@ -234,6 +271,9 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     const double t = localTime(session, playback);
     const SessionSample sm = sample(session, t);
     const CameraFrame f = cameraFrame(sm.camera);
+    dataTimes += (i > 0 ? ", " : "") + (sm.dataTime && !times.empty()
+                                            ? num(times[stepAtTime(times, *sm.dataTime)].time)
+                                            : std::string("None"));
     s += "    (" + num(playback) + ", " + num(t) + ", " + vec(f.eye) + ", " + vec(f.focal) + ", " +
          vec(f.up) + ", " + num(sm.camera.viewAngle) + ", " + (sm.camera.parallel ? "1" : "0") +
          ", " + num(f.parallelScale) + "),\n";
@@ -256,6 +296,8 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     }
   }
   s += "]\n";
+  s += "# Per frame: the series' step time shown (None: no series time keyed).\n";
+  s += dataTimes + "]\n";
   s += "# Per mesh (index in MESHES): [(first frame, 4x4 world matrix, row-major)],\n";
   s += "# a new entry whenever the matrix changes.\n";
   // {mesh: [(first frame, value), ...]} for MATRICES and CLIPS.
@@ -447,6 +489,28 @@ ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
     }
     saveMesh(*o.mesh, path, {}, {values});
   }
+  return describedColoring(o, file, name);
+}
+
+ParaViewColoring seriesParaViewColoring(const Scene& scene, std::size_t index) {
+  const SceneObject& o = scene.at(index);
+  if (!o.series || !o.coloring.active() || !o.colorField) {
+    throw std::invalid_argument("ParaView export: '" + o.name + "' is not a coloured series");
+  }
+  if (findField(o.fields, o.coloring.array) == nullptr ||
+      (o.colorField->components > 1 && o.coloring.component != kMagnitude)) {
+    // The script colours each step by the file's own array, as it reads it.
+    throw std::invalid_argument("ParaView export: series '" + o.name + "' is coloured by '" +
+                                o.coloring.array +
+                                "', which is not one of its files' arrays (or a component of "
+                                "one); a series hands ParaView its files' arrays only");
+  }
+  return describedColoring(o, o.series->listing.source, o.coloring.array);
+}
+
+ParaViewColoring describedColoring(const SceneObject& o, const std::string& file,
+                                   const std::string& name) {
+  const FieldArray& f = *o.colorField;
   const ColorScale scale = colorScale(o.coloring, f);
   ParaViewColoring c;
   c.file = file;

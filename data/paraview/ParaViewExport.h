@@ -124,6 +124,15 @@ void exportParaViewCamera(const CameraState& state, const std::string& pvccPath)
 ParaViewColoring writeParaViewColoring(const Scene& scene, std::size_t index,
                                        const std::string& path);
 
+// A coloured series (issue 31): the script reads its listing and colours
+// each step by the files' own array, over the scale quatview draws (fix the
+// range, --range, to keep it over every step, as quatview then does).
+// Throws std::invalid_argument for a computed field or a component.
+ParaViewColoring seriesParaViewColoring(const Scene& scene, std::size_t index);
+// The scale, title and labels of object o's colouring, for `file`'s `array`.
+ParaViewColoring describedColoring(const SceneObject& o, const std::string& file,
+                                   const std::string& array);
+
 // Whether writeParaViewColoring hands object `index` over as its grid.
 bool paraViewColorsTheVolume(const SceneObject& o);
 

@@ -368,6 +368,8 @@ def main():
         view.CameraViewAngle = angle
         view.CameraParallelProjection = parallel
         view.CameraParallelScale = scale
+        if DATA_TIMES[i] is not None:
+            view.ViewTime = DATA_TIMES[i]  # the series show their step at it, as quatview's
         pv.Render(view)  # ParaView sets the clipping range from the visible bounds
         name = "frame_%05d.png" % i
         pv.SaveScreenshot(os.path.join(out, name), view, ImageResolution=[WIDTH, HEIGHT])

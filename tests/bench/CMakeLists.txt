@@ -56,3 +56,6 @@ quatview_add_bench(bench_feature_normals SOURCES bench_feature_normals.cpp
 quatview_add_bench(bench_cloud_orbit SOURCES bench_cloud_orbit.cpp
   LIBS quatview_rendering benchmark::benchmark)
 vtk_module_autoinit(TARGETS bench_cloud_orbit MODULES VTK::RenderingOpenGL2)
+
+# Playing a time series through its cache (bench_series.sh, beside pvbatch).
+quatview_add_bench(bench_series_play SOURCES bench_series_play.cpp LIBS quatview_data)

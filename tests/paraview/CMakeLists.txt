@@ -4,12 +4,14 @@
 # pvbatch tests skip without ParaView (scripts/setup-paraview.sh installs it);
 # QUATVIEW_REQUIRE_PARAVIEW=1 makes that a failure.
 quatview_add_gtest(test_paraview_export
-  SOURCES test_paraview_export.cpp test_paraview_render.cpp
+  SOURCES test_paraview_export.cpp test_paraview_render.cpp test_paraview_series.cpp
   LIBS quatview_data quatview_test_shapes VTK::RenderingCore VTK::RenderingOpenGL2 VTK::IOImage
        VTK::IOXML VTK::FiltersGeneral nlohmann_json::nlohmann_json
   LABELS paraview
   DISPLAY)
 vtk_module_autoinit(TARGETS test_paraview_export MODULES VTK::RenderingOpenGL2)
+target_include_directories(test_paraview_export PRIVATE ${PROJECT_SOURCE_DIR}/tests/series)
+target_link_libraries(test_paraview_export PRIVATE VTK::IOLegacy VTK::FiltersSources VTK::FiltersCore)
 
 # The pvbatch script is plain Python: it must compile as it is in the tree
 # (byte code goes to the build folder, not the sources).
