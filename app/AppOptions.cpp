@@ -194,6 +194,10 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("series"),
       QStringLiteral("Open the files as one time series: one file opens its numbered\n"
                      "siblings (run_0000.vtu, run_0001.vtu, ...), several are the steps."));
+  const QCommandLineOption watchOpt(
+      QStringLiteral("watch"),
+      QStringLiteral("In the window, read each file again when it changes on disk (a series\n"
+                     "shows its new steps), keeping the view (File > Watch Files)."));
   const QCommandLineOption timeStep(
       QStringLiteral("time-step"),
       QStringLiteral("Show the series at step N (0 is the first) of all their times."),
@@ -314,7 +318,7 @@ AppOptions parseCommandLine(const QStringList& arguments) {
         &saveSession, &saveMeshOpt, &paraview,  &pvcc,      &rotation,   &rotationStep, &grid,
         &background,  &projection,  &orbit,     &orbitAxis, &orbitTurns, &clip,         &colorBy,
         &component,   &colormap,    &range,     &logScale,  &scalarBar,  &featureAngle, &edges,
-        &pointSize,   &threshold,   &seriesOpt, &timeStep,  &dataTime}) {
+        &pointSize,   &threshold,   &seriesOpt, &timeStep,  &dataTime,   &watchOpt}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -376,6 +380,7 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   number(fps, "fps", 0.001, o.fps);
   number(time, "time", 0.0, o.time);
   o.series = parser.isSet(seriesOpt);
+  o.watch = parser.isSet(watchOpt);
   if (parser.isSet(timeStep) && o.error.isEmpty()) {
     bool ok = false;
     o.timeStep = parser.value(timeStep).toInt(&ok);

@@ -5,6 +5,7 @@
 #include "BatchRunner.h"
 #include "DataTimeBar.h"
 #include "EventRecorder.h"
+#include "FileReload.h"
 #include "InspectionActions.h"
 #include "InspectionEdits.h"
 #include "MainWindow.h"
@@ -117,6 +118,7 @@ int runQuatview(int argc, char** argv) {
                              errors.join(QLatin1Char('\n')));
       }
     }
+    window.fileReload()->setWatching(options.watch);
     if (const QString problem = window.dataTimeBar()->showAsked(options.timeStep, options.dataTime);
         !problem.isEmpty()) {
       QMessageBox::warning(&window, QObject::tr("Could not show the time"), problem);

@@ -184,6 +184,7 @@ add_library(quatview_scene STATIC
   scene/SceneMeshSave.cpp
   scene/FileObjects.cpp
   scene/SceneTime.cpp
+  scene/SceneReload.cpp
 )
 target_link_libraries(quatview_scene PUBLIC quatview_meshio quatview_series quatview_compute quatview_inspect
   quatview_session quatview_mesh quatview_fields)

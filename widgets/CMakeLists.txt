@@ -16,6 +16,7 @@ add_library(quatview_widgets STATIC
   SessionController.cpp
   SessionDock.cpp
   DataTimeBar.cpp
+  FileReload.cpp
   SessionActions.cpp
   ExportDialog.cpp
   OrbitDialog.cpp

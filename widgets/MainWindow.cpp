@@ -4,6 +4,7 @@
 #include "ColorDock.h"
 #include "DataTimeBar.h"
 #include "EventPlayer.h"
+#include "FileReload.h"
 #include "InspectionActions.h"
 #include "InspectionEdits.h"
 #include "MeasurementsDock.h"
@@ -222,6 +223,11 @@ void MainWindow::createMenus() {
   recentMenu_->setObjectName(QStringLiteral("menuRecent"));
   file->addSeparator();
   dataTime_->populateFile(file);
+  reload_ = new FileReload(document_, this);
+  reload_->populateFile(file);
+  connect(reload_, &FileReload::message, this, &MainWindow::showStatus);
+  connect(reload_, &FileReload::errors, this,
+          [this](const QStringList& e) { showErrors(tr("Could not reload"), e); });
   sessionActions_->populateFile(file);
   QMenu* paraview = file->addMenu(tr("Export to &ParaView"));
   paraview->setObjectName(QStringLiteral("menuExportParaView"));

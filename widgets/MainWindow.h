@@ -22,6 +22,7 @@ class SessionActions;
 class SessionController;
 class SessionDock;
 class DataTimeBar;
+class FileReload;
 class TransformDock;
 class ViewActions;
 class ViewArea;
@@ -50,6 +51,7 @@ public:
   InspectionActions* inspectionActions() const { return inspection_; }
   SessionDock* sessionDock() const { return sessionDock_; }
   DataTimeBar* dataTimeBar() const { return dataTime_; }
+  FileReload* fileReload() const { return reload_; }
   QAction* action(const QString& objectName) const;
   QString statusMode() const;
   QString statusTriangles() const;
@@ -105,6 +107,7 @@ private:
   SessionController* session_ = nullptr;
   SessionDock* sessionDock_ = nullptr;
   DataTimeBar* dataTime_ = nullptr;
+  FileReload* reload_ = nullptr;
   SessionActions* sessionActions_ = nullptr;
   ParaViewActions* paraViewActions_ = nullptr;
   InspectionActions* inspection_ = nullptr;

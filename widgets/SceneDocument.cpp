@@ -8,6 +8,7 @@
 #include "scene/FileObjects.h"
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
+#include "scene/SceneReload.h"
 #include "scene/SceneThreshold.h"
 #include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
@@ -60,6 +61,35 @@ void SceneDocument::setDataTime(double time, int direction) {
   if (!lines.isEmpty()) {
     emit warnings(lines);
   }
+}
+
+QStringList SceneDocument::reload(const std::vector<std::size_t>& indices) {
+  QStringList problems, notes;
+  bool any = false;
+  {
+    const Batch batch(this);
+    for (const std::size_t i : indices) {
+      try {
+        for (const std::string& m : reloadObject(scene_, i)) {
+          notes << QString::fromStdString(m);
+        }
+        any = true;
+      } catch (const std::exception& e) { // MeshLoadError: names the file
+        problems << QString::fromStdString(e.what());
+      }
+    }
+  }
+  if (any) {
+    undo_->clear();
+    if (sceneHasSeries(scene_)) {
+      stepPoll_->start();
+    }
+    emit objectsChanged(); // the docks and the time bar list what is there now
+  }
+  if (!notes.isEmpty()) {
+    emit warnings(notes);
+  }
+  return problems;
 }
 
 void SceneDocument::pollSteps() {

@@ -91,6 +91,12 @@ public:
   // prefetched. Steps that cannot be shown come out as warnings().
   void setDataTime(double time, int direction = 1);
 
+  // Objects `indices` read again from disk (scene/SceneReload.h); the
+  // undo history is forgotten when any was (its steps hold the old
+  // geometry). Returns one "FILE: problem" line per object that could not
+  // be read (it stays as it was).
+  QStringList reload(const std::vector<std::size_t>& indices);
+
   bool modified() const;
   // Undo steps since the last save that quitting would lose: every edit
   // (moves, bakes, colours, measurements, the plane), not opening files.

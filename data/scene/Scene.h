@@ -134,6 +134,9 @@ private:
   friend std::vector<std::string> showStep(Scene& scene, std::size_t index, std::size_t step,
                                            std::shared_ptr<const StepData> data);
   friend void setSceneDataTime(Scene& scene, double time);
+  friend std::vector<std::string> followArrays(Scene& scene, std::size_t index,
+                                               const std::string& file);
+  friend std::vector<std::string> reloadObject(Scene& scene, std::size_t index);
   SceneObject& editable(std::size_t index) { return *objects_.at(index); }
   void changed(SceneChange::Kind kind, ObjectId id = kNoObject);
 

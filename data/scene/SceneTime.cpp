@@ -155,8 +155,13 @@ std::vector<std::string> showStep(Scene& scene, std::size_t index, std::size_t s
   }
   scene.changed(SceneChange::Kind::Geometry, o.id);
 
+  return followArrays(scene, index, t.listing.steps[step].file);
+}
+
+std::vector<std::string> followArrays(Scene& scene, std::size_t index, const std::string& from) {
+  SceneObject& o = scene.editable(index);
   std::vector<std::string> messages;
-  const std::string file = std::filesystem::path(t.listing.steps[step].file).filename().string();
+  const std::string file = std::filesystem::path(from).filename().string();
   if (o.coloring.active()) {
     const Coloring c = o.coloring;
     o.colorField.reset(); // the old step's values: resolved again below

@@ -41,6 +41,11 @@ StepShow showArrivedSteps(Scene& scene);
 std::vector<std::string> showStep(Scene& scene, std::size_t index, std::size_t step,
                                   std::shared_ptr<const StepData> data);
 
+// After object `index`'s arrays were replaced (a step, a reload from
+// `file`): its colouring and threshold resolved again by name, dropped with
+// a message naming the file when the array is gone.
+std::vector<std::string> followArrays(Scene& scene, std::size_t index, const std::string& file);
+
 // Sets the time alone (no step changes); for showDataTime.
 void setSceneDataTime(Scene& scene, double time);
 

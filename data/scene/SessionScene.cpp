@@ -143,6 +143,18 @@ void seriesEntry(const SeriesTrack& t, MeshEntry& m) {
 }
 } // namespace
 
+MeshEntry meshEntryFor(const SceneObject& o) {
+  MeshEntry m(o.name, o.file, o.clipped, o.coloring);
+  m.threshold = o.threshold;
+  if (o.series) {
+    seriesEntry(*o.series, m);
+  }
+  if (o.file.empty()) {
+    m.generated = kGeneratedTrefoil; // the one shape quatview makes
+  }
+  return m;
+}
+
 Session sessionForFile(const Session& session, const Scene& scene) {
   Session out = session;
   out.meshes.clear();
@@ -153,14 +165,7 @@ Session sessionForFile(const Session& session, const Scene& scene) {
     if (!reopenable(o)) {
       continue;
     }
-    MeshEntry m(o.name, o.file, o.clipped, o.coloring);
-    m.threshold = o.threshold;
-    if (o.series) {
-      seriesEntry(*o.series, m);
-    }
-    if (o.file.empty()) {
-      m.generated = kGeneratedTrefoil; // the one shape quatview makes
-    }
+    MeshEntry m = meshEntryFor(o);
     m.id = out.meshes.size() + 1;
     toFile.emplace(o.id, m.id);
     out.meshes.push_back(std::move(m));

@@ -44,6 +44,10 @@ std::vector<std::string> colorAsSession(Scene& scene, const Session& session,
 std::vector<std::string> thresholdAsSession(Scene& scene, const Session& session,
                                             const std::optional<Threshold>& override);
 
+// How a session file lists object `o` (its id left unset): its file, or the
+// series it is, with its colouring, threshold and clipping.
+MeshEntry meshEntryFor(const SceneObject& o);
+
 // The session as a file holds it for `scene`: its objects from files, and the
 // shape quatview makes, as the meshes (ids 1, 2, ... in the scene's order);
 // key frames and measurements naming them. Objects that are neither (nothing

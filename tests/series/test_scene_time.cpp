@@ -5,9 +5,11 @@
 #include "BatchHarness.h"
 #include "SeriesFixture.h"
 #include "math/Transforms.h"
+#include "meshio/MeshLoadError.h"
 #include "scene/FileObjects.h"
 #include "scene/GeometryEdit.h"
 #include "scene/SceneColoring.h"
+#include "scene/SceneReload.h"
 #include "scene/SceneThreshold.h"
 #include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
@@ -171,4 +173,47 @@ TEST(SceneTime, ASessionReopensTheSeriesItWasSavedWith) {
   const OpenedMesh reopened = openSessionMesh(entries[0]);
   ASSERT_TRUE(reopened.series);
   EXPECT_EQ(reopened.series->listing.steps.size(), 2u);
+}
+
+TEST(SceneReload, AReloadReadsTheFileAgainAndKeepsWhatTheUserMadeOfIt) {
+  TempDir dir;
+  Scene scene;
+  writeStep(dir.file("sheet.vtp"), 0, 0.5);
+  const std::size_t i = addOpened(scene, "sheet", dir.file("sheet.vtp"),
+                                  openSessionMesh(MeshEntry("sheet", dir.file("sheet.vtp"))));
+  finishMeshBuild(scene, i);
+  const Mat4 moved = glm::translate(Mat4(1.0), Vec3(1.0, 2.0, 3.0));
+  scene.setMatrix(scene.at(i).id, moved);
+  Coloring c;
+  c.array = "temp";
+  ASSERT_EQ(setColoring(scene, i, c), "");
+  writeStep(dir.file("sheet.vtp"), 3, 0.75); // rewritten: finer, another value
+  EXPECT_TRUE(reloadObject(scene, i).empty());
+  EXPECT_EQ(scene.at(i).mesh->n_vertices(), 36u);
+  EXPECT_EQ(scene.at(i).matrix, moved);
+  EXPECT_TRUE(scene.at(i).coloring.active());
+  ASSERT_TRUE(scene.at(i).colorField);
+  EXPECT_EQ(scene.at(i).colorField->tuples(), 36u);
+  EXPECT_EQ(scene.at(i).colorField->values.front(), 0.75);
+  // A file that no longer loads: said, the object as it was.
+  writeFile(dir.file("sheet.vtp"), "<VTKFile");
+  EXPECT_THROW(reloadObject(scene, i), MeshLoadError);
+  EXPECT_EQ(scene.at(i).mesh->n_vertices(), 36u);
+  EXPECT_EQ(watchedPaths(scene.at(i)), std::vector<std::string>{dir.file("sheet.vtp")});
+}
+
+TEST(SceneReload, AGrowingSeriesShowsItsNewStepsAtTheSameTime) {
+  TempDir dir;
+  Scene scene;
+  const std::size_t i = openPvd(scene, writeRun(dir, {0.0, 1.0}));
+  showDataTime(scene, 1.0, true);
+  EXPECT_EQ(scene.at(i).series->shown, 1u);
+  writeRun(dir, {0.0, 1.0, 2.0}); // the simulation wrote another step
+  reloadObject(scene, i);
+  EXPECT_EQ(sceneTimes(scene), (std::vector<double>{0.0, 1.0, 2.0}));
+  EXPECT_EQ(scene.dataTime(), 1.0);
+  EXPECT_EQ(scene.at(i).series->shown, 1u) << "the time shown stays";
+  EXPECT_EQ(scene.at(i).mesh->n_vertices(), 16u);
+  const auto paths = watchedPaths(scene.at(i));
+  EXPECT_EQ(paths.size(), 4u); // the .pvd and its three steps
 }

@@ -6,6 +6,7 @@
 // build/tests/journey/series-*.png.
 #include "BatchHarness.h"
 #include "DataTimeBar.h"
+#include "FileReload.h"
 #include "JourneyUtil.h"
 #include "SeriesFixture.h"
 #include "SessionController.h"
@@ -156,4 +157,33 @@ TEST(WindowJourneyTimeSeries, OpenScrubKeyTwoDataTimesAndPlay) {
       << "the steps between the key frames' times were shown";
   EXPECT_EQ(shownStep(w), 0u) << "the session ends at its last key frame's data time";
   shot(w.window, "series-4-played");
+}
+
+TEST(DataTimeWindow, WatchingShowsTheStepsASimulationGoesOnWriting) {
+  TempDir dir;
+  const std::string run = writeRun(dir);
+  TestWindow w;
+  ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(run)}).isEmpty());
+  w.window.fileReload()->setWatching(true);
+  EXPECT_TRUE(w.action("actionWatchFiles")->isChecked());
+  EXPECT_TRUE(w.window.fileReload()->watchedFiles().contains(QString::fromStdString(run)));
+  qv::DataTimeBar* bar = w.window.dataTimeBar();
+  bar->stepBox()->setValue(3);
+  ASSERT_TRUE(waitFor([&] { return shownStep(w) == 3; }));
+  // The simulation writes step 4 and rewrites its .pvd.
+  const std::vector<double> times = {0.0, 1.0, 2.0, 3.0, 4.0};
+  std::vector<std::string> names;
+  for (const std::string& f : writeNumbered(dir.path().string(), times)) {
+    names.push_back(std::filesystem::path(f).filename().string());
+  }
+  writeFile(dir.file("run.pvd.tmp"), pvdText(names, times));
+  std::filesystem::rename(dir.file("run.pvd.tmp"), run); // as a careful writer replaces it
+  ASSERT_TRUE(waitFor([&] { return bar->slider()->maximum() == 4; }))
+      << "the new step did not appear";
+  EXPECT_EQ(shownStep(w), 3u) << "the step shown stays";
+  EXPECT_EQ(w.document.scene().size(), 1u);
+  // F5 reads every file again too.
+  std::filesystem::remove(dir.file("run_0004.vtp"));
+  w.action("actionReload")->trigger();
+  EXPECT_EQ(w.document.scene().at(0).series->listing.usableSteps(), 4u) << "step 4 is missing now";
 }
