@@ -198,6 +198,11 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral("watch"),
       QStringLiteral("In the window, read each file again when it changes on disk (a series\n"
                      "shows its new steps), keeping the view (File > Watch Files)."));
+  const QCommandLineOption rangeSteps(
+      QStringLiteral("range-over-steps"),
+      QStringLiteral(
+          "With --color-by on a series: the colour range over every step (ParaView's\n"
+          "Rescale over all timesteps), fixed, so a colour means one value throughout."));
   const QCommandLineOption timeStep(
       QStringLiteral("time-step"),
       QStringLiteral("Show the series at step N (0 is the first) of all their times."),
@@ -313,12 +318,13 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
   for (const auto* opt :
-       {&help,        &version,     &info,      &batch,     &size,       &record,       &play,
-        &shot,        &dump,        &session,   &frames,    &video,      &fps,          &time,
-        &saveSession, &saveMeshOpt, &paraview,  &pvcc,      &rotation,   &rotationStep, &grid,
-        &background,  &projection,  &orbit,     &orbitAxis, &orbitTurns, &clip,         &colorBy,
-        &component,   &colormap,    &range,     &logScale,  &scalarBar,  &featureAngle, &edges,
-        &pointSize,   &threshold,   &seriesOpt, &timeStep,  &dataTime,   &watchOpt}) {
+       {&help,      &version,      &info,        &batch,        &size,       &record,
+        &play,      &shot,         &dump,        &session,      &frames,     &video,
+        &fps,       &time,         &saveSession, &saveMeshOpt,  &paraview,   &pvcc,
+        &rotation,  &rotationStep, &grid,        &background,   &projection, &orbit,
+        &orbitAxis, &orbitTurns,   &clip,        &colorBy,      &component,  &colormap,
+        &range,     &logScale,     &scalarBar,   &featureAngle, &edges,      &pointSize,
+        &threshold, &seriesOpt,    &timeStep,    &dataTime,     &watchOpt,   &rangeSteps}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -381,6 +387,7 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   number(time, "time", 0.0, o.time);
   o.series = parser.isSet(seriesOpt);
   o.watch = parser.isSet(watchOpt);
+  o.rangeOverSteps = parser.isSet(rangeSteps);
   if (parser.isSet(timeStep) && o.error.isEmpty()) {
     bool ok = false;
     o.timeStep = parser.value(timeStep).toInt(&ok);

@@ -47,6 +47,7 @@ struct AppOptions {
   double fps = 0.0;                     // --fps N (0: the session's own)
   double time = -1.0;                   // --time T (negative: not given)
   bool series = false;                  // --series: the files are one time series
+  bool rangeOverSteps = false;          // --range-over-steps: a series' colour range over all steps
   bool watch = false;                   // --watch: reload what changes on disk (window)
   int timeStep = -1;                    // --time-step N (0-based; negative: not given)
   std::optional<double> dataTime;       // --data-time T

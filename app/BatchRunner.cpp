@@ -205,6 +205,13 @@ int runBatch(const AppOptions& options) {
         !problems.empty()) {
       return fail(problems.front());
     }
+    for (std::size_t i = 0; options.rangeOverSteps && i < scene.size(); ++i) {
+      if (scene.at(i).series && scene.at(i).coloring.active()) {
+        if (const std::string problem = fixColorRangeOverSteps(scene, i); !problem.empty()) {
+          return fail(problem);
+        }
+      }
+    }
     if (const std::string problem = showAskedTime(scene, options); !problem.empty()) {
       return fail(problem);
     }

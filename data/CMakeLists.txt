@@ -160,6 +160,7 @@ add_library(quatview_series STATIC
   series/SeriesFiles.cpp
   series/StepTimeValue.cpp
   series/StepCache.cpp
+  series/SeriesRange.cpp
 )
 target_link_libraries(quatview_series PUBLIC quatview_meshio quatview_formats quatview_fileio
   nlohmann_json::nlohmann_json Threads::Threads)

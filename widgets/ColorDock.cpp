@@ -8,15 +8,19 @@
 #include "compute/ComputedFields.h"
 #include "fields/Colormap.h"
 #include "fields/FieldHistogram.h"
+#include "series/SeriesRange.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleValidator>
 #include <QFormLayout>
+#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 namespace qv {
 namespace {
@@ -40,8 +44,9 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
       component_(new QComboBox), colormap_(new QComboBox),
       automatic_(new QCheckBox(tr("Automatic"))), autoKind_(new QComboBox), min_(new QLineEdit),
       max_(new QLineEdit), log_(new QCheckBox(tr("Log scale"))),
-      scalarBar_(new QCheckBox(tr("Colour bar"))), values_(new QLabel), problem_(new QLabel),
-      histogram_(new FieldHistogramView), threshold_(new ThresholdBox(document)) {
+      scalarBar_(new QCheckBox(tr("Colour bar"))), allSteps_(new QPushButton(tr("Over all steps"))),
+      values_(new QLabel), problem_(new QLabel), histogram_(new FieldHistogramView),
+      threshold_(new ThresholdBox(document)) {
   setObjectName(QStringLiteral("ColorDock"));
   array_->setObjectName(QStringLiteral("colorByBox"));
   colormap_->setObjectName(QStringLiteral("colormapBox"));
@@ -76,6 +81,10 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   auto* range = new QHBoxLayout;
   range->addWidget(automatic_);
   range->addWidget(autoKind_, 1);
+  range->addWidget(allSteps_);
+  allSteps_->setObjectName(QStringLiteral("rangeOverAllSteps"));
+  allSteps_->setToolTip(tr("A time series: fix the range to the values of every step (ParaView's "
+                           "Rescale over all timesteps), read in the background"));
   range->addStretch(0);
   auto* numbers = new QHBoxLayout;
   numbers->addWidget(min_, 1);
@@ -120,6 +129,7 @@ ColorDock::ColorDock(SceneDocument* document, QWidget* parent)
   connect(max_, &QLineEdit::editingFinished, this, edited);
   connect(log_, &QCheckBox::toggled, this, edited);
   connect(scalarBar_, &QCheckBox::toggled, this, edited);
+  connect(allSteps_, &QPushButton::clicked, this, &ColorDock::rangeOverAllSteps);
   connect(document_, &SceneDocument::objectsChanged, this, [this] { setObject(index_); });
   // Behind another tab the dock does no work: a range and a histogram of
   // millions of values on every change of the object would slow its edits.
@@ -240,6 +250,8 @@ void ColorDock::refresh() {
     w->setEnabled(f != nullptr);
   }
   autoKind_->setEnabled(f != nullptr && !c.range);
+  allSteps_->setVisible(o.series != nullptr);
+  allSteps_->setEnabled(f != nullptr);
   if (f == nullptr) {
     showNumber(min_, QString(), 0.0);
     showNumber(max_, QString(), 0.0);
@@ -283,6 +295,48 @@ void ColorDock::refresh() {
   histogram_->setHistogram(fieldHistogram(*f, c.component, scale, kBins),
                            QString::fromStdString(c.colormap), scale);
   updating_ = false;
+}
+
+void ColorDock::rangeOverAllSteps() {
+  if (index_ < 0 || index_ >= static_cast<int>(document_->scene().size())) {
+    return;
+  }
+  const SceneObject& o = document_->scene().at(static_cast<std::size_t>(index_));
+  if (!o.series || !o.coloring.active()) {
+    return;
+  }
+  const ObjectId id = o.id;
+  const SeriesListing listing = o.series->listing;
+  const Coloring c = o.coloring;
+  allSteps_->setEnabled(false);
+  values_->setText(
+      tr("Reading %n step(s) for their range...", nullptr, static_cast<int>(listing.steps.size())));
+  auto* watcher = new QFutureWatcher<std::pair<FieldRange, QString>>(this);
+  connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, id, c] {
+    const auto [r, error] = watcher->result();
+    watcher->deleteLater();
+    allSteps_->setEnabled(true);
+    const auto i = document_->scene().indexOf(id);
+    if (!i) {
+      return; // the object went meanwhile
+    }
+    if (!error.isEmpty() || !r.valid()) {
+      problem_->setText(error.isEmpty() ? tr("No step has a finite value.") : error);
+      refresh();
+      return;
+    }
+    Coloring fixed = document_->scene().at(*i).coloring;
+    fixed.range = std::array<double, 2>{r.min, r.max > r.min ? r.max : r.min + 1.0};
+    problem_->setText(document_->setColoring(*i, fixed)); // one undo step
+    refresh();
+  });
+  watcher->setFuture(QtConcurrent::run([listing, c]() -> std::pair<FieldRange, QString> {
+    try {
+      return {rangeOverSteps(listing, c.array, c.component), QString()};
+    } catch (const std::exception& e) { // MeshLoadError: names the step
+      return {FieldRange{}, QString::fromStdString(e.what())};
+    }
+  }));
 }
 
 } // namespace qv

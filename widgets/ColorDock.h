@@ -13,6 +13,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 
 namespace qv {
 
@@ -34,6 +35,7 @@ public:
   QLineEdit* minEdit() const { return min_; }
   QLineEdit* maxEdit() const { return max_; }
   QCheckBox* scalarBarBox() const { return scalarBar_; }
+  QPushButton* allStepsButton() const { return allSteps_; }
   FieldHistogramView* histogram() const { return histogram_; }
   ThresholdBox* threshold() const { return threshold_; }
   QString valuesText() const;
@@ -42,6 +44,8 @@ private:
   void refresh();    // the controls from the object's colouring
   void applyEdits(); // the colouring from the controls
   Coloring fromControls() const;
+  // A series: the range over all its steps, on a worker; fixed when it comes.
+  void rangeOverAllSteps();
 
   SceneDocument* document_;
   int index_ = -1;
@@ -55,6 +59,7 @@ private:
   QLineEdit* max_;
   QCheckBox* log_;
   QCheckBox* scalarBar_;
+  QPushButton* allSteps_;
   QLabel* values_;
   QLabel* problem_;
   FieldHistogramView* histogram_;

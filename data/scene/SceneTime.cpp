@@ -6,11 +6,13 @@
 #include "meshio/MeshLoadError.h"
 #include "scene/SceneColoring.h"
 #include "series/SeriesFiles.h"
+#include "series/SeriesRange.h"
 
 #include <vtkDataSet.h>
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 
@@ -186,6 +188,25 @@ std::vector<std::string> followArrays(Scene& scene, std::size_t index, const std
     scene.changed(SceneChange::Kind::Coloring, o.id);
   }
   return messages;
+}
+
+std::string fixColorRangeOverSteps(Scene& scene, std::size_t index) {
+  const SceneObject& o = scene.at(index);
+  if (!o.series || !o.coloring.active()) {
+    return "'" + o.name + "' is not a coloured time series";
+  }
+  FieldRange r;
+  try {
+    r = rangeOverSteps(o.series->listing, o.coloring.array, o.coloring.component);
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  if (!r.valid()) {
+    return "no step of '" + o.name + "' has a finite value of '" + o.coloring.array + "'";
+  }
+  Coloring c = o.coloring;
+  c.range = std::array<double, 2>{r.min, r.max > r.min ? r.max : r.min + 1.0};
+  return setColoring(scene, index, c);
 }
 
 OpenedMesh openSeries(const MeshEntry& entry, std::size_t budget) {

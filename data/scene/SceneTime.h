@@ -46,6 +46,11 @@ std::vector<std::string> showStep(Scene& scene, std::size_t index, std::size_t s
 // a message naming the file when the array is gone.
 std::vector<std::string> followArrays(Scene& scene, std::size_t index, const std::string& file);
 
+// Object `index`'s colouring with its range fixed to the array's range over
+// every step of its series (series/SeriesRange.h); "" or what is wrong
+// (not a coloured series, no finite value, a step that fails to load).
+std::string fixColorRangeOverSteps(Scene& scene, std::size_t index);
+
 // Sets the time alone (no step changes); for showDataTime.
 void setSceneDataTime(Scene& scene, double time);
 

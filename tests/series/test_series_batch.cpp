@@ -194,3 +194,22 @@ TEST(SeriesBatch, TheReadmesCommandFilmsTheSeries) {
   EXPECT_GT(fs::file_size(dir.file("run.ogv")), 1000u);
   EXPECT_EQ(readText(dir.file("run.ogv")).substr(0, 4), "OggS");
 }
+
+TEST(SeriesBatch, TheColourRangeOverAllStepsIsFixedOverTheRun) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  writeRun(dir);
+  const auto r = runQuatview({"--batch", "--size", "160x120", dir.file("run.pvd"), "--color-by",
+                              "temp", "--range-over-steps", "--time-step", "1", "--dump-state",
+                              dir.file("s.json"), "--save-session", dir.file("s2.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const auto c = readJson(dir.file("s.json"))["objects"][0]["coloring"];
+  EXPECT_EQ(c["drawn_range"], nlohmann::json::array({0.0, 3.0})) << c.dump();
+  EXPECT_EQ(c["range_kind"], "fixed") << c.dump();
+  // Without it the range is the step's own values (all 1 at step 1).
+  const auto own = runQuatview({"--batch", "--size", "160x120", dir.file("run.pvd"), "--color-by",
+                                "temp", "--time-step", "1", "--dump-state", dir.file("o.json")});
+  ASSERT_EQ(own.exitCode, 0) << own.out;
+  EXPECT_NE(readJson(dir.file("o.json"))["objects"][0]["coloring"]["drawn_range"],
+            nlohmann::json::array({0.0, 3.0}));
+}

@@ -5,6 +5,7 @@
 // it, key frames at two data times, play them. Screenshots are kept under
 // build/tests/journey/series-*.png.
 #include "BatchHarness.h"
+#include "ColorDock.h"
 #include "DataTimeBar.h"
 #include "FileReload.h"
 #include "JourneyUtil.h"
@@ -186,4 +187,24 @@ TEST(DataTimeWindow, WatchingShowsTheStepsASimulationGoesOnWriting) {
   std::filesystem::remove(dir.file("run_0004.vtp"));
   w.action("actionReload")->trigger();
   EXPECT_EQ(w.document.scene().at(0).series->listing.usableSteps(), 4u) << "step 4 is missing now";
+}
+
+TEST(DataTimeWindow, TheColourRangeOverAllStepsComesFromTheBackground) {
+  TempDir dir;
+  const std::string run = writeRun(dir);
+  TestWindow w;
+  ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(run)}).isEmpty());
+  qv::Coloring c;
+  c.array = "temp";
+  ASSERT_TRUE(w.document.setColoring(0, c).isEmpty());
+  w.window.colorDock()->show();
+  w.window.colorDock()->raise();
+  w.window.colorDock()->setObject(0);
+  QPushButton* all = w.window.colorDock()->allStepsButton();
+  ASSERT_TRUE(all->isVisibleTo(w.window.colorDock())) << "offered for a series";
+  all->click();
+  ASSERT_TRUE(waitFor([&] { return w.document.scene().at(0).coloring.range.has_value(); }));
+  EXPECT_EQ(*w.document.scene().at(0).coloring.range, (std::array<double, 2>{0.0, 3.0}));
+  w.document.undoStack()->undo();
+  EXPECT_FALSE(w.document.scene().at(0).coloring.range) << "one undo step";
 }
