@@ -203,6 +203,11 @@ AppOptions parseCommandLine(const QStringList& arguments) {
       QStringLiteral(
           "With --color-by on a series: the colour range over every step (ParaView's\n"
           "Rescale over all timesteps), fixed, so a colour means one value throughout."));
+  const QCommandLineOption seriesCache(
+      QStringLiteral("series-cache"),
+      QStringLiteral("Memory for a series' loaded steps, MiB (default: a quarter of RAM;\n"
+                     "the window keeps it)."),
+      QStringLiteral("MIB"));
   const QCommandLineOption timeStep(
       QStringLiteral("time-step"),
       QStringLiteral("Show the series at step N (0 is the first) of all their times."),
@@ -318,13 +323,13 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption scalarBar(QStringLiteral("scalar-bar"),
                                      QStringLiteral("Show the colour bar of the colouring."));
   for (const auto* opt :
-       {&help,      &version,      &info,        &batch,        &size,       &record,
-        &play,      &shot,         &dump,        &session,      &frames,     &video,
-        &fps,       &time,         &saveSession, &saveMeshOpt,  &paraview,   &pvcc,
-        &rotation,  &rotationStep, &grid,        &background,   &projection, &orbit,
-        &orbitAxis, &orbitTurns,   &clip,        &colorBy,      &component,  &colormap,
-        &range,     &logScale,     &scalarBar,   &featureAngle, &edges,      &pointSize,
-        &threshold, &seriesOpt,    &timeStep,    &dataTime,     &watchOpt,   &rangeSteps}) {
+       {&help,        &version,     &info,      &batch,     &size,       &record,       &play,
+        &shot,        &dump,        &session,   &frames,    &video,      &fps,          &time,
+        &saveSession, &saveMeshOpt, &paraview,  &pvcc,      &rotation,   &rotationStep, &grid,
+        &background,  &projection,  &orbit,     &orbitAxis, &orbitTurns, &clip,         &colorBy,
+        &component,   &colormap,    &range,     &logScale,  &scalarBar,  &featureAngle, &edges,
+        &pointSize,   &threshold,   &seriesOpt, &timeStep,  &dataTime,   &watchOpt,     &rangeSteps,
+        &seriesCache}) {
     parser.addOption(*opt);
   }
   parser.addPositionalArgument(QStringLiteral("files"),
@@ -388,6 +393,14 @@ AppOptions parseCommandLine(const QStringList& arguments) {
   o.series = parser.isSet(seriesOpt);
   o.watch = parser.isSet(watchOpt);
   o.rangeOverSteps = parser.isSet(rangeSteps);
+  if (parser.isSet(seriesCache) && o.error.isEmpty()) {
+    bool ok = false;
+    o.seriesCacheMiB = parser.value(seriesCache).toInt(&ok);
+    if (!ok || o.seriesCacheMiB < 1) {
+      o.error = QStringLiteral("--series-cache wants MiB, at least 1, got '%1'")
+                    .arg(parser.value(seriesCache));
+    }
+  }
   if (parser.isSet(timeStep) && o.error.isEmpty()) {
     bool ok = false;
     o.timeStep = parser.value(timeStep).toInt(&ok);

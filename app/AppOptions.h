@@ -48,6 +48,7 @@ struct AppOptions {
   double time = -1.0;                   // --time T (negative: not given)
   bool series = false;                  // --series: the files are one time series
   bool rangeOverSteps = false;          // --range-over-steps: a series' colour range over all steps
+  int seriesCacheMiB = 0;               // --series-cache MIB (0: as saved, a quarter of RAM)
   bool watch = false;                   // --watch: reload what changes on disk (window)
   int timeStep = -1;                    // --time-step N (0-based; negative: not given)
   std::optional<double> dataTime;       // --data-time T

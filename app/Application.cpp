@@ -23,6 +23,7 @@
 #include "fileio/AtomicFile.h"
 #include "paraview/ParaViewExport.h"
 #include "scene/SessionScene.h"
+#include "series/StepCache.h"
 #include "session/SessionInterpolation.h"
 #include "vtkQuatviewTrackballStyle.h"
 
@@ -32,6 +33,7 @@
 
 #include <QApplication>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -105,6 +107,16 @@ int runQuatview(int argc, char** argv) {
   }
   // After the event loop starts, so an error dialog has a window to sit on.
   QTimer::singleShot(0, &window, [&] {
+    {
+      // The series cache's budget: --series-cache, kept, or a quarter of RAM.
+      QSettings settings;
+      if (options.seriesCacheMiB > 0) {
+        settings.setValue(QStringLiteral("series/cacheMiB"), options.seriesCacheMiB);
+      }
+      setStepCacheBudget(static_cast<std::size_t>(std::max(
+                             0, settings.value(QStringLiteral("series/cacheMiB"), 0).toInt()))
+                         << 20);
+    }
     if (!options.session.isEmpty()) {
       window.sessionActions()->openSession(options.session); // says what went wrong itself
     }

@@ -24,6 +24,7 @@
 #include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
 #include "series/SeriesFiles.h"
+#include "series/StepCache.h"
 #include "session/OrbitSession.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
@@ -142,6 +143,9 @@ bool finishBuilds(Scene& scene, const std::vector<std::string>& files) {
 } // namespace
 
 int runBatch(const AppOptions& options) {
+  if (options.seriesCacheMiB > 0) {
+    setStepCacheBudget(static_cast<std::size_t>(options.seriesCacheMiB) << 20);
+  }
   Scene scene;
   Session session;
   std::vector<std::string> files; // as given, per object: warnings name them so

@@ -36,7 +36,9 @@ std::string stateDumpJson(const StateSnapshot& s, const Scene& scene) {
                 {"steps", t.listing.steps.size()},
                 {"time", t.shownTime()},
                 {"step_file", t.listing.steps[t.shown].file},
-                {"pending", t.pending ? nlohmann::json(*t.pending) : nlohmann::json(nullptr)}};
+                {"pending", t.pending ? nlohmann::json(*t.pending) : nlohmann::json(nullptr)},
+                {"cache_budget_bytes", t.cache->budget()},
+                {"cache_bytes", t.cache->bytes()}};
     }
     objects.push_back({{"name", o.name},
                        {"file", o.file.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.file)},

@@ -59,7 +59,7 @@ OpenedMesh makeGeneratedMesh() {
 OpenedMesh openSessionMesh(const MeshEntry& entry) {
   // validateSession() allows no shape but the trefoil.
   if (entry.series != SeriesSource::None) {
-    return openSeries(entry, defaultStepCacheBudget());
+    return openSeries(entry, stepCacheBudget());
   }
   return entry.generated.empty() ? openMesh(entry.path) : makeGeneratedMesh();
 }

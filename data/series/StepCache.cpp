@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -55,9 +56,28 @@ std::size_t defaultStepCacheBudget() {
   return static_cast<std::size_t>(pages) * static_cast<std::size_t>(size) / 4;
 }
 
+namespace {
+std::atomic<std::size_t> chosenBudget{0}; // 0: the default
+} // namespace
+
+std::size_t stepCacheBudget() {
+  const std::size_t b = chosenBudget.load();
+  return b > 0 ? b : defaultStepCacheBudget();
+}
+
+void setStepCacheBudget(std::size_t bytes) {
+  chosenBudget.store(bytes);
+}
+
 StepCache::StepCache(std::vector<std::string> files, std::size_t budgetBytes, Loader loader)
-    : files_(std::move(files)), loader_(std::move(loader)), budget_(budgetBytes),
-      worker_([this] { run(); }) {}
+    : files_(std::move(files)), loader_(std::move(loader)), budget_(budgetBytes) {
+  // Loading a step is mostly one thread's work (parse, halfedges, polydata):
+  // a worker per core, up to the steps a request asks for, keeps them all busy.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  for (unsigned i = 0; i < std::min(cores, 3u); ++i) {
+    workers_.emplace_back([this] { run(); });
+  }
+}
 
 StepCache::~StepCache() {
   {
@@ -66,7 +86,9 @@ StepCache::~StepCache() {
     queue_.clear();
   }
   changed_.notify_all();
-  worker_.join();
+  for (std::thread& w : workers_) {
+    w.join();
+  }
 }
 
 std::shared_ptr<const StepData> StepCache::cached(std::size_t step) {
@@ -97,7 +119,7 @@ void StepCache::want(std::size_t step, int direction, std::size_t prefetch) {
       const auto it = entries_.find(s);
       if (it != entries_.end()) {
         it->second.lastUse = ++clock_ + (ahead - k); // the window stays newest
-      } else if (problems_.count(s) == 0 && s != loading_) {
+      } else if (problems_.count(s) == 0 && loading_.count(s) == 0) {
         queue_.push_back(s);
       }
     }
@@ -110,7 +132,7 @@ std::shared_ptr<const StepData> StepCache::wait(std::size_t step) {
   if (step >= files_.size()) {
     throw std::out_of_range("StepCache::wait: no step " + std::to_string(step));
   }
-  if (entries_.count(step) == 0 && problems_.count(step) == 0 && loading_ != step) {
+  if (entries_.count(step) == 0 && problems_.count(step) == 0 && loading_.count(step) == 0) {
     head_ = step;
     window_.insert(step);
     queue_.push_front(step);
@@ -184,7 +206,7 @@ void StepCache::run() {
     }
     const std::size_t step = queue_.front();
     queue_.pop_front();
-    if (entries_.count(step) != 0 || problems_.count(step) != 0) {
+    if (entries_.count(step) != 0 || problems_.count(step) != 0 || loading_.count(step) != 0) {
       continue;
     }
     // A prefetch (not the step asked for) only while it fits beside the
@@ -199,7 +221,7 @@ void StepCache::run() {
         continue;
       }
     }
-    loading_ = step;
+    loading_.insert(step);
     lock.unlock();
     std::shared_ptr<const StepData> data;
     std::string problem;
@@ -211,7 +233,7 @@ void StepCache::run() {
       problem = e.what();
     }
     lock.lock();
-    loading_ = static_cast<std::size_t>(-1);
+    loading_.erase(step);
     ++loads_;
     if (!data) {
       problems_[step] = problem.empty() ? "could not be loaded" : problem;

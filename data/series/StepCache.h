@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// A series' steps, loaded on a thread of their own and kept while they fit
-// in a memory budget (issue 31): the step asked for first, then the next
-// ones in the direction of play, so a step played in order is usually there
-// before it is shown. Asking never waits (the window scrubs freely); wait()
-// is for batch runs, which must show the step they render.
+// A series' steps, loaded on threads of their own (one per core, up to three) and kept while they
+// fit in a memory budget (issue 31): the step asked for first, then the next ones in the direction
+// of play, so a step played in order is usually there before it is shown. Asking never waits (the
+// window scrubs freely); wait() is for batch runs, which must show the step they render.
 #include "meshio/MeshLoader.h"
 
 #include <vtkSmartPointer.h>
@@ -40,13 +39,18 @@ std::shared_ptr<const StepData> loadStep(const std::string& file);
 std::size_t estimateStepBytes(const StepData& step);
 // A quarter of the machine's memory (the default of the cache's budget).
 std::size_t defaultStepCacheBudget();
+// The budget new series get: the default, or what the user set
+// (--series-cache MIB, the window's setting series/cacheMiB); 0 restores
+// the default.
+std::size_t stepCacheBudget();
+void setStepCacheBudget(std::size_t bytes);
 
 class StepCache {
 public:
   using Loader = std::function<std::shared_ptr<const StepData>(const std::string& file)>;
 
   StepCache(std::vector<std::string> files, std::size_t budgetBytes, Loader loader = loadStep);
-  ~StepCache(); // stops the worker after the step it is loading
+  ~StepCache(); // stops the workers after the steps they are loading
   StepCache(const StepCache&) = delete;
   StepCache& operator=(const StepCache&) = delete;
 
@@ -85,9 +89,9 @@ private:
   std::map<std::size_t, Entry> entries_;
   std::map<std::size_t, std::string> problems_;
   std::deque<std::size_t> queue_;
-  std::set<std::size_t> window_; // the latest request's steps
-  std::size_t head_ = 0;         // the step it asked for
-  std::size_t loading_ = static_cast<std::size_t>(-1);
+  std::set<std::size_t> window_;  // the latest request's steps
+  std::size_t head_ = 0;          // the step it asked for
+  std::set<std::size_t> loading_; // being loaded by a worker
   std::size_t budget_;
   std::size_t bytes_ = 0;
   std::size_t peak_ = 0;
@@ -95,7 +99,7 @@ private:
   std::size_t lastStepBytes_ = 0; // the last load's size: what the next is likely to cost
   std::uint64_t clock_ = 0;
   bool stopping_ = false;
-  std::thread worker_;
+  std::vector<std::thread> workers_;
 };
 
 } // namespace qv

@@ -81,11 +81,15 @@ PY
 
 median() { sort -n | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 field() { "$PYTHON" -c "import json,sys; print(json.loads(sys.stdin.read())['$1'])"; }
-declare -a QS QC QR PS PR
+declare -a QS QC QR SS SC SR PS PR
 for ((r = 1; r <= ROUNDS; r++)); do
   echo "bench_series: round $r of $ROUNDS" >&2
   q=$("$BUILD_DIR/bench/bench_series_play" "$DIR/run.pvd")
+  small=$("$BUILD_DIR/bench/bench_series_play" "$DIR/run.pvd" 512)
   p=$(PYTHONPATH=$PV_PATH pvbatch "$PVBATCH_SCRIPT" "$DIR/run.pvd" 2>/dev/null | tail -n1)
+  SS+=("$(field steps_per_second <<<"$small")")
+  SC+=("$(field cache_peak_mib <<<"$small")")
+  SR+=("$(field peak_rss_mib <<<"$small")")
   QS+=("$(field steps_per_second <<<"$q")")
   QC+=("$(field cache_peak_mib <<<"$q")")
   QR+=("$(field peak_rss_mib <<<"$q")")
@@ -96,6 +100,7 @@ qs=$(printf '%s\n' "${QS[@]}" | median)
 ps=$(printf '%s\n' "${PS[@]}" | median)
 echo "| $STEPS steps of $TRIANGLES triangles | steps/s | cache peak (MiB) | process peak RSS (MiB) |"
 echo "|---|---:|---:|---:|"
-echo "| quatview (load, halfedges, polydata; prefetch 2) | $qs | $(printf '%s\n' "${QC[@]}" | median) | $(printf '%s\n' "${QR[@]}" | median) |"
+echo "| quatview, default cache (a quarter of RAM) | $qs | $(printf '%s\n' "${QC[@]}" | median) | $(printf '%s\n' "${QR[@]}" | median) |"
+echo "| quatview, --series-cache 512 | $(printf '%s\n' "${SS[@]}" | median) | $(printf '%s\n' "${SC[@]}" | median) | $(printf '%s\n' "${SR[@]}" | median) |"
 echo "| ParaView pvbatch (PVD reader at each time) | $ps | n/a | $(printf '%s\n' "${PR[@]}" | median) |"
 echo "| ratio quatview / ParaView | $("$PYTHON" -c "print(round($qs / $ps, 2))") | | |"

@@ -86,6 +86,13 @@ TEST(SeriesBatch, TheStepShownAtATimeIsThatStepsFile) {
     EXPECT_EQ(state["objects"][0]["name"], "run");
     EXPECT_DOUBLE_EQ(state["objects"][0]["series"]["time"].get<double>(), kTimes[c.step]);
   }
+  const auto small = runQuatview(colored({dir.file("run.pvd"), "--series-cache", "1",
+                                          "--time-step", "3", "--dump-state", dir.file("c.json")}));
+  ASSERT_EQ(small.exitCode, 0) << small.out;
+  const auto cache = readJson(dir.file("c.json"))["objects"][0]["series"];
+  EXPECT_EQ(cache["cache_budget_bytes"], 1u << 20);
+  EXPECT_LE(cache["cache_bytes"].get<double>(), double(1u << 20) + 200000.0)
+      << "over the budget by more than the step just asked for";
   const auto bad = runQuatview(colored({dir.file("run.pvd"), "--time-step", "4"}));
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.out.find("the series have 4 steps (0..3)"), std::string::npos) << bad.out;
