@@ -9,6 +9,16 @@
 
 namespace qv {
 
+// Text from a file, fit for a message: one line of printable ASCII, each
+// byte outside it as '?' (a name in a listing may hold anything).
+inline std::string printableText(std::string text) {
+  for (char& c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    c = u < 0x20 || u >= 0x7f ? '?' : c;
+  }
+  return text;
+}
+
 class FileError : public std::runtime_error {
 public:
   FileError(const std::string& file, const std::string& problem)

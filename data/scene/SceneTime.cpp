@@ -67,7 +67,7 @@ std::string timeText(double t) {
 
 std::string missingMessage(const SeriesListing& l, std::size_t step, const std::string& problem) {
   const SeriesStep& s = l.steps.at(step);
-  return s.file + ": step " + std::to_string(step + 1) + " (t = " + timeText(s.time) +
+  return printableText(s.file) + ": step " + std::to_string(step) + " (t = " + timeText(s.time) +
          ") is missing: " + problem;
 }
 
@@ -257,7 +257,8 @@ OpenedMesh openSeries(const MeshEntry& entry, std::size_t budget) {
       listing.steps[i].problem = e.problem();
       listing.warnings.push_back(missingMessage(listing, i, e.problem()));
       if (firstProblem.empty()) {
-        firstProblem = std::filesystem::path(e.file()).filename().string() + ": " + e.problem();
+        firstProblem =
+            printableText(std::filesystem::path(e.file()).filename().string() + ": " + e.problem());
       }
     }
   }

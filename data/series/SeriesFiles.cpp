@@ -48,7 +48,7 @@ SeriesStep resolvedStep(const std::string& listing, const std::string& written, 
     s.file = resolveContainedPath(listing, written);
   } catch (const ContainedPathError& e) {
     s.file = written;
-    s.problem = e.what();
+    s.problem = printableText(e.what());
   }
   return s;
 }
@@ -79,8 +79,9 @@ void settleTimes(SeriesListing& l) {
   kept.reserve(l.steps.size());
   for (SeriesStep& s : l.steps) {
     if (!kept.empty() && kept.back().time == s.time) {
-      l.warnings.push_back("'" + fileName(s.file) + "' has time " + timeText(s.time) + ", as '" +
-                           fileName(kept.back().file) + "' before it; it is left out");
+      l.warnings.push_back("'" + printableText(fileName(s.file)) + "' has time " +
+                           timeText(s.time) + ", as '" + printableText(fileName(kept.back().file)) +
+                           "' before it; it is left out");
       continue;
     }
     kept.push_back(std::move(s));
@@ -126,7 +127,7 @@ SeriesListing fileSeriesListing(const std::string& path, const std::string& byte
   try {
     j = nlohmann::json::parse(bytes);
   } catch (const nlohmann::json::exception& e) {
-    throw MeshLoadError(path, std::string("is not JSON: ") + e.what());
+    throw MeshLoadError(path, "is not JSON: " + printableText(e.what()));
   }
   auto bad = [&](const std::string& what) {
     throw MeshLoadError(path, what);
@@ -156,7 +157,8 @@ SeriesListing fileSeriesListing(const std::string& path, const std::string& byte
       bad(where + " has no \"name\" string");
     }
     if (!f.contains("time") || !f["time"].is_number() || !std::isfinite(f["time"].get<double>())) {
-      bad(where + " ('" + f["name"].get<std::string>() + "') has no finite \"time\" number");
+      bad(where + " ('" + printableText(f["name"].get<std::string>()) +
+          "') has no finite \"time\" number");
     }
     l.steps.push_back(resolvedStep(path, f["name"].get<std::string>(), f["time"].get<double>()));
   }

@@ -180,7 +180,7 @@ TEST(SeriesBatch, AMissingStepIsNamedAndTheOthersStayUsable) {
       colored({dir.file("run.pvd"), "--time-step", "2", "--dump-state", dir.file("s.json")}));
   ASSERT_EQ(r.exitCode, 0) << r.out;
   EXPECT_NE(r.out.find("run_0002.vtp"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("step 3 (t = 2) is missing"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("step 2 (t = 2) is missing"), std::string::npos) << r.out;
   // The step before it stays on screen.
   EXPECT_EQ(readJson(dir.file("s.json"))["objects"][0]["series"]["step"], 0);
   const auto info = runQuatview({"--info", dir.file("run.pvd")});

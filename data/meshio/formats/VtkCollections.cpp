@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/formats/VtkCollections.h"
 
+#include "fileio/FileError.h"
 #include "meshio/formats/VtkMessageCapture.h"
 #include "meshio/formats/VtkPrecheck.h"
 #include "meshio/formats/VtkXmlElements.h"
@@ -97,7 +98,7 @@ std::vector<VtkCollectionDataSet> parseVtkCollection(std::string_view bytes) {
     VtkCollectionDataSet d;
     d.file = file;
     if (const char* part = e->GetAttribute("part")) {
-      d.part = cleanName(part);
+      d.part = printableText(part);
     }
     if (const char* t = e->GetAttribute("timestep")) {
       // from_chars: a user's locale must not make "0.5" unreadable.
@@ -108,7 +109,7 @@ std::vector<VtkCollectionDataSet> parseVtkCollection(std::string_view bytes) {
       const char* end = t + (last == std::string_view::npos ? 0 : last + 1);
       const auto [ptr, ec] = std::from_chars(begin, end, d.timestep);
       if (begin >= end || ec != std::errc() || ptr != end || !std::isfinite(d.timestep)) {
-        broken("DataSet '" + cleanName(file) + "' has timestep '" + cleanName(t) +
+        broken("DataSet '" + printableText(file) + "' has timestep '" + printableText(t) +
                "', which is not a finite number");
       }
     }
