@@ -86,8 +86,8 @@ TEST(SeriesBatch, TheStepShownAtATimeIsThatStepsFile) {
     EXPECT_EQ(state["objects"][0]["name"], "run");
     EXPECT_DOUBLE_EQ(state["objects"][0]["series"]["time"].get<double>(), kTimes[c.step]);
   }
-  const auto small = runQuatview(colored({dir.file("run.pvd"), "--series-cache", "1",
-                                          "--time-step", "3", "--dump-state", dir.file("c.json")}));
+  const auto small = runQuatview(colored({dir.file("run.pvd"), "--series-cache", "1", "--time-step",
+                                          "3", "--dump-state", dir.file("c.json")}));
   ASSERT_EQ(small.exitCode, 0) << small.out;
   const auto cache = readJson(dir.file("c.json"))["objects"][0]["series"];
   EXPECT_EQ(cache["cache_budget_bytes"], 1u << 20);
