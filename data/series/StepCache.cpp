@@ -132,13 +132,18 @@ std::shared_ptr<const StepData> StepCache::wait(std::size_t step) {
   if (step >= files_.size()) {
     throw std::out_of_range("StepCache::wait: no step " + std::to_string(step));
   }
-  if (entries_.count(step) == 0 && problems_.count(step) == 0 && loading_.count(step) == 0) {
-    head_ = step;
-    window_.insert(step);
-    queue_.push_front(step);
-    changed_.notify_all();
+  head_ = step;
+  window_.insert(step);
+  // Asked again whenever it is neither held nor loading: another worker's
+  // step may have pushed it out of a small budget before it was taken.
+  while (entries_.count(step) == 0 && problems_.count(step) == 0) {
+    if (loading_.count(step) == 0 &&
+        std::find(queue_.begin(), queue_.end(), step) == queue_.end()) {
+      queue_.push_front(step);
+      changed_.notify_all();
+    }
+    changed_.wait(lock);
   }
-  changed_.wait(lock, [&] { return entries_.count(step) != 0 || problems_.count(step) != 0; });
   const auto p = problems_.find(step);
   if (p != problems_.end()) {
     throw MeshLoadError(files_[step], p->second);
@@ -184,13 +189,15 @@ void StepCache::evict(std::size_t keep) {
   while (bytes_ > budget_ && !entries_.empty()) {
     auto oldest = entries_.end();
     for (auto it = entries_.begin(); it != entries_.end(); ++it) {
-      if (it->first != keep &&
-          (oldest == entries_.end() || it->second.lastUse < oldest->second.lastUse)) {
+      // Never the step just loaded, nor the one last asked for (a caller
+      // may be about to take it).
+      const bool kept = it->first == keep || it->first == head_;
+      if (!kept && (oldest == entries_.end() || it->second.lastUse < oldest->second.lastUse)) {
         oldest = it;
       }
     }
     if (oldest == entries_.end()) {
-      return; // only the step just asked for: it stays, over budget or not
+      return; // only the steps kept: they stay, over budget or not
     }
     bytes_ -= oldest->second.data->bytes;
     entries_.erase(oldest); // a step on screen lives on in its object

@@ -78,8 +78,22 @@ TEST(StepCache, TheBudgetBoundsWhatIsHeld) {
   EXPECT_LE(cache.peakBytes(), budget + one);
   EXPECT_TRUE(cache.cached(7)); // the newest stays
   EXPECT_FALSE(cache.cached(0));
-  cache.setBudget(0); // a smaller budget evicts at once
-  EXPECT_EQ(cache.bytes(), 0u);
+  cache.setBudget(0); // a smaller budget evicts at once, all but the step last asked for
+  EXPECT_LE(cache.bytes(), one);
+  EXPECT_FALSE(cache.cached(6));
+  EXPECT_TRUE(cache.cached(7));
+}
+
+TEST(StepCache, ABudgetOfOneStepStillShowsEveryStepWhilePrefetching) {
+  TempDir dir;
+  const auto files = writeNumbered(dir.path().string(), {0, 1, 2, 3, 4, 5, 6, 7});
+  StepCache cache(files, 1); // smaller than any step: prefetches must not push out the asked one
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    cache.want(k, +1, 2);
+    const auto step = cache.wait(k);
+    ASSERT_TRUE(step);
+    EXPECT_EQ(step->mesh.file, files[k]);
+  }
 }
 
 TEST(StepCache, AStepThatFailsToLoadSaysWhy) {
