@@ -78,6 +78,27 @@ GeometryRecord bakeGeometry(Scene& scene, std::size_t index, const Mat4& x,
 
 void restoreGeometry(Scene& scene, std::size_t index, const GeometryRecord& before) {
   SceneObject& o = scene.editable(index);
+  if (o.series) {
+    // The step shown may not be the one baked (the data time moved since):
+    // its geometry before is this step with the bake before, so the bake
+    // since is taken back as a transform rather than by the points kept.
+    const Mat4 back = before.baked * inverseGeneral(o.baked);
+    if (o.series->sharesCachedMesh) {
+      o.mesh = std::make_shared<PolyMesh>(*o.mesh);
+      o.series->sharesCachedMesh = false;
+    }
+    applyTransform(*o.mesh, back);
+    o.baked = before.baked;
+    const bool measured = !scene.measurements_.empty() || !before.measurements.empty();
+    scene.measurements_ = before.measurements;
+    o.polyData = toPolyData(*o.mesh); // a new one: the cache's stays the file's
+    scene.changed(SceneChange::Kind::Geometry, o.id);
+    if (measured) {
+      scene.changed(SceneChange::Kind::Measurements);
+    }
+    refreshColorField(scene, index);
+    return;
+  }
   PolyMesh& mesh = *o.mesh;
   if (before.points.size() != mesh.n_vertices()) {
     throw std::logic_error("restoreGeometry: the mesh is not the one that was baked");

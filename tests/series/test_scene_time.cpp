@@ -105,12 +105,21 @@ TEST(SceneTime, ABakeAppliesToEveryStepAndTheCacheKeepsTheFile) {
   Scene scene;
   const std::size_t i = openPvd(scene, writeRun(dir, {0.0, 1.0}));
   const Mat4 twice = glm::scale(Mat4(1.0), Vec3(2.0));
-  bakeGeometry(scene, i, twice);
+  const GeometryRecord record = bakeGeometry(scene, i, twice);
   EXPECT_NEAR(localBounds(scene.at(i)).max.x, 1.0, 1e-6);
   showDataTime(scene, 1.0, true);
   EXPECT_NEAR(localBounds(scene.at(i)).max.x, 1.0, 1e-6); // step 1, baked too
   showDataTime(scene, 0.0, true);
   EXPECT_NEAR(localBounds(scene.at(i)).max.x, 1.0, 1e-6);
+  // Undo of the bake after the time moved: the step shown, unbaked (the
+  // points kept were another step's).
+  showDataTime(scene, 1.0, true);
+  restoreGeometry(scene, i, record);
+  EXPECT_NEAR(localBounds(scene.at(i)).max.x, 0.5, 1e-6);
+  EXPECT_EQ(scene.at(i).mesh->n_vertices(), 16u);
+  EXPECT_EQ(scene.at(i).baked, Mat4(1.0));
+  showDataTime(scene, 0.0, true);
+  EXPECT_NEAR(localBounds(scene.at(i)).max.x, 0.5, 1e-6);
   // The cached step is the file's.
   EXPECT_NEAR(scene.at(i).series->cache->cached(0)->mesh.mesh->point(PolyMesh::VertexHandle(1))[0],
               0.0, 0.5 + 1e-6);
