@@ -17,6 +17,7 @@
 #include <QToolButton>
 
 #include <algorithm>
+#include <filesystem>
 
 namespace qv {
 
@@ -87,7 +88,27 @@ void DataTimeBar::populateFile(QMenu* file) {
   open->setObjectName(QStringLiteral("actionOpenTimeSeries"));
 }
 
+void DataTimeBar::offerNumberedSeries() {
+  const Scene& scene = document_->scene();
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const SceneObject& o = scene.at(i);
+    if (o.series || o.file.empty() || !offered_.insert(o.id).second) {
+      continue;
+    }
+    if (const auto place = numberedPlace(o.file)) {
+      emit message(
+          tr("%1 is file %2 of %3 numbered files: File > Open Time Series... "
+             "opens them as one")
+              .arg(QString::fromStdString(std::filesystem::path(o.file).filename().string()))
+              .arg(place->index + 1)
+              .arg(place->count),
+          15000);
+    }
+  }
+}
+
 void DataTimeBar::rebuild() {
+  offerNumberedSeries();
   times_ = sceneTimes(document_->scene());
   setVisible(!times_.empty());
   if (times_.empty()) {

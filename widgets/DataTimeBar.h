@@ -5,9 +5,12 @@
 // shown, and Play for data time alone (each step in turn, as soon as the one
 // before it is drawn; a step still loading is waited for, never the window).
 // Hidden while no series is open. Owns File > Open Time Series...
+#include "core/ObjectId.h"
+
 #include <QWidget>
 
 #include <optional>
+#include <set>
 #include <vector>
 
 class QAction;
@@ -41,12 +44,16 @@ public:
 
 signals:
   void openSeriesRequested(const QStringList& files);
+  // "run_0001.vtu is file 2 of 100 numbered files: ...", for the status bar,
+  // once for each single file opened that has numbered siblings.
+  void message(const QString& text, int ms);
 
 private:
   void rebuild();     // the times after objects came or went
   void syncToScene(); // the controls after the data time changed
   void goToStep(int step);
   void tick();
+  void offerNumberedSeries(); // the hint above, for objects opened since
 
   SceneDocument* document_;
   QSlider* slider_;
@@ -55,6 +62,7 @@ private:
   QToolButton* play_;
   QTimer* timer_;
   std::vector<double> times_;
+  std::set<ObjectId> offered_; // objects whose numbered siblings were pointed out
   int shown_ = 0;
   bool updating_ = false;
 };

@@ -191,6 +191,7 @@ void MainWindow::createDocks() {
   connect(dataTime_, &DataTimeBar::openSeriesRequested, this,
           [this](const QStringList& files) { openFiles(files, true); });
   connect(document_, &SceneDocument::dataTimeChanged, this, &MainWindow::updateStatus);
+  connect(dataTime_, &DataTimeBar::message, this, &MainWindow::showStatus);
   sessionDock_ = new SessionDock(session_, this, dataTime_);
   addDockWidget(Qt::BottomDockWidgetArea, sessionDock_);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);

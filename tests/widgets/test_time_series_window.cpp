@@ -208,3 +208,15 @@ TEST(DataTimeWindow, TheColourRangeOverAllStepsComesFromTheBackground) {
   w.document.undoStack()->undo();
   EXPECT_FALSE(w.document.scene().at(0).coloring.range) << "one undo step";
 }
+
+TEST(DataTimeWindow, OneNumberedFileOpenedAloneOffersItsSeries) {
+  TempDir dir;
+  writeRun(dir);
+  TestWindow w;
+  ASSERT_TRUE(w.window.openFilesNow({QString::fromStdString(dir.file("run_0001.vtp"))}).isEmpty());
+  EXPECT_FALSE(w.document.scene().at(0).series) << "one file opens as itself, as in f3d";
+  const QString shown = w.window.statusBar()->currentMessage() + w.window.statusBar()->toolTip();
+  EXPECT_NE(shown.indexOf(QStringLiteral("run_0001.vtp is file 2 of 4 numbered files")), -1)
+      << shown.toStdString();
+  EXPECT_NE(shown.indexOf(QStringLiteral("Open Time Series")), -1);
+}
