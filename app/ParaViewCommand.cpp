@@ -8,6 +8,7 @@
 #include "paraview/ParaViewExport.h"
 #include "scene/MeshBuild.h"
 #include "scene/SceneColoring.h"
+#include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
 #include "series/SeriesFiles.h"
 #include "session/SessionInterpolation.h"
@@ -97,9 +98,7 @@ void saveSurfacesParaViewCannotRead(Session& session, const std::string& session
       // The entry keeps its steps (their times come from them: the .series
       // names files outside its own folder, which quatview's reader of
       // listings refuses), and the script reads the .series.
-      const SeriesListing l =
-          seriesOfFiles(resolved[i].steps.empty() ? std::vector<std::string>{resolved[i].path}
-                                                  : resolved[i].steps);
+      const SeriesListing l = seriesListingOf(resolved[i]);
       m.path = writeSeriesListing(m.name, l, dir, stems);
       m.series = SeriesSource::Files;
       m.steps.clear();

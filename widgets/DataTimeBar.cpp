@@ -133,12 +133,7 @@ void DataTimeBar::syncToScene() {
   if (times_.empty() || !t) {
     return;
   }
-  std::vector<SeriesStep> steps;
-  steps.reserve(times_.size());
-  for (double v : times_) {
-    steps.push_back({"", v, ""});
-  }
-  shown_ = static_cast<int>(stepAtTime(steps, *t));
+  shown_ = static_cast<int>(stepAtTime(times_, *t));
   const QScopedValueRollback<bool> guard(updating_, true);
   slider_->setValue(shown_);
   step_->setValue(shown_);

@@ -60,13 +60,9 @@ void WindowStatusBar::update(RenderView* v, const Scene& scene) {
   const std::vector<double> times = sceneTimes(scene);
   time_->setVisible(!times.empty() && scene.dataTime());
   if (time_->isVisible()) {
-    std::vector<SeriesStep> steps;
-    for (double t : times) {
-      steps.push_back({"", t, ""});
-    }
     time_->setText(tr("t = %1 (step %2 of 0..%3)")
                        .arg(*scene.dataTime(), 0, 'g', 6)
-                       .arg(stepAtTime(steps, *scene.dataTime()))
+                       .arg(stepAtTime(times, *scene.dataTime()))
                        .arg(times.size() - 1));
   }
 }

@@ -5,7 +5,7 @@
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshLoadError.h"
 #include "meshio/MeshLoader.h"
-#include "scene/FileObjects.h"
+#include "scene/SceneTime.h"
 #include "series/SeriesFiles.h"
 
 #include <algorithm>
@@ -13,18 +13,6 @@
 
 namespace qv {
 namespace {
-
-SeriesListing listingOf(const MeshEntry& entry) {
-  if (entry.series == SeriesSource::Listing) {
-    for (SeriesListing& l : seriesInFile(entry.path)) {
-      if (l.part == entry.part) {
-        return std::move(l);
-      }
-    }
-    throw MeshLoadError(entry.path, "has no part '" + entry.part + "'");
-  }
-  return seriesOfFiles(entry.steps.empty() ? std::vector<std::string>{entry.path} : entry.steps);
-}
 
 const char* kindName(SeriesListing::Kind k) {
   switch (k) {
@@ -43,7 +31,7 @@ const char* kindName(SeriesListing::Kind k) {
 } // namespace
 
 nlohmann::ordered_json seriesInfoJson(const MeshEntry& entry) {
-  const SeriesListing l = listingOf(entry);
+  const SeriesListing l = seriesListingOf(entry);
   auto steps = nlohmann::ordered_json::array();
   // name + association -> the range over the steps, and the steps it is on.
   std::map<std::pair<std::string, std::string>, std::pair<FieldSummary, std::size_t>> arrays;

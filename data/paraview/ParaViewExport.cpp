@@ -14,6 +14,7 @@
 #include "meshio/VtkXmlBytes.h"
 #include "paraview/RenderSessionScript.h" // generated from render_session.py
 #include "scene/SceneLook.h"
+#include "scene/SceneTime.h"
 #include "series/SeriesFiles.h"
 #include "session/SessionInterpolation.h"
 #include "session/SessionJson.h"
@@ -124,31 +125,18 @@ void checkOptions(const ParaViewExportOptions& o) {
 
 // Every step time of the session's series, increasing, each once (as the
 // scene's sceneTimes).
-std::vector<SeriesStep> seriesTimes(const std::vector<MeshEntry>& meshes) {
+std::vector<double> seriesTimes(const std::vector<MeshEntry>& meshes) {
   std::vector<double> all;
   for (const MeshEntry& m : meshes) {
-    if (m.series == SeriesSource::None) {
-      continue;
-    }
-    std::vector<SeriesListing> listings;
-    if (m.series == SeriesSource::Listing) {
-      listings = seriesInFile(m.path);
-    } else {
-      listings = {seriesOfFiles(m.steps.empty() ? std::vector<std::string>{m.path} : m.steps)};
-    }
-    for (const SeriesListing& l : listings) {
-      for (const SeriesStep& st : l.steps) {
+    if (m.series != SeriesSource::None) {
+      for (const SeriesStep& st : seriesListingOf(m).steps) {
         all.push_back(st.time);
       }
     }
   }
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
-  std::vector<SeriesStep> out;
-  for (double t : all) {
-    out.push_back({"", t, ""});
-  }
-  return out;
+  return all;
 }
 
 // The names a quatview scene gives the session's meshes (Scene::uniqueName),
@@ -261,7 +249,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
   std::vector<std::vector<std::pair<int, std::string>>> clips(meshes.size());
   // The step time each frame shows (the series' own time, so ParaView's
   // readers show exactly quatview's step), when the session keys data time.
-  const std::vector<SeriesStep> times = seriesTimes(meshes);
+  const std::vector<double> times = seriesTimes(meshes);
   std::string dataTimes = "DATA_TIMES = [";
   s += "# Per frame: playback time, session time, eye, focal point, view up,\n";
   s += "# view angle (degrees), parallel projection (0 or 1), parallel scale.\n";
@@ -272,7 +260,7 @@ std::string paraViewScript(const Session& session, const std::string& sessionPat
     const SessionSample sm = sample(session, t);
     const CameraFrame f = cameraFrame(sm.camera);
     dataTimes += (i > 0 ? ", " : "") + (sm.dataTime && !times.empty()
-                                            ? num(times[stepAtTime(times, *sm.dataTime)].time)
+                                            ? num(times[stepAtTime(times, *sm.dataTime)])
                                             : std::string("None"));
     s += "    (" + num(playback) + ", " + num(t) + ", " + vec(f.eye) + ", " + vec(f.focal) + ", " +
          vec(f.up) + ", " + num(sm.camera.viewAngle) + ", " + (sm.camera.parallel ? "1" : "0") +

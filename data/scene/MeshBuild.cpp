@@ -83,22 +83,26 @@ OpenedMesh openMesh(const std::string& path) {
   return out;
 }
 
+void adoptOpened(SceneObject& o, OpenedMesh opened) {
+  LoadedMesh& m = *opened.built;
+  o.format = m.format;
+  adopt(o, m);
+  o.series = std::move(opened.series);
+  o.polyData = opened.step ? opened.step->polyData : toPolyData(*o.mesh);
+  if (o.series) {
+    const std::vector<std::string>& w = o.series->listing.warnings;
+    o.loadWarnings.insert(o.loadWarnings.begin(), w.begin(), w.end());
+  }
+}
+
 std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMesh opened) {
   if (!opened.built) {
     return addDraft(scene, std::move(name), std::move(file), std::move(opened.draft));
   }
-  LoadedMesh& m = *opened.built;
   auto o = std::make_unique<SceneObject>();
   o->name = std::move(name);
   o->file = std::move(file);
-  o->format = m.format;
-  adopt(*o, m);
-  o->series = std::move(opened.series);
-  o->polyData = opened.step ? opened.step->polyData : toPolyData(*o->mesh);
-  if (o->series) {
-    const std::vector<std::string>& w = o->series->listing.warnings;
-    o->loadWarnings.insert(o->loadWarnings.begin(), w.begin(), w.end());
-  }
+  adoptOpened(*o, std::move(opened));
   return scene.add(std::move(o));
 }
 

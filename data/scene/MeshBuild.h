@@ -54,6 +54,10 @@ struct OpenedMesh {
 // MeshLoadError. For a loader thread: the drawing starts at addOpened.
 OpenedMesh openMesh(const std::string& path);
 std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMesh opened);
+// Object `o` takes a built OpenedMesh (`built` set): its format, mesh,
+// arrays, flags, warnings, series and the polydata drawn (the step's, or
+// made from the mesh). For addOpened and a reload.
+void adoptOpened(SceneObject& o, OpenedMesh opened);
 
 // Adds a drawable draft (MeshDraft::drawable()) as an object whose polydata
 // is drawn from its arrays now and whose mesh is built behind it; any other

@@ -1,14 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "scene/SceneReload.h"
 
-#include "mesh/MeshBridge.h"
 #include "scene/MeshBuild.h"
 #include "scene/SceneTime.h"
 #include "scene/SessionScene.h"
 #include "series/SeriesFiles.h"
-
-#include <vtkDataSet.h>
-#include <vtkPolyData.h>
 
 #include <filesystem>
 
@@ -24,24 +20,10 @@ std::vector<std::string> reloadObject(Scene& scene, std::size_t index) {
     opened.built = buildLoadedMesh(std::move(opened.draft));
   }
   SceneObject& o = scene.editable(index);
-  LoadedMesh& m = *opened.built;
-  o.format = m.format;
-  o.mesh = m.mesh;
-  o.polyData = opened.step ? opened.step->polyData : toPolyData(*o.mesh);
-  o.volume = m.volume;
-  o.vertexCells = m.vertexCells;
-  o.normalsFromFile = m.normalsFromFile;
-  o.colorsFromFile = m.colorsFromFile;
-  o.fields = std::move(m.fields);
-  o.loadWarnings = m.warnings;
+  adoptOpened(o, std::move(opened));
   o.build.reset();
   o.baked = Mat4(1.0);
   o.preview = Mat4(1.0);
-  o.series = std::move(opened.series);
-  if (o.series) {
-    const std::vector<std::string>& w = o.series->listing.warnings;
-    o.loadWarnings.insert(o.loadWarnings.begin(), w.begin(), w.end());
-  }
   scene.changed(SceneChange::Kind::Geometry, o.id);
   std::vector<std::string> messages = followArrays(scene, index, o.file);
   if (o.series && scene.dataTime()) {

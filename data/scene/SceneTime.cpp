@@ -209,28 +209,22 @@ std::string fixColorRangeOverSteps(Scene& scene, std::size_t index) {
   return setColoring(scene, index, c);
 }
 
+SeriesListing seriesListingOf(const MeshEntry& entry) {
+  if (entry.series != SeriesSource::Listing) {
+    // Numbered: the path's siblings; Files: the steps (seriesOfFiles).
+    return seriesOfFiles(entry.steps.empty() ? std::vector<std::string>{entry.path} : entry.steps);
+  }
+  std::vector<SeriesListing> all = seriesInFile(entry.path);
+  const auto it = std::find_if(all.begin(), all.end(),
+                               [&](const SeriesListing& l) { return l.part == entry.part; });
+  if (it == all.end()) {
+    throw MeshLoadError(entry.path, "has no part '" + entry.part + "'");
+  }
+  return std::move(*it);
+}
+
 OpenedMesh openSeries(const MeshEntry& entry, std::size_t budget) {
-  SeriesListing listing;
-  switch (entry.series) {
-  case SeriesSource::Listing: {
-    std::vector<SeriesListing> all = seriesInFile(entry.path);
-    const auto it = std::find_if(all.begin(), all.end(),
-                                 [&](const SeriesListing& l) { return l.part == entry.part; });
-    if (it == all.end()) {
-      throw MeshLoadError(entry.path, "has no part '" + entry.part + "'");
-    }
-    listing = std::move(*it);
-    break;
-  }
-  case SeriesSource::Numbered:
-    listing = seriesOfFiles({entry.path});
-    break;
-  case SeriesSource::Files:
-  case SeriesSource::None:
-    listing =
-        seriesOfFiles(entry.steps.empty() ? std::vector<std::string>{entry.path} : entry.steps);
-    break;
-  }
+  SeriesListing listing = seriesListingOf(entry);
   std::vector<std::string> files;
   files.reserve(listing.steps.size());
   for (const SeriesStep& s : listing.steps) {

@@ -54,6 +54,11 @@ std::string fixColorRangeOverSteps(Scene& scene, std::size_t index);
 // Sets the time alone (no step changes); for showDataTime.
 void setSceneDataTime(Scene& scene, double time);
 
+// The listing of the series an entry names (MeshEntry::series: its .pvd
+// part or .series, its numbered files, or its step files). Throws
+// MeshLoadError naming the file.
+SeriesListing seriesListingOf(const MeshEntry& entry);
+
 // The series an entry names (MeshEntry::series), listed and its first
 // loadable step loaded through a new cache of `budget` bytes. Throws
 // MeshLoadError naming the file.

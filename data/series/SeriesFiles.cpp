@@ -323,4 +323,9 @@ std::size_t stepAtTime(const std::vector<SeriesStep>& steps, double t) {
   return it == steps.begin() ? 0 : static_cast<std::size_t>(it - steps.begin()) - 1;
 }
 
+std::size_t stepAtTime(const std::vector<double>& times, double t) {
+  const auto it = std::upper_bound(times.begin(), times.end(), t);
+  return it == times.begin() ? 0 : static_cast<std::size_t>(it - times.begin()) - 1;
+}
+
 } // namespace qv

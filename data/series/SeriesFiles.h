@@ -73,5 +73,7 @@ std::optional<NumberedPlace> numberedPlace(const std::string& path);
 // (the first before it), as ParaView snaps to time steps. 0 for an empty
 // listing.
 std::size_t stepAtTime(const std::vector<SeriesStep>& steps, double t);
+// The same over increasing times (the scene's: scene/SceneTime.h).
+std::size_t stepAtTime(const std::vector<double>& times, double t);
 
 } // namespace qv
