@@ -238,7 +238,16 @@ int runBatch(const AppOptions& options) {
   if (options.clip) {
     scene.setSection(*options.clip);
   }
-  controller.syncScene(scene);
+  // Framing a new scene renders through the interactor, as the window wants;
+  // a batch run renders each picture where it takes it, so a frame there
+  // would be drawn twice (the first of a 5M-triangle mesh: 0.8 s on llvmpipe).
+  const auto syncQuietly = [&] {
+    view.interactor()->EnableRenderOff();
+    controller.syncScene(scene);
+    view.interactor()->EnableRenderOn();
+  };
+  syncQuietly();
+  startupMark("views made (the normals split)");
   std::string firstFrame;
   try {
     if (firstFrameOnly) {
@@ -247,7 +256,7 @@ int runBatch(const AppOptions& options) {
       const bool redraw = finishBuilds(scene, files);
       startupMark("meshes built");
       if (redraw) {
-        controller.syncScene(scene);
+        syncQuietly();
         firstFrame.clear(); // drawn again from the meshes below
       }
     }

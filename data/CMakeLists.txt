@@ -117,6 +117,7 @@ quatview_target_options(quatview_points)
 add_library(quatview_formats STATIC
   meshio/formats/TextScan.cpp
   meshio/formats/ArrayFaceCounts.cpp
+  meshio/formats/ObjChunks.cpp
   meshio/formats/ObjParser.cpp
   meshio/formats/OffParser.cpp
   meshio/formats/PlyHeader.cpp

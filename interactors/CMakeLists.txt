@@ -5,6 +5,7 @@
 add_library(quatview_interactors STATIC
   vtkQuatviewTrackballStyle.cpp
   RotationGesture.cpp
+  PickLocators.cpp
   SurfacePick.cpp
   SurfaceProbe.cpp
   InspectionTools.cpp

@@ -37,9 +37,10 @@ void placeBeside(vtkTextActor* label, vtkRenderer* renderer, int x, int y) {
 } // namespace
 
 InspectionTools::InspectionTools(vtkRenderer* renderer, SceneRenderer& actors,
-                                 ObjectMode& objectMode, vtkQuatviewTrackballStyle* style)
+                                 ObjectMode& objectMode, vtkQuatviewTrackballStyle* style,
+                                 PickLocators* locators)
     : renderer_(renderer), actors_(actors), objectMode_(objectMode), style_(style),
-      label_(vtkSmartPointer<vtkTextActor>::New()) {
+      locators_(locators), label_(vtkSmartPointer<vtkTextActor>::New()) {
   vtkTextProperty* tp = label_->GetTextProperty();
   tp->SetFontSize(13);
   tp->SetColor(1, 1, 1);
@@ -133,7 +134,7 @@ void InspectionTools::measureAt(int x, int y) {
   if (!scene_) {
     return;
   }
-  const auto hit = pickSurface(renderer_, x, y, actors_.pointActors());
+  const auto hit = pickSurface(renderer_, x, y, actors_.pointActors(), locators_);
   const int index = hit ? actors_.indexOf(hit->prop) : -1;
   if (index < 0) {
     edits_.message("m: no surface under the cursor (a measurement's ends lie on surfaces)");
@@ -203,7 +204,7 @@ void InspectionTools::hover(int x, int y) {
   if (!probe_ || !scene_) {
     return;
   }
-  const auto reading = probeAt(renderer_, actors_, *scene_, x, y);
+  const auto reading = probeAt(renderer_, actors_, *scene_, x, y, locators_);
   if (reading) {
     label_->SetInput(probeText(*reading, true).c_str());
     placeBeside(label_, renderer_, x, y);

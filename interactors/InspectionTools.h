@@ -23,6 +23,7 @@ class vtkQuatviewTrackballStyle;
 namespace qv {
 
 class ObjectMode;
+class PickLocators;
 class SceneRenderer;
 class Scene;
 
@@ -35,8 +36,9 @@ public:
     std::function<void(const std::optional<ProbeReading>&)> probed;
   };
 
+  // `locators`: the view's, for every pick (not owned).
   InspectionTools(vtkRenderer* renderer, SceneRenderer& actors, ObjectMode& objectMode,
-                  vtkQuatviewTrackballStyle* style);
+                  vtkQuatviewTrackballStyle* style, PickLocators* locators);
   ~InspectionTools();
   InspectionTools(const InspectionTools&) = delete;
   InspectionTools& operator=(const InspectionTools&) = delete;
@@ -67,6 +69,7 @@ private:
   SceneRenderer& actors_;
   ObjectMode& objectMode_;
   vtkQuatviewTrackballStyle* style_;
+  PickLocators* locators_;
   Scene* scene_ = nullptr;
   Edits edits_;
   std::optional<MeasureEnd> pending_;

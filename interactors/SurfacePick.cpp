@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "SurfacePick.h"
 
+#include "PickLocators.h"
+
 #include <vtkCellPicker.h>
 #include <vtkPointPicker.h>
 #include <vtkProp.h>
@@ -20,12 +22,16 @@ constexpr double kPointTolerancePixels = 6.0;
 } // namespace
 
 std::optional<SurfaceHit> pickSurface(vtkRenderer* renderer, int x, int y,
-                                      const std::vector<vtkProp*>& pointProps) {
+                                      const std::vector<vtkProp*>& pointProps,
+                                      PickLocators* locators) {
   if (!renderer) {
     return std::nullopt;
   }
   auto picker = vtkSmartPointer<vtkCellPicker>::New();
   picker->SetTolerance(0.0005);
+  if (locators) {
+    locators->prepare(picker, renderer);
+  }
   const bool face = picker->Pick(x, y, 0.0, renderer) && picker->GetCellId() >= 0;
   const bool onPoints = face && std::find(pointProps.begin(), pointProps.end(),
                                           picker->GetViewProp()) != pointProps.end();

@@ -24,9 +24,14 @@ struct SurfaceHit {
   vtkIdType vertex = -1; // a point cloud's point: the object's vertex id
 };
 
+class PickLocators;
+
 // `pointProps`: the actors of points drawn as points (SceneRenderer::
 // pointActors()), searched within a few pixels when no face is hit.
+// `locators`: the view's cell locators (PickLocators.h); without them each
+// pick tests every cell.
 std::optional<SurfaceHit> pickSurface(vtkRenderer* renderer, int x, int y,
-                                      const std::vector<vtkProp*>& pointProps = {});
+                                      const std::vector<vtkProp*>& pointProps = {},
+                                      PickLocators* locators = nullptr);
 
 } // namespace qv

@@ -88,8 +88,8 @@ ProbeReading pointReading(const SceneRenderer& actors, const Scene& scene, std::
 } // namespace
 
 std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& actors,
-                                    const Scene& scene, int x, int y) {
-  const auto hit = pickSurface(renderer, x, y, actors.pointActors());
+                                    const Scene& scene, int x, int y, PickLocators* locators) {
+  const auto hit = pickSurface(renderer, x, y, actors.pointActors(), locators);
   if (!hit) {
     return std::nullopt;
   }

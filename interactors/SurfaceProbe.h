@@ -13,6 +13,7 @@
 
 namespace qv {
 
+class PickLocators;
 class SceneRenderer;
 
 struct ProbeValue {
@@ -34,7 +35,8 @@ struct ProbeReading {
 // The reading at display point (x, y), or unset over the background (or
 // over something that is not a scene object).
 std::optional<ProbeReading> probeAt(vtkRenderer* renderer, const SceneRenderer& actors,
-                                    const Scene& scene, int x, int y);
+                                    const Scene& scene, int x, int y,
+                                    PickLocators* locators = nullptr);
 
 // One line for the status bar; `multiline` gives the in-view label's form.
 std::string probeText(const ProbeReading& r, bool multiline);

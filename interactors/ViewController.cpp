@@ -3,6 +3,7 @@
 
 #include "InspectionTools.h"
 #include "ObjectMode.h"
+#include "PickLocators.h"
 #include "QuatviewEvents.h"
 #include "SceneRenderer.h"
 #include "vtkQuatviewTrackballStyle.h"
@@ -16,12 +17,15 @@ namespace qv {
 
 ViewController::ViewController(vtkRenderer* renderer)
     : renderer_(renderer), sceneRenderer_(std::make_unique<SceneRenderer>(renderer)),
+      locators_(std::make_unique<PickLocators>()),
       style_(vtkSmartPointer<vtkQuatviewTrackballStyle>::New()),
       styleObserver_(vtkSmartPointer<vtkCallbackCommand>::New()),
       hoverObserver_(vtkSmartPointer<vtkCallbackCommand>::New()) {
   style_->SetDefaultRenderer(renderer_);
   objectMode_ = std::make_unique<ObjectMode>(renderer_, *sceneRenderer_, style_);
-  inspection_ = std::make_unique<InspectionTools>(renderer_, *sceneRenderer_, *objectMode_, style_);
+  style_->SetPickLocators(locators_.get());
+  inspection_ = std::make_unique<InspectionTools>(renderer_, *sceneRenderer_, *objectMode_, style_,
+                                                  locators_.get());
   styleObserver_->SetClientData(this);
   styleObserver_->SetCallback(&ViewController::onStyleEvent);
   addCommands();

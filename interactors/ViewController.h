@@ -28,6 +28,7 @@ namespace qv {
 
 class InspectionTools;
 class ObjectMode;
+class PickLocators;
 class SceneRenderer;
 
 class ViewController {
@@ -78,6 +79,7 @@ private:
 
   vtkSmartPointer<vtkRenderer> renderer_;
   std::unique_ptr<SceneRenderer> sceneRenderer_;
+  std::unique_ptr<PickLocators> locators_; // before the tools that pick with them
   vtkSmartPointer<vtkQuatviewTrackballStyle> style_;
   std::unique_ptr<ObjectMode> objectMode_;
   std::unique_ptr<InspectionTools> inspection_;

@@ -419,7 +419,7 @@ void vtkQuatviewTrackballStyle::OnLeftButtonDoubleClick() {
   if (!g || g->gesture != qv::Gesture::Orbit || this->Target) {
     return; // object mode: the camera is frozen
   }
-  if (const auto hit = qv::pickSurface(this->Ren(), pos[0], pos[1])) {
+  if (const auto hit = qv::pickSurface(this->Ren(), pos[0], pos[1], {}, this->Locators)) {
     this->FocusOn(hit->point);
   }
 }

@@ -14,6 +14,7 @@
 #include <functional>
 
 namespace qv {
+class PickLocators;
 class TrackballTarget;
 } // namespace qv
 
@@ -60,6 +61,10 @@ public:
   // nullptr for the camera. The style does not own it.
   void SetTarget(qv::TrackballTarget* target);
   qv::TrackballTarget* GetTarget() const { return this->Target; }
+
+  // The view's cell locators for double-click focus (PickLocators.h); the
+  // style does not own them.
+  void SetPickLocators(qv::PickLocators* locators) { this->Locators = locators; }
 
   // Frame all visible props, keeping the orientation.
   void ResetView();
@@ -134,6 +139,7 @@ private:
   bool Spinning = false;
   bool PlaybackMode = false;
   qv::TrackballTarget* Target = nullptr;
+  qv::PickLocators* Locators = nullptr;
   int LastPos[2] = {0, 0};
   qv::Vec3 LastBall{0, 0, 1};
   qv::RotationGesture Rotation; // the drag's increments and the spin's motion

@@ -19,6 +19,7 @@ std::string renderPng(vtkRenderWindow* window) {
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff(); // the frame just rendered: not a second one
   grab->Update();
   auto png = vtkSmartPointer<vtkPNGWriter>::New();
   png->SetInputConnection(grab->GetOutputPort());

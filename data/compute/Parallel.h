@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Splitting a loop over a few std::threads, for the computed fields (issue 15).
-// Internal to compute/: the callers decide who writes what, so that results
-// never depend on how many threads ran.
+// Splitting a loop over a few std::threads, for the computed fields (issue 15)
+// and the OBJ reader's chunks (meshio/formats/ObjChunks.h); header-only, so
+// using it links nothing. The callers decide who writes what, so that
+// results never depend on how many threads ran.
 #include <algorithm>
 #include <cstddef>
 #include <exception>

@@ -141,6 +141,48 @@ inline void gridArrays(const GridSize& g, std::vector<float>& points,
   }
 }
 
+// A closed wavy torus of the same triangle count as the grid of that size
+// (cols x rows quads around and across the tube, each split in two): a
+// surface with no boundary, curved everywhere, unlike the height field, and
+// smooth (its noise is far below the spacing, so no edge is a feature edge
+// at 30 degrees; the grid's noise, near its spacing, creases most of it).
+inline void torusArrays(const GridSize& g, std::vector<float>& points,
+                        std::vector<std::uint32_t>& triangles) {
+  // The grid's cols x rows cells, with the last row and column wrapped.
+  const auto around = static_cast<std::uint32_t>(g.cols);
+  const auto across = static_cast<std::uint32_t>(g.rows);
+  points.resize(3 * static_cast<std::size_t>(around) * across);
+  constexpr double kTwoPi = 6.283185307179586;
+  for (std::uint32_t j = 0; j < across; ++j) {
+    for (std::uint32_t i = 0; i < around; ++i) {
+      const double u = kTwoPi * i / around, v = kTwoPi * j / across;
+      const double r = 0.35 + 0.04 * std::sin(7.0 * u) * std::cos(3.0 * v) +
+                       0.00001 * noise(static_cast<std::uint64_t>(j) * around + i);
+      float* p = &points[3 * (static_cast<std::size_t>(j) * around + i)];
+      p[0] = static_cast<float>((1.0 + r * std::cos(v)) * std::cos(u));
+      p[1] = static_cast<float>((1.0 + r * std::cos(v)) * std::sin(u));
+      p[2] = static_cast<float>(r * std::sin(v));
+    }
+  }
+  triangles.resize(3 * g.triangles());
+  std::size_t t = 0;
+  for (std::uint32_t j = 0; j < across; ++j) {
+    for (std::uint32_t i = 0; i < around; ++i) {
+      const std::uint32_t i1 = (i + 1) % around, j1 = (j + 1) % across;
+      const std::uint32_t a = j * around + i, b = j * around + i1, c = j1 * around + i,
+                          d = j1 * around + i1;
+      const std::uint32_t tri[6] = {a, b, d, a, d, c};
+      for (std::uint32_t k : tri) {
+        triangles[t++] = k;
+      }
+    }
+  }
+}
+
+inline std::string torusPath(const std::string& dir, const GridSize& size, const std::string& ext) {
+  return dir + "/torus-" + size.name + "." + ext;
+}
+
 // The whole file, bytes as they are (the benchmarks' own inputs: no checks).
 inline std::string readBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -59,3 +59,7 @@ vtk_module_autoinit(TARGETS bench_cloud_orbit MODULES VTK::RenderingOpenGL2)
 
 # Playing a time series through its cache (bench_series.sh, beside pvbatch).
 quatview_add_bench(bench_series_play SOURCES bench_series_play.cpp LIBS quatview_data)
+
+quatview_add_bench(bench_probe SOURCES bench_probe.cpp
+  LIBS quatview_interactors benchmark::benchmark)
+vtk_module_autoinit(TARGETS bench_probe MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

@@ -244,7 +244,14 @@ std::optional<double> perN(std::optional<double> ms, std::optional<double> n) {
   return *ms / *n * 1e6; // ns per item
 }
 
-const char* formatName(const std::string& ext) {
+std::string formatName(const std::string& ext) {
+  // A torus input ("torus.ply") or ASCII PLY ("ascii.ply").
+  if (ext.rfind("torus.", 0) == 0) {
+    return formatName(ext.substr(6)) + ", torus";
+  }
+  if (ext == "ascii.ply") {
+    return "PLY ASCII";
+  }
   if (ext == "ply") {
     return "PLY binary";
   }
@@ -360,20 +367,58 @@ int main(int argc, char** argv) {
           times(ratio(ours, floor), ratio(r.med(k + op + "#cpu"), r.med(k + "memcpy#cpu"))),
           "≤ 3x memcpy", met(ratio(ours, floor), 3.0));
   }
+  // Binary PLY and STL and OBJ on the grid and the torus: 0.7x f3d; the
+  // text formats without a binary twin (ASCII PLY, OFF): 1.0x.
   for (const auto& size : sizes) {
-    for (const std::string ext : {"ply", "stl"}) {
+    for (const std::string ext :
+         {"ply", "stl", "obj", "torus.ply", "torus.stl", "torus.obj", "ascii.ply", "off"}) {
       const std::string k = "first_frame/" + size + "/" + ext + "/";
       if (!r.count(k + "ours#0")) {
         continue;
       }
+      const double limit = (ext == "ascii.ply" || ext == "off") ? 1.0 : 0.7;
       const auto ours = r.med(k + "ours#0"), f3d = r.med(k + "f3d#0");
       const std::string oursText = fmt(ours, "s");
-      r.row("file to first frame",
-            std::string(formatName(ext)) + " " + size + reps(r, k + "ours#0"), oursText,
+      char target[32];
+      std::snprintf(target, sizeof target, "≤ %.1fx f3d", limit);
+      r.row("file to first frame", formatName(ext) + " " + size + reps(r, k + "ours#0"), oursText,
             f3d ? fmt(f3d, "s") + " f3d" : "n/a (f3d not installed)", "—",
-            times(ratio(ours, f3d), ratio(r.med(k + "ours#2"), r.med(k + "f3d#2"))), "—",
-            "≤ 0.8x f3d", met(ratio(ours, f3d), 0.8));
+            times(ratio(ours, f3d), ratio(r.med(k + "ours#2"), r.med(k + "f3d#2"))), "—", target,
+            met(ratio(ours, f3d), limit));
     }
+  }
+  // The same runs' peak memory (max RSS of the whole process).
+  for (const auto& size : sizes) {
+    for (const std::string ext : {"ply", "torus.ply"}) {
+      const std::string k = "first_frame/" + size + "/" + ext + "/";
+      const auto ours = r.med(k + "ours#1"), f3d = r.med(k + "f3d#1");
+      if (!ours) {
+        continue;
+      }
+      const auto mib = [](std::optional<double> kb) {
+        return kb ? std::optional<double>(*kb / 1024.0) : std::nullopt;
+      };
+      r.row("peak memory, file to first frame", formatName(ext) + " " + size,
+            fmt(mib(ours), "MiB", 0), f3d ? fmt(mib(f3d), "MiB", 0) + " f3d" : "n/a", "—",
+            times(ratio(ours, f3d)), "—", size == "5M" ? "≤ 1.2x f3d" : "—",
+            size == "5M" ? met(ratio(ours, f3d), 1.2) : "—");
+    }
+  }
+  // The probe under a moving cursor (bench_probe).
+  for (const auto& size : sizes) {
+    const std::string k = "probe/" + size + "/";
+    if (!r.count(k + "pick/locator")) {
+      continue;
+    }
+    const auto located = r.med(k + "pick/locator"), plain = r.med(k + "pick/vtkCellPicker");
+    const auto build = r.med(k + "pick/locator#locator_build_ms");
+    r.row("probe", "pick, " + size + " torus" + reps(r, k + "pick/locator"), fmt(located, "ms", 3),
+          fmt(plain, "ms") + " vtkCellPicker alone", "locator built once in " + fmt(build, "ms"),
+          times(ratio(located, plain)), "—", "≤ 30 ms",
+          located ? (*located <= 30.0 ? "**yes**" : "no") : "n/a");
+    const auto hover = r.med(k + "hover");
+    r.row("probe", "hover (pick, label, frame), " + size + reps(r, k + "hover"), fmt(hover, "ms"),
+          "—", "—", "—", "—", "≤ 30 ms", hover ? (*hover <= 30.0 ? "**yes**" : "no") : "n/a");
   }
   for (const auto& size : sizes) {
     const std::string k = "orbit/" + size + "/";

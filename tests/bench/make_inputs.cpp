@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Writes the benchmark inputs: the noisy height field of BenchInputs.h at
-// 100k, 1M and 5M triangles as binary PLY, binary STL, OBJ and OFF.
+// Writes the benchmark inputs: the noisy height field and the closed wavy
+// torus of BenchInputs.h at 100k, 1M and 5M triangles as binary PLY, binary
+// STL, OBJ, OFF and ASCII PLY (grid-1M.ply, torus-1M.obj, grid-1M.ascii.ply).
 //   make_inputs [--out DIR] [--sizes 100k,1M,5M] [--force]
 // Files that exist are kept (generate once, reuse); each is written to a
 // temporary name and renamed, so an interrupted run leaves nothing half done.
@@ -89,27 +90,35 @@ private:
   bool failed_ = false;
 };
 
-void writePly(Writer& w, const GridSize& g, const std::vector<float>& pts,
-              const std::vector<std::uint32_t>& tris) {
-  w.text("ply\nformat binary_little_endian 1.0\ncomment quatview benchmark height field\n");
-  w.text("element vertex " + std::to_string(g.vertices()) + "\n");
+void writeVertexLines(Writer& w, const std::vector<float>& pts, const char* prefix);
+void writeFaceLines(Writer& w, const std::vector<std::uint32_t>& tris);
+
+void writePly(Writer& w, const std::vector<float>& pts, const std::vector<std::uint32_t>& tris,
+              bool ascii) {
+  w.text(std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") +
+         " 1.0\ncomment quatview benchmark mesh\n");
+  w.text("element vertex " + std::to_string(pts.size() / 3) + "\n");
   w.text("property float x\nproperty float y\nproperty float z\n");
-  w.text("element face " + std::to_string(g.triangles()) + "\n");
+  w.text("element face " + std::to_string(tris.size() / 3) + "\n");
   w.text("property list uchar int vertex_indices\nend_header\n");
-  w.bytes(pts.data(), pts.size() * sizeof(float));
-  for (std::size_t t = 0; t < g.triangles(); ++t) {
-    w.raw(static_cast<unsigned char>(3));
-    w.bytes(&tris[3 * t], 3 * sizeof(std::uint32_t));
+  if (!ascii) {
+    w.bytes(pts.data(), pts.size() * sizeof(float));
+    for (std::size_t t = 0; t < tris.size(); t += 3) {
+      w.raw(static_cast<unsigned char>(3));
+      w.bytes(&tris[t], 3 * sizeof(std::uint32_t));
+    }
+    return;
   }
+  writeVertexLines(w, pts, "");
+  writeFaceLines(w, tris);
 }
 
-void writeStl(Writer& w, const GridSize& g, const std::vector<float>& pts,
-              const std::vector<std::uint32_t>& tris) {
+void writeStl(Writer& w, const std::vector<float>& pts, const std::vector<std::uint32_t>& tris) {
   char header[80] = {};
   std::snprintf(header, sizeof header, "quatview benchmark height field");
   w.bytes(header, sizeof header);
-  w.raw(static_cast<std::uint32_t>(g.triangles()));
-  for (std::size_t t = 0; t < g.triangles(); ++t) {
+  w.raw(static_cast<std::uint32_t>(tris.size() / 3));
+  for (std::size_t t = 0; t < tris.size() / 3; ++t) {
     const float* a = &pts[3 * tris[3 * t]];
     const float* b = &pts[3 * tris[3 * t + 1]];
     const float* c = &pts[3 * tris[3 * t + 2]];
@@ -154,10 +163,14 @@ void writeObj(Writer& w, const std::vector<float>& pts, const std::vector<std::u
   }
 }
 
-void writeOff(Writer& w, const GridSize& g, const std::vector<float>& pts,
-              const std::vector<std::uint32_t>& tris) {
-  w.text("OFF\n" + std::to_string(g.vertices()) + " " + std::to_string(g.triangles()) + " 0\n");
+void writeOff(Writer& w, const std::vector<float>& pts, const std::vector<std::uint32_t>& tris) {
+  w.text("OFF\n" + std::to_string(pts.size() / 3) + " " + std::to_string(tris.size() / 3) + " 0\n");
   writeVertexLines(w, pts, "");
+  writeFaceLines(w, tris);
+}
+
+// "3 a b c" per triangle, 0-based: ASCII PLY's and OFF's face lines.
+void writeFaceLines(Writer& w, const std::vector<std::uint32_t>& tris) {
   for (std::size_t i = 0; i < tris.size(); i += 3) {
     w.text("3 ");
     w.number(tris[i]);
@@ -206,46 +219,53 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "make_inputs: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
     return 1;
   }
-  const char* const formats[] = {"ply", "stl", "obj", "off"};
+  const char* const formats[] = {"ply", "stl", "obj", "off", "ascii.ply"};
   for (const GridSize& g : sizes) {
-    std::vector<float> pts;
-    std::vector<std::uint32_t> tris;
-    for (const char* ext : formats) {
-      const std::string path = qvbench::inputPath(out, g, ext);
-      if (!force && fs::exists(path)) {
-        continue;
+    for (const bool torus : {false, true}) {
+      std::vector<float> pts;
+      std::vector<std::uint32_t> tris;
+      for (const char* ext : formats) {
+        const std::string path =
+            torus ? qvbench::torusPath(out, g, ext) : qvbench::inputPath(out, g, ext);
+        if (!force && fs::exists(path)) {
+          continue;
+        }
+        if (pts.empty()) {
+          if (torus) {
+            qvbench::torusArrays(g, pts, tris);
+          } else {
+            qvbench::gridArrays(g, pts, tris);
+          }
+        }
+        const std::string tmp = path + ".partial";
+        Writer w(tmp);
+        if (!w.ok()) {
+          std::fprintf(stderr, "make_inputs: cannot write %s\n", tmp.c_str());
+          return 1;
+        }
+        const std::string e = ext;
+        if (e == "ply" || e == "ascii.ply") {
+          writePly(w, pts, tris, e == "ascii.ply");
+        } else if (e == "stl") {
+          writeStl(w, pts, tris);
+        } else if (e == "obj") {
+          writeObj(w, pts, tris);
+        } else {
+          writeOff(w, pts, tris);
+        }
+        if (!w.close()) {
+          std::fprintf(stderr, "make_inputs: writing %s failed\n", tmp.c_str());
+          return 1;
+        }
+        fs::rename(tmp, path, ec);
+        if (ec) {
+          std::fprintf(stderr, "make_inputs: cannot rename %s: %s\n", tmp.c_str(),
+                       ec.message().c_str());
+          return 1;
+        }
+        std::printf("make_inputs: wrote %s (%zu vertices, %zu triangles)\n", path.c_str(),
+                    pts.size() / 3, tris.size() / 3);
       }
-      if (pts.empty()) {
-        qvbench::gridArrays(g, pts, tris);
-      }
-      const std::string tmp = path + ".partial";
-      Writer w(tmp);
-      if (!w.ok()) {
-        std::fprintf(stderr, "make_inputs: cannot write %s\n", tmp.c_str());
-        return 1;
-      }
-      const std::string e = ext;
-      if (e == "ply") {
-        writePly(w, g, pts, tris);
-      } else if (e == "stl") {
-        writeStl(w, g, pts, tris);
-      } else if (e == "obj") {
-        writeObj(w, pts, tris);
-      } else {
-        writeOff(w, g, pts, tris);
-      }
-      if (!w.close()) {
-        std::fprintf(stderr, "make_inputs: writing %s failed\n", tmp.c_str());
-        return 1;
-      }
-      fs::rename(tmp, path, ec);
-      if (ec) {
-        std::fprintf(stderr, "make_inputs: cannot rename %s: %s\n", tmp.c_str(),
-                     ec.message().c_str());
-        return 1;
-      }
-      std::printf("make_inputs: wrote %s (%zu vertices, %zu triangles)\n", path.c_str(),
-                  g.vertices(), g.triangles());
     }
   }
   return 0;

@@ -48,7 +48,7 @@ if [ "${QUATVIEW_BENCH_5M:-0}" = 1 ]; then
 fi
 export QUATVIEW_BENCH_INPUTS=$INPUTS
 
-for exe in make_inputs bench_load bench_convert bench_transform bench_orbit bench_peak bench_report; do
+for exe in make_inputs bench_load bench_convert bench_transform bench_orbit bench_probe bench_peak bench_report; do
   if [ ! -x "$BENCH/$exe" ]; then
     echo "run_benchmarks: $BENCH/$exe is missing; build with -DQUATVIEW_BUILD_BENCH=ON" >&2
     exit 1
@@ -123,6 +123,7 @@ gbench() { # NAME SIZE PROGRAM [extra flags]
 for size in "${SIZES[@]}"; do
   gbench load "$size" bench_load --benchmark_filter='^load/(ply|stl|obj)/'
   gbench orbit "$size" bench_orbit
+  if [ "$size" != 100k ]; then gbench probe "$size" bench_probe; fi
 done
 for size in "${SIZES[@]}"; do
   if [ "$size" != 100k ]; then gbench convert "$size" bench_convert; fi
@@ -151,14 +152,20 @@ set_cmd() { # TOOL FILE: the command line in CMD
     f3d) CMD=(f3d --output "$OUT/f3d.png" --resolution "800,600" "$2") ;;
   esac
 }
+# Binary PLY, STL and OBJ on the grid and on the closed torus at 1M and 5M;
+# the text formats without a binary twin (ASCII PLY, OFF) at 1M. A format
+# "torus.ply" is torus-SIZE.ply.
 for size in "${SIZES[@]}"; do
   formats=(ply)
-  if [ "$size" = 1M ]; then formats+=(stl); fi
+  if [ "$size" != 100k ]; then formats+=(stl obj torus.ply torus.stl torus.obj); fi
+  if [ "$size" = 1M ]; then formats+=(ascii.ply off); fi
   rounds=$ROUNDS
   if [ "$size" = 5M ]; then rounds=${QUATVIEW_BENCH_ROUNDS:-3}; fi
   for ext in "${formats[@]}"; do
-    file=$INPUTS/grid-$size.$ext
-    if [ "$ext" = stl ]; then rounds=${QUATVIEW_BENCH_ROUNDS:-3}; fi
+    case $ext in
+      torus.*) file=$INPUTS/torus-$size.${ext#torus.} ;;
+      *) file=$INPUTS/grid-$size.$ext ;;
+    esac
     say "first frame ($size $ext): $rounds rounds"
     tools=(ours)
     if [ $HAVE_F3D = 1 ]; then tools+=(f3d); fi

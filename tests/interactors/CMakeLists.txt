@@ -29,3 +29,12 @@ quatview_add_gtest(test_gestures
   LIBS quatview_interactors
   LABELS unit interactors trackball
   RENDERS)
+
+# Cell locators for picks on big surfaces: the same hits as the picker's own
+# loop, built once per surface.
+quatview_add_gtest(test_pick_locators
+  SOURCES test_pick_locators.cpp
+  LIBS quatview_interactors
+  LABELS interactors inspect
+  RENDERS)
+vtk_module_autoinit(TARGETS test_pick_locators MODULES VTK::RenderingOpenGL2)

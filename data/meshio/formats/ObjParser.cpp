@@ -2,11 +2,13 @@
 #include "meshio/formats/ObjParser.h"
 
 #include "mesh/FaceList.h"
+#include "meshio/formats/ObjChunks.h"
 #include "meshio/formats/TextScan.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 
 namespace qv {
 namespace {
@@ -43,30 +45,14 @@ struct Reference {
   long long v = 0, t = 0, n = 0; // 0: absent
 };
 
-// Splits "v", "v/t", "v//n" or "v/t/n".
 bool parseReference(std::string_view token, Reference& ref) {
-  std::array<std::string_view, 3> parts{};
-  std::size_t part = 0;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i <= token.size(); ++i) {
-    if (i == token.size() || token[i] == '/') {
-      if (part >= 3) {
-        return false;
-      }
-      parts[part++] = token.substr(start, i - start);
-      start = i + 1;
-    }
-  }
-  if (parts[0].empty() || !parseInteger(parts[0], ref.v)) {
+  long long r[3];
+  if (!splitObjReference(token, r)) {
     return false;
   }
-  ref.t = ref.n = 0;
-  if (part > 1 && !parts[1].empty() && !parseInteger(parts[1], ref.t)) {
-    return false;
-  }
-  if (part > 2 && !parts[2].empty() && !parseInteger(parts[2], ref.n)) {
-    return false;
-  }
+  ref.v = r[0];
+  ref.t = r[1];
+  ref.n = r[2];
   return true;
 }
 
@@ -277,6 +263,13 @@ std::string canonicalObj(const ObjVertexData& d, const ObjFaces& f, bool colors)
 
 MeshFileScan parseObj(std::string_view bytes) {
   const std::string_view text = checkedText(bytes, "OBJ");
+  if (std::optional<MeshFileScan> common = parseObjChunks(text)) {
+    return std::move(*common);
+  }
+  return parseObjLines(text);
+}
+
+MeshFileScan parseObjLines(std::string_view text) {
   MeshFileScan scan;
   scan.canonicalExtension = "obj";
   scan.detail = "OBJ";
