@@ -158,6 +158,17 @@ int runBatch(const AppOptions& options) {
   } catch (const std::exception& e) { // SessionError: one line naming the file
     return fail(e.what());
   }
+  const bool colored =
+      options.coloring || options.threshold ||
+      std::any_of(session.meshes.begin(), session.meshes.end(),
+                  [](const MeshEntry& m) { return m.coloring.active() || m.threshold.active(); });
+  // A screenshot of the files as they open (no events, keyframes, colouring
+  // or exports): its frame is drawn while the meshes are built, and kept
+  // when they turn out as drawn.
+  const bool firstFrameOnly = !options.screenshot.isEmpty() && options.playEvents.isEmpty() &&
+                              session.keyframes.empty() && options.orbit <= 0.0 && !colored &&
+                              options.exportFrames.isEmpty() && options.exportVideo.isEmpty() &&
+                              options.recordEvents.isEmpty() && !options.clip;
   std::future<std::vector<OpenedMesh>> opening = openObjects(entries);
   QSize size = options.size;
   if (!options.sizeGiven && session.size) {
@@ -174,6 +185,10 @@ int runBatch(const AppOptions& options) {
           m.path.empty()
               ? ""
               : QFileInfo(QString::fromStdString(m.path)).absoluteFilePath().toStdString();
+      // A screenshot of the files as they open needs no halfedge mesh (as
+      // f3d makes none): its build waits until something asks for it, and
+      // nothing does. That is the memory of a 5M-triangle mesh's halfedges.
+      opened[i].buildWhenAsked = firstFrameOnly;
       const std::size_t k = addOpened(scene, m.name, file, std::move(opened[i]));
       printWarnings(m.path, scene.at(k).loadWarnings);
       ids.push_back(scene.at(k).id);
@@ -187,17 +202,6 @@ int runBatch(const AppOptions& options) {
   } catch (const std::exception& e) { // MeshLoadError: one line naming the file
     return fail(e.what());
   }
-  const bool colored =
-      options.coloring || options.threshold ||
-      std::any_of(session.meshes.begin(), session.meshes.end(),
-                  [](const MeshEntry& m) { return m.coloring.active() || m.threshold.active(); });
-  // A screenshot of the files as they open (no events, keyframes, colouring
-  // or exports): its frame is drawn while the meshes are built, and kept
-  // when they turn out as drawn.
-  const bool firstFrameOnly = !options.screenshot.isEmpty() && options.playEvents.isEmpty() &&
-                              session.keyframes.empty() && options.orbit <= 0.0 && !colored &&
-                              options.exportFrames.isEmpty() && options.exportVideo.isEmpty() &&
-                              options.recordEvents.isEmpty() && !options.clip;
   try {
     if (colored || !firstFrameOnly) {
       finishBuilds(scene, files); // all that follows may use the meshes
@@ -251,14 +255,8 @@ int runBatch(const AppOptions& options) {
   std::string firstFrame;
   try {
     if (firstFrameOnly) {
-      firstFrame = renderPng(view.window()); // the builds run meanwhile
+      firstFrame = renderPng(view.window()); // the file's faces, from its arrays
       startupMark("first frame drawn");
-      const bool redraw = finishBuilds(scene, files);
-      startupMark("meshes built");
-      if (redraw) {
-        syncQuietly();
-        firstFrame.clear(); // drawn again from the meshes below
-      }
     }
   } catch (const std::exception& e) {
     return fail(e.what());

@@ -15,6 +15,7 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -24,10 +25,43 @@ namespace {
 template <class Array> vtkSmartPointer<vtkDataArray> connectivity(const FeatureSplit& split) {
   auto a = vtkSmartPointer<Array>::New();
   a->SetNumberOfTuples(static_cast<vtkIdType>(split.corners.size()));
-  for (std::size_t i = 0; i < split.corners.size(); ++i) {
-    a->SetValue(static_cast<vtkIdType>(i), split.corners[i]);
-  }
+  std::copy(split.corners.begin(), split.corners.end(), a->GetPointer(0));
   return a;
+}
+
+// The source's points, then a copy of each split vertex's: plain copies
+// when the points are floats (ours always are), VTK's tuple copy otherwise.
+// (At 5M triangles of a creased surface VTK's id-list copy alone took
+// about a quarter of a second.)
+vtkSmartPointer<vtkPoints> pointsWithCopies(vtkPoints* from, const FeatureSplit& split) {
+  const vtkIdType nv = from->GetNumberOfPoints();
+  const auto copies = static_cast<vtkIdType>(split.copies.size());
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(nv + copies);
+  auto* src = vtkFloatArray::FastDownCast(from->GetData());
+  auto* dst = vtkFloatArray::FastDownCast(points->GetData());
+  if (src && dst && src->GetNumberOfComponents() == 3) {
+    const float* s = src->GetPointer(0);
+    float* d = dst->GetPointer(0);
+    std::copy(s, s + 3 * nv, d);
+    for (vtkIdType k = 0; k < copies; ++k) {
+      std::copy_n(s + 3 * std::size_t{split.copies[static_cast<std::size_t>(k)]}, 3,
+                  d + 3 * (nv + k));
+    }
+    return points;
+  }
+  vtkDataArray* to = points->GetData();
+  to->InsertTuples(0, nv, 0, from->GetData());
+  vtkNew<vtkIdList> srcIds, dstIds;
+  srcIds->SetNumberOfIds(copies);
+  dstIds->SetNumberOfIds(copies);
+  for (vtkIdType k = 0; k < copies; ++k) {
+    srcIds->SetId(k, split.copies[static_cast<std::size_t>(k)]);
+    dstIds->SetId(k, nv + k);
+  }
+  to->InsertTuples(dstIds, srcIds, from->GetData());
+  return points;
 }
 
 } // namespace
@@ -110,28 +144,25 @@ void FeatureSurface::apply(const FeatureSplit& split) {
   const vtkIdType nv = source->GetNumberOfPoints();
   auto out = vtkSmartPointer<vtkPolyData>::New();
   out->ShallowCopy(source);
-  auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataTypeToFloat();
-  points->SetNumberOfPoints(nv + copies);
-  vtkDataArray* from = source->GetPoints()->GetData();
-  vtkDataArray* to = points->GetData();
-  to->InsertTuples(0, nv, 0, from);
-  vtkNew<vtkIdList> src, dst;
-  src->SetNumberOfIds(copies);
-  dst->SetNumberOfIds(copies);
-  for (vtkIdType k = 0; k < copies; ++k) {
-    src->SetId(k, split.copies[static_cast<std::size_t>(k)]);
-    dst->SetId(k, nv + k);
-  }
-  to->InsertTuples(dst, src, from);
-  out->SetPoints(points);
+  out->SetPoints(pointsWithCopies(source->GetPoints(), split));
   // Every point array travels to the copies (a file's colours, fields).
   vtkPointData* pd = out->GetPointData();
   pd->Initialize();
-  pd->CopyNormalsOff();
-  pd->CopyAllocate(source->GetPointData(), nv + copies);
-  pd->CopyData(source->GetPointData(), 0, nv, 0);
-  pd->CopyData(source->GetPointData(), src, dst);
+  vtkPointData* sourcePd = source->GetPointData();
+  const bool others = sourcePd->GetNumberOfArrays() > (sourcePd->GetNormals() ? 1 : 0);
+  if (others) {
+    vtkNew<vtkIdList> src, dst;
+    src->SetNumberOfIds(copies);
+    dst->SetNumberOfIds(copies);
+    for (vtkIdType k = 0; k < copies; ++k) {
+      src->SetId(k, split.copies[static_cast<std::size_t>(k)]);
+      dst->SetId(k, nv + k);
+    }
+    pd->CopyNormalsOff();
+    pd->CopyAllocate(sourcePd, nv + copies);
+    pd->CopyData(sourcePd, 0, nv, 0);
+    pd->CopyData(sourcePd, src, dst);
+  }
   // The scene's normals off the creases (OpenMesh's, as drawn before), the
   // fans' on them and on the copies.
   auto normals = vtkSmartPointer<vtkFloatArray>::New();
@@ -140,12 +171,17 @@ void FeatureSurface::apply(const FeatureSplit& split) {
   normals->SetNumberOfTuples(nv + copies);
   float* n = normals->GetPointer(0);
   std::copy(split.normals.begin(), split.normals.end(), n);
-  vtkDataArray* scene = source->GetPointData()->GetNormals();
+  vtkDataArray* scene = sourcePd->GetNormals();
   if (scene != nullptr && scene->GetNumberOfTuples() == nv && scene->GetNumberOfComponents() == 3) {
+    auto* floats = vtkFloatArray::FastDownCast(scene);
     std::size_t next = 0; // split.creased is in vertex order
     for (vtkIdType v = 0; v < nv; ++v) {
       if (next < split.creased.size() && split.creased[next] == static_cast<std::uint32_t>(v)) {
         ++next;
+        continue;
+      }
+      if (floats) {
+        std::copy_n(floats->GetPointer(3 * v), 3, n + 3 * v);
         continue;
       }
       double t[3];

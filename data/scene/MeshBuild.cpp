@@ -20,27 +20,29 @@ void MeshBuild::setGate(std::shared_future<void> g) {
   gate = std::move(g);
 }
 
-MeshBuild::MeshBuild(MeshDraft draft) {
+MeshBuild::MeshBuild(MeshDraft draft, bool whenAsked) : whenAsked_(whenAsked) {
   std::shared_future<void> wait;
   {
     const std::lock_guard<std::mutex> lock(gateMutex);
     wait = gate;
   }
-  result_ = std::async(std::launch::async, [d = std::move(draft), wait]() mutable {
-    if (wait.valid()) {
-      wait.wait();
-    }
-    return buildLoadedMesh(std::move(d));
-  });
+  result_ = std::async(whenAsked ? std::launch::deferred : std::launch::async,
+                       [d = std::move(draft), wait]() mutable {
+                         if (wait.valid()) {
+                           wait.wait();
+                         }
+                         return buildLoadedMesh(std::move(d));
+                       });
 }
 
 MeshBuild::~MeshBuild() {
-  if (result_.valid()) {
+  if (result_.valid() && !whenAsked_) { // (waiting on a deferred one would run it)
     result_.wait();
   }
 }
 
 bool MeshBuild::ready() const {
+  // A build run when asked is not ready until then (wait_for says deferred).
   return !result_.valid() || result_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
 
@@ -97,7 +99,8 @@ void adoptOpened(SceneObject& o, OpenedMesh opened) {
 
 std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMesh opened) {
   if (!opened.built) {
-    return addDraft(scene, std::move(name), std::move(file), std::move(opened.draft));
+    return addDraft(scene, std::move(name), std::move(file), std::move(opened.draft),
+                    opened.buildWhenAsked);
   }
   auto o = std::make_unique<SceneObject>();
   o->name = std::move(name);
@@ -106,7 +109,8 @@ std::size_t addOpened(Scene& scene, std::string name, std::string file, OpenedMe
   return scene.add(std::move(o));
 }
 
-std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft) {
+std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft,
+                     bool buildWhenAsked) {
   if (!draft.drawable()) {
     OpenedMesh built;
     built.built = buildLoadedMesh(std::move(draft));
@@ -123,7 +127,7 @@ std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft
   auto o = std::make_unique<SceneObject>();
   o->volume = volume;
   o->vertexCells = draft.scan.vertexCells;
-  o->build = std::make_shared<MeshBuild>(std::move(draft));
+  o->build = std::make_shared<MeshBuild>(std::move(draft), buildWhenAsked);
   o->name = std::move(name);
   o->file = std::move(file);
   o->format = format;

@@ -21,7 +21,9 @@ namespace qv {
 // thread (a future from std::async), so nothing outlives the scene.
 class MeshBuild {
 public:
-  explicit MeshBuild(MeshDraft draft);
+  // `whenAsked`: the build runs in take(), on the caller's thread, not
+  // from construction (a batch screenshot that never needs the mesh).
+  explicit MeshBuild(MeshDraft draft, bool whenAsked = false);
   ~MeshBuild();
   MeshBuild(const MeshBuild&) = delete;
   MeshBuild& operator=(const MeshBuild&) = delete;
@@ -38,6 +40,7 @@ public:
 
 private:
   std::future<LoadedMesh> result_;
+  bool whenAsked_ = false;
 };
 
 // A file as a loader hands it over: a drawable draft, built once it is in
@@ -49,6 +52,9 @@ struct OpenedMesh {
   // the object draws its polydata.
   std::shared_ptr<SeriesTrack> series;
   std::shared_ptr<const StepData> step;
+  // A drawable draft's build waits until finishMeshBuild asks for it
+  // (MeshBuild's `whenAsked`) instead of running behind the first frame.
+  bool buildWhenAsked = false;
 };
 // Reads, validates, and builds unless the draft is drawable. Throws
 // MeshLoadError. For a loader thread: the drawing starts at addOpened.
@@ -62,7 +68,8 @@ void adoptOpened(SceneObject& o, OpenedMesh opened);
 // Adds a drawable draft (MeshDraft::drawable()) as an object whose polydata
 // is drawn from its arrays now and whose mesh is built behind it; any other
 // draft is built here and added whole. Returns the object's index.
-std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft);
+std::size_t addDraft(Scene& scene, std::string name, std::string file, MeshDraft draft,
+                     bool buildWhenAsked = false);
 
 // What finishing a build changed.
 struct BuildFinish {

@@ -17,7 +17,7 @@ quatview_add_gtest(test_mesh
           test_mesh_file_bytes.cpp test_vertex_clustering.cpp test_mesh_info_paths.cpp
           test_vtk_legacy_types.cpp test_vtu_polyhedra.cpp
           test_structured_datasets.cpp test_vtk_collections.cpp test_contained_path.cpp
-          test_feature_normals.cpp test_obj_chunks.cpp
+          test_feature_normals.cpp test_obj_chunks.cpp test_off_arrays.cpp
   LIBS quatview_mesh_testsupport quatview_data VTK::IOPLY VTK::IOGeometry VTK::IOLegacy VTK::IOXML
        VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingCore
   LABELS unit mesh)

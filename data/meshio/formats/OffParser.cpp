@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/formats/OffParser.h"
 
-#include "mesh/FaceList.h"
+#include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/TextScan.h"
 
 #include <algorithm>
@@ -59,9 +59,10 @@ std::size_t parseCount(std::string_view token, const char* what) {
   return static_cast<std::size_t>(n);
 }
 
-// OpenMesh tells float colours (0..1) from integer ones (0..255) by a '.'.
+// OpenMesh tells float colours (0..1) from integer ones (0..255) by a '.',
+// and rounds float ones to the nearest byte (its color_cast).
 unsigned char colorByte(float value, bool isFloat) {
-  const float scaled = isFloat ? value * 255.0f : value;
+  const float scaled = isFloat ? value * 255.0f + 0.5f : value;
   return static_cast<unsigned char>(std::clamp(scaled, 0.0f, 255.0f));
 }
 
@@ -140,7 +141,7 @@ OffCounts readHeader(const std::vector<Line>& lines) {
 }
 
 struct OffVertices {
-  std::string text; // x y z [nx ny nz] per line, as the canonical copy has them
+  std::vector<float> points, normals; // x y z [nx ny nz] per vertex
   std::vector<unsigned char> colors;
   std::size_t colored = 0;
 };
@@ -152,10 +153,17 @@ OffVertices readVertices(const std::vector<Line>& lines, const OffCounts& h) {
   const std::size_t tex = h.header.texcoords ? 2 : 0;
   std::vector<float> values;
   std::vector<std::string_view> tokens;
+  out.points.reserve(3 * h.nv);
+  if (h.header.normals) {
+    out.normals.reserve(3 * h.nv);
+  }
   for (std::size_t i = 0; i < h.nv; ++i) {
     const Line& l = lines[h.next + i];
-    const std::string record =
-        "vertex " + std::to_string(i) + " (line " + std::to_string(l.number) + ")";
+    // Made only for a message: two numbers turned to text on every line
+    // were a good part of reading a big file.
+    const auto record = [&] {
+      return "vertex " + std::to_string(i) + " (line " + std::to_string(l.number) + ")";
+    };
     splitTokens(l.text, tokens);
     values.clear();
     for (std::string_view t : tokens) {
@@ -165,19 +173,18 @@ OffVertices readVertices(const std::vector<Line>& lines, const OffCounts& h) {
         const char* what = values.size() < 3      ? "coordinate"
                            : values.size() < base ? "normal"
                                                   : "value";
-        throw MeshFormatError(record + " has " + numberProblem(st, t, what));
+        throw MeshFormatError(record() + " has " + numberProblem(st, t, what));
       }
       values.push_back(f);
     }
     if (values.size() < base) {
-      throw MeshFormatError(record + " has " + counted(values.size(), "value", "values") +
+      throw MeshFormatError(record() + " has " + counted(values.size(), "value", "values") +
                             "; this OFF variant needs at least " + std::to_string(base));
     }
-    for (std::size_t c = 0; c < base; ++c) {
-      appendNumber(out.text, values[c]);
-      out.text += ' ';
+    out.points.insert(out.points.end(), values.begin(), values.begin() + 3);
+    if (h.header.normals) {
+      out.normals.insert(out.normals.end(), values.begin() + 3, values.begin() + 6);
     }
-    out.text.back() = '\n';
     const std::size_t extra = values.size() - base;
     if (h.header.colors && extra >= tex + 3 && extra <= tex + 4) {
       const std::string_view first = tokens[base];
@@ -193,69 +200,45 @@ OffVertices readVertices(const std::vector<Line>& lines, const OffCounts& h) {
   return out;
 }
 
-// Faces: n i0 .. i(n-1) [colour], which is dropped.
-FaceList readFaces(const std::vector<Line>& lines, const OffCounts& h, std::string& faceText) {
-  FaceList faceList;
+// Faces: n i0 .. i(n-1) [colour], which is dropped, into `arrays`; a face
+// of fewer than 3 corners is counted in `shortFaces` (every reader drops it).
+void readFaces(const std::vector<Line>& lines, const OffCounts& h, MeshArrays& arrays,
+               std::size_t& shortFaces) {
   std::vector<std::uint32_t> face;
   std::vector<std::string_view> tokens;
+  arrays.faceIndices.reserve(3 * h.nf);
   for (std::size_t i = 0; i < h.nf; ++i) {
     const Line& l = lines[h.next + h.nv + i];
-    const std::string record =
-        "face " + std::to_string(i) + " (line " + std::to_string(l.number) + ")";
+    const auto record = [&] {
+      return "face " + std::to_string(i) + " (line " + std::to_string(l.number) + ")";
+    };
     splitTokens(l.text, tokens);
     long long n = 0;
     if (!parseInteger(tokens[0], n) || n < 0) {
-      throw MeshFormatError(record + " has an invalid vertex count " + quoted(tokens[0]));
+      throw MeshFormatError(record() + " has an invalid vertex count " + quoted(tokens[0]));
     }
     if (static_cast<unsigned long long>(n) > tokens.size() - 1) {
-      throw MeshFormatError(record + " says it has " + std::to_string(n) + " vertices but lists " +
-                            std::to_string(tokens.size() - 1));
+      throw MeshFormatError(record() + " says it has " + std::to_string(n) +
+                            " vertices but lists " + std::to_string(tokens.size() - 1));
     }
     face.clear();
-    appendNumber(faceText, n);
     for (std::size_t j = 1; j <= static_cast<std::size_t>(n); ++j) {
       long long v = 0;
       if (!parseInteger(tokens[j], v)) {
-        throw MeshFormatError(record + " has an invalid vertex index " + quoted(tokens[j]));
+        throw MeshFormatError(record() + " has an invalid vertex index " + quoted(tokens[j]));
       }
       if (v < 0 || static_cast<unsigned long long>(v) >= h.nv) {
-        throw MeshFormatError(record + " refers to vertex " + std::to_string(v) +
+        throw MeshFormatError(record() + " refers to vertex " + std::to_string(v) +
                               " but there are " + counted(h.nv, "vertex", "vertices"));
       }
       face.push_back(static_cast<std::uint32_t>(v));
-      faceText += ' ';
-      appendNumber(faceText, v);
     }
-    faceText += '\n';
-    faceList.add(face, FaceList::Repeats::Drop);
-  }
-  return faceList;
-}
-
-// The canonical copy: [C][N]OFF, counts, vertex lines (colours after the
-// coordinates and normals), face lines.
-std::string canonicalOff(const OffCounts& h, const OffVertices& v, const std::string& faceText,
-                         bool normals, bool colors) {
-  std::string out = std::string(colors ? "C" : "") + (normals ? "N" : "") + "OFF\n";
-  out += std::to_string(h.nv) + " " + std::to_string(h.nf) + " 0\n";
-  if (colors) {
-    TextLines vlines(v.text);
-    std::string_view vl;
-    std::size_t i = 0;
-    while (vlines.next(vl)) {
-      out += vl;
-      for (int c = 0; c < 3; ++c) {
-        out += ' ';
-        appendNumber(out, static_cast<long long>(v.colors[3 * i + static_cast<std::size_t>(c)]));
-      }
-      out += '\n';
-      ++i;
+    if (face.size() < 3) {
+      ++shortFaces;
+      continue;
     }
-  } else {
-    out += v.text;
+    arrays.addFace(face.data(), face.size());
   }
-  out += faceText;
-  return out;
 }
 
 } // namespace
@@ -263,26 +246,30 @@ std::string canonicalOff(const OffCounts& h, const OffVertices& v, const std::st
 MeshFileScan parseOff(std::string_view bytes) {
   const std::string_view text = checkedText(bytes, "OFF");
   MeshFileScan scan;
-  scan.canonicalExtension = "off";
+  // Parsed once into arrays, as PLY is: a triangle OFF goes to the direct
+  // build and is drawn before it; anything else reaches OpenMesh as the
+  // arrays' PLY copy (the same importer, the same dropped faces).
+  scan.canonicalExtension = "ply";
   scan.detail = "ASCII OFF";
   const std::vector<Line> lines = contentLines(text);
   const OffCounts h = readHeader(lines);
-  const OffVertices vertices = readVertices(lines, h);
-  std::string faceText;
-  const FaceList faceList = readFaces(lines, h, faceText);
+  OffVertices vertices = readVertices(lines, h);
+  std::size_t shortFaces = 0;
+  readFaces(lines, h, scan.arrays, shortFaces);
 
   scan.vertices = h.nv;
-  scan.faces = faceList.faces();
-  scan.degenerateFaces = faceList.degenerate();
-  scan.nonManifoldEdges = faceList.nonManifoldEdges();
-  scan.unreferencedVertices = faceList.unreferenced(h.nv);
   scan.normals = h.header.normals;
   scan.colors = h.header.colors && vertices.colored == h.nv;
   if (h.header.colors && vertices.colored < h.nv) {
     scan.warnings.push_back("vertex colours ignored: only " + std::to_string(vertices.colored) +
                             " of " + std::to_string(h.nv) + " vertices have RGB values");
   }
-  scan.canonical = canonicalOff(h, vertices, faceText, scan.normals, scan.colors);
+  scan.arrays.points = std::move(vertices.points);
+  scan.arrays.normals = std::move(vertices.normals);
+  if (scan.colors) {
+    scan.arrays.colors = std::move(vertices.colors);
+  }
+  countArrayFaces(scan, shortFaces);
   return scan;
 }
 
