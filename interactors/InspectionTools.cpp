@@ -2,11 +2,14 @@
 #include "InspectionTools.h"
 
 #include "ObjectMode.h"
+#include "PickLocators.h"
 #include "SceneRenderer.h"
 #include "vtkQuatviewTrackballStyle.h"
 
 #include <vtkCamera.h>
+#include <vtkCellPicker.h>
 #include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
@@ -40,7 +43,8 @@ InspectionTools::InspectionTools(vtkRenderer* renderer, SceneRenderer& actors,
                                  ObjectMode& objectMode, vtkQuatviewTrackballStyle* style,
                                  PickLocators* locators)
     : renderer_(renderer), actors_(actors), objectMode_(objectMode), style_(style),
-      locators_(locators), label_(vtkSmartPointer<vtkTextActor>::New()) {
+      locators_(locators), label_(vtkSmartPointer<vtkTextActor>::New()),
+      overlay_(vtkSmartPointer<vtkRenderer>::New()) {
   vtkTextProperty* tp = label_->GetTextProperty();
   tp->SetFontSize(13);
   tp->SetColor(1, 1, 1);
@@ -49,12 +53,19 @@ InspectionTools::InspectionTools(vtkRenderer* renderer, SceneRenderer& actors,
   tp->SetVerticalJustificationToBottom();
   label_->SetVisibility(0);
   label_->PickableOff();
-  renderer_->AddActor2D(label_);
+  // The label is drawn by a renderer of its own over the scene's: while the
+  // probe is on, the scene's renderer keeps its last picture (its backing
+  // store) and puts it back when only the label moved, so a hover costs the
+  // pick and the label, not a frame of the whole mesh (80 ms at 1M
+  // triangles on llvmpipe).
+  overlay_->SetLayer(1);
+  overlay_->InteractiveOff();
+  overlay_->AddActor2D(label_);
   setEdits({});
 }
 
 InspectionTools::~InspectionTools() {
-  renderer_->RemoveActor2D(label_);
+  showOverlay(false);
 }
 
 void InspectionTools::setScene(Scene* scene) {
@@ -190,8 +201,29 @@ vtkTextActor* InspectionTools::probeLabel() const {
   return label_;
 }
 
+void InspectionTools::showOverlay(bool on) {
+  vtkRenderWindow* window = renderer_->GetRenderWindow();
+  if (!window) {
+    return;
+  }
+  renderer_->SetBackingStore(on);
+  if (on && !window->HasRenderer(overlay_)) {
+    window->SetNumberOfLayers(std::max(2, window->GetNumberOfLayers()));
+    window->AddRenderer(overlay_);
+  } else if (!on && window->HasRenderer(overlay_)) {
+    window->RemoveRenderer(overlay_);
+  }
+}
+
 void InspectionTools::setProbe(bool on) {
   probe_ = on;
+  showOverlay(on);
+  if (on && locators_) {
+    // The locators now, at the key press, not at the first hover: building
+    // one takes 0.2 s at 1M triangles, 1 s at 5M.
+    auto picker = vtkSmartPointer<vtkCellPicker>::New();
+    locators_->prepare(picker, locators_->pickRenderer(renderer_));
+  }
   if (!on) {
     label_->SetVisibility(0);
     edits_.probed(std::nullopt);
@@ -207,7 +239,7 @@ void InspectionTools::hover(int x, int y) {
   const auto reading = probeAt(renderer_, actors_, *scene_, x, y, locators_);
   if (reading) {
     label_->SetInput(probeText(*reading, true).c_str());
-    placeBeside(label_, renderer_, x, y);
+    placeBeside(label_, overlay_, x, y);
   }
   label_->SetVisibility(reading ? 1 : 0);
   edits_.probed(reading);

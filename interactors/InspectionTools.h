@@ -62,6 +62,9 @@ public:
   vtkTextActor* probeLabel() const;
 
 private:
+  // The label's renderer in the window, and the scene's backing store, while
+  // the probe is on.
+  void showOverlay(bool on);
   void applySection(const SectionPlane& p);
   void redrawPending();
 
@@ -75,6 +78,7 @@ private:
   std::optional<MeasureEnd> pending_;
   bool probe_ = false;
   vtkSmartPointer<vtkTextActor> label_;
+  vtkSmartPointer<vtkRenderer> overlay_; // the label's layer over the scene
 };
 
 } // namespace qv

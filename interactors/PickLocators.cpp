@@ -7,6 +7,7 @@
 #include <vtkCellPicker.h>
 #include <vtkMapper.h>
 #include <vtkPolyData.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
 #include <algorithm>
@@ -14,7 +15,37 @@
 namespace qv {
 
 PickLocators::PickLocators() = default;
-PickLocators::~PickLocators() = default;
+
+PickLocators::~PickLocators() {
+  if (pick_) {
+    // Its props are the scene renderer's: let them go without releasing
+    // their graphics resources, which are the scene's.
+    pick_->GetViewProps()->RemoveAllItems();
+  }
+}
+
+vtkRenderer* PickLocators::pickRenderer(vtkRenderer* scene) {
+  if (!pick_) {
+    pick_ = vtkSmartPointer<vtkRenderer>::New();
+  }
+  if (pick_->GetRenderWindow() != scene->GetRenderWindow()) {
+    pick_->GetViewProps()->RemoveAllItems();          // (as in the destructor)
+    pick_->SetRenderWindow(scene->GetRenderWindow()); // not added to it: never drawn
+  }
+  pick_->SetViewport(scene->GetViewport());
+  pick_->SetActiveCamera(scene->GetActiveCamera());
+  // The same props, in the same order (the collection only: adding a prop
+  // to a renderer the ordinary way would make it a consumer of this one).
+  vtkPropCollection* mine = pick_->GetViewProps();
+  vtkPropCollection* theirs = scene->GetViewProps();
+  mine->RemoveAllItems();
+  vtkCollectionSimpleIterator it;
+  theirs->InitTraversal(it);
+  while (vtkProp* p = theirs->GetNextProp(it)) {
+    mine->AddItem(p);
+  }
+  return pick_;
+}
 
 void PickLocators::prepare(vtkCellPicker* picker, vtkRenderer* renderer) {
   picker->RemoveAllLocators();

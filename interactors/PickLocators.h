@@ -7,10 +7,9 @@
 // bench_probe). VTK 9.1's vtkStaticCellLocator builds faster but its line
 // intersection took a neighbouring face at 7 of 41 pixels of the test, so
 // the classic locator it is (built in 0.2 s at 1M triangles, 1 s at 5M, on
-// the first pick). It is kept while the surface's points and cells stay
-// the same; the actor's placement does not matter (the picker brings the
-// ray into the data's coordinates), so moving an object or the camera never
-// rebuilds one.
+// the first pick, or when the probe is turned on). It is kept while the surface's points and cells
+// stay the same; the actor's placement does not matter (the picker brings the ray into the data's
+// coordinates), so moving an object or the camera never rebuilds one.
 #include <vtkSmartPointer.h>
 #include <vtkType.h>
 
@@ -38,6 +37,13 @@ public:
   // those it lacks or whose mesh changed; forgets the others.
   void prepare(vtkCellPicker* picker, vtkRenderer* renderer);
 
+  // A renderer for the pickers that sees what `scene` sees (its window,
+  // viewport, camera and props) and is never drawn. A picker converts
+  // coordinates through the renderer it is given, which marks that renderer
+  // modified and so throws away the scene renderer's backing store, the
+  // picture the probe's label is drawn over (InspectionTools).
+  vtkRenderer* pickRenderer(vtkRenderer* scene);
+
   // How many locators were built so far (a test's count of rebuilds).
   int builds() const { return builds_; }
 
@@ -49,6 +55,7 @@ private:
   };
   std::vector<Entry> entries_;
   int builds_ = 0;
+  vtkSmartPointer<vtkRenderer> pick_;
 };
 
 } // namespace qv

@@ -27,12 +27,15 @@ std::optional<SurfaceHit> pickSurface(vtkRenderer* renderer, int x, int y,
   if (!renderer) {
     return std::nullopt;
   }
+  // With the view's locators, the pickers work in their renderer (which
+  // leaves the scene's renderer unmodified, its backing store valid).
+  vtkRenderer* at = locators ? locators->pickRenderer(renderer) : renderer;
   auto picker = vtkSmartPointer<vtkCellPicker>::New();
   picker->SetTolerance(0.0005);
   if (locators) {
-    locators->prepare(picker, renderer);
+    locators->prepare(picker, at);
   }
-  const bool face = picker->Pick(x, y, 0.0, renderer) && picker->GetCellId() >= 0;
+  const bool face = picker->Pick(x, y, 0.0, at) && picker->GetCellId() >= 0;
   const bool onPoints = face && std::find(pointProps.begin(), pointProps.end(),
                                           picker->GetViewProp()) != pointProps.end();
   if (face && !onPoints) {
@@ -51,7 +54,7 @@ std::optional<SurfaceHit> pickSurface(vtkRenderer* renderer, int x, int y,
   for (vtkProp* p : pointProps) {
     points->AddPickList(p);
   }
-  if (!points->Pick(x, y, 0.0, renderer) || points->GetPointId() < 0) {
+  if (!points->Pick(x, y, 0.0, at) || points->GetPointId() < 0) {
     return std::nullopt;
   }
   const double* p = points->GetPickPosition();

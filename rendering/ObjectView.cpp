@@ -122,7 +122,12 @@ void ObjectView::setDragging(bool dragging, const LodSettings& lod) {
       sample = true;
     }
   } else if (on && !proxy_->freshFor(surface()) && lod.background) {
-    proxy_->prepare(surface(), surfaceRep_->coloring(), lod.budget); // used from a later drag
+    // Used from a later drag; but not of the smooth copy a split on its way
+    // replaces (a first drag right after opening a 5M-triangle mesh spent
+    // 0.2 s here copying what the split then threw away).
+    if (!features_.pending()) {
+      proxy_->prepare(surface(), surfaceRep_->coloring(), lod.budget);
+    }
     on = false;
     sample = true;
   }

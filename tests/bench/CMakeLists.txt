@@ -63,3 +63,7 @@ quatview_add_bench(bench_series_play SOURCES bench_series_play.cpp LIBS quatview
 quatview_add_bench(bench_probe SOURCES bench_probe.cpp
   LIBS quatview_interactors benchmark::benchmark)
 vtk_module_autoinit(TARGETS bench_probe MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
+
+quatview_add_bench(bench_first_drag SOURCES bench_first_drag.cpp
+  LIBS quatview_interactors benchmark::benchmark)
+vtk_module_autoinit(TARGETS bench_first_drag MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

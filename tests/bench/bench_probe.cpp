@@ -3,7 +3,8 @@
 // inputs, in an 800x600 offscreen view: the pick through the view's cell
 // locators (interactors/PickLocators.h) beside vtkCellPicker's own loop over
 // every cell (what quatview did before), and the whole hover: the pick, the
-// label and the frame that shows it.
+// label and the frame that shows it (the scene's picture kept, the label
+// drawn over it: InspectionTools).
 //   QUATVIEW_BENCH_SIZES=1M xvfb-run -a build/bench/bench_probe
 #include "BenchInputs.h"
 #include "InspectionTools.h"
@@ -80,6 +81,7 @@ void hover(benchmark::State& state, const qvbench::GridSize& g) {
   ProbeView& v = view(g);
   qv::InspectionTools& tools = v.view.controller().inspection();
   tools.setProbe(true);
+  tools.hover(kWidth / 2, kHeight / 3); // the frame that adds the label's layer, untimed
   for (auto _ : state) {
     const auto [x, y] = v.next();
     tools.hover(x, kHeight - y);

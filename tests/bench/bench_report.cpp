@@ -404,6 +404,17 @@ int main(int argc, char** argv) {
             size == "5M" ? met(ratio(ours, f3d), 1.2) : "—");
     }
   }
+  // The first drag right after opening (bench_first_drag).
+  for (const auto& size : sizes) {
+    const std::string k = "first_drag/" + size;
+    const auto first = r.med(k + "#first_frame_ms"), slowest = r.med(k + "#slowest_frame_ms");
+    if (!first) {
+      continue;
+    }
+    r.row("first drag after opening", "press and first move, " + size + " torus", fmt(first, "ms"),
+          "—", "slowest of 40 moves " + fmt(slowest, "ms"), "—", "—", "≤ 100 ms",
+          *first <= 100.0 ? "**yes**" : "no");
+  }
   // The probe under a moving cursor (bench_probe).
   for (const auto& size : sizes) {
     const std::string k = "probe/" + size + "/";

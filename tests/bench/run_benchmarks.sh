@@ -48,7 +48,7 @@ if [ "${QUATVIEW_BENCH_5M:-0}" = 1 ]; then
 fi
 export QUATVIEW_BENCH_INPUTS=$INPUTS
 
-for exe in make_inputs bench_load bench_convert bench_transform bench_orbit bench_probe bench_peak bench_report; do
+for exe in make_inputs bench_load bench_convert bench_transform bench_orbit bench_probe bench_first_drag bench_peak bench_report; do
   if [ ! -x "$BENCH/$exe" ]; then
     echo "run_benchmarks: $BENCH/$exe is missing; build with -DQUATVIEW_BUILD_BENCH=ON" >&2
     exit 1
@@ -123,7 +123,10 @@ gbench() { # NAME SIZE PROGRAM [extra flags]
 for size in "${SIZES[@]}"; do
   gbench load "$size" bench_load --benchmark_filter='^load/(ply|stl|obj)/'
   gbench orbit "$size" bench_orbit
-  if [ "$size" != 100k ]; then gbench probe "$size" bench_probe; fi
+  if [ "$size" != 100k ]; then
+    gbench probe "$size" bench_probe
+    gbench first_drag "$size" bench_first_drag --benchmark_repetitions=1
+  fi
 done
 for size in "${SIZES[@]}"; do
   if [ "$size" != 100k ]; then gbench convert "$size" bench_convert; fi

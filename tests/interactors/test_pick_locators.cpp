@@ -3,6 +3,7 @@
 // they must hit what the cell picker's own loop over every cell hits, and a
 // locator is built once for a surface: moving the object or the camera
 // keeps it, a bake of its vertices makes a new one.
+#include "InspectionTools.h"
 #include "OffscreenView.h"
 #include "PickLocators.h"
 #include "SceneRenderer.h"
@@ -13,6 +14,14 @@
 #include "scene/Scene.h"
 
 #include <vtkCellPicker.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -91,6 +100,46 @@ TEST(PickLocators, MovingKeepsTheLocatorABakeRebuildsIt) {
   v.view.render();
   expectSameAlongTheMiddle(v, locators);
   EXPECT_EQ(locators.builds(), 2);
+}
+
+// The frame last drawn, read back without drawing another.
+std::vector<unsigned char> lastFrame(vtkRenderWindow* w) {
+  vtkNew<vtkWindowToImageFilter> f;
+  f->SetInput(w);
+  f->SetInputBufferTypeToRGB();
+  f->ReadFrontBufferOff();
+  f->ShouldRerenderOff();
+  f->Update();
+  auto* a = vtkUnsignedCharArray::SafeDownCast(f->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<unsigned char>(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues());
+}
+
+TEST(PickLocators, TheProbesLabelMovesOverTheKeptPictureOfTheScene) {
+  // While the probe is on, a hover puts back the scene's last picture and
+  // draws the label over it (no frame of the mesh): the window must show
+  // exactly what a full frame with the label there shows, and no label
+  // left behind where the cursor was.
+  KnotView v;
+  qv::InspectionTools& tools = v.view.controller().inspection();
+  const std::vector<unsigned char> bare = lastFrame(v.view.window());
+  tools.setProbe(true);
+  tools.hover(kW / 2 - 60, kH / 2);
+  tools.hover(kW / 2 + 30, kH / 2 + 20);
+  ASSERT_TRUE(tools.probeLabel()->GetVisibility()) << "the cursor is over the knot";
+  const std::vector<unsigned char> kept = lastFrame(v.view.window());
+  // The pick leaves the scene's renderer as it was: were it marked
+  // modified, every hover would draw the whole mesh again.
+  const vtkMTimeType before = v.renderer()->GetMTime();
+  tools.hover(kW / 2 + 30, kH / 2 + 20);
+  EXPECT_EQ(v.renderer()->GetMTime(), before);
+  v.renderer()->Modified(); // no backing store: every prop drawn again
+  v.view.render();
+  const std::vector<unsigned char> full = lastFrame(v.view.window());
+  EXPECT_EQ(kept, full);
+  EXPECT_NE(kept, bare) << "the label is drawn";
+  tools.setProbe(false);
+  v.view.render();
+  EXPECT_EQ(lastFrame(v.view.window()), bare) << "the probe off leaves the scene";
 }
 
 } // namespace
