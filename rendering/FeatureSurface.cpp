@@ -29,6 +29,18 @@ template <class Array> vtkSmartPointer<vtkDataArray> connectivity(const FeatureS
   return a;
 }
 
+// Copy k is point nv + k and repeats vertex split.copies[k]: VTK's id lists
+// of the copies' sources and places.
+void copyIds(const FeatureSplit& split, vtkIdType nv, vtkIdList* src, vtkIdList* dst) {
+  const auto copies = static_cast<vtkIdType>(split.copies.size());
+  src->SetNumberOfIds(copies);
+  dst->SetNumberOfIds(copies);
+  for (vtkIdType k = 0; k < copies; ++k) {
+    src->SetId(k, split.copies[static_cast<std::size_t>(k)]);
+    dst->SetId(k, nv + k);
+  }
+}
+
 // The source's points, then a copy of each split vertex's: plain copies
 // when the points are floats (ours always are), VTK's tuple copy otherwise.
 // (At 5M triangles of a creased surface VTK's id-list copy alone took
@@ -54,12 +66,7 @@ vtkSmartPointer<vtkPoints> pointsWithCopies(vtkPoints* from, const FeatureSplit&
   vtkDataArray* to = points->GetData();
   to->InsertTuples(0, nv, 0, from->GetData());
   vtkNew<vtkIdList> srcIds, dstIds;
-  srcIds->SetNumberOfIds(copies);
-  dstIds->SetNumberOfIds(copies);
-  for (vtkIdType k = 0; k < copies; ++k) {
-    srcIds->SetId(k, split.copies[static_cast<std::size_t>(k)]);
-    dstIds->SetId(k, nv + k);
-  }
+  copyIds(split, nv, srcIds, dstIds);
   to->InsertTuples(dstIds, srcIds, from->GetData());
   return points;
 }
@@ -152,12 +159,7 @@ void FeatureSurface::apply(const FeatureSplit& split) {
   const bool others = sourcePd->GetNumberOfArrays() > (sourcePd->GetNormals() ? 1 : 0);
   if (others) {
     vtkNew<vtkIdList> src, dst;
-    src->SetNumberOfIds(copies);
-    dst->SetNumberOfIds(copies);
-    for (vtkIdType k = 0; k < copies; ++k) {
-      src->SetId(k, split.copies[static_cast<std::size_t>(k)]);
-      dst->SetId(k, nv + k);
-    }
+    copyIds(split, nv, src, dst);
     pd->CopyNormalsOff();
     pd->CopyAllocate(sourcePd, nv + copies);
     pd->CopyData(sourcePd, 0, nv, 0);

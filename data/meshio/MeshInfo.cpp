@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/MeshInfo.h"
 
+#include <OpenMesh/Core/Mesh/ArrayItems.hh>
 #include <glm/glm.hpp>
 
 #include <algorithm>
@@ -34,6 +35,46 @@ std::size_t countBoundaryLoops(const PolyMesh& mesh) {
     }
   }
   return loops;
+}
+
+} // namespace
+
+namespace {
+
+template <typename Iterator> std::size_t propertyBytes(Iterator begin, Iterator end) {
+  std::size_t bytes = 0;
+  for (auto it = begin; it != end; ++it) {
+    if (*it != nullptr && (*it)->size_of() != OpenMesh::BaseProperty::UnknownSize) {
+      bytes += (*it)->size_of();
+    }
+  }
+  return bytes;
+}
+
+MeshInfo::Memory memoryOf(const PolyMesh& m, const MeshInfo& info) {
+  MeshInfo::Memory out;
+  out.halfedgeMesh = m.n_vertices() * sizeof(OpenMesh::ArrayItems::Vertex) +
+                     m.n_edges() * sizeof(OpenMesh::ArrayItems::Edge) +
+                     m.n_faces() * sizeof(OpenMesh::ArrayItems::Face) +
+                     propertyBytes(m.vprops_begin(), m.vprops_end()) +
+                     propertyBytes(m.hprops_begin(), m.hprops_end()) +
+                     propertyBytes(m.eprops_begin(), m.eprops_end()) +
+                     propertyBytes(m.fprops_begin(), m.fprops_end());
+  std::size_t corners = 0;
+  for (const auto& [size, count] : info.faceSizes) {
+    corners += size * count;
+  }
+  // toPolyData's layout (mesh/MeshBridge.h): float points and normals, byte
+  // colours, 32-bit cell arrays while the ids fit (test_mesh_info checks it
+  // against VTK's own count of the polydata).
+  const std::size_t id = corners < (std::size_t{1} << 31) ? 4 : 8;
+  out.drawnSurface =
+      m.n_vertices() * (12 + (m.has_vertex_normals() ? 12 : 0) + (m.has_vertex_colors() ? 3 : 0)) +
+      (corners + m.n_faces() + 1) * id;
+  const bool polygons = info.faceSizes.size() > 1 || info.faceSizes.count(3) == 0;
+  out.parsedArrays =
+      info.vertices * 12 + corners * 4 + (polygons && info.faces > 0 ? (info.faces + 1) * 8 : 0);
+  return out;
 }
 
 } // namespace
@@ -94,6 +135,7 @@ MeshInfo computeMeshInfo(const PolyMesh& mesh) {
     info.facesInward = signedVolume < 0.0;
   }
   addOrientationWarning(info);
+  info.memory = memoryOf(mesh, info);
   return info;
 }
 
@@ -137,6 +179,9 @@ MeshInfo computeMeshInfo(const LoadedMesh& loaded) {
   info.duplicatedVertices = loaded.duplicatedVertices;
   info.normalsFromFile = loaded.normalsFromFile;
   info.colorsFromFile = loaded.colorsFromFile;
+  // The file's own normals and colours were parsed beside its points.
+  info.memory.parsedArrays +=
+      info.vertices * ((loaded.normalsFromFile ? 12 : 0) + (loaded.colorsFromFile ? 3 : 0));
   info.warnings = loaded.warnings;
   info.arrays = summarizeFields(loaded.fields);
   if (info.nonManifoldEdges > 0 || info.nonManifoldFaces > 0) {

@@ -55,6 +55,17 @@ struct MeshInfo {
   bool colorsFromFile = false;
   std::vector<std::string> warnings;
   std::vector<FieldSummary> arrays; // the file's arrays, then any computed field asked for
+  // What holding the surface costs, in bytes: the flat arrays a file is
+  // parsed into (points, file normals and colours, face corners: what its
+  // first frame is drawn from), the polydata VTK draws, and OpenMesh's
+  // halfedge mesh (its connectivity and every property), which only
+  // statistics, curvature, Apply and Save need.
+  struct Memory {
+    std::size_t parsedArrays = 0;
+    std::size_t drawnSurface = 0;
+    std::size_t halfedgeMesh = 0;
+  };
+  Memory memory;
 };
 
 // Geometry and topology of a mesh in memory (a generated one, say).

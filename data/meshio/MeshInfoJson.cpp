@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "meshio/MeshInfoJson.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace qv {
@@ -77,6 +78,18 @@ nlohmann::ordered_json meshInfoToJson(const MeshInfo& info) {
     arrays.push_back(std::move(e));
   }
   j["arrays"] = std::move(arrays);
+  json memory;
+  const auto perFace = [&](std::size_t bytes) {
+    return info.faces > 0 ? json(std::round(10.0 * double(bytes) / double(info.faces)) / 10.0)
+                          : json(nullptr);
+  };
+  memory["parsed_arrays_bytes"] = info.memory.parsedArrays;
+  memory["drawn_surface_bytes"] = info.memory.drawnSurface;
+  memory["halfedge_mesh_bytes"] = info.memory.halfedgeMesh;
+  memory["bytes_per_face"] = {{"parsed_arrays", perFace(info.memory.parsedArrays)},
+                              {"drawn_surface", perFace(info.memory.drawnSurface)},
+                              {"halfedge_mesh", perFace(info.memory.halfedgeMesh)}};
+  j["memory"] = std::move(memory);
   j["warnings"] = info.warnings;
   return j;
 }

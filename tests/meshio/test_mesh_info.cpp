@@ -2,10 +2,14 @@
 // Statistics with known answers, their JSON form, and the info command.
 #include "MeshFiles.h"
 #include "TestShapes.h"
+#include "mesh/MeshBridge.h"
 #include "mesh/Primitives.h"
 #include "meshio/MeshInfo.h"
 #include "meshio/MeshInfoJson.h"
 #include "meshio/MeshLoader.h"
+#include "meshio/MeshWriter.h"
+
+#include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -150,4 +154,34 @@ TEST(MeshInfo, InwardFacesGiveANegativeSignedVolumeAndAWarning) {
   EXPECT_TRUE(qv::meshInfoToJson(
                   qv::computeMeshInfo(qvtest::makeOpenCylinder(8, 1, 1.0, 1.0)))["signed_volume"]
                   .is_null());
+}
+
+// What each stage holds (--info's "memory"): the parsed arrays are the
+// draft's own, the drawn surface's count is the polydata VTK makes of the
+// mesh, the halfedge mesh OpenMesh's arrays: 16 bytes a halfedge, a
+// vertex's halfedge, point and normal, a face's halfedge, and its flags.
+TEST(MeshInfo, MemoryPerStageIsWhatEachStageHolds) {
+  qvtest::TempDir dir;
+  const std::string path = dir.file("knot.ply");
+  qv::saveMesh(qv::makeTrefoilKnot(300, 20), path); // 6,000 quads
+  const qv::MeshDraft draft = qv::readMeshDraft(path);
+  const qv::MeshArrays& a = draft.scan.arrays;
+  const qv::LoadedMesh loaded = qv::loadMesh(path);
+  const qv::MeshInfo info = qv::computeMeshInfo(loaded);
+  EXPECT_EQ(info.memory.parsedArrays,
+            4 * (a.points.size() + a.normals.size() + a.faceIndices.size()) + a.colors.size() +
+                sizeof(std::size_t) * a.faceOffsets.size());
+  const auto vtkBytes =
+      static_cast<double>(qv::toPolyData(*loaded.mesh)->GetActualMemorySize()) * 1024;
+  EXPECT_NEAR(static_cast<double>(info.memory.drawnSurface), vtkBytes, 0.03 * vtkBytes);
+  const double perFace = double(info.memory.halfedgeMesh) / double(info.faces);
+  // At least the connectivity, points and vertex normals; at most that and
+  // 16 bytes more for each vertex and face (other normals, status bits).
+  const double nv = double(info.vertices), nf = double(info.faces);
+  const double least = (32.0 * double(loaded.mesh->n_edges()) + 28.0 * nv + 4.0 * nf) / nf;
+  EXPECT_GE(perFace, least);
+  EXPECT_LE(perFace, least + 16.0 * (nv + nf) / nf);
+  const nlohmann::ordered_json j = qv::meshInfoToJson(info);
+  EXPECT_EQ(j["memory"]["halfedge_mesh_bytes"], info.memory.halfedgeMesh);
+  EXPECT_NEAR(j["memory"]["bytes_per_face"]["halfedge_mesh"].get<double>(), perFace, 0.05);
 }

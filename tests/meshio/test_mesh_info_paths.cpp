@@ -31,8 +31,13 @@ void expectSameInfo(const std::string& file) {
     qv::OpenMeshQuiet quiet;
     ASSERT_TRUE(OpenMesh::IO::read_mesh(old, file));
   }
-  EXPECT_EQ(qv::meshInfoToJson(qv::computeMeshInfo(*fast.mesh)).dump(1),
-            qv::meshInfoToJson(qv::computeMeshInfo(old)).dump(1));
+  // "memory" is the mesh's in memory (OpenMesh's reader requests no normals
+  // here), not the file's: the rest must agree.
+  auto ours = qv::meshInfoToJson(qv::computeMeshInfo(*fast.mesh));
+  auto theirs = qv::meshInfoToJson(qv::computeMeshInfo(old));
+  ours.erase("memory");
+  theirs.erase("memory");
+  EXPECT_EQ(ours.dump(1), theirs.dump(1));
 }
 
 TEST(MeshInfoPaths, TheFastPathsInfoIsOpenMeshsOnGeneratedMeshes) {
