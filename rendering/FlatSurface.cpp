@@ -6,6 +6,8 @@
 #include <vtkFloatArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkTypeInt32Array.h>
+#include <vtkTypeInt64Array.h>
 
 #include <algorithm>
 #include <limits>
@@ -43,8 +45,16 @@ FlatSurface flatten(vtkPolyData* s, bool withPoints) {
   vtkDataArray* conn = polys->GetConnectivityArray();
   const vtkIdType corners = conn->GetNumberOfTuples();
   f.corners.resize(static_cast<std::size_t>(corners));
-  for (vtkIdType c = 0; c < corners; ++c) {
-    f.corners[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(conn->GetComponent(c, 0));
+  // Plain copies of VTK's two storages (ids fit: splittable); a virtual call
+  // a corner was a tenth of a second at 5M triangles.
+  if (auto* narrow = vtkTypeInt32Array::FastDownCast(conn)) {
+    std::copy_n(narrow->GetPointer(0), corners, f.corners.begin());
+  } else if (auto* wide = vtkTypeInt64Array::FastDownCast(conn)) {
+    std::copy_n(wide->GetPointer(0), corners, f.corners.begin());
+  } else {
+    for (vtkIdType c = 0; c < corners; ++c) {
+      f.corners[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(conn->GetComponent(c, 0));
+    }
   }
   f.faces = static_cast<std::size_t>(polys->GetNumberOfCells());
   if (polys->IsHomogeneous() != 3) {
