@@ -274,6 +274,16 @@ const char* readerName(const std::string& ext) {
   return "vtkOBJReader";
 }
 
+// A ratio far below 1 as "1/N" ("0.00x" says nothing).
+std::string oneIn(std::optional<double> r) {
+  if (!r || *r <= 0.0) {
+    return "n/a";
+  }
+  char s[32];
+  std::snprintf(s, sizeof s, "1/%.0f", 1.0 / *r);
+  return s;
+}
+
 std::string reps(const Report& r, const std::string& key) {
   return " (n=" + std::to_string(r.count(key)) + ")";
 }
@@ -425,7 +435,7 @@ int main(int argc, char** argv) {
     const auto build = r.med(k + "pick/locator#locator_build_ms");
     r.row("probe", "pick, " + size + " torus" + reps(r, k + "pick/locator"), fmt(located, "ms", 3),
           fmt(plain, "ms") + " vtkCellPicker alone", "locator built once in " + fmt(build, "ms"),
-          times(ratio(located, plain)), "—", "≤ 30 ms",
+          oneIn(ratio(located, plain)), "—", "≤ 30 ms",
           located ? (*located <= 30.0 ? "**yes**" : "no") : "n/a");
     const auto hover = r.med(k + "hover");
     r.row("probe", "hover (pick, label, frame), " + size + reps(r, k + "hover"), fmt(hover, "ms"),
