@@ -76,14 +76,20 @@ case "$cmd" in
     build "$@"
     export QT_QPA_PLATFORM=xcb
     export QUATVIEW_REQUIRE_DISPLAY=1 # a render test must fail, not skip, without X
+    skip=()
     if [ "$BUILD_DIR" = build-asan ]; then
+      # The whole-window journeys, the install checks and the ParaView
+      # hand-off run once, in the normal build: under ASan they were most of
+      # CI's time and check Qt, dpkg and ParaView more than our code. Parsing,
+      # math, the scene, sessions, series and the VTK-level views stay.
+      skip=(-LE "gui|xinput|e2e|install|paraview|soak|image|lint")
       export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0"
       export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0"
       export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizer/ubsan.supp"
     fi
     # Always a private Xvfb: the tests compare images, so they need the same
     # screen depth everywhere.
-    QUATVIEW_FORCE_XVFB=1 in_display ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 300
+    QUATVIEW_FORCE_XVFB=1 in_display ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --timeout 300 "${skip[@]}"
     ;;
   bench)
     install_missing
