@@ -169,6 +169,7 @@ int runBatch(const AppOptions& options) {
                               session.keyframes.empty() && options.orbit <= 0.0 && !colored &&
                               options.exportFrames.isEmpty() && options.exportVideo.isEmpty() &&
                               options.recordEvents.isEmpty() && !options.clip;
+  const bool meshesSaved = !options.saveMesh.isEmpty(); // the one later step that needs them
   std::future<std::vector<OpenedMesh>> opening = openObjects(entries);
   QSize size = options.size;
   if (!options.sizeGiven && session.size) {
@@ -188,7 +189,7 @@ int runBatch(const AppOptions& options) {
       // A screenshot of the files as they open needs no halfedge mesh (as
       // f3d makes none): its build waits until something asks for it, and
       // nothing does. That is the memory of a 5M-triangle mesh's halfedges.
-      opened[i].buildWhenAsked = firstFrameOnly;
+      opened[i].buildWhenAsked = firstFrameOnly && !meshesSaved;
       const std::size_t k = addOpened(scene, m.name, file, std::move(opened[i]));
       printWarnings(m.path, scene.at(k).loadWarnings);
       ids.push_back(scene.at(k).id);
@@ -257,6 +258,14 @@ int runBatch(const AppOptions& options) {
     if (firstFrameOnly) {
       firstFrame = renderPng(view.window()); // the file's faces, from its arrays
       startupMark("first frame drawn");
+      if (meshesSaved) { // --save-mesh: the meshes were built meanwhile
+        const bool redraw = finishBuilds(scene, files);
+        startupMark("meshes built");
+        if (redraw) {
+          syncQuietly();
+          firstFrame.clear(); // drawn again from the meshes below
+        }
+      }
     }
   } catch (const std::exception& e) {
     return fail(e.what());

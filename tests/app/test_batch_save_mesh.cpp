@@ -239,3 +239,17 @@ TEST(BatchSaveMesh, APlySaysWhichVectorArraysItCannotKeep) {
   EXPECT_NE(arrayNamed(saved, "p"), nullptr) << saved.dump();
   EXPECT_EQ(arrayNamed(saved, "flow"), nullptr);
 }
+
+// A screenshot of the file as it opens builds no halfedge mesh, unless the
+// run also saves the mesh: then it is built behind the frame and saved.
+TEST(BatchSaveMesh, AScreenshotAndASaveTogetherBuildTheMesh) {
+  QV_REQUIRE_DISPLAY();
+  TempDir dir;
+  // Triangles, so the file is drawn from its arrays before its build.
+  writeText(dir.file("tris.off"), "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n");
+  const RunResult r = runQuatview({"--batch", dir.file("tris.off"), "--screenshot",
+                                   dir.file("shot.png"), "--save-mesh", dir.file("out.ply")});
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_TRUE(std::ifstream(dir.file("shot.png")).good());
+  EXPECT_EQ(info(dir.file("out.ply"))["faces"], 2);
+}
