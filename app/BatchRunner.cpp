@@ -163,8 +163,8 @@ int runBatch(const AppOptions& options) {
       std::any_of(session.meshes.begin(), session.meshes.end(),
                   [](const MeshEntry& m) { return m.coloring.active() || m.threshold.active(); });
   // A screenshot of the files as they open (no events, keyframes, colouring
-  // or exports): its frame is drawn while the meshes are built, and kept
-  // when they turn out as drawn.
+  // or exports): its frame is drawn from the files' arrays, and the meshes
+  // are built (behind it) only when the run also saves them.
   const bool firstFrameOnly = !options.screenshot.isEmpty() && options.playEvents.isEmpty() &&
                               session.keyframes.empty() && options.orbit <= 0.0 && !colored &&
                               options.exportFrames.isEmpty() && options.exportVideo.isEmpty() &&
