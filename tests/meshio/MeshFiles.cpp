@@ -13,6 +13,17 @@
 
 namespace qvtest {
 
+std::vector<std::vector<int>> faceVertexLists(const qv::PolyMesh& mesh) {
+  std::vector<std::vector<int>> faces;
+  for (const auto fh : mesh.faces()) {
+    faces.emplace_back();
+    for (const auto vh : mesh.fv_range(fh)) {
+      faces.back().push_back(vh.idx());
+    }
+  }
+  return faces;
+}
+
 std::string loadError(const std::string& path) {
   try {
     qv::loadMesh(path);

@@ -2,6 +2,8 @@
 #pragma once
 // Helpers for the mesh tests: a scratch directory, and byte builders to write
 // binary PLY/STL/OM files by hand, byte by byte.
+#include "mesh/Mesh.h"
+
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -28,6 +30,10 @@ private:
 
 // The message loading `path` fails with ("(loaded)" when it loads).
 std::string loadError(const std::string& path);
+
+// Each face's vertex ids in the order OpenMesh circulates them: two meshes
+// with equal lists have the same faces, in order, on the same vertices.
+std::vector<std::vector<int>> faceVertexLists(const qv::PolyMesh& mesh);
 
 // Appends little- or big-endian binary values.
 class Bytes {

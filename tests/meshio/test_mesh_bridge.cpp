@@ -2,6 +2,7 @@
 // qv::toPolyData(PolyMesh): its connectivity against OpenMesh's own face
 // circulator, for the two-halves triangle path and the polygon path it falls
 // back to (a quad in either half, a deleted face), and the copied attributes.
+#include "MeshFiles.h"
 #include "TestShapes.h"
 #include "mesh/MeshBridge.h"
 
@@ -20,20 +21,9 @@ namespace {
 
 using qv::PolyMesh;
 
-// Each live face's vertices as fv_range gives them.
-std::vector<std::vector<vtkIdType>> circulated(const PolyMesh& mesh) {
-  std::vector<std::vector<vtkIdType>> faces;
-  for (const auto fh : mesh.faces()) {
-    faces.emplace_back();
-    for (const auto vh : mesh.fv_range(fh)) {
-      faces.back().push_back(vh.idx());
-    }
-  }
-  return faces;
-}
-
-std::vector<std::vector<vtkIdType>> cellsOf(vtkPolyData* pd) {
-  std::vector<std::vector<vtkIdType>> faces;
+// Each cell's point ids, as qvtest::faceVertexLists gives a mesh's faces.
+std::vector<std::vector<int>> cellsOf(vtkPolyData* pd) {
+  std::vector<std::vector<int>> faces;
   auto ids = vtkSmartPointer<vtkIdList>::New();
   vtkCellArray* polys = pd->GetPolys();
   for (vtkIdType c = 0; c < polys->GetNumberOfCells(); ++c) {
@@ -78,7 +68,7 @@ TEST(MeshBridge, TrianglesComeOutInTheCirculatorsOrder) {
   const PolyMesh mesh = triangulatedTorus();
   auto pd = qv::toPolyData(mesh);
   ASSERT_EQ(pd->GetNumberOfPolys(), static_cast<vtkIdType>(mesh.n_faces()));
-  EXPECT_EQ(cellsOf(pd), circulated(mesh));
+  EXPECT_EQ(cellsOf(pd), qvtest::faceVertexLists(mesh));
   EXPECT_EQ(pd->GetPolys()->GetNumberOfConnectivityIds(), 3 * pd->GetNumberOfPolys());
 }
 
@@ -87,12 +77,13 @@ TEST(MeshBridge, AQuadInEitherHalfFallsBackToPolygons) {
   for (const bool quadFirst : {true, false}) {
     const PolyMesh mesh = withQuad(tris, quadFirst);
     auto pd = qv::toPolyData(mesh);
-    EXPECT_EQ(cellsOf(pd), circulated(mesh)) << (quadFirst ? "quad first" : "quad last");
+    EXPECT_EQ(cellsOf(pd), qvtest::faceVertexLists(mesh))
+        << (quadFirst ? "quad first" : "quad last");
     EXPECT_EQ(pd->GetPolys()->GetNumberOfConnectivityIds(),
               static_cast<vtkIdType>(3 * tris.n_faces() + 4));
   }
   const PolyMesh sphere = qvtest::makeSphere(16, 12, 1.0); // pole triangles, quads
-  EXPECT_EQ(cellsOf(qv::toPolyData(sphere)), circulated(sphere));
+  EXPECT_EQ(cellsOf(qv::toPolyData(sphere)), qvtest::faceVertexLists(sphere));
 }
 
 TEST(MeshBridge, DeletedFacesAreLeftOut) {
@@ -105,7 +96,7 @@ TEST(MeshBridge, DeletedFacesAreLeftOut) {
   mesh.delete_face(PolyMesh::FaceHandle(7), false);
   auto pd = qv::toPolyData(mesh); // no garbage collection: the faces are only marked
   EXPECT_EQ(pd->GetNumberOfPolys(), static_cast<vtkIdType>(all - 2));
-  EXPECT_EQ(cellsOf(pd), circulated(mesh));
+  EXPECT_EQ(cellsOf(pd), qvtest::faceVertexLists(mesh));
 }
 
 TEST(MeshBridge, PointsNormalsAndColoursAreCopied) {

@@ -7,27 +7,19 @@
 // common file, or its speed is lost without a test noticing.
 #include "MeshFiles.h"
 #include "PublicMeshes.h"
+#include "fileio/FileBytes.h"
 #include "meshio/MeshLoader.h"
 #include "meshio/formats/ObjChunks.h"
 #include "meshio/formats/ObjParser.h"
 #include "meshio/formats/TextScan.h"
 
 #include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 #include <string>
 
 namespace {
 
 using qvtest::TempDir;
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The file as the line-by-line reader and OpenMesh's OBJ reader make it.
 qv::LoadedMesh loadByLines(const std::string& path, const std::string& bytes) {
@@ -58,16 +50,7 @@ void expectSameMesh(const qv::LoadedMesh& a, const qv::LoadedMesh& b) {
       ASSERT_EQ(m.color(vh), n.color(vh)) << vh.idx();
     }
   }
-  for (const auto fh : m.faces()) {
-    std::vector<int> fa, fb;
-    for (const auto vh : m.fv_range(fh)) {
-      fa.push_back(vh.idx());
-    }
-    for (const auto vh : n.fv_range(qv::PolyMesh::FaceHandle(fh.idx()))) {
-      fb.push_back(vh.idx());
-    }
-    ASSERT_EQ(fa, fb) << "face " << fh.idx();
-  }
+  ASSERT_EQ(qvtest::faceVertexLists(m), qvtest::faceVertexLists(n));
 }
 
 // Loads `text` both ways and compares; `chunked` says whether the chunks
@@ -213,7 +196,7 @@ TEST(ObjChunks, ThePublicObjFilesLoadAlikeBothWays) {
       continue;
     }
     SCOPED_TRACE(entry.path().string());
-    const std::string bytes = readFile(entry.path().string());
+    const std::string bytes = qv::readFileBytes(entry.path().string());
     const qv::LoadedMesh viaChunks = qv::loadMesh(entry.path().string());
     const qv::LoadedMesh viaLines = loadByLines(entry.path().string(), bytes);
     expectSameMesh(viaChunks, viaLines);

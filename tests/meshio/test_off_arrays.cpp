@@ -47,16 +47,7 @@ void expectAsOpenMeshReadsIt(const std::string& name, const std::string& text, b
       ASSERT_NEAR((m.normal(vh) - n / n.norm()).norm(), 0.0f, 1e-6f) << vh.idx();
     }
   }
-  for (const auto fh : m.faces()) {
-    std::vector<int> a, b;
-    for (const auto vh : m.fv_range(fh)) {
-      a.push_back(vh.idx());
-    }
-    for (const auto vh : theirs.fv_range(qv::PolyMesh::FaceHandle(fh.idx()))) {
-      b.push_back(vh.idx());
-    }
-    ASSERT_EQ(a, b) << "face " << fh.idx();
-  }
+  ASSERT_EQ(qvtest::faceVertexLists(m), qvtest::faceVertexLists(theirs));
 }
 
 TEST(OffArrays, TheArraysMakeWhatOpenMeshsOffReaderMakes) {

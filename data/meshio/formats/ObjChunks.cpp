@@ -2,7 +2,6 @@
 #include "meshio/formats/ObjChunks.h"
 
 #include "compute/Parallel.h"
-#include "mesh/FaceList.h"
 #include "meshio/formats/ArrayFaceCounts.h"
 #include "meshio/formats/TextScan.h"
 
@@ -11,7 +10,6 @@
 #include <climits>
 #include <cstdint>
 #include <cstring>
-#include <thread>
 
 namespace qv {
 namespace {
@@ -75,13 +73,6 @@ int readReals(const char*& p, const char* end, float* out, int maxCount) {
     ++n;
   }
   return n;
-}
-
-bool isSilentKeyword(std::string_view k) {
-  static constexpr std::array<std::string_view, 14> kKnown = {
-      "o",   "g",      "s",      "mtllib", "usemtl", "vp",         "cstype",
-      "deg", "maplib", "usemap", "mg",     "lod",    "shadow_obj", "trace_obj"};
-  return std::find(kKnown.begin(), kKnown.end(), k) != kKnown.end();
 }
 
 // A reference the chunks take: also no index 0 (OBJ has none; a 0 texture
@@ -218,7 +209,7 @@ Chunk readChunk(std::string_view text) {
           c.common = false;
         }
         ++c.texcoords;
-      } else if (!isSilentKeyword(k)) {
+      } else if (!isIgnorableObjStatement(k)) {
         c.common = false; // elements and unknown statements: the reader warns
       }
     }
@@ -247,13 +238,10 @@ std::vector<std::string_view> lineChunks(std::string_view text, int n) {
 }
 
 int threadsFor(std::size_t bytes, int threads) {
-  if (threads > 0) {
-    return threads;
-  }
-  constexpr std::size_t kMinBytesPerThread = 1u << 20; // below that a thread costs more
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  return static_cast<int>(
-      std::clamp<std::size_t>(bytes / kMinBytesPerThread, 1, std::min<std::size_t>(cores, 8)));
+  // The computed fields' rule over lines (an OBJ line is about 50 bytes at
+  // most for a float mesh): one thread below 2 MB, then up to 8 cores.
+  constexpr std::size_t kBytesPerLine = 50;
+  return threads > 0 ? threads : compute::defaultThreadCount(bytes / kBytesPerLine);
 }
 
 template <typename T> void appendAll(std::vector<T>& out, const std::vector<T>& in) {
@@ -261,6 +249,13 @@ template <typename T> void appendAll(std::vector<T>& out, const std::vector<T>& 
 }
 
 } // namespace
+
+bool isIgnorableObjStatement(std::string_view k) {
+  static constexpr std::array<std::string_view, 14> kKnown = {
+      "o",   "g",      "s",      "mtllib", "usemtl", "vp",         "cstype",
+      "deg", "maplib", "usemap", "mg",     "lod",    "shadow_obj", "trace_obj"};
+  return std::find(kKnown.begin(), kKnown.end(), k) != kKnown.end();
+}
 
 bool splitObjReference(std::string_view token, long long ref[3]) {
   std::array<std::string_view, 3> parts{};
@@ -376,13 +371,10 @@ std::optional<MeshFileScan> parseObjChunks(std::string_view text, int threads) {
       }
     }
   }
-  // A face that lists a vertex twice: the reader removes the repeat (or
-  // drops the face) and says so.
-  std::vector<std::uint32_t> scratch;
-  for (std::size_t f = 0; f < a.faceCount(); ++f) {
-    if (hasRepeatedCorner(a.face(f), a.faceSize(f), scratch)) {
-      return std::nullopt;
-    }
+  scan.vertices = nv;
+  countArrayFaces(scan, 0);
+  if (scan.degenerateFaces > 0) {
+    return std::nullopt; // a face lists a vertex twice: the reader removes it and says so
   }
   // Normals through the corners, in file order: the last corner of a vertex wins.
   std::vector<bool> normalFilled;
@@ -418,8 +410,6 @@ std::optional<MeshFileScan> parseObjChunks(std::string_view text, int threads) {
   }
   chunks.clear();
 
-  scan.vertices = nv;
-  countArrayFaces(scan, 0);
   scan.normals = normalRefs;
   scan.colors = colored == nv;
   scan.normalFilled = std::move(normalFilled);

@@ -24,6 +24,10 @@ namespace qv {
 // does; colours are cast to bytes as OpenMesh casts them (x * 255 + 0.5).
 std::optional<MeshFileScan> parseObjChunks(std::string_view text, int threads = 0);
 
+// The statements that carry no surface geometry quatview shows (o, g, s,
+// mtllib, usemtl, vp, ...): both readers skip them without a word.
+bool isIgnorableObjStatement(std::string_view keyword);
+
 // "v", "v/t", "v//n" or "v/t/n" into (v, t, n), 0 for an absent part; false
 // when it is none of them or a part is not an integer. Both readers split so.
 bool splitObjReference(std::string_view token, long long ref[3]);

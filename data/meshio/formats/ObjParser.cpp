@@ -13,14 +13,6 @@
 namespace qv {
 namespace {
 
-// Statements that carry no surface geometry quatview shows.
-bool isIgnorableKeyword(std::string_view k) {
-  static constexpr std::array<std::string_view, 14> kKnown = {
-      "o",   "g",      "s",      "mtllib", "usemtl", "vp",         "cstype",
-      "deg", "maplib", "usemap", "mg",     "lod",    "shadow_obj", "trace_obj"};
-  return std::find(kKnown.begin(), kKnown.end(), k) != kKnown.end();
-}
-
 bool isUnsupportedElement(std::string_view k) {
   static constexpr std::array<std::string_view, 12> kElements = {
       "l", "p", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "bmat"};
@@ -136,7 +128,7 @@ ObjVertexData readVertexData(std::string_view text) {
       // pass 2
     } else if (isUnsupportedElement(k)) {
       ++d.ignoredElements;
-    } else if (!isIgnorableKeyword(k)) {
+    } else if (!isIgnorableObjStatement(k)) {
       if (d.unknownLines++ == 0) {
         d.firstUnknown = "line " + std::to_string(lines.lineNumber()) + " " + quoted(k);
       }
